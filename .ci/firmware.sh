@@ -5,11 +5,12 @@
 # each image's .text/.data/.bss and the step's worst stack depth per law,
 # then runs the CTest tests under qemu-system-arm (the host's reference cases
 # on an MPS2 board, that a mismatch fails, no heap or C++ runtime in the
-# image). Needs arm-none-eabi-gcc, libnewlib-arm-none-eabi, qemu-system-arm,
-# ninja, python3 and Eigen; not the host build. Under 2 minutes on 2 cores.
+# image). Needs the firmware's packages of tools/debian_packages.txt, not the
+# host build. Under 2 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${GSP_JOBS:-2}"
+./tools/install_packages.sh
 
 for target in m7:arm-cortex-m7 m4:arm-cortex-m4f; do
   dir="build-${target%%:*}"

@@ -16,7 +16,7 @@
 #   asserts of Eigen and the kernels left on: no -DNDEBUG);
 # - skips hot_path_allocation_test (it interposes malloc, which ASan owns;
 #   tests/CMakeLists.txt leaves it out of sanitizer builds),
-#   installed_package_builds_a_consumer (configures and builds a second
+#   installed_package_builds_a_consumer and installed_headers_compile_alone (configure and build a second
 #   project against the installed package: packaging, not memory safety) and
 #   the MainJob.* tests (the float controller against double over the whole
 #   60 s main job, 90 to 135 s per law under ASan: numerical agreement
@@ -31,13 +31,8 @@ fuzz_seconds=${GSP_FUZZ_SECONDS:-20}
 jobs=${GSP_JOBS:-2}
 start=$SECONDS
 
-# clang++ and its sanitizer/libFuzzer run-time libraries (Debian 12: clang-14, libclang-rt-14-dev).
-if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
-  sudo=""
-  if [ "$(id -u)" -ne 0 ]; then sudo=sudo; fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
-fi
+# clang++ and its sanitizer/libFuzzer run-times (tools/debian_packages.txt).
+./tools/install_packages.sh
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
   -DGSP_BUILD_FUZZERS=ON -DGSP_REGENERATE=OFF -DGSP_BUILD_BENCHMARKS=OFF
@@ -46,7 +41,7 @@ echo "== robustness: sanitizer build done after $((SECONDS - start)) s"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|MainJob\.'
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.'
 echo "== robustness: sanitizer tests done after $((SECONDS - start)) s"
 
 fuzz/run_fuzzers.sh "$build" "$fuzz_seconds" "$jobs"

@@ -20,4 +20,5 @@ target_compile_options(gsp_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 add_executable(gsp main.cpp)
 target_link_libraries(gsp PRIVATE gsp_app)
+target_compile_definitions(gsp PRIVATE GSP_VERSION="${PROJECT_VERSION}")
 set_target_properties(gsp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

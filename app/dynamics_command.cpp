@@ -144,7 +144,7 @@ void addDynamicsCommand(CLI::App& app) {
       "\"system\": \"dual\" evaluates the dual stage in 12 plate coordinates, stage 1 first:\n"
       "  p = (plate 1 in the world, plate 2 in its base frame on plate 1), and U, pd, pdd alike;\n"
       "  optional \"lower\" (default \"E1500\"), \"upper\" (default \"M600\"): robot names or files;\n"
-      "  optional \"model\": \"coupled\" (default, MODEL.md section 6) or \"decoupled\" (paper eq. 31).\n"
+      "  optional \"model\": \"coupled\" (default, docs/model.md section 6) or \"decoupled\" (paper eq. 31).\n"
       "Exit codes: 0 done, 2 bad input, 3 outside the workspace or a numerical failure.");
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "print JSON instead of text");

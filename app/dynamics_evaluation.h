@@ -34,7 +34,7 @@ struct DynamicsResult {
 DynamicsResult evaluateStage(const StageModel& m, DynamicsMode mode, const Vector6d& p, const Vector6d& pd,
                              const Vector6d& given);
 
-// `coupled`: MODEL.md section 6's coupled model; otherwise the paper's
+// `coupled`: docs/model.md section 6's coupled model; otherwise the paper's
 // decoupled model (eq. 31).
 DynamicsResult evaluateDualStage(const DualStageModel& m, bool coupled, DynamicsMode mode, const Vector12d& p,
                                  const Vector12d& pd, const Vector12d& given);

@@ -6,23 +6,66 @@
 #include "simulate_command.h"
 
 #include <CLI/CLI.hpp>
+#include <gsp_kernels.h>
 
 #include <exception>
 #include <iostream>
+#include <string>
+
+namespace {
+
+std::string versionText() {
+  return std::string("gsp ") + GSP_VERSION + "\nkernels: " + gsp::gen::kGeneratorInputsHash + " (gsp-generator " +
+         gsp::gen::kGeneratorVersion + ", GiNaC " + gsp::gen::kGinacVersion + ")";
+}
+
+// The argument as typed, with control characters shown as '?' so that no
+// escape sequence reaches the terminal.
+std::string printable(const char* text) {
+  std::string s(text);
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return s;
+}
+
+bool isSubcommand(const CLI::App& app, const char* name) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->check_name(name)) return true;
+  return false;
+}
+
+std::string subcommandList(const CLI::App& app) {
+  std::string list;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    list += (list.empty() ? "" : ", ") + sub->get_name();
+  return list;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
       "gsp: dynamics and control of a dual-stage Gough-Stewart platform (E1500 below, M600 above).\n"
       "Units are SI (m, kg, s, N, rad) unless a flag says deg. Frames: the world is inertial, z up,\n"
       "gravity (0, 0, -9.81); a plate pose is (x, y, z, alpha, beta, gamma) in its base frame with\n"
-      "R = Rx(alpha) Ry(beta) Rz(gamma); stage 2's base is plate 1 (MODEL.md)."};
-  app.require_subcommand(1);
+      "R = Rx(alpha) Ry(beta) Rz(gamma); stage 2's base is plate 1 (docs/model.md)."};
+  app.set_version_flag("--version", versionText());
+  app.require_subcommand(0, 1);  // none given is answered below, with the list
   gsp::app::addSimulateCommand(app);
   gsp::app::addShipMotionCommand(app);
   gsp::app::addKinematicsCommands(app);
   gsp::app::addDynamicsCommand(app);
+  if (argc > 1 && argv[1][0] != '-' && !isSubcommand(app, argv[1])) {
+    std::cerr << "gsp: unknown subcommand \"" << printable(argv[1]) << "\"; the subcommands are " << subcommandList(app)
+              << " (gsp --help)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
+    if (app.get_subcommands().empty()) {
+      std::cerr << "gsp: a subcommand is required: " << subcommandList(app) << " (gsp --help)\n";
+      return 2;
+    }
   } catch (const CLI::ParseError& e) {
     // app.exit prints the message (help to stdout, errors to stderr). CLI11
     // numbers its flag errors 105 to 109; the subcommands document 2 for any

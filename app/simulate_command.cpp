@@ -38,7 +38,7 @@ struct Run {
   std::vector<std::string> files;
 };
 
-// The paper's section 5 figures (MODEL.md section 8).
+// The paper's section 5 figures (docs/model.md section 8).
 struct Published {
   double mean_p_cm, mean_a_deg, max_p_cm, max_a_deg, max_force;
 };

@@ -10,7 +10,12 @@ install(TARGETS gsp_kernels gsp_runtime EXPORT gspTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gsp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/gsp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${GSP_KERNEL_DIR}/gsp_kernels.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsp/generated)
+# Every generated header: the core includes the packed drivers and their leg helpers.
+set(kernel_headers ${GSP_KERNEL_FILES})
+list(FILTER kernel_headers INCLUDE REGEX "\\.h$")
+list(TRANSFORM kernel_headers PREPEND ${GSP_KERNEL_DIR}/)
+install(FILES ${kernel_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsp/generated)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/model.md ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/gsp)
 
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/gsp)

@@ -128,7 +128,7 @@ std::string layout_section() {
   namespace L = layout;
   std::ostringstream os;
   os << "namespace layout {\n"
-     << "// Stage coordinates X (x of the stage_* kernels), in MODEL.md's order:\n";
+     << "// Stage coordinates X (x of the stage_* kernels), in docs/model.md's order:\n";
   const auto xn = L::x_names();
   for (size_t k = 0; k < xn.size(); ++k) os << "//   x[" << k << "] " << xn[k] << "\n";
   os << "// Moving-base kernels (moving_*) take the base pose first: x[0..5] = base x, y, z (m),\n"
@@ -209,12 +209,17 @@ std::string header(const std::vector<EmittedKernel>& kernels, const std::string&
   std::ostringstream os;
   os << banner(input_hash)
      << "//\n"
-        "// Kernels of one Gough-Stewart stage (MODEL.md). Calling convention: inputs as\n"
+        "// Kernels of one Gough-Stewart stage (docs/model.md). Calling convention: inputs as\n"
         "// const real*, outputs as real*, matrices stored row-major; a symmetric matrix\n"
         "// stores its lower triangle; a sparse one stores the entries listed in\n"
         "// <kernel>_info::<out>_row/_col. No heap, no exceptions, no global state;\n"
         "// instantiated for real = double and real = float.\n"
         "#pragma once\n\nnamespace gsp::gen {\n\n"
+     << "// The generator that emitted these kernels (`gsp --version` prints them).\n"
+     << "inline constexpr char kGeneratorVersion[] = \"" << kGeneratorVersion << "\";\n"
+     << "inline constexpr char kGeneratorInputsHash[] = \"" << input_hash << "\";\n"
+     << "inline constexpr char kGinacVersion[] = \"" << GINACLIB_MAJOR_VERSION << "." << GINACLIB_MINOR_VERSION
+     << "." << GINACLIB_MICRO_VERSION << "\";\n\n"
      << layout_section();
   for (const EmittedKernel& e : kernels) os << declaration(e);
   os << registry(kernels) << "}  // namespace gsp::gen\n";

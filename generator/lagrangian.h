@@ -1,4 +1,4 @@
-// Equations of motion of a group of bodies over its coordinates (MODEL.md
+// Equations of motion of a group of bodies over its coordinates (docs/model.md
 // section 5): M X'' + h + P with h = C X', derived per body in body-frame
 // velocities.
 #pragma once

@@ -10,7 +10,7 @@ namespace gsp::derive::layout {
 
 constexpr int kLegs = 6;
 
-// Stage coordinates X (MODEL.md eq. 2-3): d_1..d_6, theta_1..theta_6,
+// Stage coordinates X (docs/model.md eq. 2-3): d_1..d_6, theta_1..theta_6,
 // psi_1..psi_6, then the plate pose x, y, z, alpha, beta, gamma.
 constexpr int kX = 24;
 constexpr int kQ = 18;

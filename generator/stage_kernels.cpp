@@ -130,7 +130,7 @@ std::vector<ex> closure_vector(const StageDerivation& d) {
 
 Kernel constraints(const StageDerivation& d) {
   Kernel k = coordinate_kernel("stage_constraints",
-                               "Loop closure f(X) = b_i + d_i u_i - (t + R a_i), 3 rows per leg (MODEL.md eq. 5-7).",
+                               "Loop closure f(X) = b_i + d_i u_i - (t + R a_i), 3 rows per leg (docs/model.md eq. 5-7).",
                                d.s, stage_coords(d.s), false);
   k.outputs.push_back(dense_vector("f", "residual of each leg's loop (m)", closure_vector(d)));
   return k;
@@ -171,7 +171,7 @@ Kernel constraint_bias(const StageDerivation& d) {
 Kernel mass_matrix(const StageDerivation& d, bool moving) {
   const Coords c = moving ? moving_coords(d.s) : stage_coords(d.s);
   Kernel k = coordinate_kernel(moving ? "moving_mass_matrix" : "stage_mass_matrix",
-                               "Mass matrix M(X), sum of J^T M_body J over the bodies (MODEL.md eq. 16).",
+                               "Mass matrix M(X), sum of J^T M_body J over the bodies (docs/model.md eq. 16).",
                                d.s, c, false);
   k.outputs.push_back(symmetric_matrix("M", "nonzeros of the lower triangle of M, row-major",
                                        assemble(d, moving).M, true));
@@ -198,7 +198,7 @@ Kernel coriolis_force(const StageDerivation& d, bool moving) {
 Kernel gravity_force(const StageDerivation& d, bool moving) {
   const Coords c = moving ? moving_coords(d.s) : stage_coords(d.s);
   Kernel k = coordinate_kernel(moving ? "moving_gravity_force" : "stage_gravity_force",
-                               "P = (dV/dX)^T (MODEL.md eq. 19).", d.s, c, false);
+                               "P = (dV/dX)^T (docs/model.md eq. 19).", d.s, c, false);
   k.outputs.push_back(dense_vector("P", "generalized gravity forces", assemble(d, moving).P));
   return k;
 }

@@ -1,4 +1,4 @@
-// The symbolic model of one stage (MODEL.md sections 1-5): its coordinates,
+// The symbolic model of one stage (docs/model.md sections 1-5): its coordinates,
 // parameters, bodies and loop-closure constraints, on a fixed base or on a
 // moving base.
 #pragma once

@@ -1,4 +1,4 @@
-// Task-space kernels (MODEL.md section 5): functions of the plate pose and
+// Task-space kernels (docs/model.md section 5): functions of the plate pose and
 // rates alone. Each leg's coordinates are bound in closed form from its leg
 // vector l_i = t + R a_i - b_i, with theta and psi entering only through
 // sines and cosines obtained algebraically from the leg axis, so these

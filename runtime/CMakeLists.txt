@@ -46,4 +46,4 @@ if(GSP_ARCH)
   # same target, so the exported target carries it to consumers.
   target_compile_options(gsp_runtime PUBLIC -march=${GSP_ARCH})
 endif()
-install(FILES ${PROJECT_SOURCE_DIR}/firmware/include/gsp_controller.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/firmware/include/gsp/gsp_controller.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsp)

@@ -49,6 +49,9 @@ endif()
 add_test(NAME installed_package_builds_a_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package
                  -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer -P ${PROJECT_SOURCE_DIR}/cmake/check_package.cmake)
+add_test(NAME installed_headers_compile_alone
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/headers
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_installed_headers.cmake)
 
 # Robustness: bad input, controller faults, the gsp simulate command's errors.
 gsp_test(controller_faults_test controller_faults_test.cpp)
@@ -60,7 +63,8 @@ gsp_test(simulate_cli_test simulate_cli_test.cpp)
 target_compile_definitions(simulate_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(simulate_cli_test gsp)
 gsp_test(bad_input_cli_test bad_input_cli_test.cpp)
-target_compile_definitions(bad_input_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bad_input_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  GSP_VERSION="${PROJECT_VERSION}")
 add_dependencies(bad_input_cli_test gsp)
 
 # The soak: an hour of the main job per law, minutes each. CONFIGURATIONS

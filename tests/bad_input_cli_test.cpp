@@ -6,6 +6,7 @@
 // Each must give exit code 2 (bad input) or 3 (outside the workspace) and a
 // message naming the flag, key or file; flag errors too, which CLI11 would
 // number 105 to 109 (app/main.cpp maps them to the documented 2).
+#include <gsp_kernels.h>
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -65,6 +66,13 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
   return s.replace(s.find(from), from.size(), to);
 }
 
+TEST(Version, NamesTheReleaseAndTheKernelsGeneratorHash) {
+  const Outcome o = gsp("--version");
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.output.rfind("gsp " GSP_VERSION "\n", 0), 0u) << o.output;
+  EXPECT_NE(o.output.find(gsp::gen::kGeneratorInputsHash), std::string::npos) << o.output;
+}
+
 struct Case {
   const char* what;
   std::string args, stdin_text;
@@ -92,8 +100,10 @@ std::vector<Case> cases() {
   const std::string scenario = write_file("bad.toml", "[time]\nduration = -1\n");
   const std::string out = " --out " + scratch() + "/out --no-plots";
   return {
-      {"no subcommand", "", "", 2, "A subcommand is required"},
-      {"unknown subcommand", "fly", "", 2, "A subcommand is required"},
+      {"no subcommand", "", "", 2, "a subcommand is required: simulate, ship-motion, ik, fk, dynamics"},
+      {"unknown subcommand", "fly", "", 2,
+       "unknown subcommand \"fly\"; the subcommands are simulate, ship-motion, ik, fk, dynamics"},
+      {"unknown top-level flag", "--warp", "", 2, "--warp"},
       {"unknown flag", "simulate --warp 9" + out, "", 2, "--warp"},
       {"text for a number", "simulate --duration soon" + out, "", 2, "--duration"},
       {"flag without its value", "simulate" + out + " --duration", "", 2, "--duration"},

@@ -32,7 +32,7 @@ double stage2_mass(const StageModel& m) {
 
 TEST(DualStage, HomePutsPlateTwoAtTheGoalWithBothStagesLevel) {
   const Vector12d home = dualHome(dual(), kGoal);
-  EXPECT_NEAR(home[2], 2.403 - 0.622366, 5e-7);  // MODEL.md section 8: z1 = 1.780634 m
+  EXPECT_NEAR(home[2], 2.403 - 0.622366, 5e-7);  // docs/model.md section 8: z1 = 1.780634 m
   EXPECT_NEAR(home[8], 0.622366, 5e-7);
   EXPECT_LT(home.segment<2>(0).norm() + home.segment<3>(3).norm(), 1e-15);
 }
@@ -71,7 +71,7 @@ TEST(DualStage, InverseThenForwardDynamicsReturnsTheAcceleration) {
   }
 }
 
-// MODEL.md section 8: at the scenario's home the coupled static E1500 forces
+// docs/model.md section 8: at the scenario's home the coupled static E1500 forces
 // are about 924 N and 1137 N, the decoupled ones about 709 N and 923 N.
 TEST(DualStage, StaticLegForcesAtTheScenarioHome) {
   auto d = std::make_unique<DualStageData>();
@@ -81,7 +81,7 @@ TEST(DualStage, StaticLegForcesAtTheScenarioHome) {
   ASSERT_TRUE(decoupledInverseDynamics(dual(), *d, home, zero, zero, decoupled).ok());
   std::cout << "[ info ] coupled   U = " << coupled.transpose() << "\n[ info ] decoupled U = " << decoupled.transpose()
             << "\n";
-  // "About" in MODEL.md: three significant digits.
+  // "About" in docs/model.md: three significant digits.
   EXPECT_NEAR(coupled[0], 924, 1.0);
   EXPECT_NEAR(coupled[1], 1137, 1.0);
   EXPECT_NEAR(decoupled[0], 709, 1.0);

@@ -20,7 +20,7 @@ json zeros(int n) { return json(std::vector<double>(static_cast<size_t>(n), 0.0)
 
 json poseJson(const Vector6d& p) { return json(std::vector<double>(p.data(), p.data() + 6)); }
 
-// The scenario's home (MODEL.md section 8): plate 2 at z = 2.403 m with the
+// The scenario's home (docs/model.md section 8): plate 2 at z = 2.403 m with the
 // M600 at mid-stroke on a level plate 1.
 json dualHome() {
   const Vector12d p = gsp::dualHome(dual(), (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished());
@@ -38,7 +38,7 @@ std::vector<double> vec(const json& j) { return j.get<std::vector<double>>(); }
 TEST(DynamicsCommand, StageStaticForcesAtHomeAreTheModelsCheckValues) {
   const json out = run({{"system", "E1500"}, {"mode", "inverse"}, {"p", poseJson(e1500().home)},
                         {"pd", zeros(6)}, {"pdd", zeros(6)}});
-  // MODEL.md section 4's check values, printed to 3 decimals there.
+  // docs/model.md section 4's check values, printed to 3 decimals there.
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(out["U"][i].get<double>(), i % 2 ? 938.102 : 727.438, 5e-4) << i;
   EXPECT_EQ(out["Jd"].size(), 6u);
   EXPECT_EQ(out["Mbar"][5].size(), 6u);
@@ -62,7 +62,7 @@ TEST(DynamicsCommand, DualStaticForcesCarryTheUpperStageOnlyWhenCoupled) {
   json decoupled_request = request;
   decoupled_request["model"] = "decoupled";
   const json decoupled = run(decoupled_request);
-  // MODEL.md section 8's note: 923.922 / 1137.04 N coupled, 709.472 / 922.588
+  // docs/model.md section 8's note: 923.922 / 1137.04 N coupled, 709.472 / 922.588
   // N decoupled (the M600's 1.2 kN on plate 1 or not); the M600 105.564 N.
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(coupled["U"][i].get<double>(), i % 2 ? 1137.04 : 923.922, 5e-3) << i;

@@ -82,7 +82,7 @@ TEST_P(MainJob, FloatAgainstDouble) {
 }
 
 // Plate 1 against its reference and plate 2 against its goal, as simulate()
-// measures them (MODEL.md section 8): position error norm (m), rotation
+// measures them (docs/model.md section 8): position error norm (m), rotation
 // angle of R_d^T R (rad).
 struct PoseErrors {
   double e1p, e1a, e2p, e2a;

@@ -1,6 +1,6 @@
 // The fixed-base kernels against finite differences of one another: G from f,
 // gamma from G, M from T, h from Lagrange's equations on T, P from V, and the
-// structure of M and C (MODEL.md section 5).
+// structure of M and C (docs/model.md section 5).
 #include "test_robots.h"
 
 #include <Eigen/Eigenvalues>

@@ -1,6 +1,6 @@
 // Kinematics of one stage: the closed form against the loop equations and
 // finite differences, forward against inverse kinematics over the workspace,
-// the workspace checks, and MODEL.md's check values.
+// the workspace checks, and docs/model.md's check values.
 #include "test_robots.h"
 
 #include "gsp/kinematics.h"
@@ -131,7 +131,7 @@ TEST_P(Robot, StrokeAndSingularityChecksNameTheProblem) {
 INSTANTIATE_TEST_SUITE_P(BothRobots, Robot, ::testing::ValuesIn(bothRobots()),
                          [](const auto& info) { return info.param.name; });
 
-// MODEL.md section 2 and 4 check values (given there to 6 and 4 digits).
+// docs/model.md section 2 and 4 check values (given there to 6 and 4 digits).
 TEST(CheckValues, HorizontalSpansMidStrokeHeightsAndConditionNumbers) {
   const struct {
     const StageModel* m;

@@ -61,7 +61,7 @@ TEST(RobotFile, ShippedRobotsLoadWithTheMODELsWarnings) {
   const RobotDescription e = loadRobot("E1500"), m = loadRobot("M600");
   EXPECT_EQ(e.name, "E1500");
   EXPECT_EQ(m.name, "M600");
-  // MODEL.md section 4: the E1500 plate and piston and the M600 crosses.
+  // docs/model.md section 4: the E1500 plate and piston and the M600 crosses.
   ASSERT_EQ(e.warnings.size(), 2u);
   EXPECT_NE(e.warnings[0].find("bodies.piston"), std::string::npos) << e.warnings[0];
   EXPECT_NE(e.warnings[1].find("bodies.plate"), std::string::npos) << e.warnings[1];

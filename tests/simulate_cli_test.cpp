@@ -109,7 +109,7 @@ TEST(SimulateCli, APosePastAStrokeWithNoScaleNamesTheTimeStageAndLeg) {
 }
 
 TEST(SimulateCli, APoseTooCloseToASingularityIsRefusedUnderTheConditionLimit) {
-  // The M600's home has cond(J_d) = 13.6 (MODEL.md section 4).
+  // The M600's home has cond(J_d) = 13.6 (docs/model.md section 4).
   const Outcome o = gsp_simulate("max_condition", kQuick + " --max-condition 10");
   EXPECT_EQ(o.exit_code, 3) << o.output;
   EXPECT_OUTPUT_HAS(o, "at t = 0.000 s: stage 2: too close to a singularity: cond(J_d) = 13.6");

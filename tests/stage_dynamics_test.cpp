@@ -1,6 +1,6 @@
 // Dynamics of one stage: the reduced model against the full 24 coordinates,
 // forward against inverse dynamics, the KKT path against the reduced path,
-// the multipliers' path, energy conservation, and MODEL.md's static forces.
+// the multipliers' path, energy conservation, and docs/model.md's static forces.
 #include "test_robots.h"
 
 #include "gsp/stage_dynamics.h"
@@ -88,7 +88,7 @@ TEST_P(Robot, JointReactionsReproduceTheReducedLegForces) {
   }
 }
 
-// Static leg forces at the level home pose: MODEL.md section 4's check values
+// Static leg forces at the level home pose: docs/model.md section 4's check values
 // (given to 6 digits), and the layout's 120-degree symmetry.
 TEST(StaticForces, MatchTheCheckValuesWithThreeFoldSymmetry) {
   StageData d;

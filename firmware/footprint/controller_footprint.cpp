@@ -3,7 +3,7 @@
 // caller buffers at a RAM address the compiler cannot see into, so nothing
 // is folded away and the image holds no buffers of its own. It is measured,
 // never run.
-#include "gsp_controller.h"
+#include "gsp/gsp_controller.h"
 
 #include <cstdint>
 

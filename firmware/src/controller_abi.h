@@ -4,7 +4,7 @@
 // own.
 #pragma once
 
-#include "gsp_controller.h"
+#include "gsp/gsp_controller.h"
 
 #include "gsp/core/control_laws.h"
 

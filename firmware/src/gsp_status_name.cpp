@@ -1,5 +1,5 @@
 // gsp_status_name of gsp_controller.h, shared by both precisions.
-#include "gsp_controller.h"
+#include "gsp/gsp_controller.h"
 
 extern "C" const char* gsp_status_name(gsp_status status) {
   switch (status) {

@@ -16,7 +16,7 @@
 // With GSP_PERTURBED_STEP=<i> the host's forces of step i are nudged by ten
 // tolerances, so that step, and only it, must fail (CTest checks that).
 #include "controller_cases.h"
-#include "gsp_controller.h"
+#include "gsp/gsp_controller.h"
 #include "semihosting.h"
 
 #include <cmath>

@@ -164,7 +164,7 @@ std::array<BodyInertia, kLegs> read_body(TableReader t, bool per_leg_allowed) {
 void read_geometry(TableReader g, RobotDescription& r) {
   const bool circles = g.find("base_radius") != nullptr;
   if (circles) {
-    // MODEL.md section 2: base pairs at 0, 120, 240 deg, plate pairs at 60, 180, 300 deg.
+    // docs/model.md section 2: base pairs at 0, 120, 240 deg, plate pairs at 60, 180, 300 deg.
     const double rb = g.number("base_radius"), rp = g.number("plate_radius");
     const double sb = g.number("base_offset") * kDeg, sp = g.number("plate_offset") * kDeg;
     if (rb <= 0) g.fail(g.find("base_radius"), "base_radius", "must be positive");

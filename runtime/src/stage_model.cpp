@@ -80,7 +80,7 @@ StageModel makeStageModel(const RobotDescription& robot) {
     put(p, off + layout::leg_a, robot.plate_joints[i]);
     put(p, off + layout::leg_cross, inertialParameters(legs.base_cross));
     put(p, off + layout::leg_cylinder, inertialParameters(legs.cylinder));
-    // The top cross is fixed to the piston at the top joint (MODEL.md section 4).
+    // The top cross is fixed to the piston at the top joint (docs/model.md section 4).
     put(p, off + layout::leg_piston, sum(inertialParameters(legs.piston), inertialParameters(legs.top_cross)));
   }
   put(p, layout::param_plate, sum(inertialParameters(robot.plate), inertialParameters(robot.payload)));

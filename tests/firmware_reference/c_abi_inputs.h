@@ -3,7 +3,7 @@
 #pragma once
 
 #include "gsp/controller.h"
-#include "gsp_controller.h"
+#include "gsp/gsp_controller.h"
 
 #include <type_traits>
 

@@ -1,5 +1,5 @@
 // Loads the shipped E1500, computes the static leg forces at home and checks
-// them against MODEL.md's 727.438 N / 938.102 N.
+// them against docs/model.md's 727.438 N / 938.102 N.
 #include <gsp/robot_file.h>
 #include <gsp/stage_dynamics.h>
 

@@ -1,4 +1,4 @@
-// The controllers of both stages (MODEL.md section 7). Each sees what the
+// The controllers of both stages (docs/model.md section 7). Each sees what the
 // plates' motion reference units give: the world pose of each plate and its
 // rate. Stage 2's goal is a fixed world pose of plate 2.
 //

@@ -1,4 +1,4 @@
-// The dual stage (MODEL.md section 6) in the 12 plate coordinates
+// The dual stage (docs/model.md section 6) in the 12 plate coordinates
 // p = (p1, p2): p1 the lower plate's pose in the world, p2 the upper plate's
 // pose in its base frame (plate 1's frame composed with the mount).
 //

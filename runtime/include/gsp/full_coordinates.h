@@ -1,4 +1,4 @@
-// The stage model in all 24 coordinates X (MODEL.md section 5), as dense
+// The stage model in all 24 coordinates X (docs/model.md section 5), as dense
 // fixed-size matrices filled from the generated kernels. Used by the KKT
 // forward dynamics, the multipliers, and the checks of the reduced model.
 #pragma once

@@ -1,4 +1,4 @@
-// Kinematics of one stage (MODEL.md section 3; paper eq. 9 and 12): the
+// Kinematics of one stage (docs/model.md section 3; paper eq. 9 and 12): the
 // closed-form inverse kinematics with its rates and accelerations, the
 // workspace checks, and forward kinematics from measured leg lengths.
 #pragma once

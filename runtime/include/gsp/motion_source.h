@@ -10,7 +10,7 @@ namespace gsp {
 // yaw in rad; ship_motion.h defines the axes) and their first and second time
 // derivatives. `rate` is d(pose)/dt component by component, not the angular
 // velocity; to first order in the small angles of linear ship motion the two
-// agree, and the angles are the pose's (alpha, beta, gamma) of MODEL.md.
+// agree, and the angles are the pose's (alpha, beta, gamma) of docs/model.md.
 struct MotionSample {
   Vector6d pose = Vector6d::Zero();
   Vector6d rate = Vector6d::Zero();   // m/s and rad/s

@@ -1,5 +1,5 @@
 // Poses p = (x, y, z, alpha, beta, gamma) with R = Rx(alpha) Ry(beta) Rz(gamma)
-// (MODEL.md section 3), their rates and accelerations, and the change between
+// (docs/model.md section 3), their rates and accelerations, and the change between
 // world and stage-2 (relative to plate 1 and the mount) descriptions.
 #pragma once
 

@@ -1,4 +1,4 @@
-// What a robot file states about one stage (MODEL.md sections 2 and 4), in SI
+// What a robot file states about one stage (docs/model.md sections 2 and 4), in SI
 // units. Read from TOML by readRobotFile(); the built-in E1500 and M600 are
 // the files under robots/.
 #pragma once
@@ -15,14 +15,14 @@ namespace gsp {
 constexpr int kLegs = 6;
 
 // A rigid body: mass, centre of mass and inertia tensor about the centre of
-// mass, both in the body's own frame (MODEL.md section 4).
+// mass, both in the body's own frame (docs/model.md section 4).
 struct BodyInertia {
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
 };
 
-// The four bodies of one leg (MODEL.md section 4, frames there).
+// The four bodies of one leg (docs/model.md section 4, frames there).
 struct LegBodies {
   BodyInertia base_cross, cylinder, piston, top_cross;
 };

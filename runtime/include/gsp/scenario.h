@@ -1,4 +1,4 @@
-// The paper's scenario (MODEL.md section 8): a ship's motion applied to plate
+// The paper's scenario (docs/model.md section 8): a ship's motion applied to plate
 // 1 about its home, rotations 1:1 and translations scaled when needed so that
 // both stages stay inside their strokes, with plate 2 held at a world goal.
 #pragma once

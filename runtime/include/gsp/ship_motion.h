@@ -1,11 +1,11 @@
-// Ship motion at sea for the lower plate (MODEL.md section 8): a Bretschneider
+// Ship motion at sea for the lower plate (docs/model.md section 8): a Bretschneider
 // sea, long- or short-crested, turned into the ship's six linear responses by
 // closed-form response amplitude operators (RAOs). The result is a
 // deterministic sum of sinusoids, so it has exact derivatives of any order.
 //
 // Ship frame: origin midships on the centreline at the calm waterline, moving
 // with the ship's mean speed and heading; x forward, y to port, z up (right
-// handed, z up like the world of MODEL.md). Components: x surge, y sway, z
+// handed, z up like the world of docs/model.md). Components: x surge, y sway, z
 // heave (m); roll about x (port up > 0), pitch about y (bow down > 0), yaw
 // about z (bow to port > 0) (rad).
 //
@@ -64,7 +64,7 @@
 
 namespace gsp {
 
-constexpr double kShipGravity = 9.81;  // m/s^2, as the world of MODEL.md
+constexpr double kShipGravity = 9.81;  // m/s^2, as the world of docs/model.md
 
 // The WMO sea state code (Fossen, Handbook of Marine Craft Hydrodynamics and
 // Motion Control, 2011, chapter 8; after Price & Bishop 1974): the middle of

@@ -1,4 +1,4 @@
-// Closed-loop simulation of the dual stage (MODEL.md sections 6-8): the
+// Closed-loop simulation of the dual stage (docs/model.md sections 6-8): the
 // plant integrated in the 12 independent plate coordinates with fixed-step
 // RK4 (no constraint drift: legs follow from inverse kinematics), the
 // controller at a fixed rate with the leg forces held between ticks, fed the
@@ -44,7 +44,7 @@ struct SimulationSample {
   double error2_position = 0, error2_angle = 0;      // plate 2 against its world goal
 };
 
-// MODEL.md section 8: position error as the norm of the position error,
+// docs/model.md section 8: position error as the norm of the position error,
 // orientation error as the angle of R_d^T R, over the run.
 struct StageMetrics {
   double mean_position_error = 0, mean_angle_error = 0;

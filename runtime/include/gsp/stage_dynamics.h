@@ -1,4 +1,4 @@
-// Dynamics of one stage on a fixed base (MODEL.md section 5): the task-space
+// Dynamics of one stage on a fixed base (docs/model.md section 5): the task-space
 // model, forward dynamics two ways (reduced, and the KKT system of paper eq.
 // 26), inverse dynamics, and the joint reactions (multipliers, eq. 28-29).
 //

@@ -1,4 +1,4 @@
-// The controllers of both stages (MODEL.md section 7) on the scalar type: the
+// The controllers of both stages (docs/model.md section 7) on the scalar type: the
 // one implementation behind the runtime's controllerStep (double) and the
 // firmware's gsp_controller_step (double) and gsp_controller_step_f (float).
 // See gsp/controller.h for the laws and the units of their gains.

@@ -1,5 +1,5 @@
 // The dual stage's reduced model in the 12 plate coordinates p = (p1, p2)
-// (MODEL.md section 6), assembled from the generated kernels on the scalar
+// (docs/model.md section 6), assembled from the generated kernels on the scalar
 // type: the maths behind computeCoupledModel / computeDecoupledModel /
 // legForces of gsp/dual_stage.h.
 //

@@ -1,5 +1,5 @@
 // Poses p = (x, y, z, alpha, beta, gamma) with R = Rx(alpha) Ry(beta) Rz(gamma)
-// (MODEL.md section 3), their rates and accelerations, and rigid-body frame
+// (docs/model.md section 3), their rates and accelerations, and rigid-body frame
 // motion: the maths behind gsp/pose.h, on the scalar type.
 #pragma once
 

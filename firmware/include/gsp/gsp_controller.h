@@ -8,7 +8,7 @@
  * twelve leg forces to command. The numerical core is the same code the
  * host runtime (gsp::controllerStep) runs, compiled in double precision
  * (gsp_controller_step; a Cortex-M7's double-precision FPU) or in single
- * precision (gsp_controller_step_f; a Cortex-M4F). See MODEL.md sections 6-7
+ * precision (gsp_controller_step_f; a Cortex-M4F). See docs/model.md sections 6-7
  * for the model and the laws.
  *
  * Units are SI throughout: m, rad, s, kg, N. Angles are never degrees.
