@@ -9,7 +9,7 @@ namespace gsp::app {
 namespace {
 
 void require(const Status& s, const std::string& what) {
-  if (!s.ok()) throw WorkspaceError(what + ": " + s.message());
+  if (!s.ok()) throw WorkspaceError(what + ": " + describe(s));
 }
 
 Vector6d legLengths(const StageModel& m, const Vector6d& p) {

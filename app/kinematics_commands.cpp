@@ -40,7 +40,7 @@ Vector6d as_pose(const std::vector<double>& v, bool degrees) {
 }
 
 void fail(const Status& s, const std::string& what) {
-  std::cerr << "gsp: " << what << ": " << s.message() << "\n";
+  std::cerr << "gsp: " << what << ": " << describe(s) << "\n";
   throw CLI::RuntimeError(3);
 }
 

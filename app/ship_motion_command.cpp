@@ -28,8 +28,8 @@ struct Options {
   const CLI::Option *hs_option = nullptr, *tp_option = nullptr;
 };
 
-// The command's flag for each option that validation names at the start of
-// its message ("ship.length must be ..."), so errors point at what to change.
+// The command's flag for each option that validation names
+// (InvalidShipOption::option), so errors point at what to change.
 constexpr std::pair<const char*, const char*> kFlags[] = {
     {"sea_state", "--sea-state"},
     {"significant_height", "--hs"},
@@ -47,9 +47,9 @@ constexpr std::pair<const char*, const char*> kFlags[] = {
     {"ship.roll_damping_ratio", "--roll-damping"},
 };
 
-std::string flag_for(const std::string& message) {
+std::string flag_for(const std::string& option) {
   for (const auto& [name, flag] : kFlags)
-    if (message.rfind(std::string(name) + " must", 0) == 0) return flag;
+    if (option == name) return flag;
   return "ship-motion";
 }
 
@@ -107,8 +107,8 @@ void run(Options& o) {
   std::unique_ptr<ShipMotion> motion;
   try {
     motion = std::make_unique<ShipMotion>(mo);
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError(flag_for(e.what()), e.what());
+  } catch (const InvalidShipOption& e) {
+    throw CLI::ValidationError(flag_for(e.option), e.what());
   }
 
   std::ofstream file;

@@ -136,7 +136,7 @@ void print_table(const std::vector<Run>& runs, const std::string& lower, const s
     for (const Run& r : runs) {
       if (!r.result.status.ok()) {
         fmt::print("{:<7} {:<34} failed at t = {:.3f} s: {}\n", name, r.label, r.result.failure_time,
-                   r.result.status.message());
+                   describe(r.result.status));
         continue;
       }
       const StageMetrics& m = r.result.stage[s];
@@ -240,7 +240,7 @@ int run(const Options& o) {
     const std::string motion_time =
         plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", plan.start_time + failure_time) : "";
     std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
-                             failure_time, motion_time, s.message(), workspace_hint(o, s));
+                             failure_time, motion_time, describe(s), workspace_hint(o, s));
     return 3;
   }
   fmt::print("gsp simulate: {:.0f} s of {}\n", o.duration, description);
@@ -262,7 +262,7 @@ int run(const Options& o) {
     if (!r.result.status.ok()) {
       exit_code = 3;
       std::cerr << fmt::format("gsp simulate: {}: failed at t = {:.3f} s: {}\n", r.label, r.result.failure_time,
-                               r.result.status.message());
+                               describe(r.result.status));
     }
     report_saturation(r, m);
     if (r.result.controller_faults)

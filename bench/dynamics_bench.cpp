@@ -6,6 +6,7 @@
 #include "bench_support.h"
 
 #include "gsp/controller.h"
+#include "gsp/kkt_check.h"
 #include "gsp/stage_dynamics.h"
 
 #include <memory>
@@ -58,7 +59,7 @@ void BM_CoupledForward_Baseline(benchmark::State& state) {
 BENCHMARK(BM_CoupledForward_Baseline)->Name("coupled_forward_dynamics/baseline");
 
 void BM_CoupledForward_KKT(benchmark::State& state) {
-  auto d = std::make_unique<DualStageData>();
+  auto d = std::make_unique<DualStageKktData>();
   const Vector12d p = bench::dualState(), pd = bench::dualRates();
   const Vector12d U = (Vector12d() << Vector6d::Constant(1000), Vector6d::Constant(110)).finished();
   Vector12d pdd;
@@ -112,7 +113,7 @@ void controller_bench(benchmark::State& state, ControlLaw law) {
   meas.p1d = pd.head<6>();
   meas.p2_world = (Vector6d() << 0.001, -0.002, 2.4025, 0.001, -0.001, 0.0005).finished();
   meas.p2d_world = (Vector6d() << 0.01, 0.0, -0.01, 0.0, 0.01, 0.0).finished();
-  const PoseMotion ref1 = poseWithRate(p.head<6>() + Vector6d::Constant(1e-3), pd.head<6>());
+  const PoseMotion ref1 = poseWithRate(Vector6d(p.head<6>() + Vector6d::Constant(1e-3)), Vector6d(pd.head<6>()));
   const Vector6d goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();
   const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
   Vector12d U;

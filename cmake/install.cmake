@@ -1,15 +1,18 @@
 # Install rules and the package config: find_package(gsp) gives gsp::kernels
-# (the generated kernels) and gsp::runtime.
+# (the generated kernels), gsp::core (the numerical core), gsp::runtime and
+# gsp::c_controller (the firmware's C interface, built for the host).
 if(NOT GSP_BUILD_RUNTIME)
   return()
 endif()
 include(CMakePackageConfigHelpers)
 
-install(TARGETS gsp_kernels gsp_runtime EXPORT gspTargets
+install(TARGETS gsp_kernels gsp_core gsp_runtime gsp_c_controller EXPORT gspTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gsp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/gsp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/gsp ${PROJECT_SOURCE_DIR}/runtime/include/gsp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${GSP_C_INTERFACE_INCLUDE_DIR}/gsp/gsp_controller.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gsp)
 # Every generated header: the core includes the packed drivers and their leg helpers.
 set(kernel_headers ${GSP_KERNEL_FILES})
 list(FILTER kernel_headers INCLUDE REGEX "\\.h$")

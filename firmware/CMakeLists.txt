@@ -1,6 +1,6 @@
 # The controller step for a platform controller's firmware: the C ABI of
-# include/gsp_controller.h over the runtime's numerical core
-# (runtime/include/gsp/core) and the generated kernels it needs, compiled
+# include/gsp/gsp_controller.h (c_interface.cmake) over the numerical core
+# (core/include/gsp/core) and the generated kernels it needs, compiled
 # from the committed generated/ (no GiNaC), cross-compiled for a Cortex-M
 # with a toolchain file from ../cmake (an absolute path: CMake looks for a
 # relative one under the build and source directories), from the top:
@@ -56,9 +56,10 @@ set(GSP_FIRMWARE_KERNELS task_gravity task_space base_twist moving_task_space)
 list(TRANSFORM GSP_FIRMWARE_KERNELS PREPEND ${GSP_KERNEL_DIR}/ OUTPUT_VARIABLE kernel_sources)
 list(TRANSFORM kernel_sources APPEND .cpp)
 
-add_library(gsp_controller STATIC src/gsp_controller_${GSP_FIRMWARE_REAL}.cpp src/gsp_status_name.cpp
-                                  ${kernel_sources})
-target_include_directories(gsp_controller PUBLIC include PRIVATE ${GSP_SOURCE_ROOT}/runtime/include ${GSP_KERNEL_DIR})
+include(c_interface.cmake)
+gsp_c_interface_sources(interface_sources ${GSP_FIRMWARE_REAL})
+add_library(gsp_controller STATIC ${interface_sources} ${kernel_sources})
+target_include_directories(gsp_controller PUBLIC include PRIVATE ${GSP_SOURCE_ROOT}/core/include ${GSP_KERNEL_DIR})
 target_include_directories(gsp_controller SYSTEM PRIVATE ${GSP_EIGEN_INCLUDE_DIR})
 target_compile_definitions(gsp_controller PRIVATE
   EIGEN_NO_MALLOC          # any heap request inside Eigen would assert (fixed-size types only)

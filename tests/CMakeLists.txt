@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_library(gsp_test_support STATIC support/test_robots.cpp)
 target_include_directories(gsp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(gsp_test_support PUBLIC gsp::runtime GTest::gtest)
+target_link_libraries(gsp_test_support PUBLIC gsp::runtime gsp::c_controller GTest::gtest)
 
 function(gsp_test name)
   add_executable(${name} ${ARGN})

@@ -87,8 +87,8 @@ TEST(CoreFloat, CoupledModelAgreesWithDouble) {
     dv.upper_param = upper.data();
     core::ModelData<double> d;
     core::ModelData<float> f;
-    ASSERT_EQ(core::computeCoupledModel(dv, d, p, pd), core::Outcome::ok);
-    ASSERT_EQ(core::computeCoupledModel(fm.view(), f, asFloat(p), asFloat(pd)), core::Outcome::ok);
+    ASSERT_TRUE(core::computeCoupledModel(dv, d, p, pd).ok());
+    ASSERT_TRUE(core::computeCoupledModel(fm.view(), f, asFloat(p), asFloat(pd)).ok());
     // eps = 6e-8, as the kernels' own float test (2e-5 of each output's
     // largest entry), plus the 6 x 6 mappings through A.
     const core::CoupledModel<double>& c = d.model;
@@ -106,8 +106,7 @@ TEST(CoreFloat, ControllerStepAgreesWithDouble) {
   Rng rng(72);
   for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
     const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
-    const core::ControlLaw core_law =
-        law == ControlLaw::paper_pd ? core::ControlLaw::paper_pd : core::ControlLaw::computed_torque;
+    const ControlLaw core_law = law;
     double worst = 0;
     for (int n = 0; n < 20; ++n) {
       Vector12d p, pd;
@@ -127,14 +126,12 @@ TEST(CoreFloat, ControllerStepAgreesWithDouble) {
       core::ControllerData<float> df;
       Vector12d U;
       core::Vec12<float> Uf;
-      ASSERT_EQ(core::controllerStep(doubleView(), core_law, core::ControllerGains<double>{g.kp1, g.kd1, g.kp2, g.kd2},
-                                     dd, md, ref, goal, U),
-                core::Outcome::ok);
-      ASSERT_EQ(core::controllerStep(fm.view(), core_law,
-                                     core::ControllerGains<float>{float(g.kp1), float(g.kd1), float(g.kp2),
-                                                                  float(g.kd2)},
-                                     df, mf, ref_f, asFloat(goal), Uf),
-                core::Outcome::ok);
+      ASSERT_TRUE(core::controllerStep(doubleView(), core_law, g, dd, md, ref, goal, U).ok());
+      ASSERT_TRUE(core::controllerStep(fm.view(), core_law,
+                                       core::ControllerGains<float>{float(g.kp1), float(g.kd1), float(g.kp2),
+                                                                    float(g.kd2)},
+                                       df, mf, ref_f, asFloat(goal), Uf)
+                      .ok());
       worst = std::max(worst, relativeDifference(Uf.cast<double>(), U));
     }
     std::cout << "[ info ] " << (law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque")
@@ -171,7 +168,7 @@ TEST(CAbi, RefusedInputsHoldTheSafeOutput) {
   meas.p1 = home.head<6>();
   meas.p2_world = kGoal;
   const gsp_measurement good = cAbiMeasurement<gsp_measurement>(meas);
-  const gsp_reference ref = cAbiReference<gsp_reference>(stillPose(home.head<6>()), kGoal);
+  const gsp_reference ref = cAbiReference<gsp_reference>(stillPose(Vector6d(home.head<6>())), kGoal);
   gsp_controller_state state;
   double U[GSP_LEG_FORCES];
 

@@ -46,12 +46,12 @@ Served serve_one_good(const DualStageModel& m, const Law& law) {
   Served s;
   const Vector12d home = dualHome(m, kGoal);
   EXPECT_TRUE(initController(m, *s.data, home).ok());
-  s.ref1 = stillPose(home.head<6>());
+  s.ref1 = stillPose(Vector6d(home.head<6>()));
   PlateMeasurement meas = home_measurement(m);
   meas.p1[0] += 1e-3;
   meas.p2d_world[2] = 1e-3;
   const Status st = controllerStep(m, law.law, law.gains, *s.data, meas, s.ref1, kGoal, s.good_U);
-  EXPECT_TRUE(st.ok()) << law.name << ": " << st.message();
+  EXPECT_TRUE(st.ok()) << law.name << ": " << describe(st);
   EXPECT_TRUE(s.good_U.allFinite()) << law.name;
   return s;
 }
@@ -67,7 +67,7 @@ void expect_refused_and_held(const DualStageModel& m, const Law& law, const Plat
   EXPECT_FALSE(st.ok()) << "accepted; U = " << U.transpose();
   bool expected_code = false;
   for (StatusCode c : codes) expected_code |= st.code == c;
-  EXPECT_TRUE(expected_code) << "status " << toString(st.code) << ": " << st.message();
+  EXPECT_TRUE(expected_code) << "status " << toString(st.code) << ": " << describe(st);
   EXPECT_TRUE(U.allFinite()) << U.transpose();
   // Held, not recomputed: exact equality is the contract.
   EXPECT_TRUE(U == s.good_U) << "U " << U.transpose() << "\nlast good " << s.good_U.transpose();
@@ -75,7 +75,7 @@ void expect_refused_and_held(const DualStageModel& m, const Law& law, const Plat
 
   Vector12d again;
   const Status recovered = controllerStep(m, law.law, law.gains, *s.data, home_measurement(m), s.ref1, kGoal, again);
-  EXPECT_TRUE(recovered.ok()) << recovered.message();
+  EXPECT_TRUE(recovered.ok()) << describe(recovered);
   EXPECT_TRUE(again.allFinite());
 }
 
@@ -91,7 +91,7 @@ TEST(ControllerFaults, NanOrInfInAnyMeasuredComponentIsRefusedAndTheLastOutputHe
           Vector6d* fields[] = {&meas.p1, &meas.p1d, &meas.p2_world, &meas.p2d_world};
           (*fields[field])[k] = bad;
           const char* names[] = {"p1", "p1d", "p2_world", "p2d_world"};
-          expect_refused_and_held(m, law, meas, {StatusCode::not_finite},
+          expect_refused_and_held(m, law, meas, {StatusCode::bad_measurement},
                                   std::string(names[field]) + "[" + std::to_string(k) + "] = " + std::to_string(bad));
         }
 }
@@ -149,8 +149,8 @@ TEST(ControllerFaults, TheSingularityLimitIsTheModelsMaxCondition) {
     ASSERT_TRUE(initController(m, *data, dualHome(m, kGoal)).ok());
     Vector12d U;
     const Status st = controllerStep(m, law.law, law.gains, *data, home_measurement(m),
-                                     stillPose(dualHome(m, kGoal).head<6>()), kGoal, U);
-    EXPECT_EQ(st.code, StatusCode::near_singularity) << st.message();
+                                     stillPose(Vector6d(dualHome(m, kGoal).head<6>())), kGoal, U);
+    EXPECT_EQ(st.code, StatusCode::near_singularity) << describe(st);
     EXPECT_EQ(st.stage, 1);
     EXPECT_TRUE(U == data->last_output);
     EXPECT_TRUE(U.allFinite());
@@ -168,11 +168,11 @@ TEST(ControllerFaults, StageTwosSingularityLimitIsItsOwn) {
     ASSERT_TRUE(initController(m, *data, dualHome(m, kGoal)).ok());
     Vector12d U;
     const Status st = controllerStep(m, law.law, law.gains, *data, home_measurement(m),
-                                     stillPose(dualHome(m, kGoal).head<6>()), kGoal, U);
-    EXPECT_EQ(st.code, StatusCode::near_singularity) << st.message();
+                                     stillPose(Vector6d(dualHome(m, kGoal).head<6>())), kGoal, U);
+    EXPECT_EQ(st.code, StatusCode::near_singularity) << describe(st);
     EXPECT_EQ(st.stage, 2);
     EXPECT_NEAR(st.value, 13.60, 0.01);
-    EXPECT_EQ(st.message(), "stage 2: too close to a singularity: cond(J_d) = 13.6 exceeds the limit 10");
+    EXPECT_EQ(describe(st), "stage 2: too close to a singularity: cond(J_d) = 13.6 exceeds the limit 10");
     EXPECT_TRUE(U == data->last_output);
   }
 }
@@ -193,17 +193,17 @@ TEST(ControllerFaults, StrokeFaultsNameStageLegAndBound) {
     EXPECT_EQ(st.leg, 0);
     EXPECT_DOUBLE_EQ(st.limit, m.lower.leg_min);
     EXPECT_LT(st.value, st.limit);
-    EXPECT_NE(st.message().find("stage 1 leg 1 is "), std::string::npos) << st.message();
-    EXPECT_NE(st.message().find("below its stroke (min 1.30614 m)"), std::string::npos) << st.message();
+    EXPECT_NE(describe(st).find("stage 1 leg 1 is "), std::string::npos) << describe(st);
+    EXPECT_NE(describe(st).find("below its stroke (min 1.30614 m)"), std::string::npos) << describe(st);
     EXPECT_TRUE(U == s.good_U);
 
     PlateMeasurement sunk = home_measurement(m);
     sunk.p2_world[2] -= 0.25;  // the M600's legs ~0.40 m, below 0.4636 m
     st = controllerStep(m, law.law, law.gains, *s.data, sunk, s.ref1, kGoal, U);
-    EXPECT_EQ(st.code, StatusCode::leg_too_short) << st.message();
+    EXPECT_EQ(st.code, StatusCode::leg_too_short) << describe(st);
     EXPECT_EQ(st.stage, 2);
     EXPECT_EQ(st.leg, 0);
-    EXPECT_NE(st.message().find("stage 2 leg 1 is "), std::string::npos) << st.message();
+    EXPECT_NE(describe(st).find("stage 2 leg 1 is "), std::string::npos) << describe(st);
     EXPECT_TRUE(U == s.good_U);
   }
 }

@@ -4,6 +4,7 @@
 #include "test_robots.h"
 
 #include "gsp/dual_stage.h"
+#include "gsp/kkt_check.h"
 
 namespace gsp::test {
 namespace {
@@ -43,13 +44,14 @@ TEST(DualStage, CoupledReducedModelAgreesWithTheKktSystem) {
   DualStageModel damped = dual();
   damped.lower.leg_damping = 300;
   damped.upper.leg_damping = 40;
+  auto full = std::make_unique<DualStageKktData>();
   for (int n = 0; n < 5; ++n) {
     const Vector12d p = randomDualPose(rng), pd = randomVector12(rng, 0.3);
     Vector12d U;
     U << randomVector6(rng, 1500) + Vector6d::Constant(900), randomVector6(rng, 150) + Vector6d::Constant(100);
     Vector12d reduced, kkt;
     ASSERT_TRUE(coupledForwardDynamics(damped, *d, p, pd, U, reduced).ok());
-    ASSERT_TRUE(coupledForwardDynamicsKKT(damped, *d, p, pd, U, kkt).ok());
+    ASSERT_TRUE(coupledForwardDynamicsKKT(damped, *full, p, pd, U, kkt).ok());
     // Two derivations of stage 2 on a moving base (base twist, base-pose
     // coordinates) and two solves (12 x 12, 84 x 84): rounding only.
     EXPECT_TRUE(CompareToScale(kkt, reduced, 1e-9, "p''"));
@@ -123,7 +125,7 @@ TEST(DualStage, StillBaseGivesTheSingleStageModel) {
     Vector12d U;
     ASSERT_TRUE(coupledInverseDynamics(dual(), *d, p, pd, pdd, U).ok());
     StageModel upper = dual().upper;
-    setBaseGravity(upper.param, rotationXYZ(p.segment<3>(3)).transpose() * Eigen::Vector3d(0, 0, -9.81));
+    setBaseGravity(upper.param, rotationXYZ(Eigen::Vector3d(p.segment<3>(3))).transpose() * Eigen::Vector3d(0, 0, -9.81));
     Vector6d U2;
     ASSERT_TRUE(inverseDynamics(upper, single, p.tail<6>(), pd.tail<6>(), pdd.tail<6>(), U2).ok());
     EXPECT_TRUE(CompareToScale(U.tail<6>(), U2, 1e-11, "U2"));

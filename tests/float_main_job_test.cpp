@@ -51,7 +51,7 @@ TEST_P(MainJob, FloatAgainstDouble) {
   double max_abs[2] = {0, 0}, max_rel = 0, sum_sq = 0;
   long mismatches = 0;
   for (const ControllerTick& t : r.ticks) {
-    ASSERT_TRUE(t.status.ok()) << t.status.message();
+    ASSERT_TRUE(t.status.ok()) << describe(t.status);
     const gsp_measurement md = cAbiMeasurement<gsp_measurement>(t.measurement);
     const gsp_reference rd = cAbiReference<gsp_reference>(t.reference1, r.goal2);
     const gsp_measurement_f mf = cAbiMeasurement<gsp_measurement_f>(t.measurement);

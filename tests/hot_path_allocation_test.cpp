@@ -1,10 +1,16 @@
 // The hot paths allocate nothing: kinematics, the task-space model, forward
-// and inverse dynamics (reduced and full-coordinate). Every heap allocation of
-// the process is counted while a scope is open (allocation_counter.cpp).
+// and inverse dynamics of one stage (reduced and full-coordinate), of the
+// coupled and the decoupled dual stage, and one controller step of each law.
+// Every heap allocation of the process is counted while a scope is open
+// (allocation_counter.cpp).
 #include "allocation_counter.h"
 #include "test_robots.h"
 
+#include "gsp/controller.h"
+#include "gsp/kkt_check.h"
 #include "gsp/stage_dynamics.h"
+
+#include <memory>
 
 namespace gsp::test {
 namespace {
@@ -21,7 +27,8 @@ TEST(HotPaths, AllocateNothing) {
   Rng rng(41);
   const Vector6d p = randomPose(m, rng), pd = randomVector6(rng, 0.2), pdd = randomVector6(rng, 1.0);
   const Vector6d U = Vector6d::Constant(800.0);
-  auto d = std::make_unique<StageData>();  // the workspace is made once, outside the scope
+  auto d = std::make_unique<StageData>();  // the workspaces are made once, outside the scope
+  auto full = std::make_unique<StageKktData>();
   StageKinematics k;
   ForwardKinematicsResult fk;
   Vector6d out;
@@ -34,10 +41,42 @@ TEST(HotPaths, AllocateNothing) {
   EXPECT_TRUE(forwardKinematics(m, k.lengths, m.home, fk).ok());
   EXPECT_TRUE(computeTaskSpaceModel(m, *d, p, pd).ok());
   EXPECT_TRUE(forwardDynamics(m, *d, p, pd, U, out).ok());
-  EXPECT_TRUE(forwardDynamicsKKT(m, *d, p, pd, U, out, Vector6d::Zero(), &lambda).ok());
+  EXPECT_TRUE(forwardDynamicsKKT(m, *full, p, pd, U, out, Vector6d::Zero(), &lambda).ok());
   EXPECT_TRUE(inverseDynamics(m, *d, p, pd, pdd, out).ok());
-  EXPECT_TRUE(jointReactions(m, *d, p, pd, pdd, out, lambda).ok());
+  EXPECT_TRUE(jointReactions(m, *full, p, pd, pdd, out, lambda).ok());
   EXPECT_EQ(scope.count(), 0) << "heap allocations in the hot paths";
+}
+
+TEST(HotPaths, DualStageAndControllerAllocateNothing) {
+  const DualStageModel& m = dual();
+  const Vector6d goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();
+  const Vector12d home = dualHome(m, goal);
+  Rng rng(42);
+  Vector12d pd, pdd;
+  pd << randomVector6(rng, 0.1), randomVector6(rng, 0.1);
+  pdd << randomVector6(rng, 0.5), randomVector6(rng, 0.5);
+  Vector12d U, out;
+  U << Vector6d::Constant(900.0), Vector6d::Constant(105.0);
+  auto d = std::make_unique<DualStageData>();
+  auto full = std::make_unique<DualStageKktData>();
+  auto controller = std::make_unique<ControllerData>();
+  ASSERT_TRUE(initController(m, *controller, home).ok());
+  PlateMeasurement meas;
+  meas.p1 = home.head<6>();
+  meas.p2_world = goal;
+  const PoseMotion ref1 = stillPose(Vector6d(home.head<6>()));
+
+  AllocationScope scope;
+  EXPECT_TRUE(coupledForwardDynamics(m, *d, home, pd, U, out).ok());
+  EXPECT_TRUE(decoupledForwardDynamics(m, *d, home, pd, U, out).ok());
+  EXPECT_TRUE(coupledInverseDynamics(m, *d, home, pd, pdd, out).ok());
+  EXPECT_TRUE(decoupledInverseDynamics(m, *d, home, pd, pdd, out).ok());
+  EXPECT_TRUE(coupledForwardDynamicsKKT(m, *full, home, pd, U, out).ok());
+  for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
+    const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+    EXPECT_TRUE(controllerStep(m, law, g, *controller, meas, ref1, goal, out).ok());
+  }
+  EXPECT_EQ(scope.count(), 0) << "heap allocations in the dual-stage and controller hot paths";
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ TEST_P(Robot, ForwardKinematicsInvertsInverseKinematicsOverTheWorkspace) {
     ASSERT_TRUE(inverseKinematics(m(), p, Vector6d::Zero(), k).ok());
     ForwardKinematicsResult fk;
     const Status s = forwardKinematics(m(), k.lengths, m().home, fk);
-    ASSERT_TRUE(s.ok()) << s.message();
+    ASSERT_TRUE(s.ok()) << describe(s);
     // Newton converges quadratically: the pose is exact to rounding.
     EXPECT_LT((fk.p.head<3>() - p.head<3>()).cwiseAbs().maxCoeff(), 1e-12) << "position (m)";
     EXPECT_LT((fk.p.tail<3>() - p.tail<3>()).cwiseAbs().maxCoeff(), 1e-12) << "angles (rad)";
@@ -97,7 +97,7 @@ TEST_P(Robot, ForwardKinematicsReportsItsResidualWhenItStopsEarly) {
   EXPECT_EQ(s.code, StatusCode::no_convergence);
   EXPECT_GT(s.value, once.tolerance);
   EXPECT_EQ(s.value, fk.residual);
-  EXPECT_NE(s.message().find("residual"), std::string::npos);
+  EXPECT_NE(describe(s).find("residual"), std::string::npos);
 }
 
 TEST_P(Robot, StrokeAndSingularityChecksNameTheProblem) {
@@ -107,7 +107,7 @@ TEST_P(Robot, StrokeAndSingularityChecksNameTheProblem) {
   Status s = checkLegStrokes(m(), lengths);
   EXPECT_EQ(s.code, StatusCode::leg_too_long);
   EXPECT_EQ(s.leg, 3);
-  EXPECT_NE(s.message().find("leg 4"), std::string::npos) << s.message();
+  EXPECT_NE(describe(s).find("leg 4"), std::string::npos) << describe(s);
   lengths[3] = m().leg_min - 0.01;
   EXPECT_EQ(checkLegStrokes(m(), lengths).code, StatusCode::leg_too_short);
   ForwardKinematicsResult fk;

@@ -3,7 +3,7 @@
 // over the six legs, with spare lanes).
 #include "test_robots.h"
 
-#include "gsp/simd_pack.h"
+#include "gsp/core/simd_pack.h"
 
 #include <gsp_kernels_packed.h>
 

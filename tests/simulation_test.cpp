@@ -72,7 +72,7 @@ TEST(Simulation, StillBaseHoldsPlateTwoExactly) {
     o.coupled_plant = law == ControlLaw::computed_torque;
     SimulationResult r;
     const Status s = simulate(dual(), still, home1(), o, r);
-    ASSERT_TRUE(s.ok()) << s.message();
+    ASSERT_TRUE(s.ok()) << describe(s);
     EXPECT_LT(r.stage[1].max_position_error, 1e-10) << "m";
     EXPECT_LT(r.stage[1].max_angle_error, 1e-10) << "rad";
   }
@@ -137,11 +137,11 @@ TEST(Simulation, ALegPastItsStrokeStopsTheRunWithItsTime) {
   const Status s = simulate(dual(), ref, home1(), o, r);
   // The M600 extends to hold plate 2 up until a leg runs out of stroke
   // (0.175 m of extension left at home).
-  EXPECT_EQ(s.code, StatusCode::leg_too_long) << s.message();
+  EXPECT_EQ(s.code, StatusCode::leg_too_long) << describe(s);
   EXPECT_EQ(s.stage, 2);
   EXPECT_GT(r.failure_time, 1.2);
   EXPECT_LT(r.failure_time, 1.4);
-  EXPECT_NE(s.message().find("stage 2 leg"), std::string::npos) << s.message();
+  EXPECT_NE(describe(s).find("stage 2 leg"), std::string::npos) << describe(s);
 }
 
 }  // namespace

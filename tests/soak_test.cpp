@@ -67,7 +67,7 @@ const HourReference& hour_reference() {
     PlateReference coarse;
     double failure_time = 0;
     const Status s = planPlateReference(dual(), sea, plan, coarse, failure_time);
-    EXPECT_TRUE(s.ok()) << s.message() << " at t = " << failure_time;
+    EXPECT_TRUE(s.ok()) << describe(s) << " at t = " << failure_time;
     HourReference r;
     r.home1 = coarse.home1;
     r.scale = coarse.translation_scale;
@@ -133,7 +133,7 @@ void soak(ControlLaw law, const ControllerGains& gains, const Bounds& bounds) {
   SimulationResult r;
   const Status s = simulate(dual(), ref.samples, ref.home1, o, r, [&](double) { rss.push_back(resident_bytes()); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_TRUE(s.ok()) << s.message() << " at t = " << r.failure_time << " s";
+  ASSERT_TRUE(s.ok()) << describe(s) << " at t = " << r.failure_time << " s";
   EXPECT_EQ(r.controller_faults, 0);
   EXPECT_EQ(r.saturated_commands, 0);
   ASSERT_EQ(r.samples.size(), 3601u);

@@ -3,6 +3,7 @@
 // the multipliers' path, energy conservation, and docs/model.md's static forces.
 #include "test_robots.h"
 
+#include "gsp/kkt_check.h"
 #include "gsp/stage_dynamics.h"
 
 namespace gsp::test {
@@ -44,6 +45,7 @@ TEST_P(Robot, InverseThenForwardDynamicsReturnsTheAcceleration) {
   StageModel damped = m();
   damped.leg_damping = 500.0;
   StageData d;
+  auto full = std::make_unique<StageKktData>();
   for (int n = 0; n < 10; ++n) {
     const Vector6d p = randomPose(m(), rng), pd = randomVector6(rng, 0.3), pdd = randomVector6(rng, 2.0);
     const Vector6d Q = randomVector6(rng, 50.0);
@@ -60,12 +62,13 @@ TEST_P(Robot, KktAndReducedForwardDynamicsAgree) {
   StageModel damped = m();
   damped.leg_damping = 500.0;
   StageData d;
+  auto full = std::make_unique<StageKktData>();
   for (int n = 0; n < 5; ++n) {
     const Vector6d p = randomPose(m(), rng), pd = randomVector6(rng, 0.3);
     const Vector6d U = randomVector6(rng, 2000.0), Q = randomVector6(rng, 50.0);
     Vector6d reduced, kkt;
     ASSERT_TRUE(forwardDynamics(damped, d, p, pd, U, reduced, Q).ok());
-    ASSERT_TRUE(forwardDynamicsKKT(damped, d, p, pd, U, kkt, Q).ok());
+    ASSERT_TRUE(forwardDynamicsKKT(damped, *full, p, pd, U, kkt, Q).ok());
     // The 42 x 42 KKT system is less well conditioned than Mbar: 1e-10.
     EXPECT_TRUE(CompareToScale(kkt, reduced, 1e-10, "p''"));
   }
@@ -74,15 +77,16 @@ TEST_P(Robot, KktAndReducedForwardDynamicsAgree) {
 TEST_P(Robot, JointReactionsReproduceTheReducedLegForces) {
   Rng rng(34);
   StageData d;
+  auto full = std::make_unique<StageKktData>();
   for (int n = 0; n < 5; ++n) {
     const Vector6d p = randomPose(m(), rng), pd = randomVector6(rng, 0.3), pdd = randomVector6(rng, 2.0);
     Vector6d U_reduced, U_full, pdd_kkt;
     Vector18d lambda, lambda_kkt;
     ASSERT_TRUE(inverseDynamics(m(), d, p, pd, pdd, U_reduced).ok());
-    ASSERT_TRUE(jointReactions(m(), d, p, pd, pdd, U_full, lambda).ok());
+    ASSERT_TRUE(jointReactions(m(), *full, p, pd, pdd, U_full, lambda).ok());
     EXPECT_TRUE(CompareToScale(U_full, U_reduced, 1e-10, "U"));
     // The same multipliers come out of the KKT forward solve with those forces.
-    ASSERT_TRUE(forwardDynamicsKKT(m(), d, p, pd, U_reduced, pdd_kkt, Vector6d::Zero(), &lambda_kkt).ok());
+    ASSERT_TRUE(forwardDynamicsKKT(m(), *full, p, pd, U_reduced, pdd_kkt, Vector6d::Zero(), &lambda_kkt).ok());
     EXPECT_TRUE(CompareToScale(lambda_kkt, lambda, 1e-9, "lambda"));
     EXPECT_TRUE(CompareToScale(pdd_kkt, pdd, 1e-9, "p''"));
   }

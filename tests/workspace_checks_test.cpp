@@ -119,26 +119,25 @@ TEST(WorkspaceChecks, FloatCoreRefusesAPosePastAStroke) {
   const Vector6d goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();
   const Vector12d home = dualHome(m, goal);
   auto data = std::make_unique<core::ControllerData<float>>();
-  ASSERT_EQ(core::initController<float>(view, *data, home.cast<float>()), core::Outcome::ok);
+  ASSERT_TRUE(core::initController<float>(view, *data, home.cast<float>()).ok());
   core::PlateMeasurement<float> meas;
   meas.p1 = home.head<6>().cast<float>();
   meas.p2_world = goal.cast<float>();
   const core::PoseMotion<float> ref1 = core::stillPose<float>(meas.p1);
   const core::Vec6<float> goal_f = goal.cast<float>();
   core::Vec12<float> U;
-  ASSERT_EQ(core::controllerStep<float>(view, limits, core::ControlLaw::paper_pd, {1e4f, 1e3f, 1e4f, 1e3f}, *data,
-                                        meas, ref1, goal_f, U),
-            core::Outcome::ok);
+  ASSERT_TRUE(core::controllerStep<float>(view, limits, core::ControlLaw::paper_pd, {1e4f, 1e3f, 1e4f, 1e3f}, *data,
+                                          meas, ref1, goal_f, U)
+                  .ok());
   const core::Vec12<float> good = U;
   meas.p1[2] += 0.6f;
   meas.p2_world[2] += 0.6f;
-  EXPECT_EQ(core::controllerStep<float>(view, limits, core::ControlLaw::paper_pd, {1e4f, 1e3f, 1e4f, 1e3f}, *data,
-                                        meas, ref1, goal_f, U),
-            core::Outcome::unreachable);
+  const core::Status<float> s = core::controllerStep<float>(view, limits, core::ControlLaw::paper_pd,
+                                                            {1e4f, 1e3f, 1e4f, 1e3f}, *data, meas, ref1, goal_f, U);
   EXPECT_TRUE(U == good);
-  EXPECT_EQ(data->fault.kind, core::Fault::leg_too_long);
-  EXPECT_EQ(data->fault.stage, 1);
-  EXPECT_GT(data->fault.value, data->fault.limit);
+  EXPECT_EQ(s.code, core::StatusCode::leg_too_long);
+  EXPECT_EQ(s.stage, 1);
+  EXPECT_GT(s.value, s.limit);
 }
 
 }  // namespace

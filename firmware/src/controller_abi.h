@@ -56,13 +56,22 @@ core::PlateMeasurement<real> plateMeasurement(const Measurement& m) {
   return {vec6(m.p1), vec6(m.p1_rate), vec6(m.p2), vec6(m.p2_rate)};
 }
 
-inline gsp_status statusOf(core::Outcome o) {
-  switch (o) {
-    case core::Outcome::ok: return GSP_OK;
-    case core::Outcome::bad_measurement: return GSP_BAD_MEASUREMENT;
-    case core::Outcome::not_finite: return GSP_NOT_FINITE;
-    case core::Outcome::singular_matrix: return GSP_SINGULAR;
-    case core::Outcome::unreachable: return GSP_UNREACHABLE;
+// The core's Status as the C interface reports it: the one place where the
+// codes meet. The C interface has no stroke or condition limits of its own
+// (its config carries none), so those codes arrive only from a caller's own
+// limits; they are reported as the coarse kinds they are.
+template <typename real>
+gsp_status statusOf(const core::Status<real>& s) {
+  switch (s.code) {
+    case core::StatusCode::ok: return GSP_OK;
+    case core::StatusCode::bad_measurement: return GSP_BAD_MEASUREMENT;
+    case core::StatusCode::not_finite:
+    case core::StatusCode::no_convergence: return GSP_NOT_FINITE;
+    case core::StatusCode::singular_matrix:
+    case core::StatusCode::near_singularity: return GSP_SINGULAR;
+    case core::StatusCode::unreachable:
+    case core::StatusCode::leg_too_short:
+    case core::StatusCode::leg_too_long: return GSP_UNREACHABLE;
   }
   return GSP_NOT_FINITE;
 }
@@ -115,14 +124,14 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
   const core::ControllerGains<real> gains{config->kp1, config->kd1, config->kp2, config->kd2};
   const core::PoseMotion<real> ref1{vec6(reference->p1), vec6(reference->p1_rate), vec6(reference->p1_accel)};
   core::Vec12<real> U;
-  const core::Outcome o = core::controllerStep(parameters<real>(*config), law, gains, data,
+  const core::Status<real> s = core::controllerStep(parameters<real>(*config), law, gains, data,
                                                plateMeasurement<real>(*measurement), ref1,
                                                core::Vec6<real>(vec6(reference->p2_goal)), U);
   for (int k = 0; k < GSP_LEG_FORCES; ++k) {
     state->safe_output[k] = data.last_output[k];
     leg_forces[k] = U[k];
   }
-  return statusOf(o);
+  return statusOf(s);
 }
 
 }  // namespace gsp::firmware

@@ -22,7 +22,7 @@ constexpr double kMinAlphaSquared = 0.04;  // caps Omega = 1/alpha^2 of the unre
 [[noreturn]] void reject(const std::string& option, const std::string& requirement, double value) {
   std::ostringstream os;
   os << option << " must be " << requirement << ", got " << value;
-  throw std::invalid_argument(os.str());
+  throw InvalidShipOption(option, os.str());
 }
 
 void require_positive(const std::string& option, double v, const char* unit) {

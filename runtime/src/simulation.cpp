@@ -215,7 +215,7 @@ PlateMeasurement measurePlates(const DualStageModel& m, const State& x) {
   meas.p1 = x.head<6>();
   meas.p1d = x.segment<6>(12);
   const FrameMotion base = mountedMotion(frameMotion(poseWithRate(meas.p1, meas.p1d)), m.mount);
-  const PoseMotion w = poseMotion(composeMotion(base, frameMotion(poseWithRate(x.segment<6>(6), x.tail<6>()))));
+  const PoseMotion w = poseMotion(composeMotion(base, frameMotion(poseWithRate(Vector6d(x.segment<6>(6)), Vector6d(x.tail<6>())))));
   meas.p2_world = w.p;
   meas.p2d_world = w.pd;
   return meas;

@@ -8,6 +8,7 @@ const char* toString(StatusCode c) {
   switch (c) {
     case StatusCode::ok: return "ok";
     case StatusCode::not_finite: return "not_finite";
+    case StatusCode::bad_measurement: return "bad_measurement";
     case StatusCode::leg_too_short: return "leg_too_short";
     case StatusCode::leg_too_long: return "leg_too_long";
     case StatusCode::near_singularity: return "near_singularity";
@@ -18,12 +19,14 @@ const char* toString(StatusCode c) {
   return "unknown";
 }
 
-std::string Status::message() const {
+std::string describe(const Status& s) {
+  const auto [code, leg, stage, value, limit] = s;
   const std::string where = stage > 0 ? "stage " + std::to_string(stage) + (leg >= 0 ? " " : ": ") : "";
   char buf[256];
   switch (code) {
     case StatusCode::ok: return "ok";
     case StatusCode::not_finite: std::snprintf(buf, sizeof buf, "an input is NaN or infinite"); break;
+    case StatusCode::bad_measurement: std::snprintf(buf, sizeof buf, "a measured value is NaN or infinite"); break;
     case StatusCode::leg_too_short:
       std::snprintf(buf, sizeof buf, "leg %d is %.6g m, below its stroke (min %.6g m)", leg + 1, value, limit);
       break;
@@ -39,7 +42,10 @@ std::string Status::message() const {
       break;
     case StatusCode::singular_matrix: std::snprintf(buf, sizeof buf, "a linear system is singular"); break;
     case StatusCode::unreachable:
-      std::snprintf(buf, sizeof buf, "leg %d cannot reach the pose (its axis would be horizontal)", leg + 1);
+      if (leg >= 0)
+        std::snprintf(buf, sizeof buf, "leg %d cannot reach the pose (its axis would be horizontal)", leg + 1);
+      else
+        std::snprintf(buf, sizeof buf, "the pose is out of reach: no real leg configuration takes it");
       break;
   }
   return where + buf;

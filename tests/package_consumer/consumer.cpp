@@ -13,7 +13,7 @@ int main() {
   gsp::Vector6d U;
   const gsp::Status s = gsp::inverseDynamics(m, *data, m.home, gsp::Vector6d::Zero(), gsp::Vector6d::Zero(), U);
   if (!s.ok()) {
-    std::fprintf(stderr, "%s\n", s.message().c_str());
+    std::fprintf(stderr, "%s\n", gsp::describe(s).c_str());
     return 1;
   }
   std::printf("static leg forces: %.3f %.3f N\n", U[0], U[1]);

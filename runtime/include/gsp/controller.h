@@ -14,30 +14,18 @@
 //   and 1/s.
 #pragma once
 
+#include "gsp/core/control_laws.h"
 #include "gsp/dual_stage.h"
 
 namespace gsp {
 
-enum class ControlLaw { paper_pd, computed_torque };
-
-struct ControllerGains {
-  double kp1, kd1, kp2, kd2;
-  static ControllerGains paper() { return {1e4, 1e3, 1e4, 1e3}; }
-  static ControllerGains computedTorque() { return {2500, 100, 2500, 100}; }
-};
-
-struct PlateMeasurement {
-  Vector6d p1 = Vector6d::Zero(), p1d = Vector6d::Zero();              // plate 1 in the world
-  Vector6d p2_world = Vector6d::Zero(), p2d_world = Vector6d::Zero();  // plate 2 in the world
-};
-
-struct ControllerData {
-  DualStageData dyn;
-  StageParameters upper_param;  // stage 2's parameters, gravity in its measured base frame
-  Vector12d p, pd;              // the measured state in plate coordinates (p2 relative)
-  PoseMotion goal2;             // stage 2's desired relative motion
-  Vector12d last_output = Vector12d::Zero();  // the safe output on a bad measurement
-};
+using ControlLaw = core::ControlLaw;
+using ControllerGains = core::ControllerGains<double>;  // ::paper(), ::computedTorque()
+using PlateMeasurement = core::PlateMeasurement<double>;
+// The step's workspace (4.8 kB): the measured state, stage 2's goal, the
+// coupled model the computed-torque law builds, and the safe output, the
+// only member carried from one step to the next.
+using ControllerData = core::ControllerData<double>;
 
 // Prepares the workspace; the safe output starts as the leg forces that hold
 // `p_hold` (plate coordinates) still on the coupled model.
@@ -52,7 +40,8 @@ void measuredPlateState(const DualStageModel& m, const PlateMeasurement& meas, V
 // 2's world goal. It never outputs NaN or Inf. A bad measurement is refused
 // with its status and the safe output, the last good U held bit for bit
 // (before the first good step, initController's hold):
-//   not_finite          a measured value (or the result) is NaN or Inf;
+//   bad_measurement     a measured value is NaN or Inf;
+//   not_finite          the result is NaN or Inf;
 //   leg_too_short/long  a measured pose puts a leg outside [leg_min, leg_max]
 //                       of its StageModel (checked every tick, both stages);
 //   near_singularity    cond_2(J_d) at a measured pose exceeds the stage's

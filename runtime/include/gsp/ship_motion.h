@@ -60,6 +60,9 @@
 #include <complex>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace gsp {
@@ -91,6 +94,15 @@ double bretschneiderEnergyFraction(double w, double tp);
 double bretschneiderFrequencyAt(double fraction, double tp);
 
 enum class Crests { long_crested, short_crested };
+
+// A ShipMotionOptions value out of its range. `option` names it as the
+// options do ("significant_height", "ship.length"), so a front end can point
+// at its own flag without reading the message.
+struct InvalidShipOption : std::invalid_argument {
+  InvalidShipOption(std::string option_name, const std::string& message)
+      : std::invalid_argument(message), option(std::move(option_name)) {}
+  std::string option;
+};
 
 // Default: the paper's HMS Norfolk, "137 x 15 x 16 m", read as length x beam
 // x depth; the rest are assumptions (the paper publishes none).

@@ -4,11 +4,12 @@
 // See gsp/controller.h for the laws and the units of their gains.
 //
 // Bad measurements: a NaN or Inf value (bad_measurement), a pose past a leg
-// stroke (unreachable) or too close to a singularity (singular_matrix, cond_2
-// J_d over the limit), a non-finite result (not_finite): the step returns the
-// Outcome, ControllerData::fault says which limit, and U is the safe output,
-// the last good U held bit for bit. The limits are ControllerLimits (the
-// defaults check nothing; the runtime passes its StageModels').
+// stroke (leg_too_short / leg_too_long, naming the stage, leg, length and
+// limit) or too close to a singularity (near_singularity, with the bound on
+// cond_2 J_d that decided and the limit), a non-finite result (not_finite):
+// the step returns that Status and U is the safe output, the last good U held
+// bit for bit. The limits are ControllerLimits (the defaults check nothing;
+// the runtime passes its StageModels').
 #pragma once
 
 #include "gsp/core/coupled_model.h"
@@ -19,9 +20,13 @@ namespace gsp::core {
 
 enum class ControlLaw { paper_pd, computed_torque };
 
+// Gains per stage; units in gsp/controller.h. The defaults of both laws
+// (the paper's K_P = 1e4, K_D = 1e3) are these, and nowhere else.
 template <typename real>
 struct ControllerGains {
   real kp1, kd1, kp2, kd2;
+  static ControllerGains paper() { return {real(1e4), real(1e3), real(1e4), real(1e3)}; }
+  static ControllerGains computedTorque() { return {real(2500), real(100), real(2500), real(100)}; }
 };
 
 // What the plates' motion reference units give.
@@ -39,7 +44,6 @@ struct ControllerData {
   Vec12<real> p, pd;        // the measured state in plate coordinates (p2 relative)
   PoseMotion<real> goal2;   // stage 2's desired relative motion
   Vec12<real> last_output = Vec12<real>::Zero();
-  FaultReport<real> fault;  // the last step's broken limit (Fault::none otherwise)
 };
 
 namespace detail {
@@ -77,21 +81,19 @@ void inverseUpToPermutation(const Eigen::PartialPivLU<Mat6<real>>& lu, Mat6<real
 // bits are the same), refused when cond_2(J_d) may exceed `max_condition`.
 // The inverse for the bound is only formed when there is a limit.
 template <typename real>
-Outcome checkedLegForces(const RowMat6<real>& Jd, const Vec6<real>& tau, real max_condition, int stage,
-                         FaultReport<real>& fault, Eigen::Ref<Vec6<real>> U) {
+Status<real> checkedLegForces(const RowMat6<real>& Jd, const Vec6<real>& tau, real max_condition, int stage,
+                              Eigen::Ref<Vec6<real>> U) {
   const Eigen::PartialPivLU<Mat6<real>> lu(Jd.transpose());
-  if (!(std::abs(lu.determinant()) > 0)) return Outcome::singular_matrix;
+  if (!(std::abs(lu.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(stage);
   if (max_condition < std::numeric_limits<real>::infinity()) {
     Mat6<real> Jinv;
     inverseUpToPermutation(lu, Jinv);
     real bound;
-    if (!conditionWithin<real>(Jd, Jinv, max_condition, bound)) {
-      fault = {Fault::near_singularity, stage, -1, bound, max_condition};
-      return Outcome::singular_matrix;
-    }
+    if (!conditionWithin<real>(Jd, Jinv, max_condition, bound))
+      return Status<real>::failure(StatusCode::near_singularity, -1, bound, max_condition).atStage(stage);
   }
   U = lu.solve(tau);
-  return Outcome::ok;
+  return Status<real>::success();
 }
 
 template <typename real>
@@ -101,7 +103,7 @@ FrameMotion<real> upperBaseMotion(const DualStageParameters<real>& m, const Vec6
 }
 
 template <typename real>
-Outcome paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, const ControllerGains<real>& g,
+Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, const ControllerGains<real>& g,
                 ControllerData<real>& d, const FrameMotion<real>& base, const PoseMotion<real>& ref1,
                 const Vec6<real>& goal2, Vec12<real>& U) {
   const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
@@ -110,9 +112,8 @@ Outcome paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>
   Vec6<real> Pbar;
   taskGravity(p1.data(), m.lower_param, Jd.data(), Pbar.data());
   Vec6<real> T = g.kp1 * (ref1.p - p1) + g.kd1 * (ref1.pd - p1d) + Pbar - legDamping(m.lower_leg_damping, Jd, p1d);
-  if (Outcome o = checkedLegForces<real>(Jd, T, lim.lower.max_condition, 1, d.fault, U.template head<6>());
-      o != Outcome::ok)
-    return o;
+  if (Status<real> s = checkedLegForces<real>(Jd, T, lim.lower.max_condition, 1, U.template head<6>()); !s.ok())
+    return s;
 
   // Stage 2 on its own, gravity in its base frame from plate 1's measured
   // orientation (`base`, plate 1's measured motion composed with the
@@ -122,11 +123,11 @@ Outcome paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>
   setBaseGravity<real>(d.dyn.upper_param, base.T.R.transpose() * m.gravity);
   taskGravity(p2.data(), d.dyn.upper_param, Jd.data(), Pbar.data());
   T = g.kp2 * (d.goal2.p - p2) + g.kd2 * (d.goal2.pd - p2d) + Pbar - legDamping(m.upper_leg_damping, Jd, p2d);
-  return checkedLegForces<real>(Jd, T, lim.upper.max_condition, 2, d.fault, U.template tail<6>());
+  return checkedLegForces<real>(Jd, T, lim.upper.max_condition, 2, U.template tail<6>());
 }
 
 template <typename real>
-Outcome computedTorque(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+Status<real> computedTorque(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
                        const ControllerGains<real>& g, ControllerData<real>& d, const PoseMotion<real>& ref1,
                        const Vec6<real>& goal2, Vec12<real>& U) {
   const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
@@ -138,16 +139,15 @@ Outcome computedTorque(const DualStageParameters<real>& m, const ControllerLimit
   d.goal2 = poseMotion(relativeMotion(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())),
                                       frameMotion(stillPose(goal2))));
   a.template tail<6>() = d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2);
-  if (Outcome o = computeCoupledModel(m, d.dyn, d.p, d.pd); o != Outcome::ok) return o;
+  if (Status<real> s = computeCoupledModel(m, d.dyn, d.p, d.pd); !s.ok()) return s;
   const CoupledModel<real>& c = d.dyn.model;
   Vec12<real> tau = c.Cbar_pd + c.Pbar - c.Qbar;
   tau.noalias() += c.Mbar * a;
-  if (Outcome o = checkedLegForces<real>(c.Jd1, tau.template head<6>(), lim.lower.max_condition, 1, d.fault,
-                                         U.template head<6>());
-      o != Outcome::ok)
-    return o;
-  return checkedLegForces<real>(c.Jd2, tau.template tail<6>(), lim.upper.max_condition, 2, d.fault,
-                                U.template tail<6>());
+  if (Status<real> s =
+          checkedLegForces<real>(c.Jd1, tau.template head<6>(), lim.lower.max_condition, 1, U.template head<6>());
+      !s.ok())
+    return s;
+  return checkedLegForces<real>(c.Jd2, tau.template tail<6>(), lim.upper.max_condition, 2, U.template tail<6>());
 }
 
 template <typename real>
@@ -178,47 +178,44 @@ void measuredPlateState(const DualStageParameters<real>& m, const PlateMeasureme
 // (plate coordinates) still on the coupled model. last_output is left as it
 // was on failure.
 template <typename real>
-Outcome initController(const DualStageParameters<real>& m, ControllerData<real>& d, const Vec12<real>& p_hold) {
-  if (Outcome o = computeCoupledModel<real>(m, d.dyn, p_hold, Vec12<real>::Zero()); o != Outcome::ok) return o;
-  return inverseDynamics<real>(d.dyn.model, Vec12<real>::Zero(), d.last_output);
+Status<real> initController(const DualStageParameters<real>& m, ControllerData<real>& d, const Vec12<real>& p_hold) {
+  return coupledInverseDynamics<real>(m, d.dyn, p_hold, Vec12<real>::Zero(), Vec12<real>::Zero(), d.last_output);
 }
 
 // One controller step: the leg forces U = (U1, U2). `ref1` is plate 1's
 // reference motion in the world, `goal2` plate 2's world goal. The measured
 // poses are checked against `lim` first (strokes every tick, both stages,
 // before the law runs; the condition number on the J_d each law computes
-// anyway). On any failure U is the safe output: the last good U, held, and
-// d.fault names the limit when one was broken.
+// anyway). On any failure U is the safe output, the last good U, held, and
+// the Status names the stage and the limit.
 template <typename real>
-Outcome controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
+Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
                        const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
                        const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
-  Outcome o = Outcome::bad_measurement;
-  d.fault = FaultReport<real>{};
+  Status<real> s = Status<real>::failure(StatusCode::bad_measurement);
   if (detail::finite(meas)) {
     // Stage 2's base as measured: the relative state and the paper law's
     // gravity both need it.
     const FrameMotion<real> base = detail::upperBaseMotion<real>(m, meas.p1, meas.p1d, Vec6<real>::Zero());
     detail::plateState(base, meas, d.p, d.pd);
     const Vec6<real> p1 = d.p.template head<6>(), p2 = d.p.template tail<6>();
-    if (!withinStrokes(m.lower_param, lim.lower, 1, p1, d.fault) ||
-        !withinStrokes(m.upper_param, lim.upper, 2, p2, d.fault)) {
-      o = Outcome::unreachable;
-    } else {
+    s = checkStrokes(m.lower_param, lim.lower, 1, p1);
+    if (s.ok()) s = checkStrokes(m.upper_param, lim.upper, 2, p2);
+    if (s.ok()) {
       Vec12<real> out;
-      o = law == ControlLaw::paper_pd ? detail::paperPd(m, lim, g, d, base, ref1, goal2, out)
+      s = law == ControlLaw::paper_pd ? detail::paperPd(m, lim, g, d, base, ref1, goal2, out)
                                       : detail::computedTorque(m, lim, g, d, ref1, goal2, out);
-      if (o == Outcome::ok && !out.allFinite()) o = Outcome::not_finite;
-      if (o == Outcome::ok) d.last_output = out;
+      if (s.ok() && !out.allFinite()) s = Status<real>::failure(StatusCode::not_finite);
+      if (s.ok()) d.last_output = out;
     }
   }
   U = d.last_output;
-  return o;
+  return s;
 }
 
 // The same without limits: only NaN, Inf and singular J_d are refused.
 template <typename real>
-Outcome controllerStep(const DualStageParameters<real>& m, ControlLaw law, const ControllerGains<real>& g,
+Status<real> controllerStep(const DualStageParameters<real>& m, ControlLaw law, const ControllerGains<real>& g,
                        ControllerData<real>& d, const PlateMeasurement<real>& meas, const PoseMotion<real>& ref1,
                        const Vec6<real>& goal2, Vec12<real>& U) {
   return controllerStep(m, ControllerLimits<real>{}, law, g, d, meas, ref1, goal2, U);

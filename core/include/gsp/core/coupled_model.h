@@ -15,6 +15,7 @@
 
 #include <gsp_kernels.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -43,7 +44,8 @@ struct CoupledModel {
 };
 
 // The model and what it is built from: stage 2's base motion and its
-// parameters with the base gravity updated. About 4.4 kB in double.
+// parameters with the base gravity updated (the controller's computed-torque
+// step reads and writes nothing else). 4.4 kB in double.
 template <typename real>
 struct ModelData {
   CoupledModel<real> model;
@@ -51,6 +53,13 @@ struct ModelData {
   Vec6<real> twist, twist_bias;            // stage 2's base twist and its bias (base_twist kernel)
   RowMat6<real> A;                         // twist = A p1'
   Vec3<real> gravity_base;                 // world gravity in stage 2's base axes
+};
+
+// The plant's forward dynamics: the model and the Cholesky factor of Mbar.
+// 5.6 kB in double.
+template <typename real>
+struct DualStageData : ModelData<real> {
+  Eigen::LLT<Mat12<real>> llt;
 };
 
 template <int N, typename real>
@@ -107,10 +116,10 @@ void upperBase(const DualStageParameters<real>& m, ModelData<real>& d, const Vec
 }
 
 template <typename real>
-Outcome checkModel(const CoupledModel<real>& c) {
+Status<real> checkModel(const CoupledModel<real>& c) {
   if (!c.Mbar.allFinite() || !c.Jd1.allFinite() || !c.Jd2.allFinite() || !c.Cbar_pd.allFinite())
-    return Outcome::unreachable;
-  return Outcome::ok;
+    return Status<real>::failure(StatusCode::unreachable);
+  return Status<real>::success();
 }
 
 template <typename real>
@@ -120,10 +129,12 @@ bool finite(const Vec12<real>& p, const Vec12<real>& pd) {
 
 }  // namespace detail
 
+// Status: not_finite for NaN or Inf in p or p' (d left as it was),
+// unreachable when a leg cannot take the pose.
 template <typename real>
-Outcome computeCoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
                             const Vec12<real>& pd) {
-  if (!detail::finite(p, pd)) return Outcome::not_finite;
+  if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
   CoupledModel<real>& c = d.model;
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
                    p2d = pd.template tail<6>();
@@ -151,9 +162,9 @@ Outcome computeCoupledModel(const DualStageParameters<real>& m, ModelData<real>&
 }
 
 template <typename real>
-Outcome computeDecoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+Status<real> computeDecoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
                               const Vec12<real>& pd) {
-  if (!detail::finite(p, pd)) return Outcome::not_finite;
+  if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
   CoupledModel<real>& c = d.model;
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
                    p2d = pd.template tail<6>();
@@ -169,32 +180,69 @@ Outcome computeDecoupledModel(const DualStageParameters<real>& m, ModelData<real
   return detail::checkModel(c);
 }
 
-// U_k = J_d,k^-T tau_k for one stage.
-template <typename real>
-Outcome stageLegForces(const RowMat6<real>& Jd, const Vec6<real>& tau, Eigen::Ref<Vec6<real>> U) {
-  const Eigen::PartialPivLU<Mat6<real>> lu(Jd.transpose());
-  if (!(std::abs(lu.determinant()) > 0)) return Outcome::singular_matrix;
-  U = lu.solve(tau);
-  return Outcome::ok;
-}
-
 // tau -> U = (J_d1^-T tau1, J_d2^-T tau2); U is left as it was when either is singular.
 template <typename real>
-Outcome legForces(const RowMat6<real>& Jd1, const RowMat6<real>& Jd2, const Vec12<real>& tau, Vec12<real>& U) {
+Status<real> legForces(const RowMat6<real>& Jd1, const RowMat6<real>& Jd2, const Vec12<real>& tau, Vec12<real>& U) {
   const Eigen::PartialPivLU<Mat6<real>> lu1(Jd1.transpose()), lu2(Jd2.transpose());
-  if (!(std::abs(lu1.determinant()) > 0) || !(std::abs(lu2.determinant()) > 0)) return Outcome::singular_matrix;
+  if (!(std::abs(lu1.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(1);
+  if (!(std::abs(lu2.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(2);
   U.template head<6>() = lu1.solve(tau.template head<6>());
   U.template tail<6>() = lu2.solve(tau.template tail<6>());
-  return Outcome::ok;
+  return Status<real>::success();
 }
 
 // U = J_d^-T (Mbar p'' + Cbar p' + Pbar - Qbar) with a computed model.
 template <typename real>
-Outcome inverseDynamics(const CoupledModel<real>& c, const Vec12<real>& pdd, Vec12<real>& U) {
-  if (!pdd.allFinite()) return Outcome::not_finite;
+Status<real> inverseDynamics(const CoupledModel<real>& c, const Vec12<real>& pdd, Vec12<real>& U) {
+  if (!pdd.allFinite()) return Status<real>::failure(StatusCode::not_finite);
   Vec12<real> tau = c.Cbar_pd + c.Pbar - c.Qbar;
   tau.noalias() += c.Mbar * pdd;
   return legForces(c.Jd1, c.Jd2, tau, U);
+}
+
+// p'' with a computed model: Mbar p'' = [J_d1^T U1; J_d2^T U2] + Qbar - Cbar_pd - Pbar.
+template <typename real>
+Status<real> solveAccelerations(DualStageData<real>& d, const Vec12<real>& U, Vec12<real>& pdd) {
+  if (!U.allFinite()) return Status<real>::failure(StatusCode::not_finite);
+  const CoupledModel<real>& c = d.model;
+  d.llt.compute(c.Mbar);
+  if (d.llt.info() != Eigen::Success) return Status<real>::failure(StatusCode::singular_matrix);
+  pdd.template head<6>().noalias() = c.Jd1.transpose() * U.template head<6>();
+  pdd.template tail<6>().noalias() = c.Jd2.transpose() * U.template tail<6>();
+  pdd += c.Qbar - c.Cbar_pd - c.Pbar;
+  d.llt.solveInPlace(pdd);
+  return Status<real>::success();
+}
+
+// The plant: p'' from the leg forces on the coupled (or the decoupled) model.
+template <typename real>
+Status<real> coupledForwardDynamics(const DualStageParameters<real>& m, DualStageData<real>& d, const Vec12<real>& p,
+                                    const Vec12<real>& pd, const Vec12<real>& U, Vec12<real>& pdd) {
+  if (Status<real> s = computeCoupledModel(m, d, p, pd); !s.ok()) return s;
+  return solveAccelerations(d, U, pdd);
+}
+
+template <typename real>
+Status<real> decoupledForwardDynamics(const DualStageParameters<real>& m, DualStageData<real>& d,
+                                      const Vec12<real>& p, const Vec12<real>& pd, const Vec12<real>& U,
+                                      Vec12<real>& pdd) {
+  if (Status<real> s = computeDecoupledModel(m, d, p, pd); !s.ok()) return s;
+  return solveAccelerations(d, U, pdd);
+}
+
+// U from p'' on the coupled (or the decoupled) model.
+template <typename real>
+Status<real> coupledInverseDynamics(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                                    const Vec12<real>& pd, const Vec12<real>& pdd, Vec12<real>& U) {
+  if (Status<real> s = computeCoupledModel(m, d, p, pd); !s.ok()) return s;
+  return inverseDynamics(d.model, pdd, U);
+}
+
+template <typename real>
+Status<real> decoupledInverseDynamics(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                                      const Vec12<real>& pd, const Vec12<real>& pdd, Vec12<real>& U) {
+  if (Status<real> s = computeDecoupledModel(m, d, p, pd); !s.ok()) return s;
+  return inverseDynamics(d.model, pdd, U);
 }
 
 }  // namespace gsp::core

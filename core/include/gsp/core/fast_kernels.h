@@ -15,7 +15,7 @@
 #endif
 
 #if GSP_PACKED_KERNELS
-#include "gsp/simd_pack.h"
+#include "gsp/core/simd_pack.h"
 
 #include <gsp_kernels_packed.h>
 #endif

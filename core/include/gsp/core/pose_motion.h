@@ -95,6 +95,12 @@ Vec6<real> poseOf(const Transform<real>& T) {
 }
 
 // a * b
+// Angle (rad) of the rotation Ra^T Rb: the orientation error of docs/model.md section 10.
+template <typename real>
+real rotationAngle(const Mat3<real>& Ra, const Mat3<real>& Rb) {
+  return Eigen::AngleAxis<real>(Ra.transpose() * Rb).angle();
+}
+
 template <typename real>
 Transform<real> compose(const Transform<real>& a, const Transform<real>& b) {
   return {a.R * b.R, a.t + a.R * b.t};

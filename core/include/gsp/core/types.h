@@ -24,14 +24,41 @@ using Mat12 = Eigen::Matrix<real, 12, 12>;
 template <typename real>
 using RowMat6 = Eigen::Matrix<real, 6, 6, Eigen::RowMajor>;
 
-// The runtime maps these onto its Status (bad_measurement and not_finite both
-// become StatusCode::not_finite), the firmware onto gsp_status.
-enum class Outcome {
+// What a call reports, from the kernels' callers up to the app (which words
+// it, gsp/status.h) and the firmware's C interface (which maps the code onto
+// gsp_status, in one place): the code and the numbers that explain it, no
+// text, no allocation.
+enum class StatusCode {
   ok,
-  bad_measurement,  // a measured value is NaN or infinite
-  not_finite,       // an input or a result (the leg forces) is NaN or infinite
-  singular_matrix,  // J_d^T is singular
-  unreachable,      // the model cannot take the pose (no real leg configuration)
+  not_finite,        // an input or a result is NaN or infinite
+  bad_measurement,   // a measured value given to the controller is NaN or infinite
+  leg_too_short,     // a leg below its stroke (leg, value, limit)
+  leg_too_long,      // a leg above its stroke (leg, value, limit)
+  near_singularity,  // cond_2(J_d) over the limit (value, limit)
+  no_convergence,    // forward kinematics did not converge (value = residual)
+  singular_matrix,   // a linear solve met a singular matrix
+  unreachable,       // no real leg configuration reaches the pose (leg when known)
+};
+
+template <typename real>
+struct Status {
+  StatusCode code = StatusCode::ok;
+  int leg = -1;    // 0-based leg, when the problem is a leg's
+  int stage = 0;   // 1 (lower) or 2 (upper) when known
+  real value = 0;  // the offending number
+  real limit = 0;  // the bound it broke
+
+  bool ok() const { return code == StatusCode::ok; }
+  static Status success() { return {}; }
+  static Status failure(StatusCode c, int leg = -1, real value = 0, real limit = 0) {
+    return {c, leg, 0, value, limit};
+  }
+  // The same status, said of stage k.
+  Status atStage(int k) const {
+    Status s = *this;
+    s.stage = k;
+    return s;
+  }
 };
 
 }  // namespace gsp::core

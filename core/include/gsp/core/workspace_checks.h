@@ -29,20 +29,6 @@ struct ControllerLimits {
   StageLimits<real> lower, upper;
 };
 
-// Which limit a refused measurement broke. The step's Outcome stays coarse
-// (unreachable for a stroke, singular_matrix for the condition number) so
-// that the firmware's status mapping keeps compiling; this says which.
-enum class Fault { none, leg_too_short, leg_too_long, near_singularity };
-
-template <typename real>
-struct FaultReport {
-  Fault kind = Fault::none;
-  int stage = 0;   // 1 lower, 2 upper
-  int leg = -1;    // 0-based, for a stroke
-  real value = 0;  // the leg length (m), or the condition number's bound that decided
-  real limit = 0;
-};
-
 // Leg lengths |t + R a_i - b_i| of a stage at plate pose p (its base frame):
 // 6 sin/cos and 6 norms, far cheaper than a kinematics kernel.
 template <typename real>
@@ -57,25 +43,20 @@ void legLengths(const real* param, const Vec6<real>& p, Vec6<real>& d) {
   }
 }
 
-// False, with the first leg outside [leg_min, leg_max] in f, when a stroke is broken.
+// leg_too_short / leg_too_long of stage `stage`, naming the first leg
+// outside [leg_min, leg_max]; ok when every leg is within its stroke.
 template <typename real>
-bool withinStrokes(const real* param, const StageLimits<real>& lim, int stage, const Vec6<real>& p,
-                   FaultReport<real>& f) {
+Status<real> checkStrokes(const real* param, const StageLimits<real>& lim, int stage, const Vec6<real>& p) {
   if (lim.leg_min == -std::numeric_limits<real>::infinity() && lim.leg_max == std::numeric_limits<real>::infinity())
-    return true;  // no strokes given: nothing to compute
+    return Status<real>::success();  // no strokes given: nothing to compute
   Vec6<real> d;
   legLengths(param, p, d);
   for (int i = 0; i < 6; ++i) {
-    if (!(d[i] >= lim.leg_min)) {  // NaN counts as too short
-      f = {Fault::leg_too_short, stage, i, d[i], lim.leg_min};
-      return false;
-    }
-    if (d[i] > lim.leg_max) {
-      f = {Fault::leg_too_long, stage, i, d[i], lim.leg_max};
-      return false;
-    }
+    if (!(d[i] >= lim.leg_min))  // NaN counts as too short
+      return Status<real>::failure(StatusCode::leg_too_short, i, d[i], lim.leg_min).atStage(stage);
+    if (d[i] > lim.leg_max) return Status<real>::failure(StatusCode::leg_too_long, i, d[i], lim.leg_max).atStage(stage);
   }
-  return true;
+  return Status<real>::success();
 }
 
 namespace detail {
