@@ -8,10 +8,15 @@ add_library(gsp_app STATIC
   dynamics_evaluation.cpp
   json_input.cpp
   kinematics_commands.cpp
+  progress_bar.cpp
   run_files.cpp
   scenario_file.cpp
   ship_motion_command.cpp
   simulate_command.cpp
+  simulate_flags.cpp
+  simulate_motion.cpp
+  simulate_report.cpp
+  simulate_run.cpp
   text_output.cpp)
 target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gsp_app PUBLIC gsp::runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json

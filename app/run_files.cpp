@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 namespace gsp::app {
@@ -158,6 +159,25 @@ std::vector<std::string> plotRun(const std::string& csv, const std::string& dire
     return {};
   }
   return pngs;
+}
+
+std::vector<std::string> writeRunFiles(const std::string& directory, const SimulationResult& r,
+                                       const std::string& title, const std::string& lower_name,
+                                       const std::string& upper_name, bool plots) {
+  namespace fs = std::filesystem;
+  const fs::path dir(directory);
+  fs::create_directories(dir);
+  const std::string csv = (dir / "time_series.csv").string(), metrics = (dir / "metrics.json").string();
+  writeTimeSeries(csv, r);
+  std::ofstream(metrics) << metricsJson(r).dump(2) << "\n";
+  std::vector<std::string> files{csv, metrics};
+  if (plots && !r.samples.empty()) {
+    std::string problem;
+    const auto pngs = plotRun(csv, directory, title, lower_name, upper_name, problem);
+    if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
+    files.insert(files.end(), pngs.begin(), pngs.end());
+  }
+  return files;
 }
 
 }  // namespace gsp::app

@@ -23,4 +23,11 @@ nlohmann::ordered_json metricsJson(const SimulationResult& r);
 std::vector<std::string> plotRun(const std::string& csv, const std::string& directory, const std::string& title,
                                  const std::string& lower_name, const std::string& upper_name, std::string& problem);
 
+// All of one run's files in `directory` (created): time_series.csv,
+// metrics.json and, with `plots` and rows to plot, the figures (a gnuplot
+// problem is a warning on stderr). Returns the files written.
+std::vector<std::string> writeRunFiles(const std::string& directory, const SimulationResult& r,
+                                       const std::string& title, const std::string& lower_name,
+                                       const std::string& upper_name, bool plots);
+
 }  // namespace gsp::app

@@ -1,0 +1,45 @@
+#include "simulate_motion.h"
+
+#include "gsp/motion_csv.h"
+#include "gsp/ship_motion.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace gsp::app {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+
+}  // namespace
+
+std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& description) {
+  if (!o.motion_file.empty()) {
+    auto rec = std::make_unique<RecordedMotion>(readRecordedMotion(o.motion_file));
+    description = fmt::format("recorded motion {} ({:.1f} to {:.1f} s)", o.motion_file, rec->startTime(),
+                              rec->endTime());
+    return rec;
+  }
+  ShipMotionOptions s;
+  s.sea_state = o.sea_state;
+  if (!std::isnan(o.hs)) s.significant_height = o.hs;
+  if (!std::isnan(o.tp)) s.peak_period = o.tp;
+  s.heading = o.heading_deg * kDeg;
+  s.crests = o.short_crested ? Crests::short_crested : Crests::long_crested;
+  s.spreading_exponent = o.spreading;
+  s.components = o.components;
+  s.seed = o.seed;
+  auto ship = std::make_unique<ShipMotion>(s);
+  description = fmt::format("sea state {} (Hs {:.2f} m, Tp {:.1f} s, Bretschneider), {}, waves at {:.0f} deg "
+                            "({}), seed {}; ship {:.0f} x {:.0f} m",
+                            s.sea_state, ship->significantHeight(), ship->peakPeriod(),
+                            o.short_crested ? "short-crested" : "long-crested", o.heading_deg,
+                            std::abs(o.heading_deg - 180) < 1e-9 ? "head seas" : "180 = head seas", o.seed,
+                            s.ship.length, s.ship.beam);
+  return ship;
+}
+
+}  // namespace gsp::app

@@ -1,0 +1,116 @@
+#include "simulate_report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace gsp::app {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+
+// The paper's section 5 figures (docs/model.md section 8).
+struct Published {
+  double mean_p_cm, mean_a_deg, max_p_cm, max_a_deg, max_force;
+};
+constexpr Published kPaper[2] = {{0.2201, 0.0705, 0.2432, 0.0754, 881.1206}, {0.0056, 0.0006, 0.0120, 0.0021, 103.2423}};
+
+// Four decimals like the paper, or four significant digits below 1e-3.
+std::string figure(double v) { return v >= 1e-3 || v == 0 ? fmt::format("{:.4f}", v) : fmt::format("{:.3e}", v); }
+
+// Saturation is --force-limits' documented behaviour; it is never silent:
+// the count, and the first recorded row where a leg sat at its limit.
+void report_saturation(const SimulateRun& r, const DualStageModel& m) {
+  const SimulationResult& res = r.result;
+  if (res.saturated_commands == 0) return;
+  std::string first = "between the recorded rows";
+  for (const SimulationSample& row : res.samples) {
+    int leg = -1;
+    for (int i = 0; i < 12 && leg < 0; ++i)
+      if (std::abs(row.U[i]) >= (i < 6 ? m.lower.force_limit : m.upper.force_limit)) leg = i;
+    if (leg >= 0) {
+      first = fmt::format("first recorded at t = {:.3f} s, stage {} leg {} at {:.1f} N", row.t, leg / 6 + 1,
+                          leg % 6 + 1, row.U[leg]);
+      break;
+    }
+  }
+  std::cerr << fmt::format("warning: {}: {} leg force commands saturated at the force limits (--force-limits; {})\n",
+                           r.label, res.saturated_commands, first);
+}
+
+}  // namespace
+
+void warnMissingForceLimits(const SimulateOptions& o, const DualStageModel& m) {
+  if (!o.force_limits) return;
+  for (const StageModel* s : {&m.lower, &m.upper})
+    if (!std::isfinite(s->force_limit))
+      std::cerr << fmt::format("warning: --force-limits: {}'s robot file sets no legs.force_limit, so its leg forces "
+                               "are not limited\n",
+                               s->robot.name);
+}
+
+void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::string& motion_description,
+               const ReferencePlan& plan, const PlateReference& reference) {
+  fmt::print("gsp simulate: {:.0f} s of {}\n", o.duration, motion_description);
+  fmt::print("{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
+             "RK4 {:.3g} ms\n",
+             m.lower.robot.name, m.upper.robot.name, plan.plate2_goal[0], plan.plate2_goal[1], plan.plate2_goal[2],
+             o.control_rate, o.dt * 1e3);
+  fmt::print("translations scaled by {:.4f} to keep both stages inside their strokes ({:.0f} % margin{}); "
+             "rotations 1:1\n",
+             reference.translation_scale, 100 * o.margin,
+             plan.plate1_sag.norm() > 0 ? fmt::format(", room for the paper's law's {:.1f} cm sag", 100 * plan.plate1_sag[2])
+                                        : "");
+}
+
+void reportRunProblems(const SimulateRun& r, const DualStageModel& m) {
+  if (!r.result.status.ok())
+    std::cerr << fmt::format("gsp simulate: {}: failed at t = {:.3f} s: {}\n", r.label, r.result.failure_time,
+                             describe(r.result.status));
+  report_saturation(r, m);
+  if (r.result.controller_faults)
+    std::cerr << fmt::format("warning: {}: the controller refused {} measurements and held its last output\n",
+                             r.label, r.result.controller_faults);
+}
+
+void printResults(const std::vector<SimulateRun>& runs, const std::string& lower_name, const std::string& upper_name) {
+  fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "stage", "", "mean |e_p|", "mean e_R",
+             "max |e_p|", "max e_R", "max |U|");
+  fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)");
+  for (int s = 0; s < 2; ++s) {
+    const std::string name = s == 0 ? lower_name : upper_name;
+    const Published& p = kPaper[s];
+    fmt::print("{:<7} {:<34} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f} {:>11.4f}\n", name, "the paper (published)",
+               p.mean_p_cm, p.mean_a_deg, p.max_p_cm, p.max_a_deg, p.max_force);
+    for (const SimulateRun& r : runs) {
+      if (!r.result.status.ok()) {
+        fmt::print("{:<7} {:<34} failed at t = {:.3f} s: {}\n", name, r.label, r.result.failure_time,
+                   describe(r.result.status));
+        continue;
+      }
+      const StageMetrics& sm = r.result.stage[s];
+      fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11.4f}\n", name, r.label,
+                 figure(sm.mean_position_error * 100), figure(sm.mean_angle_error / kDeg),
+                 figure(sm.max_position_error * 100), figure(sm.max_angle_error / kDeg), sm.max_leg_force);
+    }
+  }
+  fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of plate 1's):\n");
+  for (const SimulateRun& r : runs)
+    if (r.result.status.ok())
+      fmt::print("  {:<34} position {:8.4f} %   orientation {:8.4f} %{}\n", r.label,
+                 100 * r.result.compensation_position, 100 * r.result.compensation_angle,
+                 r.result.saturated_commands ? fmt::format("   ({} saturated commands)", r.result.saturated_commands)
+                                             : "");
+}
+
+void printFiles(const std::vector<SimulateRun>& runs, double duration, double wall_seconds) {
+  fmt::print("\nfiles:\n");
+  for (const SimulateRun& r : runs)
+    for (const std::string& f : r.files) fmt::print("  {}\n", f);
+  fmt::print("wall time {:.2f} s for {} runs of {:.0f} s\n", wall_seconds, runs.size(), duration);
+}
+
+}  // namespace gsp::app

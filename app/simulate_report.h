@@ -1,0 +1,33 @@
+// What gsp simulate prints: the plan before the runs, each run's problems
+// (stderr), and the metrics beside the paper's published figures.
+#pragma once
+
+#include "scenario_file.h"
+#include "simulate_run.h"
+
+#include "gsp/scenario.h"
+
+#include <string>
+#include <vector>
+
+namespace gsp::app {
+
+// With --force-limits, a warning for each stage whose robot file sets no limit.
+void warnMissingForceLimits(const SimulateOptions& o, const DualStageModel& m);
+
+// The motion, the robots, the goal, the rates and the translation scale.
+void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::string& motion_description,
+               const ReferencePlan& plan, const PlateReference& reference);
+
+// A failed run, saturated force commands (the count and the first recorded
+// row at a limit) and refused measurements, on stderr.
+void reportRunProblems(const SimulateRun& r, const DualStageModel& m);
+
+// The metrics of every run under the paper's (docs/model.md section 8), and
+// the compensation rates.
+void printResults(const std::vector<SimulateRun>& runs, const std::string& lower_name, const std::string& upper_name);
+
+// The files written and the wall time.
+void printFiles(const std::vector<SimulateRun>& runs, double duration, double wall_seconds);
+
+}  // namespace gsp::app

@@ -1,0 +1,135 @@
+#include "simulate_run.h"
+
+#include "progress_bar.h"
+#include "run_files.h"
+#include "simulate_motion.h"
+#include "simulate_report.h"
+
+#include "gsp/robot_file.h"
+#include "gsp/scenario.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace gsp::app {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+
+StageModel load_stage(const std::string& name) {
+  const RobotDescription r = loadRobot(name);
+  for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  return makeStageModel(r);
+}
+
+SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
+  SimulateRun r;
+  r.key = key;
+  SimulationOptions& s = r.options;
+  s.duration = o.duration;
+  s.dt = o.dt;
+  s.control_period = 1.0 / o.control_rate;
+  s.output_period = o.output_period;
+  s.plate2_goal << o.goal[0], o.goal[1], o.goal[2], o.goal[3] * kDeg, o.goal[4] * kDeg, o.goal[5] * kDeg;
+  s.noise = {o.noise_position, o.noise_angle_deg * kDeg, o.noise_velocity, o.noise_rate_deg * kDeg};
+  s.delay_ticks = static_cast<int>(std::lround(o.delay * o.control_rate));
+  s.seed = o.seed;
+  s.limit_forces = o.force_limits;
+  if (key == "computed-torque") {
+    r.label = "computed torque, coupled plant";
+    s.law = ControlLaw::computed_torque;
+    s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd};
+  } else {
+    r.label = key == "paper" ? "paper's law, coupled plant" : "paper's law, decoupled plant";
+    s.law = ControlLaw::paper_pd;
+    s.gains = {o.kp1, o.kd1, o.kp2, o.kd2};
+    s.coupled_plant = key == "paper";
+  }
+  return r;
+}
+
+ReferencePlan make_plan(const SimulateOptions& o, const DualStageModel& m, const MotionSource& motion,
+                        const std::vector<SimulateRun>& runs) {
+  ReferencePlan plan;
+  plan.duration = o.duration;
+  plan.period = 1.0 / o.control_rate;
+  plan.start_time = std::isfinite(motion.startTime()) ? motion.startTime() : 0.0;
+  plan.plate2_goal = runs.front().options.plate2_goal;
+  plan.scale_translations = !o.no_scale;
+  plan.stroke_margin = o.margin;
+  for (const SimulateRun& r : runs)
+    if (r.key == "paper") plan.plate1_sag = paperLawSag(m, dualHome(m, plan.plate2_goal), o.kp1);
+  return plan;
+}
+
+// A recorded motion must cover the whole run; the span check of
+// planPlateReference would otherwise stop it with a less helpful message.
+void check_motion_span(const SimulateOptions& o, const MotionSource& motion, const ReferencePlan& plan) {
+  if (o.motion_file.empty()) return;
+  const double needed = std::lround(plan.duration / plan.period) * plan.period;
+  const double end = plan.start_time + needed;
+  if (motion.endTime() < end)
+    throw RunInputError(fmt::format(
+        "the recorded motion {} ends at t = {:.3f} s ({:.3f} s after its start at {:.3f} s); the run needs {:.3f} s, "
+        "to t = {:.3f} s: shorten the run (--duration, time.duration) or record more",
+        o.motion_file, motion.endTime(), motion.endTime() - plan.start_time, plan.start_time, needed, end));
+}
+
+// What a refused reference means, and which option changes it.
+std::string workspace_hint(const SimulateOptions& o, const Status& s) {
+  if (s.code == StatusCode::near_singularity) return " (the limit is --max-condition, limits.max_condition)";
+  if (s.code != StatusCode::leg_too_short && s.code != StatusCode::leg_too_long) return "";
+  std::string hint = fmt::format(" (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin", 100 * o.margin);
+  hint += o.no_scale ? "; translations are not scaled: --no-scale)"
+                     : "; the rotations alone leave the workspace, so no translation scale helps)";
+  return hint;
+}
+
+}  // namespace
+
+int runSimulate(const SimulateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DualStageModel m = makeDualStageModel(load_stage(o.lower), load_stage(o.upper));
+  m.lower.max_condition = m.upper.max_condition = o.max_condition;
+  warnMissingForceLimits(o, m);
+  std::string description;
+  const std::unique_ptr<MotionSource> motion = makeMotion(o, description);
+
+  std::vector<SimulateRun> runs;
+  for (const std::string& key : o.runs) runs.push_back(make_run(key, o));
+  const ReferencePlan plan = make_plan(o, m, *motion, runs);
+  check_motion_span(o, *motion, plan);
+  PlateReference reference;
+  double failure_time = 0;
+  if (Status s = planPlateReference(m, *motion, plan, reference, failure_time); !s.ok()) {
+    const std::string motion_time =
+        plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", plan.start_time + failure_time) : "";
+    std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
+                             failure_time, motion_time, describe(s), workspace_hint(o, s));
+    return 3;
+  }
+  printPlan(o, m, description, plan, reference);
+
+  std::filesystem::create_directories(o.out);
+  int exit_code = 0;
+  for (SimulateRun& r : runs) {
+    simulate(m, reference.samples, reference.home1, r.options, r.result, progressBar(r.label));
+    if (!r.result.status.ok()) exit_code = 3;
+    reportRunProblems(r, m);
+    r.files = writeRunFiles((std::filesystem::path(o.out) / r.key).string(), r.result, r.label, m.lower.robot.name,
+                            m.upper.robot.name, !o.no_plots);
+  }
+  printResults(runs, m.lower.robot.name, m.upper.robot.name);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  printFiles(runs, o.duration, wall);
+  return exit_code;
+}
+
+}  // namespace gsp::app
