@@ -44,6 +44,10 @@ if(GSP_BUILD_RUNTIME)
   add_subdirectory(bench/baseline)
 endif()
 
+if(GSP_BUILD_RUNTIME AND (GSP_BUILD_TESTS OR GSP_BUILD_BENCHMARKS))
+  add_subdirectory(tests/support)
+endif()
+
 if(GSP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -2,9 +2,9 @@
 # bench/report.py prints the README's table from their JSON output.
 find_package(benchmark REQUIRED)
 
-add_library(gsp_bench_support STATIC bench_support.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
-target_include_directories(gsp_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
-target_link_libraries(gsp_bench_support PUBLIC gsp::runtime benchmark::benchmark)
+add_library(gsp_bench_support STATIC bench_support.cpp)
+target_include_directories(gsp_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gsp_bench_support PUBLIC gsp_robot_fixtures gsp_allocation_counter benchmark::benchmark)
 
 function(gsp_benchmark name)
   add_executable(${name} ${ARGN})

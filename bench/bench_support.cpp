@@ -2,27 +2,10 @@
 
 #include "allocation_counter.h"
 
-#include "gsp/robot_file.h"
-
 #include <cstring>
 #include <random>
 
 namespace gsp::bench {
-
-const StageModel& e1500() {
-  static const StageModel m = makeStageModel(loadRobot("E1500"));
-  return m;
-}
-
-const StageModel& m600() {
-  static const StageModel m = makeStageModel(loadRobot("M600"));
-  return m;
-}
-
-const DualStageModel& dual() {
-  static const DualStageModel m = makeDualStageModel(e1500(), m600());
-  return m;
-}
 
 Vector12d dualState() {
   Vector12d p = dualHome(dual(), (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished());

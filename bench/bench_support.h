@@ -2,6 +2,8 @@
 // a heap-allocation count per call.
 #pragma once
 
+#include "robot_fixtures.h"
+
 #include "gsp/dual_stage.h"
 
 #include <gsp_kernels.h>
@@ -12,9 +14,9 @@
 
 namespace gsp::bench {
 
-const StageModel& e1500();
-const StageModel& m600();
-const DualStageModel& dual();
+using fixtures::dual;
+using fixtures::e1500;
+using fixtures::m600;
 // Plate coordinates near the scenario's home, with rates: a typical state.
 Vector12d dualState();
 Vector12d dualRates();

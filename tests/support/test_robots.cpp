@@ -1,23 +1,6 @@
 #include "test_robots.h"
 
-#include "gsp/robot_file.h"
-
 namespace gsp::test {
-
-const StageModel& e1500() {
-  static const StageModel m = makeStageModel(loadRobot("E1500"));
-  return m;
-}
-
-const StageModel& m600() {
-  static const StageModel m = makeStageModel(loadRobot("M600"));
-  return m;
-}
-
-const DualStageModel& dual() {
-  static const DualStageModel m = makeDualStageModel(e1500(), m600());
-  return m;
-}
 
 std::vector<NamedRobot> bothRobots() { return {{"E1500", &e1500()}, {"M600", &m600()}}; }
 

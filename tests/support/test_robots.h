@@ -2,6 +2,8 @@
 // comparison that prints the worst mismatch.
 #pragma once
 
+#include "robot_fixtures.h"
+
 #include "gsp/dual_stage.h"
 #include "gsp/full_coordinates.h"
 #include "gsp/stage_model.h"
@@ -13,10 +15,9 @@
 
 namespace gsp::test {
 
-const StageModel& e1500();
-const StageModel& m600();
-// The E1500 carrying the M600 on the default mount.
-const DualStageModel& dual();
+using fixtures::dual;  // the E1500 carrying the M600 on the default mount
+using fixtures::e1500;
+using fixtures::m600;
 
 // Both robots, for parameterised tests.
 struct NamedRobot {

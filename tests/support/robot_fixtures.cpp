@@ -1,0 +1,22 @@
+#include "robot_fixtures.h"
+
+#include "gsp/robot_file.h"
+
+namespace gsp::fixtures {
+
+const StageModel& e1500() {
+  static const StageModel m = makeStageModel(loadRobot("E1500"));
+  return m;
+}
+
+const StageModel& m600() {
+  static const StageModel m = makeStageModel(loadRobot("M600"));
+  return m;
+}
+
+const DualStageModel& dual() {
+  static const DualStageModel m = makeDualStageModel(e1500(), m600());
+  return m;
+}
+
+}  // namespace gsp::fixtures

@@ -1,0 +1,32 @@
+// The hot paths' workspaces hold what their step reads and writes, nothing
+// else: a few kB each (README, "Architecture"). The check paths' workspaces
+// (gsp/kkt_check.h) are the large ones. Bounds allow for AVX-512 alignment
+// (64-byte Eigen members); the figures are printed for the README.
+#include "gsp/controller.h"
+#include "gsp/kkt_check.h"
+#include "gsp/stage_dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+namespace gsp::test {
+namespace {
+
+TEST(WorkspaceSizes, HotPathDataIsAFewKilobytes) {
+  std::cout << "[ info ] bytes: StageData " << sizeof(StageData) << ", core::ModelData<double> "
+            << sizeof(core::ModelData<double>) << ", DualStageData " << sizeof(DualStageData)
+            << ", ControllerData " << sizeof(ControllerData) << ", core::ControllerData<float> "
+            << sizeof(core::ControllerData<float>) << "; check paths: StageKktData " << sizeof(StageKktData)
+            << ", DualStageKktData " << sizeof(DualStageKktData) << "\n";
+  EXPECT_LE(sizeof(StageData), 1536u);
+  EXPECT_LE(sizeof(core::ModelData<double>), 4608u);
+  EXPECT_LE(sizeof(DualStageData), 5888u);
+  EXPECT_LE(sizeof(ControllerData), 5120u);
+  EXPECT_LE(sizeof(core::ControllerData<float>), 2688u);
+  // The controller's data is the model's and its own state, not a plant's workspace.
+  EXPECT_LT(sizeof(ControllerData), sizeof(DualStageData));
+}
+
+}  // namespace
+}  // namespace gsp::test
