@@ -4,6 +4,7 @@
 
 #include "gsp/kinematics.h"
 #include "gsp/robot_file.h"
+#include "gsp/units.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -14,8 +15,6 @@
 namespace gsp::app {
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 struct Options {
   std::string robot = "E1500";

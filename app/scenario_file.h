@@ -4,6 +4,10 @@
 // override the file; errors name the file, line, column, key and problem.
 #pragma once
 
+#include "gsp/controller.h"
+#include "gsp/scenario.h"
+#include "gsp/units.h"
+
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -16,7 +20,8 @@
 namespace gsp::app {
 
 // Everything `gsp simulate` can be told, in the units of its flags (angles
-// in degrees). The defaults are the paper's scenario.
+// in degrees). The defaults are the paper's scenario: plate 2's goal is
+// kPlate2Goal, the gains ControllerGains::paper() and ::computedTorque().
 struct SimulateOptions {
   std::string lower = "E1500", upper = "M600";
   double duration = 60, dt = 1e-3, control_rate = 1000, output_period = 0.01;
@@ -26,9 +31,12 @@ struct SimulateOptions {
   int components = 200;
   std::uint64_t seed = 1;
   std::string motion_file;  // a recorded motion CSV instead of the generated sea
-  std::vector<double> goal{0, 0, 2.403, 0, 0, 0};
+  std::vector<double> goal{kPlate2Goal[0], kPlate2Goal[1], kPlate2Goal[2],
+                           kPlate2Goal[3] * kRadToDeg, kPlate2Goal[4] * kRadToDeg, kPlate2Goal[5] * kRadToDeg};
   std::vector<std::string> runs{"paper-decoupled", "paper", "computed-torque"};
-  double kp1 = 1e4, kd1 = 1e3, kp2 = 1e4, kd2 = 1e3, ct_kp = 2500, ct_kd = 100;
+  double kp1 = ControllerGains::paper().kp1, kd1 = ControllerGains::paper().kd1;
+  double kp2 = ControllerGains::paper().kp2, kd2 = ControllerGains::paper().kd2;
+  double ct_kp = ControllerGains::computedTorque().kp1, ct_kd = ControllerGains::computedTorque().kd1;  // both stages
   double noise_position = 0, noise_angle_deg = 0, noise_velocity = 0, noise_rate_deg = 0, delay = 0;
   bool force_limits = false, no_scale = false, no_plots = false;
   double margin = 0.1;

@@ -2,6 +2,7 @@
 
 #include "gsp/motion_csv.h"
 #include "gsp/ship_motion.h"
+#include "gsp/units.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -16,7 +17,6 @@ namespace gsp::app {
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kMaxSamples = 1e8;  // 7 numbers a row: several GB of text
 
 struct Options {

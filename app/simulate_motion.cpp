@@ -3,18 +3,13 @@
 #include "gsp/motion_csv.h"
 #include "gsp/ship_motion.h"
 
+#include "gsp/units.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
 
 namespace gsp::app {
-
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
-
-}  // namespace
 
 std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& description) {
   if (!o.motion_file.empty()) {
@@ -27,7 +22,7 @@ std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& 
   s.sea_state = o.sea_state;
   if (!std::isnan(o.hs)) s.significant_height = o.hs;
   if (!std::isnan(o.tp)) s.peak_period = o.tp;
-  s.heading = o.heading_deg * kDeg;
+  s.heading = o.heading_deg * kDegToRad;
   s.crests = o.short_crested ? Crests::short_crested : Crests::long_crested;
   s.spreading_exponent = o.spreading;
   s.components = o.components;

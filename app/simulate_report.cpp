@@ -1,5 +1,7 @@
 #include "simulate_report.h"
 
+#include "gsp/units.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,9 +10,6 @@
 namespace gsp::app {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 
 // The paper's section 5 figures (docs/model.md section 8).
 struct Published {
@@ -93,8 +92,8 @@ void printResults(const std::vector<SimulateRun>& runs, const std::string& lower
       }
       const StageMetrics& sm = r.result.stage[s];
       fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11.4f}\n", name, r.label,
-                 figure(sm.mean_position_error * 100), figure(sm.mean_angle_error / kDeg),
-                 figure(sm.max_position_error * 100), figure(sm.max_angle_error / kDeg), sm.max_leg_force);
+                 figure(sm.mean_position_error * 100), figure(sm.mean_angle_error / kDegToRad),
+                 figure(sm.max_position_error * 100), figure(sm.max_angle_error / kDegToRad), sm.max_leg_force);
     }
   }
   fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of plate 1's):\n");

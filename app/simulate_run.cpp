@@ -8,6 +8,8 @@
 #include "gsp/robot_file.h"
 #include "gsp/scenario.h"
 
+#include "gsp/units.h"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -19,9 +21,6 @@
 namespace gsp::app {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 
 StageModel load_stage(const std::string& name) {
   const RobotDescription r = loadRobot(name);
@@ -37,8 +36,9 @@ SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   s.dt = o.dt;
   s.control_period = 1.0 / o.control_rate;
   s.output_period = o.output_period;
-  s.plate2_goal << o.goal[0], o.goal[1], o.goal[2], o.goal[3] * kDeg, o.goal[4] * kDeg, o.goal[5] * kDeg;
-  s.noise = {o.noise_position, o.noise_angle_deg * kDeg, o.noise_velocity, o.noise_rate_deg * kDeg};
+  s.plate2_goal << o.goal[0], o.goal[1], o.goal[2], o.goal[3] * kDegToRad, o.goal[4] * kDegToRad,
+      o.goal[5] * kDegToRad;
+  s.noise = {o.noise_position, o.noise_angle_deg * kDegToRad, o.noise_velocity, o.noise_rate_deg * kDegToRad};
   s.delay_ticks = static_cast<int>(std::lround(o.delay * o.control_rate));
   s.seed = o.seed;
   s.limit_forces = o.force_limits;

@@ -1,14 +1,12 @@
 #include "text_output.h"
 
+#include "gsp/units.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
 
 namespace gsp::app {
-
-namespace {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-}
 
 nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
   nlohmann::json a = nlohmann::json::array();

@@ -3,6 +3,8 @@
 #include "embedded_robots.h"
 #include "robot_validation.h"
 
+#include "gsp/units.h"
+
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -15,8 +17,6 @@
 namespace gsp {
 
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // A TOML table being read: reports unknown keys, missing keys and wrong types
 // with the file, line and dotted key.
@@ -166,11 +166,11 @@ void read_geometry(TableReader g, RobotDescription& r) {
   if (circles) {
     // docs/model.md section 2: base pairs at 0, 120, 240 deg, plate pairs at 60, 180, 300 deg.
     const double rb = g.number("base_radius"), rp = g.number("plate_radius");
-    const double sb = g.number("base_offset") * kDeg, sp = g.number("plate_offset") * kDeg;
+    const double sb = g.number("base_offset") * kDegToRad, sp = g.number("plate_offset") * kDegToRad;
     if (rb <= 0) g.fail(g.find("base_radius"), "base_radius", "must be positive");
     if (rp <= 0) g.fail(g.find("plate_radius"), "plate_radius", "must be positive");
     for (int k = 0; k < 3; ++k) {
-      const double base_pair = 120.0 * k * kDeg, plate_pair = (60.0 + 120.0 * k) * kDeg;
+      const double base_pair = 120.0 * k * kDegToRad, plate_pair = (60.0 + 120.0 * k) * kDegToRad;
       const double phi_b[2] = {base_pair - sb, base_pair + sb};  // legs 6|1, 2|3, 4|5 share a pair
       const double phi_p[2] = {plate_pair - sp, plate_pair + sp};
       const int base_leg[2] = {(2 * k + 5) % 6, 2 * k};
@@ -192,7 +192,7 @@ void read_geometry(TableReader g, RobotDescription& r) {
   for (int i = 0; i < kLegs; ++i) r.joint_frame_angle[i] = std::atan2(r.base_joints[i].y(), r.base_joints[i].x());
   if (const toml::node* n = g.find("joint_frame_angles")) {
     const std::vector<double> v = g.numbers(*n, "joint_frame_angles", {6});
-    for (int i = 0; i < kLegs; ++i) r.joint_frame_angle[i] = v[i] * kDeg;
+    for (int i = 0; i < kLegs; ++i) r.joint_frame_angle[i] = v[i] * kDegToRad;
   }
   g.no_unknown_keys();
 }

@@ -6,15 +6,19 @@
 #include "gsp/controller.h"
 #include "gsp/motion_source.h"
 
+#include <array>
 #include <vector>
 
 namespace gsp {
+
+// Where the paper holds plate 2: its world pose (m, rad), docs/model.md section 8.
+constexpr std::array<double, 6> kPlate2Goal{0, 0, 2.403, 0, 0, 0};
 
 struct ReferencePlan {
   double duration = 60.0;        // s
   double period = 1e-3;          // sample spacing: the control period (s)
   double start_time = 0.0;       // time in the motion that t = 0 maps to (s)
-  Vector6d plate2_goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();
+  Vector6d plate2_goal = Vector6d(kPlate2Goal.data());
   bool scale_translations = true;  // false: a command outside the workspace is an error
   double stroke_margin = 0.1;      // fraction of each stroke the fit keeps free at both ends
   // Plate 1's static error under the paper's law on the coupled plant (the
