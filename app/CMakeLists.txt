@@ -19,6 +19,9 @@ add_library(gsp_app STATIC
   simulate_run.cpp
   text_output.cpp)
 target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The TOML table reader the scenario files share with the runtime's robot
+# files (runtime/src/toml_table_reader.h; built into gsp::runtime, not installed).
+target_include_directories(gsp_app PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 target_link_libraries(gsp_app PUBLIC gsp::runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                        PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(gsp_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

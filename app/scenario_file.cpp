@@ -1,10 +1,9 @@
 #include "scenario_file.h"
 
-#include <toml++/toml.h>
+#include "toml_table_reader.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -13,141 +12,12 @@ namespace gsp::app {
 
 namespace {
 
-std::string location(const std::string& file, const toml::source_region& src) {
-  std::ostringstream os;
-  os << file;
-  if (src.begin.line) os << ":" << src.begin.line << ":" << src.begin.column;
-  return os.str();
-}
-
 std::string number_text(double v) {
   std::ostringstream os;
   os.precision(6);
   os << v;
   return os.str();
 }
-
-// A TOML table being read (the pattern of runtime/src/robot_file.cpp): every
-// key read is recorded with its location, so unknown keys are reported and
-// later checks can point at the line that set a value. Type errors point at
-// the value, range errors at the key.
-class TableReader {
- public:
-  TableReader(const toml::table& t, std::string file, std::string path, Scenario& out)
-      : t_(t), file_(std::move(file)), path_(std::move(path)), out_(out) {}
-
-  [[noreturn]] void fail(const toml::node* n, const std::string& key, const std::string& problem) const {
-    fail_at(n ? n->source() : t_.source(), key, problem);
-  }
-  [[noreturn]] void fail_at(const toml::source_region& src, const std::string& key, const std::string& problem) const {
-    throw ScenarioFileError(location(file_, src) + ": " + dotted(key) + ": " + problem);
-  }
-
-  // The node of an optional key, recorded as set by the file.
-  const toml::node* find(const std::string& key) {
-    used_.insert(key);
-    const auto it = t_.find(key);
-    if (it == t_.end()) return nullptr;
-    out_.where[dotted(key)] = location(file_, it->first.source());  // where the key is written
-    return &it->second;
-  }
-
-  void number(const std::string& key, double& v) {
-    if (const toml::node* n = find(key)) v = number(*n, key);
-  }
-
-  void integer(const std::string& key, std::int64_t lo, std::int64_t hi, std::int64_t& v) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    if (!n->is_integer()) fail(n, key, std::string("expected an integer, got ") + type_name(*n));
-    v = *n->value<std::int64_t>();
-    if (v < lo || v > hi)
-      fail(n, key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + std::to_string(v));
-  }
-
-  void boolean(const std::string& key, bool& v) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    if (!n->is_boolean()) fail(n, key, std::string("expected true or false, got ") + type_name(*n));
-    v = *n->value<bool>();
-  }
-
-  void string(const std::string& key, std::string& v) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    if (!n->is_string()) fail(n, key, std::string("expected a string, got ") + type_name(*n));
-    v = *n->value<std::string>();
-    if (v.empty()) fail(n, key, "must not be empty");
-  }
-
-  void numbers(const std::string& key, size_t size, std::vector<double>& v) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    const toml::array* a = n->as_array();
-    if (!a) fail(n, key, "expected an array of " + std::to_string(size) + " numbers, got " + type_name(*n));
-    if (a->size() != size)
-      fail(n, key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(a->size()));
-    v.clear();
-    for (size_t i = 0; i < size; ++i) v.push_back(number(*a->get(i), key + "[" + std::to_string(i) + "]"));
-  }
-
-  void strings(const std::string& key, std::vector<std::string>& v) {
-    const toml::node* n = find(key);
-    if (!n) return;
-    const toml::array* a = n->as_array();
-    if (!a) fail(n, key, std::string("expected an array of strings, got ") + type_name(*n));
-    v.clear();
-    for (size_t i = 0; i < a->size(); ++i) {
-      const toml::node& e = *a->get(i);
-      if (!e.is_string())
-        fail(&e, key + "[" + std::to_string(i) + "]", std::string("expected a string, got ") + type_name(e));
-      v.push_back(*e.value<std::string>());
-    }
-  }
-
-  // An optional sub-table; nullopt when absent.
-  std::optional<TableReader> table(const std::string& key) {
-    const toml::node* n = find(key);
-    if (!n) return std::nullopt;
-    if (!n->is_table()) fail(n, key, std::string("expected a table, got ") + type_name(*n));
-    out_.where.erase(dotted(key));  // a table is not a value to blame
-    return TableReader(*n->as_table(), file_, dotted(key), out_);
-  }
-
-  void no_unknown_keys() const {
-    for (auto&& entry : t_) {
-      const toml::key& k = entry.first;
-      if (!used_.count(std::string(k.str()))) fail_at(k.source(), std::string(k.str()), "unknown key");
-    }
-  }
-
-  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
- private:
-  double number(const toml::node& n, const std::string& key) const {
-    if (!n.is_number()) fail(&n, key, std::string("expected a number, got ") + type_name(n));
-    const double v = n.is_integer() ? static_cast<double>(*n.value<std::int64_t>()) : *n.value<double>();
-    if (!std::isfinite(v)) fail(&n, key, "must be finite");
-    return v;
-  }
-
-  static const char* type_name(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::table: return "a table";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      default: return "a date or time";
-    }
-  }
-
-  const toml::table& t_;
-  std::string file_, path_;
-  Scenario& out_;
-  std::set<std::string> used_;
-};
 
 // Robot names ("E1500") pass through; a robot file or motion file given
 // relative to the scenario file is found next to it.
@@ -158,91 +28,89 @@ std::string relative_to(const std::string& directory, const std::string& path, b
   return (std::filesystem::path(directory) / path).lexically_normal().string();
 }
 
-void read_tables(TableReader& top, const std::string& directory, Scenario& s) {
-  SimulateOptions& o = s.options;
-  if (auto t = top.table("robots")) {
-    t->string("lower", o.lower);
-    t->string("upper", o.upper);
-    t->no_unknown_keys();
-    o.lower = relative_to(directory, o.lower, true);
-    o.upper = relative_to(directory, o.upper, true);
+// A string the file may set, and not to an empty one.
+std::string non_empty(TomlTableReader& t, const std::string& key, const std::string& fallback) {
+  const toml::node* n = t.find(key);
+  if (!n) return fallback;
+  std::string v = t.string(key);
+  if (v.empty()) t.fail(n, key, "must not be empty");
+  return v;
+}
+
+void read_tables(TomlTableReader& top, const std::string& directory, SimulateOptions& o) {
+  if (auto t = top.optionalTable("robots")) {
+    o.lower = relative_to(directory, non_empty(*t, "lower", o.lower), true);
+    o.upper = relative_to(directory, non_empty(*t, "upper", o.upper), true);
+    t->noUnknownKeys();
   }
-  const bool has_sea = top.table("sea").has_value();
-  if (auto t = top.table("sea")) {
-    std::int64_t sea_state = o.sea_state, components = o.components;
-    std::int64_t seed = static_cast<std::int64_t>(std::min<std::uint64_t>(o.seed, std::numeric_limits<std::int64_t>::max()));
-    t->integer("sea_state", 0, 8, sea_state);
-    t->number("significant_height", o.hs);
-    t->number("peak_period", o.tp);
-    t->number("heading", o.heading_deg);
-    std::string crests = o.short_crested ? "short" : "long";
-    t->string("crests", crests);
+  const bool has_sea = top.optionalTable("sea").has_value();
+  if (auto t = top.optionalTable("sea")) {
+    const std::int64_t max_seed = std::numeric_limits<std::int64_t>::max();
+    o.sea_state = static_cast<int>(t->integerOr("sea_state", 0, 8, o.sea_state));
+    o.hs = t->numberOr("significant_height", o.hs);
+    o.tp = t->numberOr("peak_period", o.tp);
+    o.heading_deg = t->numberOr("heading", o.heading_deg);
+    const std::string crests = non_empty(*t, "crests", o.short_crested ? "short" : "long");
     if (crests != "long" && crests != "short")
       t->fail(t->find("crests"), "crests", "expected \"long\" or \"short\", got \"" + crests + "\"");
     o.short_crested = crests == "short";
-    t->number("spreading", o.spreading);
-    t->integer("components", 1, 100000, components);
-    t->integer("seed", 0, std::numeric_limits<std::int64_t>::max(), seed);
-    t->no_unknown_keys();
-    o.sea_state = static_cast<int>(sea_state);
-    o.components = static_cast<int>(components);
-    o.seed = static_cast<std::uint64_t>(seed);
+    o.spreading = t->numberOr("spreading", o.spreading);
+    o.components = static_cast<int>(t->integerOr("components", 1, 100000, o.components));
+    o.seed = static_cast<std::uint64_t>(
+        t->integerOr("seed", 0, max_seed, static_cast<std::int64_t>(std::min<std::uint64_t>(o.seed, max_seed))));
+    t->noUnknownKeys();
   }
-  if (auto t = top.table("motion")) {
+  if (auto t = top.optionalTable("motion")) {
     if (const toml::node* n = t->find("file")) {
       if (has_sea) t->fail(n, "file", "a recorded motion replaces the generated sea: give [sea] or motion.file, not both");
-      t->string("file", o.motion_file);
-      o.motion_file = relative_to(directory, o.motion_file, false);
-      if (!std::filesystem::is_regular_file(o.motion_file))
-        t->fail(n, "file", "no such file: " + o.motion_file);
+      o.motion_file = relative_to(directory, non_empty(*t, "file", o.motion_file), false);
+      if (!std::filesystem::is_regular_file(o.motion_file)) t->fail(n, "file", "no such file: " + o.motion_file);
     }
-    bool scale = !o.no_scale;
-    t->boolean("scale_translations", scale);
-    o.no_scale = !scale;
-    t->number("margin", o.margin);
-    t->no_unknown_keys();
+    o.no_scale = !t->booleanOr("scale_translations", !o.no_scale);
+    o.margin = t->numberOr("margin", o.margin);
+    t->noUnknownKeys();
   }
-  if (auto t = top.table("goal")) {
-    t->numbers("plate2", 6, o.goal);
-    t->no_unknown_keys();
+  if (auto t = top.optionalTable("goal")) {
+    if (const toml::node* n = t->find("plate2")) o.goal = t->numbers(*n, "plate2", {6});
+    t->noUnknownKeys();
   }
-  if (auto t = top.table("control")) {
-    t->strings("runs", o.runs);
-    t->number("rate", o.control_rate);
-    if (auto paper = t->table("paper")) {
-      paper->number("kp1", o.kp1);
-      paper->number("kd1", o.kd1);
-      paper->number("kp2", o.kp2);
-      paper->number("kd2", o.kd2);
-      paper->no_unknown_keys();
+  if (auto t = top.optionalTable("control")) {
+    o.runs = t->stringsOr("runs", o.runs);
+    o.control_rate = t->numberOr("rate", o.control_rate);
+    if (auto paper = t->optionalTable("paper")) {
+      o.kp1 = paper->numberOr("kp1", o.kp1);
+      o.kd1 = paper->numberOr("kd1", o.kd1);
+      o.kp2 = paper->numberOr("kp2", o.kp2);
+      o.kd2 = paper->numberOr("kd2", o.kd2);
+      paper->noUnknownKeys();
     }
-    if (auto ct = t->table("computed_torque")) {
-      ct->number("kp", o.ct_kp);
-      ct->number("kd", o.ct_kd);
-      ct->no_unknown_keys();
+    if (auto ct = t->optionalTable("computed_torque")) {
+      o.ct_kp = ct->numberOr("kp", o.ct_kp);
+      o.ct_kd = ct->numberOr("kd", o.ct_kd);
+      ct->noUnknownKeys();
     }
-    t->no_unknown_keys();
+    t->noUnknownKeys();
   }
-  if (auto t = top.table("measurement")) {
-    t->number("noise_position", o.noise_position);
-    t->number("noise_angle", o.noise_angle_deg);
-    t->number("noise_velocity", o.noise_velocity);
-    t->number("noise_rate", o.noise_rate_deg);
-    t->number("delay", o.delay);
-    t->no_unknown_keys();
+  if (auto t = top.optionalTable("measurement")) {
+    o.noise_position = t->numberOr("noise_position", o.noise_position);
+    o.noise_angle_deg = t->numberOr("noise_angle", o.noise_angle_deg);
+    o.noise_velocity = t->numberOr("noise_velocity", o.noise_velocity);
+    o.noise_rate_deg = t->numberOr("noise_rate", o.noise_rate_deg);
+    o.delay = t->numberOr("delay", o.delay);
+    t->noUnknownKeys();
   }
-  if (auto t = top.table("limits")) {
-    t->boolean("force_limits", o.force_limits);
-    t->number("max_condition", o.max_condition);
-    t->no_unknown_keys();
+  if (auto t = top.optionalTable("limits")) {
+    o.force_limits = t->booleanOr("force_limits", o.force_limits);
+    o.max_condition = t->numberOr("max_condition", o.max_condition);
+    t->noUnknownKeys();
   }
-  if (auto t = top.table("time")) {
-    t->number("duration", o.duration);
-    t->number("dt", o.dt);
-    t->number("output_period", o.output_period);
-    t->no_unknown_keys();
+  if (auto t = top.optionalTable("time")) {
+    o.duration = t->numberOr("duration", o.duration);
+    o.dt = t->numberOr("dt", o.dt);
+    o.output_period = t->numberOr("output_period", o.output_period);
+    t->noUnknownKeys();
   }
-  top.no_unknown_keys();
+  top.noUnknownKeys();
 }
 
 // n when a / b is within 1e-9 of a whole number n >= 1 (as the simulation requires), else 0.
@@ -337,16 +205,15 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
 
 Scenario parseScenarioText(std::string_view text, const std::string& source_name, const SimulateOptions& base,
                            const std::string& base_directory) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioFileError(location(source_name, e.source()) + ": " + std::string(e.description()));
-  }
   Scenario s;
   s.options = base;
-  TableReader top(root, source_name, "", s);
-  read_tables(top, base_directory, s);
+  try {
+    const toml::table root = parseToml(text, source_name);
+    TomlTableReader top(root, source_name, "", &s.where);
+    read_tables(top, base_directory, s.options);
+  } catch (const TomlInputError& e) {
+    throw ScenarioFileError(e.what());
+  }
   if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) {
     // Blame the first key involved that the file sets; the defaults are valid.
     for (const std::string& key : p->keys)
@@ -357,11 +224,9 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
 }
 
 Scenario readScenarioFile(const std::string& path, const SimulateOptions& base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) throw ScenarioFileError(path + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenarioText(text.str(), path, base, std::filesystem::path(path).parent_path().string());
+  const std::optional<std::string> text = readTextFile(path);
+  if (!text) throw ScenarioFileError(path + ": cannot open the scenario file");
+  return parseScenarioText(*text, path, base, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace gsp::app

@@ -26,6 +26,7 @@ add_library(gsp_runtime STATIC
   src/motion_csv.cpp
   src/scenario.cpp
   src/ship_motion.cpp
+  src/toml_table_reader.cpp
   ${embedded})
 add_library(gsp::runtime ALIAS gsp_runtime)
 set_target_properties(gsp_runtime PROPERTIES EXPORT_NAME runtime POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,89 @@
+// The one reader of TOML tables behind robot files (robot_file.cpp) and
+// scenario files (app/scenario_file.cpp): type, size and finiteness checks,
+// and every problem reported as "file:line:column: dotted.key: problem".
+// Every key read is marked, so that the keys left over are reported as
+// unknown. Not installed: the app reaches it through its build's include
+// path.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gsp {
+
+// A problem with a TOML file; each kind of file rethrows it as its own
+// error (RobotFileError, ScenarioFileError).
+class TomlInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "file:line:column", or "file" for a region without a line.
+std::string tomlLocation(const std::string& file, const toml::source_region& region);
+
+// The text of `path`; nullopt when it cannot be opened or is a directory.
+std::optional<std::string> readTextFile(const std::string& path);
+
+// Parses `text`; a syntax error is a TomlInputError at its place.
+toml::table parseToml(std::string_view text, const std::string& source_name);
+
+class TomlTableReader {
+ public:
+  // `path` is the table's dotted key ("" at the top). With `locations`, the
+  // place of every value found ("file:line:column" of its key) is recorded
+  // by dotted key, so later checks can point at the line that set it.
+  TomlTableReader(const toml::table& table, std::string file, std::string path = "",
+                  std::map<std::string, std::string>* locations = nullptr);
+
+  // At the node (the table when null), or at a region.
+  [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& problem) const;
+  [[noreturn]] void failAt(const toml::source_region& region, const std::string& key,
+                           const std::string& problem) const;
+
+  const toml::node* find(const std::string& key);     // null when absent
+  const toml::node& require(const std::string& key);  // "missing" when absent
+
+  // A finite number; an integer is taken as one.
+  double number(const toml::node& node, const std::string& key) const;
+  double number(const std::string& key);
+  double numberOr(const std::string& key, double fallback);
+  // An array of numbers of one of the allowed sizes.
+  std::vector<double> numbers(const toml::node& node, const std::string& key,
+                              std::initializer_list<size_t> sizes) const;
+  Eigen::Vector3d vector3(const toml::node& node, const std::string& key) const;
+  // An integer in lo..hi.
+  std::int64_t integerOr(const std::string& key, std::int64_t lo, std::int64_t hi, std::int64_t fallback);
+  bool booleanOr(const std::string& key, bool fallback);
+  std::string string(const std::string& key);
+  std::vector<std::string> stringsOr(const std::string& key, const std::vector<std::string>& fallback);
+
+  TomlTableReader table(const std::string& key);
+  std::optional<TomlTableReader> optionalTable(const std::string& key);
+
+  // Every key of the table must have been read; the first other is reported at its key.
+  void noUnknownKeys() const;
+
+  std::string dotted(const std::string& key) const;
+
+ private:
+  std::string string(const toml::node& node, const std::string& key) const;
+  TomlTableReader table(const toml::node& node, const std::string& key);
+
+  const toml::table& table_;
+  std::string file_, path_;
+  std::map<std::string, std::string>* locations_;
+  std::set<std::string> used_;
+};
+
+}  // namespace gsp
