@@ -44,4 +44,45 @@ ex time_derivative(const ex& e, const std::vector<const Coordinate*>& coords) {
   return d;
 }
 
+namespace {
+
+// Arithmetic operations of an expression tree, shared subtrees counted each time.
+long tree_operations(const ex& e) {
+  long n = 0;
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) n += static_cast<long>(e.nops()) - 1;
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
+    const GiNaC::numeric k = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
+    n += k.is_integer() ? k.to_long() - 1 : 1;
+    return n + tree_operations(e.op(0));
+  }
+  for (size_t i = 0; i < e.nops(); ++i) n += tree_operations(e.op(i));
+  return n;
+}
+
+}  // namespace
+
+ex reduce_trig(const ex& e, const std::vector<const Coordinate*>& coords, bool rates_first) {
+  GiNaC::exmap rules;
+  GiNaC::lst trig;
+  for (const Coordinate* q : coords)
+    if (q->is_angle) {
+      rules[pow(q->sin_value, 2)] = 1 - pow(q->cos_value, 2);
+      trig.append(q->sin_value);
+      trig.append(q->cos_value);
+    }
+  if (rules.empty()) return e;
+  ex x = e.expand();
+  for (;;) {
+    const ex y = x.subs(rules, GiNaC::subs_options::algebraic).expand();
+    if (y.is_equal(x)) break;
+    x = y;
+  }
+  GiNaC::lst order;
+  if (rates_first)
+    for (const Coordinate* q : coords) order.append(q->rate);
+  for (const ex& t : trig) order.append(t);
+  x = GiNaC::collect(x, order);
+  return tree_operations(x) < tree_operations(e) ? x : e;
+}
+
 }  // namespace gsp::derive

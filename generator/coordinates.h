@@ -40,6 +40,14 @@ ex partial(const ex& e, const Coordinate& q);
 // (the "bias" part of a time derivative).
 ex time_derivative(const ex& e, const std::vector<const Coordinate*>& coords);
 
+// e with sin^2 + cos^2 = 1 applied for the angles among `coords`: expanded,
+// every power of a sine above the first replaced by one of 1 - cos^2, then
+// collected recursively in the rates (when `rates_first`) and the sines and
+// cosines, in the order of `coords`. The products of rotation matrices in a
+// body's terms (R^T R = E hidden in |R^T v|^2) then cancel. Returns e itself
+// when the reduced form is not smaller as a tree.
+ex reduce_trig(const ex& e, const std::vector<const Coordinate*>& coords, bool rates_first = false);
+
 // d e / d q' (the rate symbol).
 inline ex partial_rate(const ex& e, const Coordinate& q) { return e.diff(q.rate); }
 

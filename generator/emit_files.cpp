@@ -249,6 +249,46 @@ std::string leg_call(const Kernel& k) {
   return "  for (int i = 0; i < layout::kLegs; ++i) " + leg.name + "<real>(" + args + ");\n";
 }
 
+// The outputs the plate-level part writes: the kernel's locals (sines and
+// cosines for the leg helper) and the outputs the helper does not fill alone.
+std::vector<const KernelOutput*> plate_outputs(const Kernel& k) {
+  std::vector<const KernelOutput*> v;
+  for (const KernelOutput& o : k.outputs)
+    if (!o.filled_by_helper) v.push_back(&o);
+  return v;
+}
+
+std::string plate_parameter_list(const Kernel& k) {
+  std::string s;
+  for (const KernelInput& in : k.inputs) s += (s.empty() ? "" : ", ") + ("const real* " + in.name);
+  for (const KernelOutput* o : plate_outputs(k)) s += ", real* " + o->name;
+  return s;
+}
+
+// The plate-level part of a kernel with a leg helper, emitted once in the
+// leg header: the kernel and its packed driver both start with its call.
+std::string plate_function(const EmittedKernel& e) {
+  const Kernel& k = e.kernel;
+  std::ostringstream os;
+  os << "// The plate-level part of " << k.name << ": all that does not depend on a leg, and the\n"
+     << "// plate's sines and cosines for " << k.leg_helper->name << ". " << k.name << "<real> (one leg at\n"
+     << "// a time) and " << k.name << "_packed<real, Pack> call it, then add the legs.\n"
+     << "template <typename real>\ninline void " << k.name << "_plate(" << plate_parameter_list(k)
+     << ") noexcept {\n" << kUsingSqrt << unused_inputs(k, e.main.input_used) << e.main.text << "}\n\n";
+  return os.str();
+}
+
+// The start of a kernel with a leg helper: its locals and the plate-level call.
+std::string plate_call(const Kernel& k) {
+  std::string s;
+  for (const KernelOutput& o : k.outputs)
+    if (o.local) s += "  real " + o.name + "[" + std::to_string(o.values.size()) + "];\n";
+  std::string args;
+  for (const KernelInput& in : k.inputs) args += (args.empty() ? "" : ", ") + in.name;
+  for (const KernelOutput* o : plate_outputs(k)) args += ", " + o->name;
+  return s + "  " + k.name + "_plate<real>(" + args + ");\n";
+}
+
 int packed_size(const KernelOutput& o) {
   int n = static_cast<int>(o.values.size());
   for (int i : o.index) n = std::max(n, i + 1);
@@ -265,10 +305,7 @@ std::string packed_driver(const EmittedKernel& e) {
      << "// sqrt (found by argument-dependent lookup) act lane by lane, static constexpr int lanes,\n"
      << "// real lane(int) const and void set_lane(int, real).\n"
      << "template <typename real, typename Pack>\nvoid " << k.name << "_packed(" << parameter_list(k, "real")
-     << ") noexcept {\n" << kUsingSqrt;
-  for (const KernelOutput& o : k.outputs)
-    if (o.local) os << "  real " << o.name << "[" << o.values.size() << "];\n";
-  os << e.main.text << "  constexpr int L = Pack::lanes;\n";
+     << ") noexcept {\n" << plate_call(k) << "  constexpr int L = Pack::lanes;\n";
   for (const KernelInput& in : leg.inputs) {
     if (in.per_leg) continue;
     os << "  Pack " << in.name << "_[" << in.symbols.size() << "];\n  for (int k = 0; k < " << in.symbols.size()
@@ -315,7 +352,7 @@ std::string leg_header(const EmittedKernel& e, const std::string& input_hash) {
      << "// " << leg.doc << ", for the leg whose parameters are `leg`.\n"
      << "template <typename real>\ninline void " << leg.name << "(" << parameter_list(leg, "real") << ") noexcept {\n"
      << kUsingSqrt << unused_inputs(leg, e.leg.input_used) << e.leg.text << "}\n\n"
-     << packed_driver(e) << "\n}  // namespace gsp::gen\n";
+     << plate_function(e) << packed_driver(e) << "\n}  // namespace gsp::gen\n";
   return os.str();
 }
 
@@ -325,19 +362,17 @@ std::string source(const EmittedKernel& e, const std::string& input_hash) {
   os << banner(input_hash) << "#include \"gsp_kernels.h\"\n";
   if (k.leg_helper) os << "#include \"" << k.name << "_leg.h\"\n";
   os << "\n#include <cmath>\n\nnamespace gsp::gen {\n\n";
-  std::vector<bool> used = e.main.input_used;
-  if (k.leg_helper) {
-    for (size_t i = 0; i < k.inputs.size(); ++i)
-      for (const KernelInput& in : k.leg_helper->inputs)
-        used[i] = used[i] || in.name == k.inputs[i].name || (!in.call_argument.empty() && k.inputs[i].name == "param");
-  }
   os << "/* " << signature(k) << " */\ntemplate <typename real>\nvoid " << k.name << "("
-     << parameter_list(k, "real") << ") noexcept {\n"
-     << kUsingSqrt << unused_inputs(k, used);
-  for (const KernelOutput& o : k.outputs)
-    if (o.local) os << "  real " << o.name << "[" << o.values.size() << "];\n";
-  os << e.main.text;
-  if (k.leg_helper) os << leg_call(k);
+     << parameter_list(k, "real") << ") noexcept {\n";
+  if (k.leg_helper) {
+    // The one-lane case of the packed driver: the plate-level part, then each leg.
+    os << plate_call(k) << leg_call(k);
+  } else {
+    os << kUsingSqrt << unused_inputs(k, e.main.input_used);
+    for (const KernelOutput& o : k.outputs)
+      if (o.local) os << "  real " << o.name << "[" << o.values.size() << "];\n";
+    os << e.main.text;
+  }
   os << "}\n\n";
   for (const char* real : {"double", "float"})
     os << "template void " << k.name << "<" << real << ">(" << parameter_list(k, real) << ") noexcept;\n";

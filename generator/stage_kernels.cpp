@@ -1,5 +1,7 @@
 #include "stage_kernels.h"
 
+#include "cpp_printer.h"
+#include "program.h"
 #include "task_space.h"
 
 namespace gsp::derive {
@@ -214,6 +216,55 @@ Kernel energy(const StageDerivation& d, bool moving) {
   return k;
 }
 
+// Operations of `values` after the lowering's CSE, every symbol an input.
+long cse_operations(const StageSymbols& s, const std::vector<ex>& values) {
+  Kernel k;
+  k.name = "cost";
+  KernelInput all{"all", ""};
+  for (const symbol& p : s.param) all.symbols.push_back(p);
+  for (const std::vector<Coordinate>* group : {&s.base, &s.twist, &s.X})
+    for (const Coordinate& q : *group) {
+      all.symbols.insert(all.symbols.end(), {q.value, q.rate});
+      if (q.is_angle) all.symbols.insert(all.symbols.end(), {q.sin_value, q.cos_value});
+    }
+  k.inputs.push_back(all);
+  k.outputs.push_back(dense_vector("v", "", values));
+  OpCounts c;
+  print_body(lower(k), c);
+  return c.total();
+}
+
+// Replaces `values` by their reduce_trig forms when those cost less after CSE.
+void reduce_if_cheaper(const StageSymbols& s, const Coords& coords, bool rates_first,
+                       const std::vector<ex*>& values) {
+  std::vector<ex> before, after;
+  for (const ex* v : values) {
+    before.push_back(*v);
+    after.push_back(reduce_trig(*v, coords, rates_first));
+  }
+  if (cse_operations(s, after) >= cse_operations(s, before)) return;
+  for (size_t k = 0; k < values.size(); ++k) *values[k] = after[k];
+}
+
+// A single body's terms carry R^T R = E unexpanded (m |R^T v|^2 and the like):
+// applies sin^2 + cos^2 = 1 to M, h, P and the energies of a group, each where
+// that makes it cheaper.
+void reduce_trig(const StageSymbols& s, GroupDynamics& g) {
+  const size_t n = g.coords.size();
+  std::vector<ex*> M, h, P;
+  for (size_t j = 0; j < n; ++j) {
+    for (size_t k = 0; k <= j; ++k) M.push_back(&g.M[j][k]);
+    h.push_back(&g.h[j]);
+    P.push_back(&g.P[j]);
+  }
+  reduce_if_cheaper(s, g.coords, false, M);
+  reduce_if_cheaper(s, g.coords, true, h);
+  reduce_if_cheaper(s, g.coords, false, P);
+  reduce_if_cheaper(s, g.coords, true, {&g.T, &g.V});
+  for (size_t j = 0; j < n; ++j)
+    for (size_t k = j + 1; k < n; ++k) g.M[j][k] = g.M[k][j];
+}
+
 }  // namespace
 
 std::unique_ptr<StageDerivation> derive_stage() {
@@ -230,6 +281,10 @@ std::unique_ptr<StageDerivation> derive_stage() {
   d->moving_plate = group_dynamics(d->moving.plate);
   d->twist_leg = group_dynamics(d->twist.legs[0]);
   d->twist_plate = group_dynamics(d->twist.plate);
+  // The pose-based moving groups stay as derived: their expansion through the
+  // base angles and the mount matrix is too large.
+  for (GroupDynamics& g : d->leg) reduce_trig(d->s, g);
+  for (GroupDynamics* g : {&d->plate, &d->twist_leg, &d->twist_plate}) reduce_trig(d->s, *g);
   return d;
 }
 
