@@ -1,6 +1,7 @@
 #include "run_files.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,7 +16,7 @@ namespace {
 
 constexpr const char* kPose[6] = {"x_m", "y_m", "z_m", "alpha_rad", "beta_rad", "gamma_rad"};
 
-// 1-based CSV columns, matching timeSeriesHeader().
+// 1-based CSV columns, matching time_series_header().
 constexpr int kColP1 = 2, kColRef = 8, kColP2 = 14, kColErr = 20, kColLegs = 24, kColRates = 36, kColAcc = 48,
               kColU = 60;
 
@@ -56,9 +57,8 @@ std::string pose_curves(const std::string& csv, int first, bool angles, int refe
   return s;
 }
 
-}  // namespace
-
-std::string timeSeriesHeader() {
+// Column names of the time series, in order (units in the names).
+std::string time_series_header() {
   std::string h = "t_s";
   add_block(h, "p1_", 6, kPose);
   add_block(h, "p1_ref_", 6, kPose);
@@ -72,10 +72,10 @@ std::string timeSeriesHeader() {
   return h;
 }
 
-void writeTimeSeries(const std::string& path, const SimulationResult& r) {
+void write_time_series(const std::string& path, const SimulationResult& r) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << timeSeriesHeader() << "\n";
+  out << time_series_header() << "\n";
   for (const SimulationSample& s : r.samples) {
     std::string row = fmt::format("{:.6f}", s.t);
     for (const Vector6d* v : {&s.p1, &s.p1_ref, &s.p2_world})
@@ -89,7 +89,7 @@ void writeTimeSeries(const std::string& path, const SimulationResult& r) {
   if (!out) throw std::runtime_error("failed writing " + path);
 }
 
-nlohmann::ordered_json metricsJson(const SimulationResult& r) {
+nlohmann::ordered_json metrics_json(const SimulationResult& r) {
   nlohmann::ordered_json j;
   const char* const names[2] = {"stage1", "stage2"};
   for (int s = 0; s < 2; ++s) {
@@ -107,7 +107,11 @@ nlohmann::ordered_json metricsJson(const SimulationResult& r) {
   return j;
 }
 
-std::vector<std::string> plotRun(const std::string& csv, const std::string& directory, const std::string& title,
+// Draws the paper's figures for one run from its CSV: plate motion, errors,
+// and leg lengths, velocities, accelerations and forces, for each stage.
+// Returns the PNG files written, empty (with a message in `problem`) when
+// gnuplot is missing or fails.
+std::vector<std::string> plot_run(const std::string& csv, const std::string& directory, const std::string& title,
                                  const std::string& lower_name, const std::string& upper_name,
                                  std::string& problem) {
   namespace fs = std::filesystem;
@@ -161,6 +165,8 @@ std::vector<std::string> plotRun(const std::string& csv, const std::string& dire
   return pngs;
 }
 
+}  // namespace
+
 std::vector<std::string> writeRunFiles(const std::string& directory, const SimulationResult& r,
                                        const std::string& title, const std::string& lower_name,
                                        const std::string& upper_name, bool plots) {
@@ -168,12 +174,12 @@ std::vector<std::string> writeRunFiles(const std::string& directory, const Simul
   const fs::path dir(directory);
   fs::create_directories(dir);
   const std::string csv = (dir / "time_series.csv").string(), metrics = (dir / "metrics.json").string();
-  writeTimeSeries(csv, r);
-  std::ofstream(metrics) << metricsJson(r).dump(2) << "\n";
+  write_time_series(csv, r);
+  std::ofstream(metrics) << metrics_json(r).dump(2) << "\n";
   std::vector<std::string> files{csv, metrics};
   if (plots && !r.samples.empty()) {
     std::string problem;
-    const auto pngs = plotRun(csv, directory, title, lower_name, upper_name, problem);
+    const auto pngs = plot_run(csv, directory, title, lower_name, upper_name, problem);
     if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
     files.insert(files.end(), pngs.begin(), pngs.end());
   }

@@ -223,10 +223,10 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
   return s;
 }
 
-Scenario readScenarioFile(const std::string& path, const SimulateOptions& base) {
+Scenario readScenarioFile(const std::string& path) {
   const std::optional<std::string> text = readTextFile(path);
   if (!text) throw ScenarioFileError(path + ": cannot open the scenario file");
-  return parseScenarioText(*text, path, base, std::filesystem::path(path).parent_path().string());
+  return parseScenarioText(*text, path, {}, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace gsp::app

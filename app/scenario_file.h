@@ -67,7 +67,7 @@ struct Scenario {
 // `base_directory`.
 Scenario parseScenarioText(std::string_view text, const std::string& source_name, const SimulateOptions& base = {},
                            const std::string& base_directory = "");
-Scenario readScenarioFile(const std::string& path, const SimulateOptions& base = {});
+Scenario readScenarioFile(const std::string& path);
 
 // A problem with a set of options: the scenario keys involved (the first
 // one is the key to blame when several could be) and what is wrong.

@@ -30,14 +30,15 @@ std::string sizes_text(std::initializer_list<size_t> sizes) {
 
 std::string indexed(const std::string& key, size_t i) { return key + "[" + std::to_string(i) + "]"; }
 
-}  // namespace
-
-std::string tomlLocation(const std::string& file, const toml::source_region& region) {
+// "file:line:column", or "file" for a region without a line.
+std::string location(const std::string& file, const toml::source_region& region) {
   std::ostringstream os;
   os << file;
   if (region.begin.line) os << ":" << region.begin.line << ":" << region.begin.column;
   return os.str();
 }
+
+}  // namespace
 
 std::optional<std::string> readTextFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -51,7 +52,7 @@ toml::table parseToml(std::string_view text, const std::string& source_name) {
   try {
     return toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
-    throw TomlInputError(tomlLocation(source_name, e.source()) + ": " + std::string(e.description()));
+    throw TomlInputError(location(source_name, e.source()) + ": " + std::string(e.description()));
   }
 }
 
@@ -65,7 +66,7 @@ void TomlTableReader::fail(const toml::node* node, const std::string& key, const
 
 void TomlTableReader::failAt(const toml::source_region& region, const std::string& key,
                              const std::string& problem) const {
-  throw TomlInputError(tomlLocation(file_, region) + ": " + dotted(key) + ": " + problem);
+  throw TomlInputError(location(file_, region) + ": " + dotted(key) + ": " + problem);
 }
 
 const toml::node* TomlTableReader::find(const std::string& key) {
@@ -73,7 +74,7 @@ const toml::node* TomlTableReader::find(const std::string& key) {
   const auto it = table_.find(key);
   if (it == table_.end()) return nullptr;
   // A table is not a value to blame.
-  if (locations_ && !it->second.is_table()) (*locations_)[dotted(key)] = tomlLocation(file_, it->first.source());
+  if (locations_ && !it->second.is_table()) (*locations_)[dotted(key)] = location(file_, it->first.source());
   return &it->second;
 }
 

@@ -29,9 +29,6 @@ class TomlInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "file:line:column", or "file" for a region without a line.
-std::string tomlLocation(const std::string& file, const toml::source_region& region);
-
 // The text of `path`; nullopt when it cannot be opened or is a directory.
 std::optional<std::string> readTextFile(const std::string& path);
 
@@ -46,10 +43,8 @@ class TomlTableReader {
   TomlTableReader(const toml::table& table, std::string file, std::string path = "",
                   std::map<std::string, std::string>* locations = nullptr);
 
-  // At the node (the table when null), or at a region.
+  // At the node, or at the table when null.
   [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& problem) const;
-  [[noreturn]] void failAt(const toml::source_region& region, const std::string& key,
-                           const std::string& problem) const;
 
   const toml::node* find(const std::string& key);     // null when absent
   const toml::node& require(const std::string& key);  // "missing" when absent
@@ -74,9 +69,10 @@ class TomlTableReader {
   // Every key of the table must have been read; the first other is reported at its key.
   void noUnknownKeys() const;
 
-  std::string dotted(const std::string& key) const;
-
  private:
+  [[noreturn]] void failAt(const toml::source_region& region, const std::string& key,
+                           const std::string& problem) const;
+  std::string dotted(const std::string& key) const;
   std::string string(const toml::node& node, const std::string& key) const;
   TomlTableReader table(const toml::node& node, const std::string& key);
 

@@ -28,7 +28,4 @@ RobotDescription parseRobotText(std::string_view text, const std::string& source
 // The robots shipped with gsp ("E1500", "M600"), or a path to a robot file.
 RobotDescription loadRobot(const std::string& name_or_path, const RobotFileOptions& options = {});
 
-// Directory of the shipped robot files (set at build time, overridable with GSP_ROBOT_DIR).
-std::string robotDirectory();
-
 }  // namespace gsp
