@@ -207,13 +207,8 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
                            const std::string& base_directory) {
   Scenario s;
   s.options = base;
-  try {
-    const toml::table root = parseToml(text, source_name);
-    TomlTableReader top(root, source_name, "", &s.where);
-    read_tables(top, base_directory, s.options);
-  } catch (const TomlInputError& e) {
-    throw ScenarioFileError(e.what());
-  }
+  readTomlText<ScenarioFileError>(
+      text, source_name, [&](TomlTableReader& top) { read_tables(top, base_directory, s.options); }, &s.where);
   if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) {
     // Blame the first key involved that the file sets; the defaults are valid.
     for (const std::string& key : p->keys)

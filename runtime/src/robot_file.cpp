@@ -81,7 +81,7 @@ void read_geometry(TomlTableReader g, RobotDescription& r) {
   g.noUnknownKeys();
 }
 
-void read_robot(TomlTableReader top, RobotDescription& r) {
+void read_robot(TomlTableReader& top, RobotDescription& r) {
   r.name = top.string("name");
   if (const toml::node* g = top.find("gravity")) r.gravity = top.vector3(*g, "gravity");
   read_geometry(top.table("geometry"), r);
@@ -112,12 +112,7 @@ RobotDescription parseRobotText(std::string_view text, const std::string& source
                                 const RobotFileOptions& options) {
   RobotDescription r;
   r.source = source_name;
-  try {
-    const toml::table root = parseToml(text, source_name);
-    read_robot(TomlTableReader(root, source_name), r);
-  } catch (const TomlInputError& e) {
-    throw RobotFileError(e.what());
-  }
+  readTomlText<RobotFileError>(text, source_name, [&](TomlTableReader& top) { read_robot(top, r); });
   validateRobot(r, options.strict_inertia);
   return r;
 }

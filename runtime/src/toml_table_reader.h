@@ -82,4 +82,18 @@ class TomlTableReader {
   std::set<std::string> used_;
 };
 
+// Parses `text` and reads its top table with `read(TomlTableReader&)`; a
+// problem in either is thrown as Error, the kind of file's own error type.
+template <class Error, class Read>
+void readTomlText(std::string_view text, const std::string& source_name, Read&& read,
+                  std::map<std::string, std::string>* locations = nullptr) {
+  try {
+    const toml::table root = parseToml(text, source_name);
+    TomlTableReader top(root, source_name, "", locations);
+    read(top);
+  } catch (const TomlInputError& e) {
+    throw Error(e.what());
+  }
+}
+
 }  // namespace gsp
