@@ -44,23 +44,6 @@ ex time_derivative(const ex& e, const std::vector<const Coordinate*>& coords) {
   return d;
 }
 
-namespace {
-
-// Arithmetic operations of an expression tree, shared subtrees counted each time.
-long tree_operations(const ex& e) {
-  long n = 0;
-  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) n += static_cast<long>(e.nops()) - 1;
-  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
-    const GiNaC::numeric k = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
-    n += k.is_integer() ? k.to_long() - 1 : 1;
-    return n + tree_operations(e.op(0));
-  }
-  for (size_t i = 0; i < e.nops(); ++i) n += tree_operations(e.op(i));
-  return n;
-}
-
-}  // namespace
-
 ex reduce_trig(const ex& e, const std::vector<const Coordinate*>& coords, bool rates_first) {
   GiNaC::exmap rules;
   GiNaC::lst trig;
@@ -81,8 +64,10 @@ ex reduce_trig(const ex& e, const std::vector<const Coordinate*>& coords, bool r
   if (rates_first)
     for (const Coordinate* q : coords) order.append(q->rate);
   for (const ex& t : trig) order.append(t);
-  x = GiNaC::collect(x, order);
-  return tree_operations(x) < tree_operations(e) ? x : e;
+  // No comparison with e here: e's tree depends on GiNaC's address-dependent
+  // term order (the emitter's canonical DAG hides that from the output, a
+  // count of e's tree would not), so the caller decides on the emitted cost.
+  return GiNaC::collect(x, order);
 }
 
 }  // namespace gsp::derive

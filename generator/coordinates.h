@@ -44,8 +44,8 @@ ex time_derivative(const ex& e, const std::vector<const Coordinate*>& coords);
 // every power of a sine above the first replaced by one of 1 - cos^2, then
 // collected recursively in the rates (when `rates_first`) and the sines and
 // cosines, in the order of `coords`. The products of rotation matrices in a
-// body's terms (R^T R = E hidden in |R^T v|^2) then cancel. Returns e itself
-// when the reduced form is not smaller as a tree.
+// body's terms (R^T R = E hidden in |R^T v|^2) then cancel. The caller
+// compares the emitted costs (the reduced form is not always cheaper).
 ex reduce_trig(const ex& e, const std::vector<const Coordinate*>& coords, bool rates_first = false);
 
 // d e / d q' (the rate symbol).
