@@ -155,13 +155,16 @@ bool finite(const PlateMeasurement<real>& meas) {
   return meas.p1.allFinite() && meas.p1d.allFinite() && meas.p2_world.allFinite() && meas.p2d_world.allFinite();
 }
 
-// measuredPlateState with stage 2's base motion `base` already computed.
+// measuredPlateState with stage 2's base motion `base` already computed;
+// plate 2's motion relative to it is returned.
 template <typename real>
-void plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas, Vec12<real>& p, Vec12<real>& pd) {
-  const PoseMotion<real> rel =
-      poseMotion(relativeMotion(base, frameMotion(poseWithRate(meas.p2_world, meas.p2d_world))));
-  p << meas.p1, rel.p;
-  pd << meas.p1d, rel.pd;
+FrameMotion<real> plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas, Vec12<real>& p,
+                             Vec12<real>& pd) {
+  const FrameMotion<real> rel = relativeMotion(base, frameMotion(poseWithRate(meas.p2_world, meas.p2d_world)));
+  const PoseMotion<real> rel_pose = poseMotion(rel);
+  p << meas.p1, rel_pose.p;
+  pd << meas.p1d, rel_pose.pd;
+  return rel;
 }
 
 }  // namespace detail
@@ -196,11 +199,13 @@ Status<real> controllerStep(const DualStageParameters<real>& m, const Controller
   if (detail::finite(meas)) {
     // Stage 2's base as measured: the relative state and the paper law's
     // gravity both need it.
-    const FrameMotion<real> base = detail::upperBaseMotion<real>(m, meas.p1, meas.p1d, Vec6<real>::Zero());
-    detail::plateState(base, meas, d.p, d.pd);
-    const Vec6<real> p1 = d.p.template head<6>(), p2 = d.p.template tail<6>();
-    s = checkStrokes(m.lower_param, lim.lower, 1, p1);
-    if (s.ok()) s = checkStrokes(m.upper_param, lim.upper, 2, p2);
+    // Each plate's transform serves its stroke check too: no angle's sine
+    // is computed twice.
+    const FrameMotion<real> plate1 = frameMotion(PoseMotion<real>{meas.p1, meas.p1d, Vec6<real>::Zero()});
+    const FrameMotion<real> base = mountedMotion(plate1, m.mount);
+    const FrameMotion<real> plate2 = detail::plateState(base, meas, d.p, d.pd);
+    s = checkStrokes(m.lower_param, lim.lower, 1, plate1.T);
+    if (s.ok()) s = checkStrokes(m.upper_param, lim.upper, 2, plate2.T);
     if (s.ok()) {
       Vec12<real> out;
       s = law == ControlLaw::paper_pd ? detail::paperPd(m, lim, g, d, base, ref1, goal2, out)

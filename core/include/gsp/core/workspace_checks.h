@@ -29,12 +29,11 @@ struct ControllerLimits {
   StageLimits<real> lower, upper;
 };
 
-// Leg lengths |t + R a_i - b_i| of a stage at plate pose p (its base frame):
-// 6 sin/cos and 6 norms, far cheaper than a kinematics kernel.
+// Leg lengths |t + R a_i - b_i| of a stage with its plate at T (in its base
+// frame): 6 norms, far cheaper than a kinematics kernel.
 template <typename real>
-void legLengths(const real* param, const Vec6<real>& p, Vec6<real>& d) {
+void legLengths(const real* param, const Transform<real>& T, Vec6<real>& d) {
   namespace L = gen::layout;
-  const Transform<real> T = poseTransform(p);
   for (int i = 0; i < L::kLegs; ++i) {
     const real* leg = param + L::param_leg + i * L::kLegStride;
     const Vec3<real> a(leg[L::leg_a], leg[L::leg_a + 1], leg[L::leg_a + 2]);
@@ -43,14 +42,21 @@ void legLengths(const real* param, const Vec6<real>& p, Vec6<real>& d) {
   }
 }
 
-// leg_too_short / leg_too_long of stage `stage`, naming the first leg
-// outside [leg_min, leg_max]; ok when every leg is within its stroke.
+// The same at plate pose p (6 sines and cosines more).
 template <typename real>
-Status<real> checkStrokes(const real* param, const StageLimits<real>& lim, int stage, const Vec6<real>& p) {
+void legLengths(const real* param, const Vec6<real>& p, Vec6<real>& d) {
+  legLengths(param, poseTransform(p), d);
+}
+
+// leg_too_short / leg_too_long of stage `stage` with its plate at T,
+// naming the first leg outside [leg_min, leg_max]; ok when every leg is
+// within its stroke.
+template <typename real>
+Status<real> checkStrokes(const real* param, const StageLimits<real>& lim, int stage, const Transform<real>& T) {
   if (lim.leg_min == -std::numeric_limits<real>::infinity() && lim.leg_max == std::numeric_limits<real>::infinity())
     return Status<real>::success();  // no strokes given: nothing to compute
   Vec6<real> d;
-  legLengths(param, p, d);
+  legLengths(param, T, d);
   for (int i = 0; i < 6; ++i) {
     if (!(d[i] >= lim.leg_min))  // NaN counts as too short
       return Status<real>::failure(StatusCode::leg_too_short, i, d[i], lim.leg_min).atStage(stage);
