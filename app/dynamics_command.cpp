@@ -75,8 +75,8 @@ std::string runStage(const nlohmann::json& j, const Request& q, const std::strin
   const Vector6d given = requireVector(j, q.given_key, 6);
   const DynamicsResult r = evaluateStage(m, q.mode, p, pd, given);
   if (json) return resultJson(m.robot.name, q, r).dump(2) + "\n";
-  return resultText(m.robot.name + (q.mode == DynamicsMode::kForward ? " forward" : " inverse") + " dynamics", q, p,
-                    r, legLengthText("legs", r.legs, m.leg_min, m.leg_max));
+  return resultText(m.robot.name + (q.mode == DynamicsMode::kForward ? " forward" : " inverse") + " dynamics", q, p, r,
+                    legLengthText("legs", r.legs, m.leg_min, m.leg_max));
 }
 
 // The dual stage: p = (p1 in the world, p2 on plate 1), 12 entries each.
@@ -127,8 +127,8 @@ CommandResult runDynamics(const std::string& request, bool json) {
   }
   // replace: a message may quote a robot file's bytes that are not UTF-8.
   if (result.exit_code && json)
-    result.out = nlohmann::json{{"error", result.err}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
-                 "\n";
+    result.out =
+        nlohmann::json{{"error", result.err}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   return result;
 }
 

@@ -51,7 +51,8 @@ std::string requireString(const nlohmann::json& j, const std::string& key) {
 }
 
 Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, int size) {
-  if (!j.contains(key)) throw InputError("missing key \"" + key + "\" (an array of " + std::to_string(size) + " numbers)");
+  if (!j.contains(key))
+    throw InputError("missing key \"" + key + "\" (an array of " + std::to_string(size) + " numbers)");
   const nlohmann::json& a = j[key];
   if (!a.is_array()) throw InputError("\"" + key + "\" must be an array of " + std::to_string(size) + " numbers");
   if (static_cast<int>(a.size()) != size)

@@ -25,7 +25,8 @@ struct Options {
 StageModel load(const std::string& robot) {
   try {
     const RobotDescription r = loadRobot(robot);
-    for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+    for (const std::string& w : r.warnings)
+      std::cerr << "warning: " << w << "\n";
     return makeStageModel(r);
   } catch (const RobotFileError& e) {
     throw CLI::ValidationError("--robot", e.what());
@@ -51,9 +52,11 @@ void run_ik(const Options& o) {
   std::cout << fmt::format("{} inverse kinematics at {}\n", m.robot.name, poseText(p));
   std::cout << legLengthText("leg lengths d", k.lengths, m.leg_min, m.leg_max);
   std::cout << "theta (deg):\n ";
-  for (int i = 0; i < kLegs; ++i) std::cout << fmt::format(" {:>11.4f}", k.q[6 + i] / kDegToRad);
+  for (int i = 0; i < kLegs; ++i)
+    std::cout << fmt::format(" {:>11.4f}", k.q[6 + i] / kDegToRad);
   std::cout << "\npsi (deg):\n ";
-  for (int i = 0; i < kLegs; ++i) std::cout << fmt::format(" {:>11.4f}", k.q[12 + i] / kDegToRad);
+  for (int i = 0; i < kLegs; ++i)
+    std::cout << fmt::format(" {:>11.4f}", k.q[12 + i] / kDegToRad);
   std::cout << fmt::format("\ncond(J_d) = {:.4f} (limit {:.4g})\n", conditionNumber(k.Jd), m.max_condition);
   if (Status s = checkWorkspace(m, p); !s.ok()) fail(s, "the pose is outside the workspace");
   std::cout << "inside the workspace\n";
@@ -75,8 +78,7 @@ void addKinematicsCommands(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* ik = app.add_subcommand("ik", "Inverse kinematics: leg lengths (m) and leg angles of a plate pose.");
   ik->add_option("--robot", o->robot, "E1500, M600 or a robot file")->capture_default_str();
-  ik->add_option("--pose", o->pose, "x y z (m) alpha beta gamma (rad, or deg with --deg); default: home")
-      ->expected(6);
+  ik->add_option("--pose", o->pose, "x y z (m) alpha beta gamma (rad, or deg with --deg); default: home")->expected(6);
   ik->add_flag("--deg", o->degrees, "angles in degrees");
   ik->callback([o] { run_ik(*o); });
 

@@ -43,7 +43,9 @@ std::string subcommandList(const CLI::App& app) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{
       "gsp: dynamics and control of a dual-stage Gough-Stewart platform (E1500 below, M600 above).\n"
       "Units are SI (m, kg, s, N, rad) unless a flag says deg. Frames: the world is inertial, z up,\n"
@@ -78,4 +80,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    // Only setting up the command line can get here (out of memory):
+    // run() answers everything else itself.
+    return 1;
+  }
 }

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -13,7 +14,7 @@ std::function<void(double)> progressBar(const std::string& label) {
   const bool tty = isatty(STDERR_FILENO);
   auto last = std::make_shared<int>(-1);
   return [=](double f) {
-    const int pct = static_cast<int>(f * 100 + 0.5);
+    const int pct = static_cast<int>(std::lround(f * 100));
     if (pct == *last || (!tty && pct % 25 != 0)) return;
     *last = pct;
     if (tty) {

@@ -29,7 +29,8 @@ void add_block(std::string& h, const std::string& prefix, int n, const char* con
 // A gnuplot double-quoted string.
 std::string quote(const std::string& s) {
   std::string q = "\"";
-  for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  for (char c : s)
+    q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
   return q + "\"";
 }
 
@@ -37,8 +38,8 @@ std::string quote(const std::string& s) {
 std::string leg_curves(const std::string& csv, int first, const char* scale = "") {
   std::string s;
   for (int i = 0; i < 6; ++i)
-    s += fmt::format("{}{} using 1:(${}{}) with lines title 'leg {}'", i ? ", " : "", i ? "''" : quote(csv),
-                     first + i, scale, i + 1);
+    s += fmt::format("{}{} using 1:(${}{}) with lines title 'leg {}'", i ? ", " : "", i ? "''" : quote(csv), first + i,
+                     scale, i + 1);
   return s;
 }
 
@@ -51,8 +52,8 @@ std::string pose_curves(const std::string& csv, int first, bool angles, int refe
     s += fmt::format("{}{} using 1:(${}{}) with lines lw 1.5 title '{}'", i ? ", " : "", i ? "''" : quote(csv), c,
                      scale, names[(angles ? 3 : 0) + i]);
     if (reference)
-      s += fmt::format(", '' using 1:(${}{}) with lines dt 2 title '{} ref'", reference + (angles ? 3 : 0) + i,
-                       scale, names[(angles ? 3 : 0) + i]);
+      s += fmt::format(", '' using 1:(${}{}) with lines dt 2 title '{} ref'", reference + (angles ? 3 : 0) + i, scale,
+                       names[(angles ? 3 : 0) + i]);
   }
   return s;
 }
@@ -67,7 +68,8 @@ std::string time_series_header() {
   for (const char* what : {"leg_length_", "leg_rate_", "leg_accel_", "leg_force_"}) {
     const char* unit = what[4] == 'l' ? "_m" : what[4] == 'r' ? "_m_s" : what[4] == 'a' ? "_m_s2" : "_N";
     for (int stage = 1; stage <= 2; ++stage)
-      for (int i = 1; i <= 6; ++i) h += fmt::format(",{}{}_{}{}", what, stage, i, unit);
+      for (int i = 1; i <= 6; ++i)
+        h += fmt::format(",{}{}_{}{}", what, stage, i, unit);
   }
   return h;
 }
@@ -79,11 +81,13 @@ void write_time_series(const std::string& path, const SimulationResult& r) {
   for (const SimulationSample& s : r.samples) {
     std::string row = fmt::format("{:.6f}", s.t);
     for (const Vector6d* v : {&s.p1, &s.p1_ref, &s.p2_world})
-      for (int k = 0; k < 6; ++k) row += fmt::format(",{:.10g}", (*v)[k]);
+      for (int k = 0; k < 6; ++k)
+        row += fmt::format(",{:.10g}", (*v)[k]);
     row += fmt::format(",{:.6g},{:.6g},{:.6g},{:.6g}", s.error1_position, s.error1_angle, s.error2_position,
                        s.error2_angle);
     for (const Vector12d* v : {&s.legs, &s.leg_rates, &s.leg_accelerations, &s.U})
-      for (int k = 0; k < 12; ++k) row += fmt::format(",{:.9g}", (*v)[k]);
+      for (int k = 0; k < 12; ++k)
+        row += fmt::format(",{:.9g}", (*v)[k]);
     out << row << "\n";
   }
   if (!out) throw std::runtime_error("failed writing " + path);
@@ -112,13 +116,13 @@ nlohmann::ordered_json metrics_json(const SimulationResult& r) {
 // Returns the PNG files written, empty (with a message in `problem`) when
 // gnuplot is missing or fails.
 std::vector<std::string> plot_run(const std::string& csv, const std::string& directory, const std::string& title,
-                                 const std::string& lower_name, const std::string& upper_name,
-                                 std::string& problem) {
+                                  const std::string& lower_name, const std::string& upper_name, std::string& problem) {
   namespace fs = std::filesystem;
   const std::string script_path = (fs::path(directory) / "plots.gp").string();
   std::vector<std::string> pngs;
-  std::string gp = "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10'\nset grid\n"
-                   "set key outside right\nset xlabel 't (s)'\n";
+  std::string gp =
+      "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10'\nset grid\n"
+      "set key outside right\nset xlabel 't (s)'\n";
   const auto figure = [&](const std::string& name, const std::string& body) {
     const std::string png = (fs::path(directory) / (name + ".png")).string();
     gp += fmt::format("set output {}\n{}unset multiplot\n", quote(png), body);

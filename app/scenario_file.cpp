@@ -62,7 +62,8 @@ void read_tables(TomlTableReader& top, const std::string& directory, SimulateOpt
   }
   if (auto t = top.optionalTable("motion")) {
     if (const toml::node* n = t->find("file")) {
-      if (has_sea) t->fail(n, "file", "a recorded motion replaces the generated sea: give [sea] or motion.file, not both");
+      if (has_sea)
+        t->fail(n, "file", "a recorded motion replaces the generated sea: give [sea] or motion.file, not both");
       o.motion_file = relative_to(directory, non_empty(*t, "file", o.motion_file), false);
       if (!std::filesystem::is_regular_file(o.motion_file)) t->fail(n, "file", "no such file: " + o.motion_file);
     }
@@ -142,21 +143,22 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
       return problem({key}, std::string("must be a finite number >= 0 (") + unit + "), got " + number_text(v));
     return std::nullopt;
   };
-  for (const auto& check : {positive("time.duration", o.duration, "s"), positive("time.dt", o.dt, "s"),
-                            positive("control.rate", o.control_rate, "Hz"),
-                            positive("time.output_period", o.output_period, "s"),
-                            positive("control.paper.kp1", o.kp1, "N/m"), non_negative("control.paper.kd1", o.kd1, "N s/m"),
-                            positive("control.paper.kp2", o.kp2, "N/m"), non_negative("control.paper.kd2", o.kd2, "N s/m"),
-                            positive("control.computed_torque.kp", o.ct_kp, "1/s^2"),
-                            non_negative("control.computed_torque.kd", o.ct_kd, "1/s"),
-                            non_negative("measurement.noise_position", o.noise_position, "m"),
-                            non_negative("measurement.noise_angle", o.noise_angle_deg, "deg"),
-                            non_negative("measurement.noise_velocity", o.noise_velocity, "m/s"),
-                            non_negative("measurement.noise_rate", o.noise_rate_deg, "deg/s"),
-                            non_negative("measurement.delay", o.delay, "s")})
+  for (const auto& check :
+       {positive("time.duration", o.duration, "s"), positive("time.dt", o.dt, "s"),
+        positive("control.rate", o.control_rate, "Hz"), positive("time.output_period", o.output_period, "s"),
+        positive("control.paper.kp1", o.kp1, "N/m"), non_negative("control.paper.kd1", o.kd1, "N s/m"),
+        positive("control.paper.kp2", o.kp2, "N/m"), non_negative("control.paper.kd2", o.kd2, "N s/m"),
+        positive("control.computed_torque.kp", o.ct_kp, "1/s^2"),
+        non_negative("control.computed_torque.kd", o.ct_kd, "1/s"),
+        non_negative("measurement.noise_position", o.noise_position, "m"),
+        non_negative("measurement.noise_angle", o.noise_angle_deg, "deg"),
+        non_negative("measurement.noise_velocity", o.noise_velocity, "m/s"),
+        non_negative("measurement.noise_rate", o.noise_rate_deg, "deg/s"),
+        non_negative("measurement.delay", o.delay, "s")})
     if (check) return check;
 
-  if (o.sea_state < 0 || o.sea_state > 8) return problem({"sea.sea_state"}, "must be in 0..8, got " + std::to_string(o.sea_state));
+  if (o.sea_state < 0 || o.sea_state > 8)
+    return problem({"sea.sea_state"}, "must be in 0..8, got " + std::to_string(o.sea_state));
   if (!std::isnan(o.hs) && !(o.hs >= 0 && std::isfinite(o.hs)))
     return problem({"sea.significant_height"}, "must be a finite number >= 0 (m), got " + number_text(o.hs));
   if (!std::isnan(o.tp) && !(o.tp > 0 && std::isfinite(o.tp)))
@@ -179,27 +181,28 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   for (const std::string& r : o.runs) {
     const auto& names = simulateRunNames();
     if (std::find(names.begin(), names.end(), r) == names.end())
-      return problem({"control.runs"}, "unknown run \"" + r + "\" (expected paper-decoupled, paper or computed-torque)");
+      return problem({"control.runs"},
+                     "unknown run \"" + r + "\" (expected paper-decoupled, paper or computed-torque)");
     if (!seen.insert(r).second) return problem({"control.runs"}, "\"" + r + "\" is listed twice");
   }
 
   const double period = 1.0 / o.control_rate;
   if (!whole_ratio(period, o.dt))
     return problem({"control.rate", "time.dt"}, "the control period 1/" + number_text(o.control_rate) + " = " +
-                                                    number_text(period) + " s is not a whole multiple of dt = " +
-                                                    number_text(o.dt) + " s");
+                                                    number_text(period) +
+                                                    " s is not a whole multiple of dt = " + number_text(o.dt) + " s");
   if (!whole_ratio(o.duration, period))
     return problem({"time.duration", "control.rate"}, "the duration " + number_text(o.duration) +
                                                           " s is not a whole number of control periods (" +
                                                           number_text(period) + " s)");
   if (!whole_ratio(o.output_period, period))
-    return problem({"time.output_period", "control.rate"},
-                   "the output period " + number_text(o.output_period) +
-                       " s is not a whole multiple of the control period " + number_text(period) + " s");
+    return problem({"time.output_period", "control.rate"}, "the output period " + number_text(o.output_period) +
+                                                               " s is not a whole multiple of the control period " +
+                                                               number_text(period) + " s");
   if (o.delay > 0 && !whole_ratio(o.delay, period))
     return problem({"measurement.delay", "control.rate"}, "the delay " + number_text(o.delay) +
-                                                               " s is not a whole number of control periods (" +
-                                                               number_text(period) + " s)");
+                                                              " s is not a whole number of control periods (" +
+                                                              number_text(period) + " s)");
   return std::nullopt;
 }
 
@@ -212,7 +215,8 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
   if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) {
     // Blame the first key involved that the file sets; the defaults are valid.
     for (const std::string& key : p->keys)
-      if (auto w = s.where.find(key); w != s.where.end()) throw ScenarioFileError(w->second + ": " + key + ": " + p->problem);
+      if (auto w = s.where.find(key); w != s.where.end())
+        throw ScenarioFileError(w->second + ": " + key + ": " + p->problem);
     throw ScenarioFileError(source_name + ": " + p->keys.front() + ": " + p->problem);
   }
   return s;

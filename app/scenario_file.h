@@ -31,8 +31,12 @@ struct SimulateOptions {
   int components = 200;
   std::uint64_t seed = 1;
   std::string motion_file;  // a recorded motion CSV instead of the generated sea
-  std::vector<double> goal{kPlate2Goal[0], kPlate2Goal[1], kPlate2Goal[2],
-                           kPlate2Goal[3] * kRadToDeg, kPlate2Goal[4] * kRadToDeg, kPlate2Goal[5] * kRadToDeg};
+  std::vector<double> goal{kPlate2Goal[0],
+                           kPlate2Goal[1],
+                           kPlate2Goal[2],
+                           kPlate2Goal[3] * kRadToDeg,
+                           kPlate2Goal[4] * kRadToDeg,
+                           kPlate2Goal[5] * kRadToDeg};
   std::vector<std::string> runs{"paper-decoupled", "paper", "computed-torque"};
   double kp1 = ControllerGains::paper().kp1, kd1 = ControllerGains::paper().kd1;
   double kp2 = ControllerGains::paper().kp2, kd2 = ControllerGains::paper().kd2;

@@ -68,15 +68,15 @@ struct Statistics {
 std::string summary(const ShipMotion& m, const Options& o, long long samples, const Statistics& s) {
   const ShipMotionOptions& mo = m.options();
   const ShipParticulars& ship = mo.ship;
-  std::string text = fmt::format(
-      "ship motion: sea state {}, Hs {:.3f} m, Tp {:.2f} s, heading {:g} deg, {}, {} components, seed {}\n",
-      mo.sea_state, m.significantHeight(), m.peakPeriod(), o.heading_deg,
-      mo.crests == Crests::short_crested ? fmt::format("short-crested (s = {:g})", mo.spreading_exponent)
-                                         : std::string("long-crested"),
-      mo.components, mo.seed);
-  text += fmt::format("ship {:g} x {:g} x {:g} m, draft {:g} m, C_B {:g}, speed {:g} m/s, roll period {:g} s\n",
-                      ship.length, ship.beam, ship.depth, ship.draft, ship.block_coefficient, ship.speed,
-                      ship.roll_period);
+  std::string text =
+      fmt::format("ship motion: sea state {}, Hs {:.3f} m, Tp {:.2f} s, heading {:g} deg, {}, {} components, seed {}\n",
+                  mo.sea_state, m.significantHeight(), m.peakPeriod(), o.heading_deg,
+                  mo.crests == Crests::short_crested ? fmt::format("short-crested (s = {:g})", mo.spreading_exponent)
+                                                     : std::string("long-crested"),
+                  mo.components, mo.seed);
+  text +=
+      fmt::format("ship {:g} x {:g} x {:g} m, draft {:g} m, C_B {:g}, speed {:g} m/s, roll period {:g} s\n",
+                  ship.length, ship.beam, ship.depth, ship.draft, ship.block_coefficient, ship.speed, ship.roll_period);
   text += fmt::format("{} samples, {:g} s at {:g} s, to {}\n", samples, o.duration, o.step,
                       o.out.empty() ? "stdout" : o.out);
   const char* names[6] = {"surge x", "sway y", "heave z", "roll", "pitch", "yaw"};
@@ -161,8 +161,9 @@ void addShipMotionCommand(CLI::App& app) {
                                  "significant wave height (m); default: the middle of the sea state's range");
   o->tp_option = cmd->add_option("--tp,--peak-period", o->tp,
                                  "peak period (s); default: a fully developed sea, 2 pi / (0.4 sqrt(g / Hs))");
-  cmd->add_option("--heading", o->heading_deg, "wave heading relative to the ship (deg): 180 head seas, 90 beam seas "
-                                               "from starboard, 0 following seas")
+  cmd->add_option("--heading", o->heading_deg,
+                  "wave heading relative to the ship (deg): 180 head seas, 90 beam seas "
+                  "from starboard, 0 following seas")
       ->capture_default_str();
   cmd->add_flag("--short-crested", o->short_crested, "short-crested waves, cos^(2s) spread around the heading");
   cmd->add_option("--spreading", m.spreading_exponent, "spreading exponent s of cos^(2s), short-crested only")

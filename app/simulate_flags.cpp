@@ -65,9 +65,11 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
   overriding(t, command.add_option("--components", o.components, "wave components"), "sea.components",
              &Options::components)
       ->capture_default_str();
-  overriding(t, command.add_option("--seed", o.seed, "random seed of the sea and the noise"), "sea.seed", &Options::seed)
+  overriding(t, command.add_option("--seed", o.seed, "random seed of the sea and the noise"), "sea.seed",
+             &Options::seed)
       ->capture_default_str();
-  overriding(t, command.add_option("--motion", o.motion_file,
+  overriding(t,
+             command.add_option("--motion", o.motion_file,
                                 "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw); it must cover "
                                 "the whole run"),
              "motion.file", &Options::motion_file)
@@ -106,15 +108,18 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
              "measurement.noise_rate", &Options::noise_rate_deg);
   overriding(t, command.add_option("--delay", o.delay, "measurement delay (s), whole control periods"),
              "measurement.delay", &Options::delay);
-  overriding(t, command.add_flag("--force-limits", o.force_limits,
+  overriding(t,
+             command.add_flag("--force-limits", o.force_limits,
                               "saturate leg forces at the robot files' legs.force_limit; the saturated commands "
                               "are counted and reported (stderr, metrics.json)"),
              "limits.force_limits", &Options::force_limits);
-  overriding(t, command.add_option("--max-condition", o.max_condition,
+  overriding(t,
+             command.add_option("--max-condition", o.max_condition,
                                 "refuse commanded poses whose cond(J_d) exceeds this (either stage)"),
              "limits.max_condition", &Options::max_condition)
       ->capture_default_str();
-  overriding(t, command.add_flag("--no-scale", o.no_scale, "do not scale translations; leaving the workspace is an error"),
+  overriding(t,
+             command.add_flag("--no-scale", o.no_scale, "do not scale translations; leaving the workspace is an error"),
              "motion.scale_translations", &Options::no_scale);
   overriding(t, command.add_option("--margin", o.margin, "fraction of each stroke kept free by the scaling"),
              "motion.margin", &Options::margin)

@@ -14,8 +14,8 @@ namespace gsp::app {
 std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& description) {
   if (!o.motion_file.empty()) {
     auto rec = std::make_unique<RecordedMotion>(readRecordedMotion(o.motion_file));
-    description = fmt::format("recorded motion {} ({:.1f} to {:.1f} s)", o.motion_file, rec->startTime(),
-                              rec->endTime());
+    description =
+        fmt::format("recorded motion {} ({:.1f} to {:.1f} s)", o.motion_file, rec->startTime(), rec->endTime());
     return rec;
   }
   ShipMotionOptions s;
@@ -28,12 +28,12 @@ std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& 
   s.components = o.components;
   s.seed = o.seed;
   auto ship = std::make_unique<ShipMotion>(s);
-  description = fmt::format("sea state {} (Hs {:.2f} m, Tp {:.1f} s, Bretschneider), {}, waves at {:.0f} deg "
-                            "({}), seed {}; ship {:.0f} x {:.0f} m",
-                            s.sea_state, ship->significantHeight(), ship->peakPeriod(),
-                            o.short_crested ? "short-crested" : "long-crested", o.heading_deg,
-                            std::abs(o.heading_deg - 180) < 1e-9 ? "head seas" : "180 = head seas", o.seed,
-                            s.ship.length, s.ship.beam);
+  description = fmt::format(
+      "sea state {} (Hs {:.2f} m, Tp {:.1f} s, Bretschneider), {}, waves at {:.0f} deg "
+      "({}), seed {}; ship {:.0f} x {:.0f} m",
+      s.sea_state, ship->significantHeight(), ship->peakPeriod(), o.short_crested ? "short-crested" : "long-crested",
+      o.heading_deg, std::abs(o.heading_deg - 180) < 1e-9 ? "head seas" : "180 = head seas", o.seed, s.ship.length,
+      s.ship.beam);
   return ship;
 }
 

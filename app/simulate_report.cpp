@@ -15,7 +15,8 @@ namespace {
 struct Published {
   double mean_p_cm, mean_a_deg, max_p_cm, max_a_deg, max_force;
 };
-constexpr Published kPaper[2] = {{0.2201, 0.0705, 0.2432, 0.0754, 881.1206}, {0.0056, 0.0006, 0.0120, 0.0021, 103.2423}};
+constexpr Published kPaper[2] = {{0.2201, 0.0705, 0.2432, 0.0754, 881.1206},
+                                 {0.0056, 0.0006, 0.0120, 0.0021, 103.2423}};
 
 // Four decimals like the paper, or four significant digits below 1e-3.
 std::string figure(double v) { return v >= 1e-3 || v == 0 ? fmt::format("{:.4f}", v) : fmt::format("{:.3e}", v); }
@@ -46,23 +47,26 @@ void warnMissingForceLimits(const SimulateOptions& o, const DualStageModel& m) {
   if (!o.force_limits) return;
   for (const StageModel* s : {&m.lower, &m.upper})
     if (!std::isfinite(s->force_limit))
-      std::cerr << fmt::format("warning: --force-limits: {}'s robot file sets no legs.force_limit, so its leg forces "
-                               "are not limited\n",
-                               s->robot.name);
+      std::cerr << fmt::format(
+          "warning: --force-limits: {}'s robot file sets no legs.force_limit, so its leg forces "
+          "are not limited\n",
+          s->robot.name);
 }
 
 void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::string& motion_description,
                const ReferencePlan& plan, const PlateReference& reference) {
   fmt::print("gsp simulate: {:.0f} s of {}\n", o.duration, motion_description);
-  fmt::print("{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
-             "RK4 {:.3g} ms\n",
-             m.lower.robot.name, m.upper.robot.name, plan.plate2_goal[0], plan.plate2_goal[1], plan.plate2_goal[2],
-             o.control_rate, o.dt * 1e3);
-  fmt::print("translations scaled by {:.4f} to keep both stages inside their strokes ({:.0f} % margin{}); "
-             "rotations 1:1\n",
-             reference.translation_scale, 100 * o.margin,
-             plan.plate1_sag.norm() > 0 ? fmt::format(", room for the paper's law's {:.1f} cm sag", 100 * plan.plate1_sag[2])
-                                        : "");
+  fmt::print(
+      "{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
+      "RK4 {:.3g} ms\n",
+      m.lower.robot.name, m.upper.robot.name, plan.plate2_goal[0], plan.plate2_goal[1], plan.plate2_goal[2],
+      o.control_rate, o.dt * 1e3);
+  fmt::print(
+      "translations scaled by {:.4f} to keep both stages inside their strokes ({:.0f} % margin{}); "
+      "rotations 1:1\n",
+      reference.translation_scale, 100 * o.margin,
+      plan.plate1_sag.norm() > 0 ? fmt::format(", room for the paper's law's {:.1f} cm sag", 100 * plan.plate1_sag[2])
+                                 : "");
 }
 
 void reportRunProblems(const SimulateRun& r, const DualStageModel& m) {
@@ -71,13 +75,13 @@ void reportRunProblems(const SimulateRun& r, const DualStageModel& m) {
                              describe(r.result.status));
   report_saturation(r, m);
   if (r.result.controller_faults)
-    std::cerr << fmt::format("warning: {}: the controller refused {} measurements and held its last output\n",
-                             r.label, r.result.controller_faults);
+    std::cerr << fmt::format("warning: {}: the controller refused {} measurements and held its last output\n", r.label,
+                             r.result.controller_faults);
 }
 
 void printResults(const std::vector<SimulateRun>& runs, const std::string& lower_name, const std::string& upper_name) {
-  fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "stage", "", "mean |e_p|", "mean e_R",
-             "max |e_p|", "max e_R", "max |U|");
+  fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "stage", "", "mean |e_p|", "mean e_R", "max |e_p|",
+             "max e_R", "max |U|");
   fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)");
   for (int s = 0; s < 2; ++s) {
     const std::string name = s == 0 ? lower_name : upper_name;
@@ -99,16 +103,17 @@ void printResults(const std::vector<SimulateRun>& runs, const std::string& lower
   fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of plate 1's):\n");
   for (const SimulateRun& r : runs)
     if (r.result.status.ok())
-      fmt::print("  {:<34} position {:8.4f} %   orientation {:8.4f} %{}\n", r.label,
-                 100 * r.result.compensation_position, 100 * r.result.compensation_angle,
-                 r.result.saturated_commands ? fmt::format("   ({} saturated commands)", r.result.saturated_commands)
-                                             : "");
+      fmt::print(
+          "  {:<34} position {:8.4f} %   orientation {:8.4f} %{}\n", r.label, 100 * r.result.compensation_position,
+          100 * r.result.compensation_angle,
+          r.result.saturated_commands ? fmt::format("   ({} saturated commands)", r.result.saturated_commands) : "");
 }
 
 void printFiles(const std::vector<SimulateRun>& runs, double duration, double wall_seconds) {
   fmt::print("\nfiles:\n");
   for (const SimulateRun& r : runs)
-    for (const std::string& f : r.files) fmt::print("  {}\n", f);
+    for (const std::string& f : r.files)
+      fmt::print("  {}\n", f);
   fmt::print("wall time {:.2f} s for {} runs of {:.0f} s\n", wall_seconds, runs.size(), duration);
 }
 

@@ -24,7 +24,8 @@ namespace {
 
 StageModel load_stage(const std::string& name) {
   const RobotDescription r = loadRobot(name);
-  for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  for (const std::string& w : r.warnings)
+    std::cerr << "warning: " << w << "\n";
   return makeStageModel(r);
 }
 
@@ -36,8 +37,7 @@ SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   s.dt = o.dt;
   s.control_period = 1.0 / o.control_rate;
   s.output_period = o.output_period;
-  s.plate2_goal << o.goal[0], o.goal[1], o.goal[2], o.goal[3] * kDegToRad, o.goal[4] * kDegToRad,
-      o.goal[5] * kDegToRad;
+  s.plate2_goal << o.goal[0], o.goal[1], o.goal[2], o.goal[3] * kDegToRad, o.goal[4] * kDegToRad, o.goal[5] * kDegToRad;
   s.noise = {o.noise_position, o.noise_angle_deg * kDegToRad, o.noise_velocity, o.noise_rate_deg * kDegToRad};
   s.delay_ticks = static_cast<int>(std::lround(o.delay * o.control_rate));
   s.seed = o.seed;
@@ -86,7 +86,8 @@ void check_motion_span(const SimulateOptions& o, const MotionSource& motion, con
 std::string workspace_hint(const SimulateOptions& o, const Status& s) {
   if (s.code == StatusCode::near_singularity) return " (the limit is --max-condition, limits.max_condition)";
   if (s.code != StatusCode::leg_too_short && s.code != StatusCode::leg_too_long) return "";
-  std::string hint = fmt::format(" (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin", 100 * o.margin);
+  std::string hint =
+      fmt::format(" (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin", 100 * o.margin);
   hint += o.no_scale ? "; translations are not scaled: --no-scale)"
                      : "; the rotations alone leave the workspace, so no translation scale helps)";
   return hint;
@@ -103,7 +104,8 @@ int runSimulate(const SimulateOptions& o) {
   const std::unique_ptr<MotionSource> motion = makeMotion(o, description);
 
   std::vector<SimulateRun> runs;
-  for (const std::string& key : o.runs) runs.push_back(make_run(key, o));
+  for (const std::string& key : o.runs)
+    runs.push_back(make_run(key, o));
   const ReferencePlan plan = make_plan(o, m, *motion, runs);
   check_motion_span(o, *motion, plan);
   PlateReference reference;

@@ -17,8 +17,7 @@ nlohmann::json matrixJson(const Eigen::Ref<const Eigen::MatrixXd>& m);
 std::string poseText(const Eigen::Ref<const Eigen::VectorXd>& p);
 std::string accelerationText(const std::string& title, const Eigen::Ref<const Eigen::VectorXd>& a);
 std::string legForceText(const std::string& title, const Eigen::Ref<const Eigen::VectorXd>& U);
-std::string legLengthText(const std::string& title, const Eigen::Ref<const Eigen::VectorXd>& d, double min,
-                          double max);
+std::string legLengthText(const std::string& title, const Eigen::Ref<const Eigen::VectorXd>& d, double min, double max);
 std::string matrixText(const std::string& title, const Eigen::Ref<const Eigen::MatrixXd>& m);
 
 }  // namespace gsp::app

@@ -38,16 +38,22 @@ Inputs kernelInputs(const gen::KernelInfo& info) {
       // d at mid-stroke, small angles, then the plate pose (moving: the base first).
       size_t k = 0;
       if (v.size() == 30)
-        for (; k < 6; ++k) v[k] = p[k];
-      for (int j = 0; j < 6; ++j) v[k + j] = 0.6386 + small(rng);
-      for (int j = 6; j < 18; ++j) v[k + j] = 0.2 + small(rng);
-      for (int j = 0; j < 6; ++j) v[k + 18 + j] = p[6 + j];
+        for (; k < 6; ++k)
+          v[k] = p[k];
+      for (int j = 0; j < 6; ++j)
+        v[k + j] = 0.6386 + small(rng);
+      for (int j = 6; j < 18; ++j)
+        v[k + j] = 0.2 + small(rng);
+      for (int j = 0; j < 6; ++j)
+        v[k + 18 + j] = p[6 + j];
     } else {
-      for (double& x : v) x = small(rng) * 4;
+      for (double& x : v)
+        x = small(rng) * 4;
     }
     in.values.push_back(v);
   }
-  for (const auto& v : in.values) in.pointers.push_back(v.data());
+  for (const auto& v : in.values)
+    in.pointers.push_back(v.data());
   return in;
 }
 
@@ -56,7 +62,8 @@ Allocations::~Allocations() { delete static_cast<test::AllocationScope*>(scope_)
 long Allocations::count() const { return static_cast<test::AllocationScope*>(scope_)->count(); }
 
 void reportAllocations(benchmark::State& state, const Allocations& a) {
-  state.counters["allocs/call"] = benchmark::Counter(static_cast<double>(a.count()) / static_cast<double>(state.iterations()));
+  state.counters["allocs/call"] =
+      benchmark::Counter(static_cast<double>(a.count()) / static_cast<double>(state.iterations()));
 }
 
 }  // namespace gsp::bench

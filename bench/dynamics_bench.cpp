@@ -27,7 +27,8 @@ void BM_TaskSpaceModel_Generated(benchmark::State& state) {
   const Vector12d p = bench::dualState(), pd = bench::dualRates();
   const Vector6d p1 = p.head<6>(), p1d = pd.head<6>();
   Allocations a;
-  for (auto _ : state) call([&] { benchmark::DoNotOptimize(computeTaskSpaceModel(bench::e1500(), *d, p1, p1d)); });
+  for (auto _ : state)
+    call([&] { benchmark::DoNotOptimize(computeTaskSpaceModel(bench::e1500(), *d, p1, p1d)); });
   bench::reportAllocations(state, a);
 }
 BENCHMARK(BM_TaskSpaceModel_Generated)->Name("task_space_model/E1500/generated");
@@ -36,7 +37,8 @@ void BM_TaskSpaceModel_Baseline(benchmark::State& state) {
   const Vector12d p = bench::dualState(), pd = bench::dualRates();
   const Eigen::VectorXd p1 = p.head<6>(), p1d = pd.head<6>();
   baseline::ReducedModel r;
-  for (auto _ : state) call([&] { baseline::stageModel(bench::e1500(), p1, p1d, r); });
+  for (auto _ : state)
+    call([&] { baseline::stageModel(bench::e1500(), p1, p1d, r); });
 }
 BENCHMARK(BM_TaskSpaceModel_Baseline)->Name("task_space_model/E1500/baseline");
 
@@ -46,7 +48,8 @@ void BM_CoupledForward_Generated(benchmark::State& state) {
   const Vector12d U = (Vector12d() << Vector6d::Constant(1000), Vector6d::Constant(110)).finished();
   Vector12d pdd;
   Allocations a;
-  for (auto _ : state) call([&] { benchmark::DoNotOptimize(coupledForwardDynamics(bench::dual(), *d, p, pd, U, pdd)); });
+  for (auto _ : state)
+    call([&] { benchmark::DoNotOptimize(coupledForwardDynamics(bench::dual(), *d, p, pd, U, pdd)); });
   bench::reportAllocations(state, a);
 }
 BENCHMARK(BM_CoupledForward_Generated)->Name("coupled_forward_dynamics/generated");
@@ -54,7 +57,8 @@ BENCHMARK(BM_CoupledForward_Generated)->Name("coupled_forward_dynamics/generated
 void BM_CoupledForward_Baseline(benchmark::State& state) {
   const Eigen::VectorXd p = bench::dualState(), pd = bench::dualRates();
   const Eigen::VectorXd U = (Vector12d() << Vector6d::Constant(1000), Vector6d::Constant(110)).finished();
-  for (auto _ : state) call([&] { benchmark::DoNotOptimize(baseline::coupledForwardDynamics(bench::dual(), p, pd, U)); });
+  for (auto _ : state)
+    call([&] { benchmark::DoNotOptimize(baseline::coupledForwardDynamics(bench::dual(), p, pd, U)); });
 }
 BENCHMARK(BM_CoupledForward_Baseline)->Name("coupled_forward_dynamics/baseline");
 
@@ -75,7 +79,8 @@ void BM_CoupledInverse(benchmark::State& state) {
   const Vector12d p = bench::dualState(), pd = bench::dualRates(), pdd = 0.5 * bench::dualRates();
   Vector12d U;
   Allocations a;
-  for (auto _ : state) call([&] { benchmark::DoNotOptimize(coupledInverseDynamics(bench::dual(), *d, p, pd, pdd, U)); });
+  for (auto _ : state)
+    call([&] { benchmark::DoNotOptimize(coupledInverseDynamics(bench::dual(), *d, p, pd, pdd, U)); });
   bench::reportAllocations(state, a);
 }
 BENCHMARK(BM_CoupledInverse)->Name("coupled_inverse_dynamics/generated");
@@ -86,7 +91,8 @@ void BM_StageInverse(benchmark::State& state) {
   const Vector6d p1 = p.head<6>(), p1d = pd.head<6>(), p1dd = 0.5 * p1d;
   Vector6d U;
   Allocations a;
-  for (auto _ : state) call([&] { benchmark::DoNotOptimize(inverseDynamics(bench::e1500(), *d, p1, p1d, p1dd, U)); });
+  for (auto _ : state)
+    call([&] { benchmark::DoNotOptimize(inverseDynamics(bench::e1500(), *d, p1, p1d, p1dd, U)); });
   bench::reportAllocations(state, a);
 }
 BENCHMARK(BM_StageInverse)->Name("stage_inverse_dynamics/E1500");

@@ -42,8 +42,8 @@ namespace core = gsp::core;
 
 // The packed drivers, with the scalar kernels' array arguments.
 const std::pair<const char*, Call> kPackedCalls[] = {
-    {"task_kinematics",
-     [](const double* const* i, double* const* o) { core::taskKinematics(i[0], i[1], i[2], o[0], o[1], o[2], o[3], o[4]); }},
+    {"task_kinematics", [](const double* const* i,
+                           double* const* o) { core::taskKinematics(i[0], i[1], i[2], o[0], o[1], o[2], o[3], o[4]); }},
     // Measured although the runtime calls the scalar one (fast_kernels.h).
     {"task_jacobian",
      [](const double* const* i, double* const* o) {

@@ -30,7 +30,8 @@ void BM_Run(benchmark::State& state, ControlLaw law, bool coupled) {
   o.coupled_plant = coupled;
   SimulationResult r;
   const PlateReference& ref = reference();  // planned once, outside the timing
-  for (auto _ : state) benchmark::DoNotOptimize(simulate(bench::dual(), ref.samples, ref.home1, o, r));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(simulate(bench::dual(), ref.samples, ref.home1, o, r));
   state.counters["simulated_s"] = o.duration;
 }
 BENCHMARK_CAPTURE(BM_Run, paper_coupled, ControlLaw::paper_pd, true)
@@ -47,7 +48,8 @@ void BM_PlanReference(benchmark::State& state) {
   ReferencePlan plan;
   PlateReference ref;
   double t = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(planPlateReference(bench::dual(), ship, plan, ref, t));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(planPlateReference(bench::dual(), ship, plan, ref, t));
 }
 BENCHMARK(BM_PlanReference)->Name("main_job_60s/plan_reference")->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const gsp::RecordedMotion motion(std::move(record), "fuzz.csv");
     const double start = motion.startTime(), end = motion.endTime();
     gsp::MotionSample s;
-    for (double f : {0.0, 0.25, 0.5, 0.999}) motion.sample(std::clamp(start + f * (end - start), start, end), s);
+    for (double f : {0.0, 0.25, 0.5, 0.999})
+      motion.sample(std::clamp(start + f * (end - start), start, end), s);
     motion.sample(end, s);
   } catch (const gsp::MotionFileError&) {
   } catch (const std::invalid_argument&) {

@@ -40,7 +40,8 @@ ex partial(const ex& e, const Coordinate& q) {
 
 ex time_derivative(const ex& e, const std::vector<const Coordinate*>& coords) {
   ex d = 0;
-  for (const Coordinate* q : coords) d += partial(e, *q) * q->rate;
+  for (const Coordinate* q : coords)
+    d += partial(e, *q) * q->rate;
   return d;
 }
 
@@ -62,8 +63,10 @@ ex reduce_trig(const ex& e, const std::vector<const Coordinate*>& coords, bool r
   }
   GiNaC::lst order;
   if (rates_first)
-    for (const Coordinate* q : coords) order.append(q->rate);
-  for (const ex& t : trig) order.append(t);
+    for (const Coordinate* q : coords)
+      order.append(q->rate);
+  for (const ex& t : trig)
+    order.append(t);
   // No comparison with e here: e's tree depends on GiNaC's address-dependent
   // term order (the emitter's canonical DAG hides that from the output, a
   // count of e's tree would not), so the caller decides on the emitted cost.

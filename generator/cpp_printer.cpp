@@ -94,20 +94,21 @@ class Printer {
     std::vector<std::string> parts;
     if (whole > 0) {
       const std::string b = ref(base, Context::Factor);
-      for (int k = 0; k < whole; ++k) parts.push_back(b);
+      for (int k = 0; k < whole; ++k)
+        parts.push_back(b);
     }
     if (half) {
       ++c_.square_roots;
       parts.push_back("sqrt(" + ref(base, Context::Top) + ")");
     }
     std::string s;
-    for (size_t i = 0; i < parts.size(); ++i) s += (i ? "*" : "") + parts[i];
+    for (size_t i = 0; i < parts.size(); ++i)
+      s += (i ? "*" : "") + parts[i];
     c_.multiplications += static_cast<long>(parts.size()) - 1;
     return s;
   }
 
-  std::string product(const GiNaC::numeric& coeff, const std::vector<int>& factors,
-                      bool inline_power = false) {
+  std::string product(const GiNaC::numeric& coeff, const std::vector<int>& factors, bool inline_power = false) {
     std::vector<std::string> num, den;
     if (coeff != 1) num.push_back(format_constant(coeff));
     for (int f : factors) {
@@ -121,12 +122,14 @@ class Printer {
         num.push_back(ref(f, Context::Factor));
     }
     std::string s;
-    for (size_t i = 0; i < num.size(); ++i) s += (i ? "*" : "") + num[i];
+    for (size_t i = 0; i < num.size(); ++i)
+      s += (i ? "*" : "") + num[i];
     if (num.empty()) s = "real(1)";
     c_.multiplications += num.empty() ? 0 : static_cast<long>(num.size()) - 1;
     if (!den.empty()) {
       std::string d;
-      for (size_t i = 0; i < den.size(); ++i) d += (i ? "*" : "") + den[i];
+      for (size_t i = 0; i < den.size(); ++i)
+        d += (i ? "*" : "") + den[i];
       const bool compound = den.size() > 1 || d.find('*') != std::string::npos;
       c_.multiplications += static_cast<long>(den.size()) - 1;
       ++c_.divisions;
@@ -144,7 +147,8 @@ class Printer {
 std::string print_body(const Program& p, OpCounts& counts) {
   Printer printer(p, counts);
   std::ostringstream os;
-  for (const Statement& s : p.statements) os << printer.statement(s);
+  for (const Statement& s : p.statements)
+    os << printer.statement(s);
   return os.str();
 }
 

@@ -23,9 +23,9 @@ struct EmittedBody {
 struct EmittedKernel {
   Kernel kernel;
   EmittedBody main;
-  EmittedBody leg;      // the leg helper's, when kernel.leg_helper is set
-  OpCounts ops;         // per call, the helper counted once per leg
-  double seconds = 0;   // time to build, lower and print it
+  EmittedBody leg;     // the leg helper's, when kernel.leg_helper is set
+  OpCounts ops;        // per call, the helper counted once per leg
+  double seconds = 0;  // time to build, lower and print it
 };
 
 // Lowers (CSE) and prints a kernel and its leg helper.
@@ -37,8 +37,7 @@ struct GeneratedFile {
 };
 
 // `input_hash` identifies the generator's inputs (its sources and GiNaC's version).
-std::vector<GeneratedFile> generated_files(const std::vector<EmittedKernel>& kernels,
-                                           const std::string& input_hash);
+std::vector<GeneratedFile> generated_files(const std::vector<EmittedKernel>& kernels, const std::string& input_hash);
 
 // Generation times, kept out of the reproducible files.
 std::string timing_report(const std::vector<EmittedKernel>& kernels, double derive_seconds);

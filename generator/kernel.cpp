@@ -16,8 +16,8 @@ KernelOutput dense_vector(const std::string& name, const std::string& doc, const
 }
 
 namespace {
-KernelOutput matrix_entries(const std::string& name, const std::string& doc, const ExMatrix& m,
-                            bool lower_only, bool drop_zeros) {
+KernelOutput matrix_entries(const std::string& name, const std::string& doc, const ExMatrix& m, bool lower_only,
+                            bool drop_zeros) {
   KernelOutput o;
   o.name = name;
   o.doc = doc;
@@ -42,8 +42,7 @@ KernelOutput dense_matrix(const std::string& name, const std::string& doc, const
   return matrix_entries(name, doc, m, false, false);
 }
 
-KernelOutput symmetric_matrix(const std::string& name, const std::string& doc, const ExMatrix& m,
-                              bool drop_zeros) {
+KernelOutput symmetric_matrix(const std::string& name, const std::string& doc, const ExMatrix& m, bool drop_zeros) {
   return matrix_entries(name, doc, m, true, drop_zeros);
 }
 

@@ -17,7 +17,9 @@ struct KernelInput {
   KernelInput() = default;
   KernelInput(std::string name_, std::string doc_, std::vector<ex> symbols_ = {},
               std::vector<std::string> element_names_ = {})
-      : name(std::move(name_)), doc(std::move(doc_)), symbols(std::move(symbols_)),
+      : name(std::move(name_)),
+        doc(std::move(doc_)),
+        symbols(std::move(symbols_)),
         element_names(std::move(element_names_)) {}
 
   std::string name;  // C++ parameter name
@@ -44,9 +46,9 @@ struct KernelOutput {
   // added to what is there when `accumulate`.
   std::vector<int> index;
   bool accumulate = false;
-  bool local = false;   // a local array of the kernel, not a parameter
+  bool local = false;             // a local array of the kernel, not a parameter
   bool filled_by_helper = false;  // only the leg helper writes it
-  int leg_stride = 0;   // for a leg helper's output: the pointer passed advances by this per leg
+  int leg_stride = 0;             // for a leg helper's output: the pointer passed advances by this per leg
 };
 
 struct Binding {
@@ -77,8 +79,7 @@ KernelOutput dense_vector(const std::string& name, const std::string& doc, const
 KernelOutput dense_matrix(const std::string& name, const std::string& doc, const ExMatrix& m);
 // Lower triangle of a symmetric matrix, row-major, entries that are not
 // identically zero only when `drop_zeros`.
-KernelOutput symmetric_matrix(const std::string& name, const std::string& doc, const ExMatrix& m,
-                              bool drop_zeros);
+KernelOutput symmetric_matrix(const std::string& name, const std::string& doc, const ExMatrix& m, bool drop_zeros);
 // Entries that are not identically zero, row-major.
 KernelOutput sparse_matrix(const std::string& name, const std::string& doc, const ExMatrix& m);
 

@@ -53,7 +53,8 @@ GroupDynamics group_dynamics(const BodyGroup& group) {
       MJ[j] = spatial_inertia_times(body.inertia, J[j]);
     }
     for (size_t j = 0; j < n; ++j)
-      for (size_t k = 0; k <= j; ++k) d.M[j][k] += dot(J[j], MJ[k]);
+      for (size_t k = 0; k <= j; ++k)
+        d.M[j][k] += dot(J[j], MJ[k]);
 
     // Kane's form of the velocity terms in body axes: the rate of change of
     // the body's momentum at zero generalized acceleration plus w x momentum.
@@ -61,17 +62,20 @@ GroupDynamics group_dynamics(const BodyGroup& group) {
     const Twist inertial = spatial_inertia_times(body.inertia, bias_derivative(V, group.coords));
     const Twist wrench{inertial.v + cross(V.w, momentum.v),
                        inertial.w + cross(V.w, momentum.w) + cross(V.v, momentum.v)};
-    for (size_t j = 0; j < n; ++j) d.h[j] += dot(J[j], wrench);
+    for (size_t j = 0; j < n; ++j)
+      d.h[j] += dot(J[j], wrench);
 
     // Gravity in Kane's form, -J^T [m g; h x g] (equal to dV/dq for coordinates,
     // and also defined for speeds that are not coordinate rates).
     const Twist gravity{body.inertia.m * body.frame.g, cross(body.inertia.h, body.frame.g)};
-    for (size_t j = 0; j < n; ++j) d.P[j] -= dot(J[j], gravity);
+    for (size_t j = 0; j < n; ++j)
+      d.P[j] -= dot(J[j], gravity);
     d.T += kinetic_energy(body);
     d.V += potential_energy(body);
   }
   for (size_t j = 0; j < n; ++j)
-    for (size_t k = j + 1; k < n; ++k) d.M[j][k] = d.M[k][j];
+    for (size_t k = j + 1; k < n; ++k)
+      d.M[j][k] = d.M[k][j];
   return d;
 }
 
@@ -81,7 +85,8 @@ ExMatrix christoffel_coriolis(const GroupDynamics& dyn) {
   std::vector<ExMatrix> dM(n, ExMatrix(n, std::vector<ex>(n, 0)));
   for (size_t l = 0; l < n; ++l)
     for (size_t j = 0; j < n; ++j)
-      for (size_t k = 0; k <= j; ++k) dM[l][j][k] = dM[l][k][j] = partial(dyn.M[j][k], *dyn.coords[l]);
+      for (size_t k = 0; k <= j; ++k)
+        dM[l][j][k] = dM[l][k][j] = partial(dyn.M[j][k], *dyn.coords[l]);
   ExMatrix C(n, std::vector<ex>(n, 0));
   for (size_t j = 0; j < n; ++j)
     for (size_t k = 0; k < n; ++k)

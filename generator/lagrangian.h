@@ -13,10 +13,10 @@ using ExMatrix = std::vector<std::vector<ex>>;
 
 struct GroupDynamics {
   std::vector<const Coordinate*> coords;
-  ExMatrix M;          // mass matrix, sum of J^T M_body J
-  std::vector<ex> h;   // velocity terms, sum of J^T (M_body a_bias + gyroscopic wrench)
-  std::vector<ex> P;   // gravity forces: the gradient of V for coordinates
-  ex T, V;             // kinetic and potential energy
+  ExMatrix M;         // mass matrix, sum of J^T M_body J
+  std::vector<ex> h;  // velocity terms, sum of J^T (M_body a_bias + gyroscopic wrench)
+  std::vector<ex> P;  // gravity forces: the gradient of V for coordinates
+  ex T, V;            // kinetic and potential energy
 };
 
 GroupDynamics group_dynamics(const BodyGroup& group);

@@ -23,15 +23,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // 64-bit FNV-1a: a fingerprint of the inputs, not a security hash.
 struct Fnv1a {
   std::uint64_t h = 1469598103934665603ull;
   void add(const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    for (unsigned char c : s)
+      h = (h ^ c) * 1099511628211ull;
   }
   std::string hex() const {
     char buf[32];
@@ -55,7 +54,8 @@ void remove_stale(const std::filesystem::path& dir, const std::vector<gsp::deriv
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     bool written = false;
-    for (const auto& f : files) written = written || f.path == name;
+    for (const auto& f : files)
+      written = written || f.path == name;
     const std::string ext = entry.path().extension().string();
     if (written || (ext != ".cpp" && ext != ".h")) continue;
     std::ifstream in(entry.path());
@@ -82,9 +82,12 @@ int run(int argc, char** argv) {
     const std::string a = argv[i];
     if ((a == "--out" || a == "--timing" || a == "--hash-input") && i + 1 < argc) {
       const std::string v = argv[++i];
-      if (a == "--out") out_dir = v;
-      else if (a == "--timing") timing = v;
-      else hash_inputs.push_back(v);
+      if (a == "--out")
+        out_dir = v;
+      else if (a == "--timing")
+        timing = v;
+      else
+        hash_inputs.push_back(v);
     } else {
       std::cerr << "usage: gsp-generator --out DIR [--timing FILE] [--hash-input FILE]...\n"
                 << "unknown or incomplete argument '" << a << "'\n";
@@ -97,8 +100,8 @@ int run(int argc, char** argv) {
   }
 
   Fnv1a hash;
-  hash.add(std::string(gsp::derive::kGeneratorVersion) + " GiNaC " + std::to_string(GINACLIB_MAJOR_VERSION) +
-           "." + std::to_string(GINACLIB_MINOR_VERSION) + "." + std::to_string(GINACLIB_MICRO_VERSION));
+  hash.add(std::string(gsp::derive::kGeneratorVersion) + " GiNaC " + std::to_string(GINACLIB_MAJOR_VERSION) + "." +
+           std::to_string(GINACLIB_MINOR_VERSION) + "." + std::to_string(GINACLIB_MICRO_VERSION));
   for (const std::string& f : hash_inputs) {
     // Only the file name and contents: the checkout's location must not matter.
     hash.add(std::filesystem::path(f).filename().string());
@@ -121,7 +124,8 @@ int run(int argc, char** argv) {
   std::filesystem::create_directories(out_dir);
   const auto files = gsp::derive::generated_files(kernels, hash.hex());
   remove_stale(out_dir, files);
-  for (const auto& f : files) write_file(out_dir / f.path, f.text);
+  for (const auto& f : files)
+    write_file(out_dir / f.path, f.text);
   if (!timing.empty()) write_file(timing, gsp::derive::timing_report(kernels, derive_seconds));
   std::cout << "gsp-generator: " << kernels.size() << " kernels in " << seconds_since(t0) << " s -> "
             << out_dir.string() << "\n";

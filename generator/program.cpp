@@ -21,7 +21,8 @@ void collect_symbols(const ex& e, ExSet& visited, ExSet& symbols) {
     symbols.insert(e);
     return;
   }
-  for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), visited, symbols);
+  for (size_t i = 0; i < e.nops(); ++i)
+    collect_symbols(e.op(i), visited, symbols);
 }
 
 bool is_half_integer_power(const GiNaC::numeric& n) { return (2 * n).is_integer(); }
@@ -30,11 +31,13 @@ bool is_half_integer_power(const GiNaC::numeric& n) { return (2 * n).is_integer(
 struct Fnv {
   std::uint64_t h = 1469598103934665603ull;
   Fnv& add(const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    for (unsigned char c : s)
+      h = (h ^ c) * 1099511628211ull;
     return add_byte(0);
   }
   Fnv& add(std::uint64_t v) {
-    for (int k = 0; k < 8; ++k) add_byte(static_cast<unsigned char>(v >> (8 * k)));
+    for (int k = 0; k < 8; ++k)
+      add_byte(static_cast<unsigned char>(v >> (8 * k)));
     return *this;
   }
   Fnv& add_byte(unsigned char c) {
@@ -61,11 +64,12 @@ class Lowering {
   Program run() {
     for (size_t a = 0; a < k_.inputs.size(); ++a)
       for (size_t i = 0; i < k_.inputs[a].symbols.size(); ++i)
-        leaf_[k_.inputs[a].symbols[i]] = {k_.inputs[a].name + "[" + std::to_string(i) + "]",
-                                          static_cast<int>(a)};
+        leaf_[k_.inputs[a].symbols[i]] = {k_.inputs[a].name + "[" + std::to_string(i) + "]", static_cast<int>(a)};
     std::unordered_set<std::string> arrays;
-    for (const KernelInput& in : k_.inputs) arrays.insert(in.name);
-    for (const KernelOutput& o : k_.outputs) arrays.insert(o.name);
+    for (const KernelInput& in : k_.inputs)
+      arrays.insert(in.name);
+    for (const KernelOutput& o : k_.outputs)
+      arrays.insert(o.name);
     for (const Binding& b : k_.bindings) {
       if (arrays.count(b.name))
         throw std::runtime_error("kernel " + k_.name + ": local '" + b.name + "' would shadow an argument");
@@ -80,7 +84,8 @@ class Lowering {
     std::vector<std::vector<int>> output_root(k_.outputs.size());
     for (size_t o = 0; o < k_.outputs.size(); ++o)
       if (!k_.outputs[o].filled_by_helper)
-        for (const ex& v : k_.outputs[o].values) output_root[o].push_back(root(v));
+        for (const ex& v : k_.outputs[o].values)
+          output_root[o].push_back(root(v));
 
     // Bindings name their node; an alias is needed when the node is a leaf or
     // already carries another binding's name.
@@ -106,8 +111,8 @@ class Lowering {
       for (size_t i = 0; i < output_root[o].size(); ++i) {
         emit(output_root[o][i]);
         const int at = out.index.empty() ? static_cast<int>(i) : out.index[i];
-        prog_.statements.push_back({output_root[o][i], out.name + "[" + std::to_string(at) + "]", true,
-                                    out.accumulate});
+        prog_.statements.push_back(
+            {output_root[o][i], out.name + "[" + std::to_string(at) + "]", true, out.accumulate});
       }
     }
     return prog_;
@@ -125,7 +130,8 @@ class Lowering {
     ExSet visited, used;
     for (const KernelOutput& o : k_.outputs)
       if (!o.filled_by_helper)
-        for (const ex& v : o.values) collect_symbols(v, visited, used);
+        for (const ex& v : o.values)
+          collect_symbols(v, visited, used);
     std::vector<bool> live(k_.bindings.size(), false);
     for (size_t b = k_.bindings.size(); b-- > 0;) {
       if (!used.count(k_.bindings[b].sym)) continue;
@@ -143,8 +149,7 @@ class Lowering {
   }
 
   static bool same(const OpNode& a, const OpNode& b) {
-    return a.kind == b.kind && a.text == b.text && a.number == b.number && a.args == b.args &&
-           a.negative == b.negative;
+    return a.kind == b.kind && a.text == b.text && a.number == b.number && a.args == b.args && a.negative == b.negative;
   }
 
   // Hash-consing: returns the node equal to n, adding it when new.
@@ -163,8 +168,7 @@ class Lowering {
       n.args = args;
       n.negative = neg;
     } else if (n.kind == K::Product) {
-      std::sort(n.args.begin(), n.args.end(),
-                [&](int a, int b) { return prog_.nodes[a].key < prog_.nodes[b].key; });
+      std::sort(n.args.begin(), n.args.end(), [&](int a, int b) { return prog_.nodes[a].key < prog_.nodes[b].key; });
     }
     Fnv f;
     f.add(static_cast<std::uint64_t>(n.kind)).add(n.text);
@@ -175,7 +179,8 @@ class Lowering {
     std::vector<int>& bucket = by_key_[n.key];
     for (int id : bucket)
       if (same(prog_.nodes[id], n)) return id;
-    for (int a : n.args) ++prog_.nodes[a].uses;
+    for (int a : n.args)
+      ++prog_.nodes[a].uses;
     prog_.nodes.push_back(std::move(n));
     const int id = static_cast<int>(prog_.nodes.size()) - 1;
     bucket.push_back(id);
@@ -202,8 +207,8 @@ class Lowering {
     if (GiNaC::is_a<symbol>(e)) {
       auto it = leaf_.find(e);
       if (it == leaf_.end())
-        throw std::runtime_error("kernel " + k_.name + ": symbol '" +
-                                 GiNaC::ex_to<symbol>(e).get_name() + "' is neither an input nor bound");
+        throw std::runtime_error("kernel " + k_.name + ": symbol '" + GiNaC::ex_to<symbol>(e).get_name() +
+                                 "' is neither an input nor bound");
       n.kind = K::Leaf;
       n.text = it->second.text;
       if (it->second.input >= 0) prog_.input_used[it->second.input] = true;
@@ -217,7 +222,8 @@ class Lowering {
     }
     if (GiNaC::is_a<GiNaC::add>(e)) {
       std::vector<Monomial> terms;
-      for (size_t i = 0; i < e.nops(); ++i) terms.push_back(monomial(lower(e.op(i))));
+      for (size_t i = 0; i < e.nops(); ++i)
+        terms.push_back(monomial(lower(e.op(i))));
       return sum_of(factorize(std::move(terms)));
     }
     if (GiNaC::is_a<GiNaC::mul>(e)) {
@@ -248,8 +254,7 @@ class Lowering {
       return {intern(std::move(s)), negated};
     }
     if (GiNaC::is_a<GiNaC::power>(e)) {
-      if (!GiNaC::is_a<GiNaC::numeric>(e.op(1)) ||
-          !is_half_integer_power(GiNaC::ex_to<GiNaC::numeric>(e.op(1))))
+      if (!GiNaC::is_a<GiNaC::numeric>(e.op(1)) || !is_half_integer_power(GiNaC::ex_to<GiNaC::numeric>(e.op(1))))
         throw std::runtime_error("kernel " + k_.name + ": unsupported power exponent");
       const GiNaC::numeric& exponent = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
       const Ref base = lower(e.op(0));
@@ -324,7 +329,8 @@ class Lowering {
     for (const Monomial& m : terms) {
       std::vector<int> distinct = m.factors;
       distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-      for (int f : distinct) ++count[f];
+      for (int f : distinct)
+        ++count[f];
     }
     int best = -1, best_count = 1;
     for (const auto& [f, c] : count)
@@ -364,7 +370,8 @@ class Lowering {
     std::vector<int> parts;
     for (size_t i = 0; i < m.factors.size();) {
       size_t j = i;
-      while (j < m.factors.size() && m.factors[j] == m.factors[i]) ++j;
+      while (j < m.factors.size() && m.factors[j] == m.factors[i])
+        ++j;
       if (j - i == 1) {
         parts.push_back(m.factors[i]);
       } else {
@@ -417,7 +424,8 @@ class Lowering {
     }
     const bool flip = n.negative[first];
     if (flip)
-      for (size_t i = 0; i < n.negative.size(); ++i) n.negative[i] = !n.negative[i];
+      for (size_t i = 0; i < n.negative.size(); ++i)
+        n.negative[i] = !n.negative[i];
     return {intern(std::move(n)), flip};
   }
 
@@ -434,8 +442,7 @@ class Lowering {
     }
     for (OpNode& n : prog_.nodes) {
       if (n.kind == K::Leaf || n.kind == K::Constant) continue;
-      const bool cheap_negation =
-          n.kind == K::Scaled && n.number == -1 && prog_.nodes[n.args[0]].kind == K::Leaf;
+      const bool cheap_negation = n.kind == K::Scaled && n.number == -1 && prog_.nodes[n.args[0]].kind == K::Leaf;
       if (n.uses >= 2 && !cheap_negation) n.must_name = true;
     }
   }
@@ -444,7 +451,8 @@ class Lowering {
     if (emitted_[id]) return;
     emitted_[id] = true;
     OpNode& n = prog_.nodes[id];
-    for (int a : n.args) emit(a);
+    for (int a : n.args)
+      emit(a);
     if (n.kind == K::Leaf || n.kind == K::Constant) return;
     if (!n.must_name && n.name.empty()) return;
     if (n.name.empty()) n.name = "t" + std::to_string(temp_count_++);

@@ -30,19 +30,19 @@ struct OpNode {
     Call       // text(args[0]): std::sin, std::cos
   };
   Kind kind = Kind::Leaf;
-  std::string text;           // Leaf: the C++ operand; Call: the function
-  GiNaC::numeric number;      // Constant value, Scaled factor, Power exponent
-  std::vector<int> args;      // operands, in canonical order
-  std::vector<bool> negative; // Sum: whether each term is subtracted
-  int uses = 0;               // references from other nodes and statements
-  std::uint64_t key = 0;      // content hash
-  bool must_name = false;     // computed once into a local
-  std::string name;           // local variable, empty when inlined
+  std::string text;            // Leaf: the C++ operand; Call: the function
+  GiNaC::numeric number;       // Constant value, Scaled factor, Power exponent
+  std::vector<int> args;       // operands, in canonical order
+  std::vector<bool> negative;  // Sum: whether each term is subtracted
+  int uses = 0;                // references from other nodes and statements
+  std::uint64_t key = 0;       // content hash
+  bool must_name = false;      // computed once into a local
+  std::string name;            // local variable, empty when inlined
 };
 
 struct Statement {
   int node = -1;
-  std::string target;       // "out[3]" for an output, a local's name otherwise
+  std::string target;  // "out[3]" for an output, a local's name otherwise
   bool is_output = false;
   bool accumulate = false;  // +=
 };

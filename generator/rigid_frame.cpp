@@ -32,12 +32,9 @@ RigidFrame RigidFrame::translated(const Vec3& u, const Vec3& u_dot) const {
 ex kinetic_energy(const Body& b) {
   const RigidFrame& f = b.frame;
   const InertialParameters& p = b.inertia;
-  return ex(1) / 2 * p.m * dot(f.v, f.v) + dot(f.v, cross(f.w, p.h)) +
-         ex(1) / 2 * dot(f.w, mul(p.I, f.w));
+  return ex(1) / 2 * p.m * dot(f.v, f.v) + dot(f.v, cross(f.w, p.h)) + ex(1) / 2 * dot(f.w, mul(p.I, f.w));
 }
 
-ex potential_energy(const Body& b) {
-  return -(b.inertia.m * b.frame.g_dot_o + dot(b.frame.g, b.inertia.h));
-}
+ex potential_energy(const Body& b) { return -(b.inertia.m * b.frame.g_dot_o + dot(b.frame.g, b.inertia.h)); }
 
 }  // namespace gsp::derive

@@ -14,14 +14,17 @@ using Coords = std::vector<const Coordinate*>;
 
 Coords stage_coords(const StageSymbols& s) {
   Coords c;
-  for (const Coordinate& q : s.X) c.push_back(&q);
+  for (const Coordinate& q : s.X)
+    c.push_back(&q);
   return c;
 }
 
 Coords moving_coords(const StageSymbols& s) {
   Coords c;
-  for (const Coordinate& q : s.base) c.push_back(&q);
-  for (const Coordinate& q : s.X) c.push_back(&q);
+  for (const Coordinate& q : s.base)
+    c.push_back(&q);
+  for (const Coordinate& q : s.X)
+    c.push_back(&q);
   return c;
 }
 
@@ -33,25 +36,29 @@ int index_of(const Coords& all, const Coordinate* q) {
 
 std::vector<std::string> names_of(const Coords& c, const std::string& suffix) {
   std::vector<std::string> n;
-  for (const Coordinate* q : c) n.push_back(q->name + suffix + " (" + q->unit + (suffix.empty() ? "" : "/s") + ")");
+  for (const Coordinate* q : c)
+    n.push_back(q->name + suffix + " (" + q->unit + (suffix.empty() ? "" : "/s") + ")");
   return n;
 }
 
 KernelInput coordinate_input(const std::string& name, const std::string& doc, const Coords& c) {
   KernelInput in{name, doc, {}, names_of(c, "")};
-  for (const Coordinate* q : c) in.symbols.push_back(q->value);
+  for (const Coordinate* q : c)
+    in.symbols.push_back(q->value);
   return in;
 }
 
 KernelInput rate_input(const std::string& name, const std::string& doc, const Coords& c) {
   KernelInput in{name, doc, {}, names_of(c, "_dot")};
-  for (const Coordinate* q : c) in.symbols.push_back(q->rate);
+  for (const Coordinate* q : c)
+    in.symbols.push_back(q->rate);
   return in;
 }
 
 KernelInput param_input(const StageSymbols& s) {
   KernelInput in{"param", "stage parameters (layout below)", {}, L::param_names()};
-  for (const symbol& p : s.param) in.symbols.push_back(p);
+  for (const symbol& p : s.param)
+    in.symbols.push_back(p);
   return in;
 }
 
@@ -65,8 +72,8 @@ void bind_trig(Kernel& k, const Coords& c) {
 }
 
 // A kernel of the stage coordinates (x, and xd when it needs rates).
-Kernel coordinate_kernel(const std::string& name, const std::string& doc, const StageSymbols& s,
-                         const Coords& c, bool with_rates) {
+Kernel coordinate_kernel(const std::string& name, const std::string& doc, const StageSymbols& s, const Coords& c,
+                         bool with_rates) {
   Kernel k;
   k.name = name;
   k.doc = doc;
@@ -86,7 +93,9 @@ struct Assembled {
 
 std::vector<const GroupDynamics*> groups(const StageDerivation& d, bool moving) {
   std::vector<const GroupDynamics*> g;
-  for (int i = 0; i < L::kLegs; ++i) g.push_back(moving ? &d.moving_leg[i] : &d.leg[i]);
+  g.reserve(L::kLegs + 1);
+  for (int i = 0; i < L::kLegs; ++i)
+    g.push_back(moving ? &d.moving_leg[i] : &d.leg[i]);
   g.push_back(moving ? &d.moving_plate : &d.plate);
   return g;
 }
@@ -101,7 +110,8 @@ Assembled assemble(const StageDerivation& d, bool moving) {
   for (const GroupDynamics* g : groups(d, moving)) {
     for (size_t j = 0; j < g->coords.size(); ++j) {
       const int J = index_of(all, g->coords[j]);
-      for (size_t k = 0; k < g->coords.size(); ++k) a.M[J][index_of(all, g->coords[k])] += g->M[j][k];
+      for (size_t k = 0; k < g->coords.size(); ++k)
+        a.M[J][index_of(all, g->coords[k])] += g->M[j][k];
       a.h[J] += g->h[j];
       a.P[J] += g->P[j];
     }
@@ -126,14 +136,15 @@ ExMatrix assemble_coriolis(const StageDerivation& d) {
 std::vector<ex> closure_vector(const StageDerivation& d) {
   std::vector<ex> f;
   for (int i = 0; i < L::kLegs; ++i)
-    for (int r = 0; r < 3; ++r) f.push_back(d.fixed.closure[i][r]);
+    for (int r = 0; r < 3; ++r)
+      f.push_back(d.fixed.closure[i][r]);
   return f;
 }
 
 Kernel constraints(const StageDerivation& d) {
-  Kernel k = coordinate_kernel("stage_constraints",
-                               "Loop closure f(X) = b_i + d_i u_i - (t + R a_i), 3 rows per leg (docs/model.md eq. 5-7).",
-                               d.s, stage_coords(d.s), false);
+  Kernel k = coordinate_kernel(
+      "stage_constraints", "Loop closure f(X) = b_i + d_i u_i - (t + R a_i), 3 rows per leg (docs/model.md eq. 5-7).",
+      d.s, stage_coords(d.s), false);
   k.outputs.push_back(dense_vector("f", "residual of each leg's loop (m)", closure_vector(d)));
   return k;
 }
@@ -149,16 +160,15 @@ ExMatrix constraint_jacobian_matrix(const StageDerivation& d) {
 }
 
 Kernel constraint_jacobian(const StageDerivation& d) {
-  Kernel k = coordinate_kernel("stage_constraint_jacobian", "G = df/dX (18 x 24).", d.s,
-                               stage_coords(d.s), false);
+  Kernel k = coordinate_kernel("stage_constraint_jacobian", "G = df/dX (18 x 24).", d.s, stage_coords(d.s), false);
   k.outputs.push_back(sparse_matrix("G", "nonzeros of G, row-major", constraint_jacobian_matrix(d)));
   return k;
 }
 
 Kernel constraint_bias(const StageDerivation& d) {
-  Kernel k = coordinate_kernel("stage_constraint_bias",
-                               "gamma = -G' X', so that G X'' = gamma on the constraint manifold.", d.s,
-                               stage_coords(d.s), true);
+  Kernel k =
+      coordinate_kernel("stage_constraint_bias", "gamma = -G' X', so that G X'' = gamma on the constraint manifold.",
+                        d.s, stage_coords(d.s), true);
   std::vector<ex> gamma;
   for (int i = 0; i < L::kLegs; ++i)
     for (int r = 0; r < 3; ++r) {
@@ -172,18 +182,18 @@ Kernel constraint_bias(const StageDerivation& d) {
 
 Kernel mass_matrix(const StageDerivation& d, bool moving) {
   const Coords c = moving ? moving_coords(d.s) : stage_coords(d.s);
-  Kernel k = coordinate_kernel(moving ? "moving_mass_matrix" : "stage_mass_matrix",
-                               "Mass matrix M(X), sum of J^T M_body J over the bodies (docs/model.md eq. 16).",
-                               d.s, c, false);
-  k.outputs.push_back(symmetric_matrix("M", "nonzeros of the lower triangle of M, row-major",
-                                       assemble(d, moving).M, true));
+  Kernel k =
+      coordinate_kernel(moving ? "moving_mass_matrix" : "stage_mass_matrix",
+                        "Mass matrix M(X), sum of J^T M_body J over the bodies (docs/model.md eq. 16).", d.s, c, false);
+  k.outputs.push_back(
+      symmetric_matrix("M", "nonzeros of the lower triangle of M, row-major", assemble(d, moving).M, true));
   return k;
 }
 
 Kernel coriolis_matrix(const StageDerivation& d) {
   Kernel k = coordinate_kernel("stage_coriolis_matrix",
-                               "Coriolis matrix C(X, X') from the Christoffel symbols of M; M' - 2C is skew.",
-                               d.s, stage_coords(d.s), true);
+                               "Coriolis matrix C(X, X') from the Christoffel symbols of M; M' - 2C is skew.", d.s,
+                               stage_coords(d.s), true);
   k.outputs.push_back(sparse_matrix("C", "nonzeros of C, row-major", assemble_coriolis(d)));
   return k;
 }
@@ -191,8 +201,7 @@ Kernel coriolis_matrix(const StageDerivation& d) {
 Kernel coriolis_force(const StageDerivation& d, bool moving) {
   const Coords c = moving ? moving_coords(d.s) : stage_coords(d.s);
   Kernel k = coordinate_kernel(moving ? "moving_coriolis_force" : "stage_coriolis_force",
-                               "Velocity terms h = C(X, X') X', derived body by body (Kane's form).", d.s, c,
-                               true);
+                               "Velocity terms h = C(X, X') X', derived body by body (Kane's form).", d.s, c, true);
   k.outputs.push_back(dense_vector("h", "generalized velocity forces", assemble(d, moving).h));
   return k;
 }
@@ -207,10 +216,10 @@ Kernel gravity_force(const StageDerivation& d, bool moving) {
 
 Kernel energy(const StageDerivation& d, bool moving) {
   const Coords c = moving ? moving_coords(d.s) : stage_coords(d.s);
-  Kernel k = coordinate_kernel(moving ? "moving_energy" : "stage_energy",
-                               moving ? "Kinetic and potential energy, absolute velocities, world gravity."
-                                      : "Kinetic and potential energy.",
-                               d.s, c, true);
+  Kernel k = coordinate_kernel(
+      moving ? "moving_energy" : "stage_energy",
+      moving ? "Kinetic and potential energy, absolute velocities, world gravity." : "Kinetic and potential energy.",
+      d.s, c, true);
   const Assembled a = assemble(d, moving);
   k.outputs.push_back(dense_vector("E", "T (J), V (J)", {a.T, a.V}));
   return k;
@@ -221,7 +230,8 @@ long cse_operations(const StageSymbols& s, const std::vector<ex>& values) {
   Kernel k;
   k.name = "cost";
   KernelInput all{"all", ""};
-  for (const symbol& p : s.param) all.symbols.push_back(p);
+  for (const symbol& p : s.param)
+    all.symbols.push_back(p);
   for (const std::vector<Coordinate>* group : {&s.base, &s.twist, &s.X})
     for (const Coordinate& q : *group) {
       all.symbols.insert(all.symbols.end(), {q.value, q.rate});
@@ -235,15 +245,15 @@ long cse_operations(const StageSymbols& s, const std::vector<ex>& values) {
 }
 
 // Replaces `values` by their reduce_trig forms when those cost less after CSE.
-void reduce_if_cheaper(const StageSymbols& s, const Coords& coords, bool rates_first,
-                       const std::vector<ex*>& values) {
+void reduce_if_cheaper(const StageSymbols& s, const Coords& coords, bool rates_first, const std::vector<ex*>& values) {
   std::vector<ex> before, after;
   for (const ex* v : values) {
     before.push_back(*v);
     after.push_back(reduce_trig(*v, coords, rates_first));
   }
   if (cse_operations(s, after) >= cse_operations(s, before)) return;
-  for (size_t k = 0; k < values.size(); ++k) *values[k] = after[k];
+  for (size_t k = 0; k < values.size(); ++k)
+    *values[k] = after[k];
 }
 
 // A single body's terms carry R^T R = E unexpanded (m |R^T v|^2 and the like):
@@ -253,7 +263,8 @@ void reduce_trig(const StageSymbols& s, GroupDynamics& g) {
   const size_t n = g.coords.size();
   std::vector<ex*> M, h, P;
   for (size_t j = 0; j < n; ++j) {
-    for (size_t k = 0; k <= j; ++k) M.push_back(&g.M[j][k]);
+    for (size_t k = 0; k <= j; ++k)
+      M.push_back(&g.M[j][k]);
     h.push_back(&g.h[j]);
     P.push_back(&g.P[j]);
   }
@@ -262,7 +273,8 @@ void reduce_trig(const StageSymbols& s, GroupDynamics& g) {
   reduce_if_cheaper(s, g.coords, false, P);
   reduce_if_cheaper(s, g.coords, true, {&g.T, &g.V});
   for (size_t j = 0; j < n; ++j)
-    for (size_t k = j + 1; k < n; ++k) g.M[j][k] = g.M[k][j];
+    for (size_t k = j + 1; k < n; ++k)
+      g.M[j][k] = g.M[k][j];
 }
 
 }  // namespace
@@ -283,8 +295,10 @@ std::unique_ptr<StageDerivation> derive_stage() {
   d->twist_plate = group_dynamics(d->twist.plate);
   // The pose-based moving groups stay as derived: their expansion through the
   // base angles and the mount matrix is too large.
-  for (GroupDynamics& g : d->leg) reduce_trig(d->s, g);
-  for (GroupDynamics* g : {&d->plate, &d->twist_leg, &d->twist_plate}) reduce_trig(d->s, *g);
+  for (GroupDynamics& g : d->leg)
+    reduce_trig(d->s, g);
+  for (GroupDynamics* g : {&d->plate, &d->twist_leg, &d->twist_plate})
+    reduce_trig(d->s, *g);
   return d;
 }
 

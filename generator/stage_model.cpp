@@ -8,29 +8,31 @@ StageSymbols make_stage_symbols() {
   StageSymbols s;
   const char* const pose[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
   for (int k = 0; k < 6; ++k)
-    s.base.push_back(k < 3 ? make_length(std::string("base_") + pose[k])
-                           : make_angle(std::string("base_") + pose[k]));
-  for (int i = 1; i <= L::kLegs; ++i) s.X.push_back(make_length("d" + std::to_string(i)));
-  for (int i = 1; i <= L::kLegs; ++i) s.X.push_back(make_angle("theta" + std::to_string(i)));
-  for (int i = 1; i <= L::kLegs; ++i) s.X.push_back(make_angle("psi" + std::to_string(i)));
-  for (int k = 0; k < 6; ++k) s.X.push_back(k < 3 ? make_length(pose[k]) : make_angle(pose[k]));
+    s.base.push_back(k < 3 ? make_length(std::string("base_") + pose[k]) : make_angle(std::string("base_") + pose[k]));
+  for (int i = 1; i <= L::kLegs; ++i)
+    s.X.push_back(make_length("d" + std::to_string(i)));
+  for (int i = 1; i <= L::kLegs; ++i)
+    s.X.push_back(make_angle("theta" + std::to_string(i)));
+  for (int i = 1; i <= L::kLegs; ++i)
+    s.X.push_back(make_angle("psi" + std::to_string(i)));
+  for (int k = 0; k < 6; ++k)
+    s.X.push_back(k < 3 ? make_length(pose[k]) : make_angle(pose[k]));
   const char* const twist[6] = {"base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz"};
-  for (int k = 0; k < 6; ++k) s.twist.push_back(make_speed(twist[k], k < 3 ? "m/s" : "rad/s"));
-  for (int k = 0; k < L::kParam; ++k) s.param.push_back(symbol("param" + std::to_string(k)));
+  for (int k = 0; k < 6; ++k)
+    s.twist.push_back(make_speed(twist[k], k < 3 ? "m/s" : "rad/s"));
+  for (int k = 0; k < L::kParam; ++k)
+    s.param.push_back(symbol("param" + std::to_string(k)));
   return s;
 }
 
-Vec3 StageSymbols::vec(int offset) const {
-  return {param[offset], param[offset + 1], param[offset + 2]};
-}
+Vec3 StageSymbols::vec(int offset) const { return {param[offset], param[offset + 1], param[offset + 2]}; }
 
 InertialParameters StageSymbols::inertial(int offset) const {
   const auto p = [&](int k) -> ex { return param[offset + k]; };
   InertialParameters in;
   in.m = p(L::in_m);
   in.h = {p(L::in_h), p(L::in_h + 1), p(L::in_h + 2)};
-  in.I = {Vec3{p(L::in_Ixx), p(L::in_Ixy), p(L::in_Ixz)},
-          Vec3{p(L::in_Ixy), p(L::in_Iyy), p(L::in_Iyz)},
+  in.I = {Vec3{p(L::in_Ixx), p(L::in_Ixy), p(L::in_Ixz)}, Vec3{p(L::in_Ixy), p(L::in_Iyy), p(L::in_Iyz)},
           Vec3{p(L::in_Ixz), p(L::in_Iyz), p(L::in_Izz)}};
   return in;
 }
@@ -47,8 +49,7 @@ Vec3 coordinate_rates(const Coordinate& a, const Coordinate& b, const Coordinate
 // Pose coordinates (x, y, z, alpha, beta, gamma) applied to a frame:
 // translation along its axes, then R = Rx(alpha) Ry(beta) Rz(gamma).
 RigidFrame posed(const RigidFrame& f, const std::vector<const Coordinate*>& pose) {
-  return f.translated(coordinate_values(*pose[0], *pose[1], *pose[2]),
-                      coordinate_rates(*pose[0], *pose[1], *pose[2]))
+  return f.translated(coordinate_values(*pose[0], *pose[1], *pose[2]), coordinate_rates(*pose[0], *pose[1], *pose[2]))
       .rotated(Axis::x, *pose[3])
       .rotated(Axis::y, *pose[4])
       .rotated(Axis::z, *pose[5]);
@@ -57,10 +58,12 @@ RigidFrame posed(const RigidFrame& f, const std::vector<const Coordinate*>& pose
 RigidFrame posed_base(const StageSymbols& s, std::vector<const Coordinate*>& base_coords) {
   RigidFrame f;
   f.g = s.vec(L::param_gravity_world);
-  for (const Coordinate& c : s.base) base_coords.push_back(&c);
+  for (const Coordinate& c : s.base)
+    base_coords.push_back(&c);
   Mat3 mount_R;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) mount_R[r][c] = s.param[L::param_mount_R + 3 * r + c];
+    for (int c = 0; c < 3; ++c)
+      mount_R[r][c] = s.param[L::param_mount_R + 3 * r + c];
   return posed(f, base_coords).translated(s.vec(L::param_mount_t), zero3()).rotated(mount_R);
 }
 
@@ -73,7 +76,8 @@ RigidFrame base_frame(const StageSymbols& s, BaseMotion motion, std::vector<cons
     case BaseMotion::pose: return posed_base(s, base_coords);
     case BaseMotion::twist:
       f.g = s.vec(L::param_gravity);
-      for (const Coordinate& c : s.twist) base_coords.push_back(&c);
+      for (const Coordinate& c : s.twist)
+        base_coords.push_back(&c);
       f.v = {s.twist[0].rate, s.twist[1].rate, s.twist[2].rate};
       f.w = {s.twist[3].rate, s.twist[4].rate, s.twist[5].rate};
       return f;
@@ -95,7 +99,9 @@ StageModel build_stage(const StageSymbols& s, BaseMotion motion) {
   const RigidFrame base = base_frame(s, motion, base_coords);
 
   std::vector<const Coordinate*> plate_pose;
-  for (int k = 0; k < 6; ++k) plate_pose.push_back(&s.plate(k));
+  plate_pose.reserve(6);
+  for (int k = 0; k < 6; ++k)
+    plate_pose.push_back(&s.plate(k));
   const RigidFrame plate = posed(base, plate_pose);
   m.plate.coords = base_coords;
   m.plate.coords.insert(m.plate.coords.end(), plate_pose.begin(), plate_pose.end());
@@ -115,8 +121,7 @@ StageModel build_stage(const StageSymbols& s, BaseMotion motion) {
     BodyGroup& g = m.legs[i];
     g.coords = base_coords;
     g.coords.insert(g.coords.end(), {&d, &theta, &psi});
-    g.bodies = {Body{cross, s.inertial(off + L::leg_cross)},
-                Body{cylinder, s.inertial(off + L::leg_cylinder)},
+    g.bodies = {Body{cross, s.inertial(off + L::leg_cross)}, Body{cylinder, s.inertial(off + L::leg_cylinder)},
                 Body{piston, s.inertial(off + L::leg_piston)}};
 
     m.leg_axis[i] = {cylinder.R[0][2], cylinder.R[1][2], cylinder.R[2][2]};

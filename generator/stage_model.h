@@ -16,16 +16,14 @@ namespace gsp::derive {
 struct StageSymbols {
   std::vector<Coordinate> base;   // 6: pose of the base in the world (moving-base kernels)
   std::vector<Coordinate> twist;  // 6: the base's twist (v, w) in its own axes (speeds only)
-  std::vector<Coordinate> X;     // 24: d, theta, psi, plate pose
-  std::vector<symbol> param;     // layout::kParam
+  std::vector<Coordinate> X;      // 24: d, theta, psi, plate pose
+  std::vector<symbol> param;      // layout::kParam
 
   const Coordinate& d(int leg) const { return X[layout::x_d + leg]; }
   const Coordinate& theta(int leg) const { return X[layout::x_theta + leg]; }
   const Coordinate& psi(int leg) const { return X[layout::x_psi + leg]; }
   const Coordinate& plate(int k) const { return X[layout::x_plate + k]; }
-  const symbol& leg_param(int leg, int k) const {
-    return param[layout::param_leg + leg * layout::kLegStride + k];
-  }
+  const symbol& leg_param(int leg, int k) const { return param[layout::param_leg + leg * layout::kLegStride + k]; }
   InertialParameters inertial(int offset) const;
   Vec3 vec(int offset) const;
 };
@@ -42,12 +40,12 @@ struct BodyGroup {
 
 // How the stage's base moves.
 enum class BaseMotion {
-  fixed,        // the base frame is inertial; gravity param_gravity in its axes
-  pose,         // the base pose (x, y, z, alpha, beta, gamma in the world) is six extra
-                // coordinates; world gravity and the mount apply
-  twist,        // the base moves with the twist `StageSymbols::twist` (quasi-velocities in
-                // its own axes); gravity param_gravity in its axes. The energies then do
-                // not depend on the base pose at all.
+  fixed,  // the base frame is inertial; gravity param_gravity in its axes
+  pose,   // the base pose (x, y, z, alpha, beta, gamma in the world) is six extra
+          // coordinates; world gravity and the mount apply
+  twist,  // the base moves with the twist `StageSymbols::twist` (quasi-velocities in
+          // its own axes); gravity param_gravity in its axes. The energies then do
+          // not depend on the base pose at all.
 };
 
 struct StageModel {

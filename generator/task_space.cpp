@@ -30,7 +30,8 @@ ExMatrix bind_matrix(Kernel& k, const std::string& name, const ExMatrix& m, bool
         b[r][c] = bind_local(k, name + "_" + std::to_string(r) + "_" + std::to_string(c), m[r][c]);
   if (symmetric)
     for (size_t r = 0; r < m.size(); ++r)
-      for (size_t c = r + 1; c < m.size(); ++c) b[r][c] = b[c][r];
+      for (size_t c = r + 1; c < m.size(); ++c)
+        b[r][c] = b[c][r];
   return b;
 }
 
@@ -43,13 +44,15 @@ std::vector<ex> bind_vector(Kernel& k, const std::string& name, const std::vecto
 
 Coords plate_coords(const StageSymbols& s) {
   Coords c;
-  for (int k = 0; k < 6; ++k) c.push_back(&s.plate(k));
+  for (int k = 0; k < 6; ++k)
+    c.push_back(&s.plate(k));
   return c;
 }
 
 std::vector<ex> plate_trig(const StageSymbols& s) {
   std::vector<ex> t;
-  for (int k = 3; k < 6; ++k) t.insert(t.end(), {s.plate(k).sin_value, s.plate(k).cos_value});
+  for (int k = 3; k < 6; ++k)
+    t.insert(t.end(), {s.plate(k).sin_value, s.plate(k).cos_value});
   return t;
 }
 
@@ -82,7 +85,8 @@ KernelInput twist_input(const StageSymbols& s) {
 
 KernelInput param_input(const StageSymbols& s) {
   KernelInput in{"param", "stage parameters (layout above)", {}, L::param_names()};
-  for (const symbol& p : s.param) in.symbols.push_back(p);
+  for (const symbol& p : s.param)
+    in.symbols.push_back(p);
   return in;
 }
 
@@ -126,12 +130,14 @@ Kernel leg_part(const std::string& name, const StageDerivation& d, bool with_rat
   KernelInput leg{kLegInput, "this leg's parameters", {}, {}};
   leg.call_argument = "param + layout::param_leg + i * layout::kLegStride";
   leg.per_leg = true;
-  for (int j = 0; j < L::kLegStride; ++j) leg.symbols.push_back(s.leg_param(0, j));
+  for (int j = 0; j < L::kLegStride; ++j)
+    leg.symbols.push_back(s.leg_param(0, j));
   // Of the stage's parameters, a leg needs only its own and gravity; the
   // lowering refuses any other.
   KernelInput gravity{"gravity", "gravity in the base frame (m/s^2)", {}, {}};
   gravity.call_argument = "param + layout::param_gravity";
-  for (int j = 0; j < 3; ++j) gravity.symbols.push_back(s.param[L::param_gravity + j]);
+  for (int j = 0; j < 3; ++j)
+    gravity.symbols.push_back(s.param[L::param_gravity + j]);
   k.inputs.push_back(leg);
   k.inputs.push_back(gravity);
   return k;
@@ -169,7 +175,8 @@ LegKinematics bind_leg_kinematics(Kernel& k, const StageDerivation& d) {
   const Vec3 u = inv_d * lb;
   // Leg axis in the joint frame: Rz(phi)^T u = (s_psi, -s_theta c_psi, c_theta c_psi).
   const ex cphi = s.leg_param(0, L::leg_cos_phi), sphi = s.leg_param(0, L::leg_sin_phi);
-  const ex ux = cphi * u[0] + sphi * u[1], uy = -sphi * u[0] + cphi * u[1], uz = u[2];
+  const ex ux = cphi * u[0] + sphi * u[1], uy = -sphi * u[0] + cphi * u[1];
+  const ex& uz = u[2];
   bind_to(k, psi.sin_value, ux, "s_psi");
   bind_to(k, psi.cos_value, sqrt(uy * uy + uz * uz), "c_psi");
   const ex inv_cpsi = 1 / psi.cos_value;
@@ -182,22 +189,26 @@ LegKinematics bind_leg_kinematics(Kernel& k, const StageDerivation& d) {
   const ex norm2[3] = {1, inv_d * inv_d * inv_cpsi * inv_cpsi, inv_d * inv_d};
   ExMatrix K = zeros(3, 3), H = zeros(3, 6);
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) K[r][c] = norm2[r] * partial(m.closure[0][c], *q[r]);
+    for (int c = 0; c < 3; ++c)
+      K[r][c] = norm2[r] * partial(m.closure[0][c], *q[r]);
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 6; ++c)
-      for (int j = 0; j < 3; ++j) H[r][c] -= K[r][j] * partial(m.closure[0][j], *plate[c]);
+      for (int j = 0; j < 3; ++j)
+        H[r][c] -= K[r][j] * partial(m.closure[0][j], *plate[c]);
   LegKinematics lk;
   lk.H = bind_matrix(k, "H", H, false);
   const char* const rate_names[3] = {"d_dot", "theta_dot", "psi_dot"};
   for (int r = 0; r < 3; ++r) {
     ex rate = 0;
-    for (int c = 0; c < 6; ++c) rate += lk.H[r][c] * plate[c]->rate;
+    for (int c = 0; c < 6; ++c)
+      rate += lk.H[r][c] * plate[c]->rate;
     bind_to(k, q[r]->rate, rate, rate_names[r]);
   }
   std::vector<ex> bias(3, 0);
   const Coords& c = m.closure_coords[0];
   for (int r = 0; r < 3; ++r)
-    for (int j = 0; j < 3; ++j) bias[r] -= K[r][j] * time_derivative(time_derivative(m.closure[0][j], c), c);
+    for (int j = 0; j < 3; ++j)
+      bias[r] -= K[r][j] * time_derivative(time_derivative(m.closure[0][j], c), c);
   lk.s = bind_vector(k, "s", bias);
   return lk;
 }
@@ -213,13 +224,16 @@ struct Reduced {
     ExMatrix MH = zeros(n, m);
     for (size_t r = 0; r < n; ++r)
       for (size_t c = 0; c < m; ++c)
-        for (size_t j = 0; j < n; ++j) MH[r][c] += M[r][j] * H[j][c];
+        for (size_t j = 0; j < n; ++j)
+          MH[r][c] += M[r][j] * H[j][c];
     for (size_t a = 0; a < m; ++a)
       for (size_t b = 0; b <= a; ++b)
-        for (size_t r = 0; r < n; ++r) Mbar[a][b] += H[r][a] * MH[r][b];
+        for (size_t r = 0; r < n; ++r)
+          Mbar[a][b] += H[r][a] * MH[r][b];
     for (size_t r = 0; r < n; ++r) {
       ex bias = h[r];
-      for (size_t j = 0; j < n; ++j) bias += M[r][j] * s[j];
+      for (size_t j = 0; j < n; ++j)
+        bias += M[r][j] * s[j];
       for (size_t a = 0; a < m; ++a) {
         Cbar[a] += H[r][a] * bias;
         Pbar[a] += H[r][a] * P[r];
@@ -228,14 +242,13 @@ struct Reduced {
   }
   void add_direct(const GroupDynamics& g) {
     ExMatrix E = zeros(Mbar.size(), Mbar.size());
-    for (size_t c = 0; c < Mbar.size(); ++c) E[c][c] = 1;
+    for (size_t c = 0; c < Mbar.size(); ++c)
+      E[c][c] = 1;
     add(g.M, g.h, g.P, E, std::vector<ex>(Mbar.size(), 0));
   }
 };
 
-KernelOutput jd_row(const LegKinematics& lk) {
-  return helper_output(dense_vector("Jd", "", lk.H[0]), 6, false);
-}
+KernelOutput jd_row(const LegKinematics& lk) { return helper_output(dense_vector("Jd", "", lk.H[0]), 6, false); }
 
 KernelOutput jd_output() {
   KernelOutput o = dense_matrix("Jd", "J_d = dd/dp (6 x 6), row-major", zeros(6, 6));
@@ -257,10 +270,10 @@ Kernel task_kinematics_kernel(const StageDerivation& d) {
   const StageSymbols& s = d.s;
   const auto rows3 = [](int stride) { return std::vector<int>{0, 6 * stride, 12 * stride}; };
   KernelOutput lengths = helper_output(dense_vector("lengths", "", {s.d(0).value}), 1, false);
-  KernelOutput trig = helper_output(
-      dense_vector("leg_trig", "", {s.theta(0).sin_value, s.theta(0).cos_value, s.psi(0).sin_value,
-                                    s.psi(0).cos_value}),
-      4, false);
+  KernelOutput trig =
+      helper_output(dense_vector("leg_trig", "",
+                                 {s.theta(0).sin_value, s.theta(0).cos_value, s.psi(0).sin_value, s.psi(0).cos_value}),
+                    4, false);
   KernelOutput qd = helper_output(dense_vector("qd", "", {s.d(0).rate, s.theta(0).rate, s.psi(0).rate}), 1, false);
   qd.index = rows3(1);
   std::vector<ex> Hv;
@@ -281,8 +294,7 @@ Kernel task_kinematics_kernel(const StageDerivation& d) {
   k.outputs.push_back(helper_filled(
       dense_vector("leg_trig", "per leg: sin theta, cos theta, sin psi, cos psi", std::vector<ex>(24, 0))));
   k.outputs.push_back(helper_filled(dense_vector("qd", "joint rates q' in X order (d', theta', psi')", none18)));
-  k.outputs.push_back(
-      helper_filled(dense_matrix("H", "dq/dp (18 x 6), rows in X order, row-major", zeros(18, 6))));
+  k.outputs.push_back(helper_filled(dense_matrix("H", "dq/dp (18 x 6), rows in X order, row-major", zeros(18, 6))));
   k.outputs.push_back(helper_filled(dense_vector("s", "q'' - H p'' (18), X order", none18)));
   finish(k, std::move(leg));
   return k;
@@ -316,8 +328,7 @@ Kernel task_gravity_kernel(const StageDerivation& d) {
 
 Kernel task_space_kernel(const StageDerivation& d) {
   const std::string name = "task_space";
-  Kernel k = plate_part(name,
-                        "Reduced model of a stage on a fixed base: Mbar p'' + Cbar p' + Pbar = J_d^T U + Qbar.",
+  Kernel k = plate_part(name, "Reduced model of a stage on a fixed base: Mbar p'' + Cbar p' + Pbar = J_d^T U + Qbar.",
                         d, true, false);
   Kernel leg = leg_part(name, d, true, false);
   const LegKinematics lk = bind_leg_kinematics(leg, d);
@@ -348,9 +359,11 @@ Kernel moving_task_space_kernel(const StageDerivation& d) {
   // (twist, q)' = [E 0; 0 H] (twist, p)' and the bias [0; s].
   ExMatrix H = zeros(9, 12);
   std::vector<ex> s(9, 0);
-  for (int c = 0; c < 6; ++c) H[c][c] = 1;
+  for (int c = 0; c < 6; ++c)
+    H[c][c] = 1;
   for (int row = 0; row < 3; ++row) {
-    for (int c = 0; c < 6; ++c) H[6 + row][6 + c] = lk.H[row][c];
+    for (int c = 0; c < 6; ++c)
+      H[6 + row][6 + c] = lk.H[row][c];
     s[6 + row] = lk.s[row];
   }
   const GroupDynamics& g = d.twist_leg;
@@ -377,7 +390,8 @@ Kernel base_twist_kernel(const StageDerivation& d) {
       "Twist of the base frame (pose(base) * mount) in its own axes, twist = A base', its bias "
       "A' base' (twist' = A base'' + bias) and world gravity in base axes.";
   Coords base;
-  for (const Coordinate& q : s.base) base.push_back(&q);
+  for (const Coordinate& q : s.base)
+    base.push_back(&q);
   k.inputs.push_back(values_input("base", "base pose in the world (the lower plate's pose)", base));
   k.inputs.push_back(rates_input("based", "its rates", base));
   k.inputs.push_back(param_input(s));
@@ -387,7 +401,8 @@ Kernel base_twist_kernel(const StageDerivation& d) {
   ExMatrix A = zeros(6, 6);
   std::vector<ex> bias;
   for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) A[r][c] = twist[r].diff(base[c]->rate);
+    for (int c = 0; c < 6; ++c)
+      A[r][c] = twist[r].diff(base[c]->rate);
     bias.push_back(time_derivative(twist[r], base));
   }
   k.outputs.push_back(dense_vector("twist", "(v, w) of the base in its axes", twist));

@@ -20,27 +20,23 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-inline Vec3 mul(const Mat3& m, const Vec3& v) {
-  return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
-}
+inline Vec3 mul(const Mat3& m, const Vec3& v) { return {dot(m[0], v), dot(m[1], v), dot(m[2], v)}; }
 inline Vec3 mul_transposed(const Mat3& m, const Vec3& v) {
-  return {m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
-          m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
+  return {m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2], m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
           m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2]};
 }
 inline Mat3 mul(const Mat3& a, const Mat3& b) {
   Mat3 r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+    for (int j = 0; j < 3; ++j)
+      r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
   return r;
 }
 inline Mat3 identity3() { return {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}; }
 inline Vec3 zero3() { return {0, 0, 0}; }
 
 enum class Axis { x, y, z };
-inline Vec3 unit(Axis a) {
-  return a == Axis::x ? Vec3{1, 0, 0} : a == Axis::y ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-}
+inline Vec3 unit(Axis a) { return a == Axis::x ? Vec3{1, 0, 0} : a == Axis::y ? Vec3{0, 1, 0} : Vec3{0, 0, 1}; }
 // Elementary rotation about a body axis, from the cosine and sine of its angle.
 inline Mat3 rotation(Axis a, const ex& c, const ex& s) {
   switch (a) {

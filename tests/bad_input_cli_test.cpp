@@ -49,7 +49,8 @@ Outcome gsp(const std::string& args, const std::string& stdin_text = "") {
   if (!pipe) return o;
   std::array<char, 4096> buf;
   size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.output.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    o.output.append(buf.data(), n);
   const int status = pclose(pipe);
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return o;
@@ -95,7 +96,8 @@ const std::string kDynamics = "dynamics";
 const std::string kRequest = R"({"system":"E1500","mode":"inverse","p":[0,0,1.658135,0,0,0],"pd":[0,0,0,0,0,0],)";
 
 std::vector<Case> cases() {
-  const std::string wide = write_file("wide.toml", replaced(shipped("M600"), "base_radius = 0.354", "base_radius = 5.0"));
+  const std::string wide =
+      write_file("wide.toml", replaced(shipped("M600"), "base_radius = 0.354", "base_radius = 5.0"));
   const std::string header = write_file("header.toml", "[#]\nname = \"x\"\n");
   const std::string scenario = write_file("bad.toml", "[time]\nduration = -1\n");
   const std::string out = " --out " + scratch() + "/out --no-plots";
@@ -125,8 +127,8 @@ std::vector<Case> cases() {
       {"dynamics: string in a vector", kDynamics, kRequest + R"("pdd":[0,0,0,0,0,"1"]})", 2,
        "\"pdd\"[5] is not a number"},
       {"dynamics: robot file whose legs cannot reach mid-stroke", kDynamics,
-       R"({"system":")" + wide + R"(","mode":"inverse","p":[0,0,0.6,0,0,0],"pd":[0,0,0,0,0,0],"pdd":[0,0,0,0,0,0]})",
-       2, "no level pose puts the legs at mid-stroke"},
+       R"({"system":")" + wide + R"(","mode":"inverse","p":[0,0,0.6,0,0,0],"pd":[0,0,0,0,0,0],"pdd":[0,0,0,0,0,0]})", 2,
+       "no level pose puts the legs at mid-stroke"},
       {"dynamics: outside the workspace", kDynamics,
        R"({"system":"E1500","mode":"inverse","p":[0,0,3,0,0,0],"pd":[0,0,0,0,0,0],"pdd":[0,0,0,0,0,0]})", 3,
        "above its stroke"},
@@ -135,7 +137,8 @@ std::vector<Case> cases() {
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(cases()), [](const auto& info) {
   std::string n = info.param.what;
-  for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  for (char& c : n)
+    c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return n;
 });
 

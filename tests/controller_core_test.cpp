@@ -105,7 +105,8 @@ TEST(CoreFloat, ControllerStepAgreesWithDouble) {
   const FloatModel fm = floatModel();
   Rng rng(72);
   for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
-    const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+    const ControllerGains g =
+        law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
     const ControlLaw core_law = law;
     double worst = 0;
     for (int n = 0; n < 20; ++n) {
@@ -127,11 +128,11 @@ TEST(CoreFloat, ControllerStepAgreesWithDouble) {
       Vector12d U;
       core::Vec12<float> Uf;
       ASSERT_TRUE(core::controllerStep(doubleView(), core_law, g, dd, md, ref, goal, U).ok());
-      ASSERT_TRUE(core::controllerStep(fm.view(), core_law,
-                                       core::ControllerGains<float>{float(g.kp1), float(g.kd1), float(g.kp2),
-                                                                    float(g.kd2)},
-                                       df, mf, ref_f, asFloat(goal), Uf)
-                      .ok());
+      ASSERT_TRUE(
+          core::controllerStep(fm.view(), core_law,
+                               core::ControllerGains<float>{float(g.kp1), float(g.kd1), float(g.kp2), float(g.kd2)}, df,
+                               mf, ref_f, asFloat(goal), Uf)
+              .ok());
       worst = std::max(worst, relativeDifference(Uf.cast<double>(), U));
     }
     std::cout << "[ info ] " << (law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque")
@@ -155,8 +156,8 @@ TEST(CAbi, InitHoldsWhatInitControllerHolds) {
     gsp_controller_state state;
     ASSERT_EQ(gsp_controller_init(&config, &hold_c, &state), GSP_OK);
     // The C ABI derives p2 from the world poses; the round trip costs ~1e-16.
-    EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(state.safe_output), runtime->last_output, 1e-12,
-                                "safe output"));
+    EXPECT_TRUE(
+        CompareMatrices(Eigen::Map<const Vector12d>(state.safe_output), runtime->last_output, 1e-12, "safe output"));
   }
 }
 

@@ -66,7 +66,8 @@ void expect_refused_and_held(const DualStageModel& m, const Law& law, const Plat
   const Status st = controllerStep(m, law.law, law.gains, *s.data, bad, s.ref1, kGoal, U);
   EXPECT_FALSE(st.ok()) << "accepted; U = " << U.transpose();
   bool expected_code = false;
-  for (StatusCode c : codes) expected_code |= st.code == c;
+  for (StatusCode c : codes)
+    expected_code |= st.code == c;
   EXPECT_TRUE(expected_code) << "status " << toString(st.code) << ": " << describe(st);
   EXPECT_TRUE(U.allFinite()) << U.transpose();
   // Held, not recomputed: exact equality is the contract.
@@ -104,8 +105,8 @@ TEST(ControllerFaults, PlateOnePastItsStrokesIsRefused) {
   const DualStageModel m = dual_model();
   for (const Law& law : kLaws) {
     PlateMeasurement meas = home_measurement(m);
-    meas.p1[2] += 0.6;         // the E1500's legs are ~1.9 m at home, 2.256 m at most
-    meas.p2_world[2] += 0.6;   // plate 2 rides along, so stage 2 stays at home
+    meas.p1[2] += 0.6;        // the E1500's legs are ~1.9 m at home, 2.256 m at most
+    meas.p2_world[2] += 0.6;  // plate 2 rides along, so stage 2 stays at home
     expect_refused_and_held(m, law, meas, {StatusCode::leg_too_long}, "plate 1 raised 0.6 m");
   }
 }
@@ -132,8 +133,8 @@ TEST(ControllerFaults, APoseNearASingularityIsRefused) {
   ASSERT_TRUE(inverseKinematics(m.lower, meas.p1, Vector6d::Zero(), k).ok());
   ASSERT_GT(conditionNumber(k.Jd), m.lower.max_condition) << "the pose is not near a singularity";
   for (const Law& law : kLaws)
-    expect_refused_and_held(m, law, meas, {StatusCode::near_singularity, StatusCode::singular_matrix,
-                                           StatusCode::unreachable},
+    expect_refused_and_held(m, law, meas,
+                            {StatusCode::near_singularity, StatusCode::singular_matrix, StatusCode::unreachable},
                             "legs nearly flat");
 }
 

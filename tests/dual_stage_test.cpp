@@ -88,7 +88,8 @@ TEST(DualStage, StaticLegForcesAtTheScenarioHome) {
   EXPECT_NEAR(coupled[1], 1137, 1.0);
   EXPECT_NEAR(decoupled[0], 709, 1.0);
   EXPECT_NEAR(decoupled[1], 923, 1.0);
-  for (int i = 6; i < 12; ++i) EXPECT_NEAR(coupled[i], 105.564, 5e-4);
+  for (int i = 6; i < 12; ++i)
+    EXPECT_NEAR(coupled[i], 105.564, 5e-4);
   EXPECT_TRUE(CompareMatrices(coupled.tail<6>(), decoupled.tail<6>(), 1e-12, "M600 static forces"));
 }
 
@@ -125,7 +126,8 @@ TEST(DualStage, StillBaseGivesTheSingleStageModel) {
     Vector12d U;
     ASSERT_TRUE(coupledInverseDynamics(dual(), *d, p, pd, pdd, U).ok());
     StageModel upper = dual().upper;
-    setBaseGravity(upper.param, rotationXYZ(Eigen::Vector3d(p.segment<3>(3))).transpose() * Eigen::Vector3d(0, 0, -9.81));
+    setBaseGravity(upper.param,
+                   rotationXYZ(Eigen::Vector3d(p.segment<3>(3))).transpose() * Eigen::Vector3d(0, 0, -9.81));
     Vector6d U2;
     ASSERT_TRUE(inverseDynamics(upper, single, p.tail<6>(), pd.tail<6>(), pdd.tail<6>(), U2).ok());
     EXPECT_TRUE(CompareToScale(U.tail<6>(), U2, 1e-11, "U2"));

@@ -36,10 +36,11 @@ json run(const json& request, int expected_exit = 0) {
 std::vector<double> vec(const json& j) { return j.get<std::vector<double>>(); }
 
 TEST(DynamicsCommand, StageStaticForcesAtHomeAreTheModelsCheckValues) {
-  const json out = run({{"system", "E1500"}, {"mode", "inverse"}, {"p", poseJson(e1500().home)},
-                        {"pd", zeros(6)}, {"pdd", zeros(6)}});
+  const json out = run(
+      {{"system", "E1500"}, {"mode", "inverse"}, {"p", poseJson(e1500().home)}, {"pd", zeros(6)}, {"pdd", zeros(6)}});
   // docs/model.md section 4's check values, printed to 3 decimals there.
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(out["U"][i].get<double>(), i % 2 ? 938.102 : 727.438, 5e-4) << i;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(out["U"][i].get<double>(), i % 2 ? 938.102 : 727.438, 5e-4) << i;
   EXPECT_EQ(out["Jd"].size(), 6u);
   EXPECT_EQ(out["Mbar"][5].size(), 6u);
   EXPECT_EQ(vec(out["U"]), vec(out["gravity_U"]));  // at rest they are the same forces
@@ -52,12 +53,13 @@ TEST(DynamicsCommand, StageForwardThenInverseReturnsTheForces) {
   const json fwd = run({{"system", "M600"}, {"mode", "forward"}, {"p", pose}, {"pd", pd}, {"U", U}});
   const json inv = run({{"system", "M600"}, {"mode", "inverse"}, {"p", pose}, {"pd", pd}, {"pdd", fwd["pdd"]}});
   // Two 6 x 6 solves of a well-conditioned model (cond ~ 14): 1e-9 N.
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(inv["U"][i].get<double>(), U[i].get<double>(), 1e-9) << i;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(inv["U"][i].get<double>(), U[i].get<double>(), 1e-9) << i;
 }
 
 TEST(DynamicsCommand, DualStaticForcesCarryTheUpperStageOnlyWhenCoupled) {
-  const json request = {{"system", "dual"}, {"mode", "inverse"}, {"p", dualHome()}, {"pd", zeros(12)},
-                        {"pdd", zeros(12)}};
+  const json request = {
+      {"system", "dual"}, {"mode", "inverse"}, {"p", dualHome()}, {"pd", zeros(12)}, {"pdd", zeros(12)}};
   const json coupled = run(request);
   json decoupled_request = request;
   decoupled_request["model"] = "decoupled";
@@ -96,7 +98,8 @@ TEST(DynamicsCommand, DualForwardThenInverseReturnsTheForces) {
   const json fwd = run({{"system", "dual"}, {"mode", "forward"}, {"p", p}, {"pd", pd}, {"U", U}});
   const json inv = run({{"system", "dual"}, {"mode", "inverse"}, {"p", p}, {"pd", pd}, {"pdd", fwd["pdd"]}});
   // A 12 x 12 Cholesky solve and back: forces of ~1e3 N to 1e-8 N.
-  for (int i = 0; i < 12; ++i) EXPECT_NEAR(inv["U"][i].get<double>(), U[i].get<double>(), 1e-8) << i;
+  for (int i = 0; i < 12; ++i)
+    EXPECT_NEAR(inv["U"][i].get<double>(), U[i].get<double>(), 1e-8) << i;
 }
 
 TEST(DynamicsCommand, BadRequestsNameTheKeyAndExitWithTwo) {

@@ -25,7 +25,8 @@ std::vector<double> input_for(const char* name, int size, const StageModel& m, R
     const Vector6d p = randomPose(!std::strcmp(name, "p") ? m : e1500(), rng);
     return {p.data(), p.data() + 6};
   }
-  for (int k = 0; k < size; ++k) v.push_back(uniform(rng, -0.5, 0.5));
+  for (int k = 0; k < size; ++k)
+    v.push_back(uniform(rng, -0.5, 0.5));
   return v;
 }
 

@@ -71,8 +71,8 @@ TEST_P(MainJob, FloatAgainstDouble) {
   EXPECT_EQ(mismatches, 0) << "ticks where the C ABI (double) differs from controllerStep";
   const double rms = std::sqrt(sum_sq / (12.0 * static_cast<double>(r.ticks.size())));
   std::cout << "[ info ] main job, " << (law == ControlLaw::paper_pd ? "paper's law" : "computed torque")
-            << ", float against double over " << r.ticks.size() << " ticks: max |dU| " << max_abs[0]
-            << " N (E1500), " << max_abs[1] << " N (M600); rms " << rms << " N; max relative " << max_rel << "\n";
+            << ", float against double over " << r.ticks.size() << " ticks: max |dU| " << max_abs[0] << " N (E1500), "
+            << max_abs[1] << " N (M600); rms " << rms << " N; max relative " << max_rel << "\n";
   // Float rounds the inputs to ~1e-7 (2e-7 m at 2 m, which K_P = 1e4 N/m
   // makes 2e-3 N) and every term of the model to 6e-8 of its size (terms up
   // to ~1e4 N before they cancel into forces of 100-1200 N). Measured: 8e-6
@@ -113,7 +113,8 @@ TEST_P(MainJob, FloatInTheLoop) {
     const gsp_reference_f rf = cAbiReference<gsp_reference_f>(ref1, f.goal2);
     float Uf[GSP_LEG_FORCES];
     const gsp_status s = gsp_controller_step_f(&config, &state, &mf, &rf, Uf);
-    for (int i = 0; i < GSP_LEG_FORCES; ++i) U[i] = Uf[i];
+    for (int i = 0; i < GSP_LEG_FORCES; ++i)
+      U[i] = Uf[i];
     return s == GSP_OK ? Status::success() : Status::failure(StatusCode::not_finite);
   });
   ASSERT_EQ(f.ticks.size(), d.ticks.size()) << "the float loop stopped early";

@@ -73,7 +73,8 @@ TEST(HotPaths, DualStageAndControllerAllocateNothing) {
   EXPECT_TRUE(decoupledInverseDynamics(m, *d, home, pd, pdd, out).ok());
   EXPECT_TRUE(coupledForwardDynamicsKKT(m, *full, home, pd, U, out).ok());
   for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
-    const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+    const ControllerGains g =
+        law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
     EXPECT_TRUE(controllerStep(m, law, g, *controller, meas, ref1, goal, out).ok());
   }
   EXPECT_EQ(scope.count(), 0) << "heap allocations in the dual-stage and controller hot paths";

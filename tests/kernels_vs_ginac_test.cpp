@@ -38,7 +38,8 @@ std::vector<double> random_input(const D::KernelInput& in, const StageModel& m, 
     const Vector6d p = randomPose(e1500(), rng);
     v.assign(p.data(), p.data() + 6);
   } else {  // rates
-    for (size_t k = 0; k < in.symbols.size(); ++k) v.push_back(uniform(rng, -0.5, 0.5));
+    for (size_t k = 0; k < in.symbols.size(); ++k)
+      v.push_back(uniform(rng, -0.5, 0.5));
   }
   return v;
 }
@@ -69,9 +70,11 @@ void evaluate(const D::Kernel& k, const Arrays& in, Arrays& out) {
   GiNaC::exmap values;
   for (const D::KernelInput& input : k.inputs) {
     const std::vector<double>& v = in.at(input.name);
-    for (size_t j = 0; j < input.symbols.size(); ++j) values[input.symbols[j]] = precise(v[j]);
+    for (size_t j = 0; j < input.symbols.size(); ++j)
+      values[input.symbols[j]] = precise(v[j]);
   }
-  for (const D::Binding& b : k.bindings) values[b.sym] = b.value.subs(values).evalf();
+  for (const D::Binding& b : k.bindings)
+    values[b.sym] = b.value.subs(values).evalf();
   for (const D::KernelOutput& o : k.outputs) {
     if (o.filled_by_helper) {
       out[o.name].assign(o.values.size(), 0.0);
@@ -88,7 +91,8 @@ void evaluate(const D::Kernel& k, const Arrays& in, Arrays& out) {
   if (!k.leg_helper) return;
   for (int i = 0; i < gen::layout::kLegs; ++i) {
     Arrays leg_in = in;
-    for (const auto& [name, v] : out) leg_in[name] = v;  // locals such as the plate's sines and cosines
+    for (const auto& [name, v] : out)
+      leg_in[name] = v;  // locals such as the plate's sines and cosines
     const std::vector<double>& param = in.at("param");
     const auto first = param.begin() + gen::layout::param_leg + i * gen::layout::kLegStride;
     leg_in[D::kLegInput].assign(first, first + gen::layout::kLegStride);
@@ -126,8 +130,10 @@ TEST_P(KernelVsGinac, MatchesSymbolicEvaluation) {
   for (const NamedRobot& robot : bothRobots()) {
     Arrays in, reference;
     std::vector<const double*> in_ptr;
-    for (const D::KernelInput& input : kernel.inputs) in[input.name] = random_input(input, *robot.model, rng);
-    for (const D::KernelInput& input : kernel.inputs) in_ptr.push_back(in[input.name].data());
+    for (const D::KernelInput& input : kernel.inputs)
+      in[input.name] = random_input(input, *robot.model, rng);
+    for (const D::KernelInput& input : kernel.inputs)
+      in_ptr.push_back(in[input.name].data());
     evaluate(kernel, in, reference);
 
     std::vector<std::vector<double>> out(info.outputs);
@@ -151,7 +157,8 @@ TEST_P(KernelVsGinac, MatchesSymbolicEvaluation) {
 
 std::vector<std::string> kernel_names() {
   std::vector<std::string> n;
-  for (const auto& r : D::kernel_recipes()) n.push_back(r.name);
+  for (const auto& r : D::kernel_recipes())
+    n.push_back(r.name);
   return n;
 }
 
@@ -160,7 +167,8 @@ INSTANTIATE_TEST_SUITE_P(AllKernels, KernelVsGinac, ::testing::ValuesIn(kernel_n
 
 TEST(KernelRegistry, ListsEveryRecipe) {
   EXPECT_EQ(gen::kKernelCount, static_cast<int>(D::kernel_recipes().size()));
-  for (const auto& r : D::kernel_recipes()) EXPECT_GE(registry_index(r.name), 0) << r.name;
+  for (const auto& r : D::kernel_recipes())
+    EXPECT_GE(registry_index(r.name), 0) << r.name;
 }
 
 }  // namespace

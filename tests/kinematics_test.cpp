@@ -145,7 +145,8 @@ TEST(CheckValues, HorizontalSpansMidStrokeHeightsAndConditionNumbers) {
     EXPECT_NEAR(c.m->home[2], c.height, 5e-7) << c.m->robot.name;
     StageKinematics k;
     ASSERT_TRUE(inverseKinematics(*c.m, c.m->home, Vector6d::Zero(), k).ok());
-    for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(k.lengths[i], 0.5 * (c.m->leg_min + c.m->leg_max), 1e-12);
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(k.lengths[i], 0.5 * (c.m->leg_min + c.m->leg_max), 1e-12);
     EXPECT_NEAR(conditionNumber(k.Jd), c.condition, 0.5 * c.condition_digit) << c.m->robot.name;
   }
 }

@@ -58,7 +58,8 @@ TEST(MotionCsv, RoundTripReproducesTheSamplesBitForBit) {
   writeMotionCsv(deg, r, AngleUnit::deg);
   EXPECT_EQ(deg.str().rfind("time_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n", 0), 0u);
   const MotionRecord back_deg = parseMotionCsv(deg.str(), "round trip in degrees");
-  for (std::size_t i = 0; i < r.time.size(); ++i) EXPECT_TRUE(CompareMatrices(back_deg.pose[i], r.pose[i], 1e-15));
+  for (std::size_t i = 0; i < r.time.size(); ++i)
+    EXPECT_TRUE(CompareMatrices(back_deg.pose[i], r.pose[i], 1e-15));
 }
 
 TEST(MotionCsv, ReadsAFileFromDisk) {
@@ -105,30 +106,30 @@ TEST(MotionCsv, EachMalformedInputNamesItsLine) {
   const std::vector<Case> cases = {
       {"empty file", "", "ship.csv:1:", "no header"},
       {"only comments", "# nothing\n\n", "ship.csv:2:", "no header"},
-      {"bad column name", "time,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n" + row1 + row2, "ship.csv:1:",
-       "header column 1 is \"time\", expected time_s"},
-      {"bad angle unit", "time_s,x_m,y_m,z_m,roll_grad,pitch_rad,yaw_rad\n" + row1 + row2, "ship.csv:1:",
-       "expected roll_rad or roll_deg"},
-      {"columns out of order", "time_s,y_m,x_m,z_m,roll_rad,pitch_rad,yaw_rad\n" + row1 + row2, "ship.csv:1:",
-       "header column 2"},
+      {"bad column name", "time,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n" + row1 + row2,
+       "ship.csv:1:", "header column 1 is \"time\", expected time_s"},
+      {"bad angle unit", "time_s,x_m,y_m,z_m,roll_grad,pitch_rad,yaw_rad\n" + row1 + row2,
+       "ship.csv:1:", "expected roll_rad or roll_deg"},
+      {"columns out of order", "time_s,y_m,x_m,z_m,roll_rad,pitch_rad,yaw_rad\n" + row1 + row2,
+       "ship.csv:1:", "header column 2"},
       {"short header", "time_s,x_m,y_m,z_m,roll_rad,pitch_rad\n" + row1, "ship.csv:1:", "has 6 columns"},
       {"header only", kHeader, "ship.csv:1:", "no data rows"},
       {"short row", kHeader + row1 + "0.1,0,0,0,0,0\n", "ship.csv:3:", "expected 7 columns, got 6"},
       {"long row", kHeader + row1 + "0.1,0,0,0,0,0,0,0\n", "ship.csv:3:", "expected 7 columns, got 8"},
       {"trailing comma", kHeader + row1 + "0.1,0,0,0,0,0,0,\n", "ship.csv:3:", "got 8"},
-      {"text in a number", kHeader + row1 + "0.1,0,abc,0,0,0,0\n", "ship.csv:3:",
-       "column 3 (y_m): \"abc\" is not a number"},
-      {"number with a suffix", kHeader + row1 + "0.1,0,0,1.5m,0,0,0\n", "ship.csv:3:",
-       "column 4 (z_m): \"1.5m\" is not a number"},
+      {"text in a number", kHeader + row1 + "0.1,0,abc,0,0,0,0\n",
+       "ship.csv:3:", "column 3 (y_m): \"abc\" is not a number"},
+      {"number with a suffix", kHeader + row1 + "0.1,0,0,1.5m,0,0,0\n",
+       "ship.csv:3:", "column 4 (z_m): \"1.5m\" is not a number"},
       {"decimal comma", kHeader + row1 + "0.1,0,0,0,0,0,\"0,5\"\n", "ship.csv:3:", "expected 7 columns"},
       {"empty field", kHeader + row1 + "0.1,0,,0,0,0,0\n", "ship.csv:3:", "column 3 (y_m) is empty"},
       {"NaN", kHeader + row1 + "0.1,0,0,0,nan,0,0\n", "ship.csv:3:", "column 5 (roll_rad): \"nan\" is not finite"},
       {"Inf", kHeader + row1 + "0.1,0,0,0,0,-inf,0\n", "ship.csv:3:", "\"-inf\" is not finite"},
       {"overflow", kHeader + row1 + "0.1,1e999,0,0,0,0,0\n", "ship.csv:3:", "\"1e999\" is out of range"},
-      {"repeated time", kHeader + row1 + row2 + "0.1,0,0,0,0,0,0\n", "ship.csv:4:",
-       "time 0.1 s is not after the previous row's 0.1 s (line 3)"},
-      {"time going back", kHeader + row1 + row2 + "# gap\n0.05,0,0,0,0,0,0\n", "ship.csv:5:",
-       "not after the previous row's 0.1 s (line 3)"},
+      {"repeated time", kHeader + row1 + row2 + "0.1,0,0,0,0,0,0\n",
+       "ship.csv:4:", "time 0.1 s is not after the previous row's 0.1 s (line 3)"},
+      {"time going back", kHeader + row1 + row2 + "# gap\n0.05,0,0,0,0,0,0\n",
+       "ship.csv:5:", "not after the previous row's 0.1 s (line 3)"},
       {"single row", kHeader + row1, "ship.csv:2:", "only one data row"},
   };
   for (const Case& c : cases) {

@@ -28,7 +28,8 @@ Vector30d randomMovingCoordinates(const StageModel& m, Rng& rng) {
 
 Vector30d randomMovingRates(Rng& rng) {
   Vector30d v;
-  for (int k = 0; k < 30; ++k) v[k] = uniform(rng, -0.5, 0.5);
+  for (int k = 0; k < 30; ++k)
+    v[k] = uniform(rng, -0.5, 0.5);
   return v;
 }
 
@@ -130,7 +131,8 @@ TEST_P(Robot, MovingTaskSpaceReducesToFixedTaskSpaceWhenTheTwistIsZero) {
   double Jd[36], Mbar[21], Cbar[6], Pbar[6], Jd_m[36], Mbar_m[78], Cbar_m[12], Pbar_m[12];
   gen::task_space(p.data(), pd.data(), param().data(), Jd, Mbar, Cbar, Pbar);
   gen::moving_task_space(p.data(), pd.data(), twist.data(), param().data(), Jd_m, Mbar_m, Cbar_m, Pbar_m);
-  for (int k = 0; k < 36; ++k) EXPECT_NEAR(Jd_m[k], Jd[k], 1e-14 * (1 + std::abs(Jd[k])));
+  for (int k = 0; k < 36; ++k)
+    EXPECT_NEAR(Jd_m[k], Jd[k], 1e-14 * (1 + std::abs(Jd[k])));
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c <= r; ++c) {
       const int fixed = r * (r + 1) / 2 + c, R = r + 6, moving = R * (R + 1) / 2 + c + 6;
@@ -197,7 +199,8 @@ TEST_P(Robot, TwistAndPoseFormulationsOfTheMovingBaseAgree) {
   gen::moving_task_space(q.data(), qd.data(), twist, p.data(), Jd, Mq, Cq, Pq);
   Matrix12d Mtw;
   for (int r = 0; r < 12; ++r)
-    for (int c = 0; c <= r; ++c) Mtw(r, c) = Mtw(c, r) = Mq[r * (r + 1) / 2 + c];
+    for (int c = 0; c <= r; ++c)
+      Mtw(r, c) = Mtw(c, r) = Mq[r * (r + 1) / 2 + c];
   Matrix12d At = Matrix12d::Identity();
   At.topLeftCorner<6, 6>() = Eigen::Map<const RowMatrix6d>(A);
   Vector12d bias12 = Vector12d::Zero();

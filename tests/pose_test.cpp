@@ -32,10 +32,10 @@ TEST(Pose, RotationIsTheProductOfTheThreeAxisRotations) {
   Rng rng(64);
   for (int n = 0; n < 100; ++n) {
     const Eigen::Vector3d a = randomVector6(rng, 3.0).head<3>();
-    const Eigen::Matrix3d expected = (Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()) *
-                                      Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
-                                      Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()))
-                                         .toRotationMatrix();
+    const Eigen::Matrix3d expected =
+        (Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()))
+            .toRotationMatrix();
     // The same products in another order: a few roundings of unit-size terms.
     EXPECT_TRUE(CompareMatrices(rotationXYZ(a), expected, 1e-15, "R"));
   }
@@ -65,8 +65,8 @@ TEST(Pose, ComposedAndRelativeMotionsMatchDifferencesOfPoses) {
   EXPECT_TRUE(CompareToScale(c.pdd, Vector6d((pp - 2 * p0 + pm) / (h * h)), 1e-5, "pdd"));
 
   // relativeMotion undoes composeMotion.
-  const PoseMotion r = poseMotion(relativeMotion(frameMotion(parent), composeMotion(frameMotion(parent),
-                                                                                     frameMotion(local))));
+  const PoseMotion r =
+      poseMotion(relativeMotion(frameMotion(parent), composeMotion(frameMotion(parent), frameMotion(local))));
   EXPECT_TRUE(CompareMatrices(r.p, local.p, 1e-13, "relative p"));
   EXPECT_TRUE(CompareMatrices(r.pd, local.pd, 1e-12, "relative pd"));
   EXPECT_TRUE(CompareMatrices(r.pdd, local.pdd, 1e-12, "relative pdd"));

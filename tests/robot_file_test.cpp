@@ -142,7 +142,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"code point toml++ misclassifies", "name = \"x\"\xef\xb7\xbf\n", "test.toml:1:11:"}),
     [](const auto& info) {
       std::string n = info.param.what;
-      for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      for (char& c : n)
+        c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return n;
     });
 

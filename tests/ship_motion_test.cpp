@@ -27,7 +27,8 @@ ShipMotionOptions allDegreesOfFreedom() {
 // Largest |value| of each motion component over samples.
 Vector6d peak(const std::vector<MotionSample>& s, Vector6d MotionSample::*field) {
   Vector6d m = Vector6d::Zero();
-  for (const MotionSample& x : s) m = m.cwiseMax((x.*field).cwiseAbs());
+  for (const MotionSample& x : s)
+    m = m.cwiseMax((x.*field).cwiseAbs());
   return m;
 }
 
@@ -46,7 +47,8 @@ Vector6d peak(const std::vector<MotionSample>& s, Vector6d MotionSample::*field)
 
 TEST(SeaState, MiddleOfTheWmoRangesAndFullyDevelopedPeriods) {
   const double expected[9] = {0, 0.05, 0.3, 0.875, 1.875, 3.25, 5.0, 7.5, 11.5};
-  for (int s = 0; s <= 8; ++s) EXPECT_EQ(seaStateSignificantHeight(s), expected[s]) << "sea state " << s;
+  for (int s = 0; s <= 8; ++s)
+    EXPECT_EQ(seaStateSignificantHeight(s), expected[s]) << "sea state " << s;
   // w_p = 0.4 sqrt(g/Hs): 11.21 s at Hs = 5 m.
   EXPECT_NEAR(fullyDevelopedPeakPeriod(5.0), 2 * kPi / (0.4 * std::sqrt(9.81 / 5.0)), 1e-12);
   EXPECT_NEAR(fullyDevelopedPeakPeriod(5.0), 11.2143, 1e-4);
@@ -65,7 +67,8 @@ TEST(Bretschneider, IntegratesToHsSquaredOver16) {
     const int n = 400000;
     const double h = (b - a) / n;
     double sum = bretschneiderSpectrum(a, hs, tp) + bretschneiderSpectrum(b, hs, tp);
-    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * bretschneiderSpectrum(a + i * h, hs, tp);
+    for (int i = 1; i < n; ++i)
+      sum += (i % 2 ? 4 : 2) * bretschneiderSpectrum(a + i * h, hs, tp);
     const double m0 = sum * h / 3;
     EXPECT_NEAR(m0 / (hs * hs / 16), 1.0, 1e-6) << "Hs " << hs << " Tp " << tp;
     // The spectrum peaks at w_p.
@@ -187,7 +190,8 @@ TEST(ShipMotionSampler, MatchesDirectEvaluation) {
     const std::size_t n = 60001;
     const std::vector<MotionSample> fast = sampleShipMotion(m, 0.0, 1e-3, n);
     std::vector<MotionSample> direct(n);
-    for (std::size_t i = 0; i < n; ++i) m.sample(static_cast<double>(i) * 1e-3, direct[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      m.sample(static_cast<double>(i) * 1e-3, direct[i]);
     for (Vector6d MotionSample::*f : {&MotionSample::pose, &MotionSample::rate, &MotionSample::accel}) {
       std::vector<Vector6d> a, b;
       for (std::size_t i = 0; i < n; ++i) {
@@ -345,7 +349,8 @@ TEST(ShipMotion, HsAndTpOverrideTheSeaState) {
   EXPECT_EQ(m.significantHeight(), 2.0);
   EXPECT_EQ(m.peakPeriod(), 8.0);
   double variance = 0;
-  for (const WaveComponent& c : m.components()) variance += c.amplitude * c.amplitude / 2;
+  for (const WaveComponent& c : m.components())
+    variance += c.amplitude * c.amplitude / 2;
   EXPECT_NEAR(variance, 0.25, 1e-14);
   o.peak_period.reset();
   EXPECT_EQ(ShipMotion(o).peakPeriod(), fullyDevelopedPeakPeriod(2.0));

@@ -41,7 +41,8 @@ Outcome gsp_simulate(const std::string& name, const std::string& args) {
   if (!pipe) return o;
   std::array<char, 4096> buf;
   size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.output.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    o.output.append(buf.data(), n);
   const int status = pclose(pipe);
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return o;
@@ -57,7 +58,8 @@ std::string write_file(const std::string& name, const std::string& file, const s
 std::string still_record(double end) {
   std::ostringstream os;
   os << "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n";
-  for (int k = 0; k * 0.1 <= end + 1e-9; ++k) os << k * 0.1 << ",0,0,0,0,0,0\n";
+  for (int k = 0; k * 0.1 <= end + 1e-9; ++k)
+    os << k * 0.1 << ",0,0,0,0,0,0\n";
   return os.str();
 }
 
@@ -90,8 +92,8 @@ TEST(SimulateCli, ARecordedMotionShorterThanTheRunIsRefusedWithItsEnd) {
 }
 
 TEST(SimulateCli, NanInARecordedMotionIsRefusedWithItsLine) {
-  const std::string csv =
-      write_file("nan_motion", "nan.csv", "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n0,0,0,0,0,0,0\n1,0,0,0,nan,0,0\n");
+  const std::string csv = write_file("nan_motion", "nan.csv",
+                                     "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n0,0,0,0,0,0,0\n1,0,0,0,nan,0,0\n");
   const Outcome o = gsp_simulate("nan_motion", kQuick + " --motion " + csv);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_OUTPUT_HAS(o, "nan.csv:3: column 5 (roll_rad): \"nan\" is not finite");
@@ -133,7 +135,8 @@ TEST(SimulateCli, ForceLimitsSaturateAndReportTheCount) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(o.output, m, count)) << o.output;
   EXPECT_GT(std::stol(m[1]), 0);
-  const std::regex failure(R"(computed torque, coupled plant: failed at t = [0-9.]+ s: stage 2 leg [1-6] is [0-9.]+ m)");
+  const std::regex failure(
+      R"(computed torque, coupled plant: failed at t = [0-9.]+ s: stage 2 leg [1-6] is [0-9.]+ m)");
   EXPECT_TRUE(std::regex_search(o.output, failure)) << o.output;
   std::ifstream metrics(scratch("force_limits") + "/out/computed-torque/metrics.json");
   std::stringstream json;
@@ -151,7 +154,8 @@ TEST(SimulateCli, ForceLimitsWithoutLimitsInTheRobotFilesWarn) {
 TEST(SimulateCli, AControlPeriodThatIsNotAMultipleOfDtNamesTheFlag) {
   const Outcome o = gsp_simulate("control_rate", kQuick + " --control-rate 300");
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_OUTPUT_HAS(o, "--control-rate: the control period 1/300 = 0.00333333 s is not a whole multiple of dt = 0.001 s");
+  EXPECT_OUTPUT_HAS(o,
+                    "--control-rate: the control period 1/300 = 0.00333333 s is not a whole multiple of dt = 0.001 s");
 }
 
 TEST(SimulateCli, AScenarioErrorNamesTheFileLineAndKey) {
@@ -185,13 +189,14 @@ TEST(SimulateCli, AConflictBetweenTheFileAndAFlagNamesTheFlag) {
   const std::string file = write_file("conflict", "run.toml", "[time]\ndt = 0.0005\n");
   const Outcome o = gsp_simulate("conflict", kQuick + " --scenario " + file + " --control-rate 300");
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_OUTPUT_HAS(o, "--control-rate: the control period 1/300 = 0.00333333 s is not a whole multiple of dt = 0.0005 s");
+  EXPECT_OUTPUT_HAS(o,
+                    "--control-rate: the control period 1/300 = 0.00333333 s is not a whole multiple of dt = 0.0005 s");
 }
 
 TEST(SimulateCli, ThePapersScenarioFileIsAccepted) {
   // The example file with the run cut short: the same options as no file.
-  const Outcome o = gsp_simulate("paper_toml", std::string("--scenario ") + GSP_SOURCE_DIR + "/scenarios/paper.toml" +
-                                                   kQuick);
+  const Outcome o =
+      gsp_simulate("paper_toml", std::string("--scenario ") + GSP_SOURCE_DIR + "/scenarios/paper.toml" + kQuick);
   EXPECT_EQ(o.exit_code, 0) << o.output;
   EXPECT_OUTPUT_HAS(o, "sea state 6 (Hs 5.00 m");
 }

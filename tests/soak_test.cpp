@@ -157,9 +157,9 @@ void soak(ControlLaw law, const ControllerGains& gains, const Bounds& bounds) {
   const WindowErrors first = errors_between(r, 0, kWindow), last = errors_between(r, kHour - kWindow, kHour);
   for (int k = 0; k < 2; ++k) {
     SCOPED_TRACE("stage " + std::to_string(k + 1));
-    std::cout << "[ info ] stage " << k + 1 << ": position error rms " << first.rms_position[k] << " m (first 10 min) vs "
-              << last.rms_position[k] << " m (last 10 min), max " << first.max_position[k] << " vs "
-              << last.max_position[k] << "; angle rms " << first.rms_angle[k] << " vs " << last.rms_angle[k]
+    std::cout << "[ info ] stage " << k + 1 << ": position error rms " << first.rms_position[k]
+              << " m (first 10 min) vs " << last.rms_position[k] << " m (last 10 min), max " << first.max_position[k]
+              << " vs " << last.max_position[k] << "; angle rms " << first.rms_angle[k] << " vs " << last.rms_angle[k]
               << " rad, max " << first.max_angle[k] << " vs " << last.max_angle[k] << "; over the hour max "
               << r.stage[k].max_position_error << " m, " << r.stage[k].max_angle_error << " rad\n";
     EXPECT_LT(r.stage[k].max_position_error, bounds.stage[k].position);

@@ -98,12 +98,17 @@ TEST(StaticForces, MatchTheCheckValuesWithThreeFoldSymmetry) {
   StageData d;
   Vector6d U;
   ASSERT_TRUE(inverseDynamics(e1500(), d, e1500().home, Vector6d::Zero(), Vector6d::Zero(), U).ok());
-  for (int i : {0, 2, 4}) EXPECT_NEAR(U[i], 727.438, 5e-4) << "E1500 leg " << i + 1;
-  for (int i : {1, 3, 5}) EXPECT_NEAR(U[i], 938.102, 5e-4) << "E1500 leg " << i + 1;
-  for (int i : {2, 4}) EXPECT_NEAR(U[i], U[0], 1e-9 * U[0]);
+  for (int i : {0, 2, 4})
+    EXPECT_NEAR(U[i], 727.438, 5e-4) << "E1500 leg " << i + 1;
+  for (int i : {1, 3, 5})
+    EXPECT_NEAR(U[i], 938.102, 5e-4) << "E1500 leg " << i + 1;
+  for (int i : {2, 4})
+    EXPECT_NEAR(U[i], U[0], 1e-9 * U[0]);
   ASSERT_TRUE(inverseDynamics(m600(), d, m600().home, Vector6d::Zero(), Vector6d::Zero(), U).ok());
-  for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(U[i], 105.564, 5e-4) << "M600 leg " << i + 1;
-  for (int i = 1; i < kLegs; ++i) EXPECT_NEAR(U[i], U[0], 1e-9 * U[0]);
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_NEAR(U[i], 105.564, 5e-4) << "M600 leg " << i + 1;
+  for (int i = 1; i < kLegs; ++i)
+    EXPECT_NEAR(U[i], U[0], 1e-9 * U[0]);
 }
 
 // The stage moving freely under gravity with each leg an ideal spring about

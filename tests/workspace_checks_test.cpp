@@ -38,7 +38,8 @@ RowMatrix6d withCondition(Rng& rng, double cond) {
                                                 Eigen::ComputeFullU | Eigen::ComputeFullV)
                          .matrixV();
   Vector6d s;
-  for (int k = 0; k < 6; ++k) s[k] = std::pow(cond, -uniform(rng, 0, 1));
+  for (int k = 0; k < 6; ++k)
+    s[k] = std::pow(cond, -uniform(rng, 0, 1));
   s[0] = 1;
   s[5] = 1 / cond;
   return U * s.asDiagonal() * V.transpose();

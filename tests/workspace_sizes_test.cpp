@@ -15,10 +15,10 @@ namespace {
 
 TEST(WorkspaceSizes, HotPathDataIsAFewKilobytes) {
   std::cout << "[ info ] bytes: StageData " << sizeof(StageData) << ", core::ModelData<double> "
-            << sizeof(core::ModelData<double>) << ", DualStageData " << sizeof(DualStageData)
-            << ", ControllerData " << sizeof(ControllerData) << ", core::ControllerData<float> "
-            << sizeof(core::ControllerData<float>) << "; check paths: StageKktData " << sizeof(StageKktData)
-            << ", DualStageKktData " << sizeof(DualStageKktData) << "\n";
+            << sizeof(core::ModelData<double>) << ", DualStageData " << sizeof(DualStageData) << ", ControllerData "
+            << sizeof(ControllerData) << ", core::ControllerData<float> " << sizeof(core::ControllerData<float>)
+            << "; check paths: StageKktData " << sizeof(StageKktData) << ", DualStageKktData "
+            << sizeof(DualStageKktData) << "\n";
   EXPECT_LE(sizeof(StageData), 1536u);
   EXPECT_LE(sizeof(core::ModelData<double>), 4608u);
   EXPECT_LE(sizeof(DualStageData), 5888u);

@@ -29,8 +29,8 @@ Vec3 constant(const Eigen::Vector3d& v) { return v.cast<Scalar>(); }
 Mat3 constant(const Eigen::Matrix3d& m) { return m.cast<Scalar>(); }
 
 struct Body {
-  Mat3 R;          // orientation in the world
-  Vec3 com;        // centre of mass in the world
+  Mat3 R;    // orientation in the world
+  Vec3 com;  // centre of mass in the world
   double mass;
   Eigen::Matrix3d inertia;  // about the centre of mass, body axes
 };
@@ -78,7 +78,8 @@ struct Evaluated {
 Evaluated evaluate(const DualStageModel* dual, const StageModel& single, const Eigen::VectorXd& p) {
   const int n = static_cast<int>(p.size());
   Eigen::Matrix<Scalar, 12, 1> x;
-  for (int k = 0; k < n; ++k) x[k] = Scalar(p[k], Eigen::VectorXd::Unit(n, k));
+  for (int k = 0; k < n; ++k)
+    x[k] = Scalar(p[k], Eigen::VectorXd::Unit(n, k));
   std::vector<Body> bodies;
   std::vector<Scalar> lengths;
   const Mat3 I3 = constant(Eigen::Matrix3d(Eigen::Matrix3d::Identity()));
@@ -100,22 +101,26 @@ Evaluated evaluate(const DualStageModel* dual, const StageModel& single, const E
     Eigen::Matrix3d R;
     for (int i = 0; i < 3; ++i) {
       Jv.row(i) = derivative(b.com[i], n).transpose();
-      for (int j = 0; j < 3; ++j) R(i, j) = b.R(i, j).value();
+      for (int j = 0; j < 3; ++j)
+        R(i, j) = b.R(i, j).value();
     }
     Eigen::MatrixXd dR_all(9, n);  // row 3i+j: d R(i,j) / dp
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) dR_all.row(3 * i + j) = derivative(b.R(i, j), n).transpose();
+      for (int j = 0; j < 3; ++j)
+        dR_all.row(3 * i + j) = derivative(b.R(i, j), n).transpose();
     for (int k = 0; k < n; ++k) {
       Eigen::Matrix3d dR;
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) dR(i, j) = dR_all(3 * i + j, k);
+        for (int j = 0; j < 3; ++j)
+          dR(i, j) = dR_all(3 * i + j, k);
       const Eigen::Matrix3d W = dR * R.transpose();  // [w_k]x
       Jw.col(k) = Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0));
     }
     e.M += b.mass * Jv.transpose() * Jv + Jw.transpose() * (R * b.inertia * R.transpose()) * Jw;
     e.P -= b.mass * Jv.transpose() * g;
   }
-  for (size_t i = 0; i < lengths.size(); ++i) e.Jd.row(static_cast<int>(i)) = derivative(lengths[i], n).transpose();
+  for (size_t i = 0; i < lengths.size(); ++i)
+    e.Jd.row(static_cast<int>(i)) = derivative(lengths[i], n).transpose();
   return e;
 }
 
@@ -131,8 +136,8 @@ void reduced(const DualStageModel* dual, const StageModel& single, const Eigen::
   Eigen::VectorXd grad(p.size());
   for (int k = 0; k < p.size(); ++k) {
     const Eigen::VectorXd step = h * Eigen::VectorXd::Unit(p.size(), k);
-    grad[k] = (pd.dot(evaluate(dual, single, p + step).M * pd) - pd.dot(evaluate(dual, single, p - step).M * pd)) /
-              (2 * h);
+    grad[k] =
+        (pd.dot(evaluate(dual, single, p + step).M * pd) - pd.dot(evaluate(dual, single, p - step).M * pd)) / (2 * h);
   }
   out.c = Mdot * pd - 0.5 * grad;
 }

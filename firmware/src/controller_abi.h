@@ -78,7 +78,8 @@ gsp_status statusOf(const core::Status<real>& s) {
 
 template <typename real, typename State>
 void writeSafeOutput(const State& state, real* leg_forces) {
-  for (int k = 0; k < GSP_LEG_FORCES; ++k) leg_forces[k] = state.safe_output[k];
+  for (int k = 0; k < GSP_LEG_FORCES; ++k)
+    leg_forces[k] = state.safe_output[k];
 }
 
 template <typename real, typename Config, typename Measurement, typename State>
@@ -98,7 +99,8 @@ gsp_status init(const Config* config, const Measurement* hold, State* state) {
   core::measuredPlateState(m, meas, p, pd);
   if (const gsp_status s = statusOf(core::initController(m, data, p)); s != GSP_OK) return s;
   if (!data.last_output.allFinite()) return GSP_NOT_FINITE;
-  for (int k = 0; k < GSP_LEG_FORCES; ++k) state->safe_output[k] = data.last_output[k];
+  for (int k = 0; k < GSP_LEG_FORCES; ++k)
+    state->safe_output[k] = data.last_output[k];
   state->ready = GSP_STATE_READY;
   return GSP_OK;
 }
@@ -124,9 +126,9 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
   const core::ControllerGains<real> gains{config->kp1, config->kd1, config->kp2, config->kd2};
   const core::PoseMotion<real> ref1{vec6(reference->p1), vec6(reference->p1_rate), vec6(reference->p1_accel)};
   core::Vec12<real> U;
-  const core::Status<real> s = core::controllerStep(parameters<real>(*config), law, gains, data,
-                                               plateMeasurement<real>(*measurement), ref1,
-                                               core::Vec6<real>(vec6(reference->p2_goal)), U);
+  const core::Status<real> s =
+      core::controllerStep(parameters<real>(*config), law, gains, data, plateMeasurement<real>(*measurement), ref1,
+                           core::Vec6<real>(vec6(reference->p2_goal)), U);
   for (int k = 0; k < GSP_LEG_FORCES; ++k) {
     state->safe_output[k] = data.last_output[k];
     leg_forces[k] = U[k];

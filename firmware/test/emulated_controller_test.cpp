@@ -53,7 +53,8 @@ State state;
 
 template <int N>
 void put(real (&to)[N], const double* from) {
-  for (int k = 0; k < N; ++k) to[k] = static_cast<real>(from[k]);
+  for (int k = 0; k < N; ++k)
+    to[k] = static_cast<real>(from[k]);
 }
 
 Measurement measurementOf(const double* v) {
@@ -84,13 +85,15 @@ constexpr std::uint32_t kPaint = 0xC0FFEE11u;
 
 // Paints the free stack below this function's own frame and 64 bytes more.
 __attribute__((noinline)) void paintStack() {
-  for (std::uint32_t *p = __stack_limit, *end = stackPointer() - 16; p < end; ++p) *p = kPaint;
+  for (std::uint32_t *p = __stack_limit, *end = stackPointer() - 16; p < end; ++p)
+    *p = kPaint;
 }
 
 // Bytes used below `top` since the last paintStack.
 long stackUsedBelow(const std::uint32_t* top) {
   const std::uint32_t* p = __stack_limit;
-  while (p < top && *p == kPaint) ++p;
+  while (p < top && *p == kPaint)
+    ++p;
   return (top - p) * 4;
 }
 
@@ -121,7 +124,8 @@ void report(const char* what, const Tally& t) {
 const double* expectedForces(int i, double (&nudged)[GSP_LEG_FORCES]) {
 #ifdef GSP_PERTURBED_STEP
   if (i == GSP_PERTURBED_STEP) {
-    for (int k = 0; k < GSP_LEG_FORCES; ++k) nudged[k] = firmware_cases::kSteps[i].leg_forces[k];
+    for (int k = 0; k < GSP_LEG_FORCES; ++k)
+      nudged[k] = firmware_cases::kSteps[i].leg_forces[k];
     nudged[0] *= 1 + 10 * kTolerance;
     return nudged;
   }

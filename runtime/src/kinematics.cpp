@@ -32,8 +32,7 @@ void jointAccelerations(const StageKinematics& k, const Vector6d& pdd, Vector18d
   qdd += k.s;
 }
 
-void fullCoordinates(const StageKinematics& k, const Vector6d& p, const Vector6d& pd, Vector24d& X,
-                     Vector24d& Xd) {
+void fullCoordinates(const StageKinematics& k, const Vector6d& p, const Vector6d& pd, Vector24d& X, Vector24d& Xd) {
   X << k.q, p;
   Xd << k.qd, pd;
 }
@@ -49,7 +48,7 @@ Status checkLegStrokes(const StageModel& m, const Vector6d& lengths) {
 
 double conditionNumber(const RowMatrix6d& Jd) {
   const Eigen::JacobiSVD<Matrix6d> svd(Jd);
-  const Vector6d sv = svd.singularValues();
+  const Vector6d& sv = svd.singularValues();
   if (!(sv[5] > 0)) return std::numeric_limits<double>::infinity();
   return sv[0] / sv[5];
 }

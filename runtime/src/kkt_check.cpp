@@ -95,8 +95,10 @@ Status coupledForwardDynamicsKKT(const DualStageModel& m, DualStageKktData& d, c
   movingCoriolisForce(m.upper.param, x2, x2d, h2);
   movingGravityForce(m.upper.param, x2, P2);
   int map[30];
-  for (int k = 0; k < 6; ++k) map[k] = 18 + k;
-  for (int k = 0; k < 24; ++k) map[6 + k] = 24 + k;
+  for (int k = 0; k < 6; ++k)
+    map[k] = 18 + k;
+  for (int k = 0; k < 24; ++k)
+    map[6 + k] = 24 + k;
   d.M.setZero();
   d.M.topLeftCorner<24, 24>() = s1.M;
   d.h << s1.h, Vector24d::Zero();
@@ -104,7 +106,8 @@ Status coupledForwardDynamicsKKT(const DualStageModel& m, DualStageKktData& d, c
   for (int r = 0; r < 30; ++r) {
     d.h[map[r]] += h2[r];
     d.P[map[r]] += P2[r];
-    for (int c = 0; c < 30; ++c) d.M(map[r], map[c]) += M2(r, c);
+    for (int c = 0; c < 30; ++c)
+      d.M(map[r], map[c]) += M2(r, c);
   }
   constraintJacobian(m.lower.param, s1.X, s1.G);
   constraintJacobian(m.upper.param, s2.X, s2.G);

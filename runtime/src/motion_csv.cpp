@@ -24,8 +24,10 @@ constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m
 
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!s.empty() && space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  while (!s.empty() && space(s.front()))
+    s.remove_prefix(1);
+  while (!s.empty() && space(s.back()))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -48,8 +50,7 @@ struct Header {
 
 Header parse_header(const std::vector<std::string_view>& fields, const std::string& source, std::size_t line) {
   if (fields.size() != kColumns)
-    fail(source, line,
-         "the header has " + std::to_string(fields.size()) + " columns, expected 7: " + kExpectedHeader);
+    fail(source, line, "the header has " + std::to_string(fields.size()) + " columns, expected 7: " + kExpectedHeader);
   Header h;
   for (int c = 0; c < kColumns; ++c) {
     const std::string name(fields[c]);
@@ -116,7 +117,8 @@ std::vector<Vector6d> natural_spline(const std::vector<double>& t, const std::ve
     c[i] = h1 / diag;
     d[i] = (rhs - h0 * d[i - 1]) / diag;
   }
-  for (std::size_t i = n - 1; i >= 1; --i) M[i] = d[i] - c[i] * M[i + 1];
+  for (std::size_t i = n - 1; i >= 1; --i)
+    M[i] = d[i] - c[i] * M[i + 1];
   return M;
 }
 
@@ -191,7 +193,8 @@ void writeMotionCsvRow(std::ostream& out, double t, const Vector6d& pose, AngleU
 
 void writeMotionCsv(std::ostream& out, const MotionRecord& record, AngleUnit angles) {
   writeMotionCsvHeader(out, angles);
-  for (std::size_t i = 0; i < record.time.size(); ++i) writeMotionCsvRow(out, record.time[i], record.pose[i], angles);
+  for (std::size_t i = 0; i < record.time.size(); ++i)
+    writeMotionCsvRow(out, record.time[i], record.pose[i], angles);
 }
 
 RecordedMotion::RecordedMotion(MotionRecord record, std::string name)

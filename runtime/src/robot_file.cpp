@@ -31,9 +31,11 @@ std::array<BodyInertia, kLegs> read_body(TomlTableReader t, bool per_leg_allowed
     const bool is_list = a && a->size() == kLegs && (a->get(0)->is_array() || key == "mass");
     if (key == "mass" && a && !per_leg_allowed) t.fail(&n, key, "expected a number, got an array");
     if (is_list && per_leg_allowed) {
-      for (int i = 0; i < kLegs; ++i) read_one(*a->get(i), key + "[" + std::to_string(i) + "]", b[i]);
+      for (int i = 0; i < kLegs; ++i)
+        read_one(*a->get(i), key + "[" + std::to_string(i) + "]", b[i]);
     } else {
-      for (int i = 0; i < kLegs; ++i) read_one(n, key, b[i]);
+      for (int i = 0; i < kLegs; ++i)
+        read_one(n, key, b[i]);
     }
   };
   per_leg("mass", [&](const toml::node& n, const std::string& k, BodyInertia& x) { x.mass = t.number(n, k); });
@@ -68,15 +70,18 @@ void read_geometry(TomlTableReader g, RobotDescription& r) {
       const toml::node& n = g.require(key);
       const toml::array* a = n.as_array();
       if (!a || a->size() != kLegs) g.fail(&n, key, "expected an array of six [x, y, z] joint centres");
-      for (int i = 0; i < kLegs; ++i) out[i] = g.vector3(*a->get(i), key + "[" + std::to_string(i) + "]");
+      for (int i = 0; i < kLegs; ++i)
+        out[i] = g.vector3(*a->get(i), key + "[" + std::to_string(i) + "]");
     };
     joints("base_joints", r.base_joints);
     joints("plate_joints", r.plate_joints);
   }
-  for (int i = 0; i < kLegs; ++i) r.joint_frame_angle[i] = std::atan2(r.base_joints[i].y(), r.base_joints[i].x());
+  for (int i = 0; i < kLegs; ++i)
+    r.joint_frame_angle[i] = std::atan2(r.base_joints[i].y(), r.base_joints[i].x());
   if (const toml::node* n = g.find("joint_frame_angles")) {
     const std::vector<double> v = g.numbers(*n, "joint_frame_angles", {6});
-    for (int i = 0; i < kLegs; ++i) r.joint_frame_angle[i] = v[i] * kDegToRad;
+    for (int i = 0; i < kLegs; ++i)
+      r.joint_frame_angle[i] = v[i] * kDegToRad;
   }
   g.noUnknownKeys();
 }
@@ -100,7 +105,8 @@ void read_robot(TomlTableReader& top, RobotDescription& r) {
   const auto top_cross = read_body(bodies.table("top_cross"), true);
   r.plate = read_body(bodies.table("plate"), false)[0];
   bodies.noUnknownKeys();
-  for (int i = 0; i < kLegs; ++i) r.legs[i] = {base_cross[i], cylinder[i], piston[i], top_cross[i]};
+  for (int i = 0; i < kLegs; ++i)
+    r.legs[i] = {base_cross[i], cylinder[i], piston[i], top_cross[i]};
 
   if (auto payload = top.optionalTable("payload")) r.payload = read_body(*payload, false)[0];
   top.noUnknownKeys();

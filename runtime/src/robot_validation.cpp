@@ -25,7 +25,7 @@ void check_body(RobotDescription& r, const BodyInertia& b, const std::string& it
   const std::string where = leg >= 0 ? " (" + leg_name(leg) + ")" : "";
   if (!(b.mass > 0)) fail(r, item + ".mass" + where, "must be positive (got " + std::to_string(b.mass) + ")");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(b.inertia);
-  const Eigen::Vector3d m = eig.eigenvalues();
+  const Eigen::Vector3d& m = eig.eigenvalues();
   if (!(m.minCoeff() > 0)) {
     std::ostringstream os;
     os << "inertia tensor is not positive definite (principal moments " << m.transpose() << ")";
@@ -41,8 +41,7 @@ void check_body(RobotDescription& r, const BodyInertia& b, const std::string& it
          << "): no real body has this tensor";
       if (strict) throw RobotFileError(os.str());
       // Six identical leg bodies give one warning.
-      if (std::find(r.warnings.begin(), r.warnings.end(), os.str()) == r.warnings.end())
-        r.warnings.push_back(os.str());
+      if (std::find(r.warnings.begin(), r.warnings.end(), os.str()) == r.warnings.end()) r.warnings.push_back(os.str());
       return;
     }
 }
@@ -55,7 +54,8 @@ void check_mid_stroke_reachable(const RobotDescription& r) {
   const double target = 0.5 * (r.leg_min + r.leg_max);
   const auto mean_length = [&](double z) {
     double mean = 0;
-    for (int i = 0; i < kLegs; ++i) mean += (Eigen::Vector3d(0, 0, z) + r.plate_joints[i] - r.base_joints[i]).norm();
+    for (int i = 0; i < kLegs; ++i)
+      mean += (Eigen::Vector3d(0, 0, z) + r.plate_joints[i] - r.base_joints[i]).norm();
     return mean / kLegs;
   };
   double lo = -1e3, hi = 1e3;  // m: the minimum lies between the joints' heights
@@ -69,8 +69,8 @@ void check_mid_stroke_reachable(const RobotDescription& r) {
   const double shortest = mean_length(0.5 * (lo + hi));
   if (!(shortest < target * (1 - 1e-9))) {
     std::ostringstream os;
-    os << "no level pose puts the legs at mid-stroke: mid-stroke is " << target
-       << " m but the joints are at least " << shortest
+    os << "no level pose puts the legs at mid-stroke: mid-stroke is " << target << " m but the joints are at least "
+       << shortest
        << " m apart on average (the joint circles' radii and offsets); lengthen the legs or bring the circles closer";
     fail(r, "legs", os.str());
   }
@@ -82,8 +82,9 @@ void validateRobot(RobotDescription& r, bool strict) {
   if (r.name.empty()) fail(r, "name", "must not be empty");
   if (!(r.leg_min > 0)) fail(r, "legs.length_min", "must be positive");
   if (!(r.leg_min < r.leg_max))
-    fail(r, "legs", "length_min (" + std::to_string(r.leg_min) + ") must be less than length_max (" +
-                        std::to_string(r.leg_max) + ")");
+    fail(r, "legs",
+         "length_min (" + std::to_string(r.leg_min) + ") must be less than length_max (" + std::to_string(r.leg_max) +
+             ")");
   if (r.leg_damping < 0) fail(r, "legs.damping", "must not be negative");
   if (!(r.force_limit > 0)) fail(r, "legs.force_limit", "must be positive");
   if (!(r.gravity.allFinite())) fail(r, "gravity", "must be finite");

@@ -81,7 +81,8 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
                                 std::to_string(motion.endTime()) + " s; the run needs " +
                                 std::to_string(plan.start_time) + " to " + std::to_string(end) + " s");
   std::vector<MotionSample> samples(count);
-  for (size_t k = 0; k < count; ++k) motion.sample(plan.start_time + k * plan.period, samples[k]);
+  for (size_t k = 0; k < count; ++k)
+    motion.sample(plan.start_time + k * plan.period, samples[k]);
 
   reference.home1 = dualHome(m, plan.plate2_goal).head<6>();
   double scale = 1.0;
@@ -98,7 +99,8 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
         const double mid = 0.5 * (lo + hi);
         (check_reference(m, samples, reference.home1, plan, mid, 10, false).status.ok() ? lo : hi) = mid;
       }
-      while (!(c = check_reference(m, samples, reference.home1, plan, lo, 1, true)).status.ok()) lo *= 0.98;
+      while (!(c = check_reference(m, samples, reference.home1, plan, lo, 1, true)).status.ok())
+        lo *= 0.98;
       scale = lo;
     }
   }
@@ -108,7 +110,8 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
   }
   reference.translation_scale = scale;
   reference.samples.resize(count);
-  for (size_t k = 0; k < count; ++k) reference.samples[k] = reference_at(samples[k], reference.home1, scale);
+  for (size_t k = 0; k < count; ++k)
+    reference.samples[k] = reference_at(samples[k], reference.home1, scale);
   return Status::success();
 }
 

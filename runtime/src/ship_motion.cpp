@@ -196,7 +196,8 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
     const ShipResponse h = shipResponse(options_.ship, c.frequency, c.heading);
     c.encounter_frequency = h.encounter_frequency;
     c.elevation = std::polar(amplitude, c.phase);
-    for (int d = 0; d < 6; ++d) c.response[d] = h.rao[d] * c.elevation;
+    for (int d = 0; d < 6; ++d)
+      c.response[d] = h.rao[d] * c.elevation;
     components_.push_back(c);
   }
 }
@@ -229,7 +230,8 @@ ShipMotionSampler::ShipMotionSampler(const ShipMotion& motion, double start, dou
   const std::vector<WaveComponent>& cs = motion.components();
   phasor_.resize(cs.size());
   step_rotation_.resize(cs.size());
-  for (std::size_t j = 0; j < cs.size(); ++j) step_rotation_[j] = std::polar(1.0, cs[j].encounter_frequency * step);
+  for (std::size_t j = 0; j < cs.size(); ++j)
+    step_rotation_[j] = std::polar(1.0, cs[j].encounter_frequency * step);
 }
 
 double ShipMotionSampler::time() const { return start_ + static_cast<double>(n_) * step_; }
@@ -259,7 +261,8 @@ void ShipMotionSampler::next(MotionSample& out) {
 std::vector<MotionSample> sampleShipMotion(const ShipMotion& motion, double start, double step, std::size_t count) {
   ShipMotionSampler sampler(motion, start, step);
   std::vector<MotionSample> out(count);
-  for (MotionSample& s : out) sampler.next(s);
+  for (MotionSample& s : out)
+    sampler.next(s);
   return out;
 }
 

@@ -22,19 +22,21 @@ int whole_ratio(double a, double b, const char* what) {
   return static_cast<int>(n);
 }
 
-
 class Noise {
  public:
   Noise(const MeasurementNoise& n, std::uint64_t seed) : n_(n), rng_(seed) {}
   void apply(PlateMeasurement& m) {
     if (n_.position == 0 && n_.angle == 0 && n_.velocity == 0 && n_.rate == 0) return;
-    for (Vector6d* v : {&m.p1, &m.p2_world}) add(*v, n_.position, n_.angle);
-    for (Vector6d* v : {&m.p1d, &m.p2d_world}) add(*v, n_.velocity, n_.rate);
+    for (Vector6d* v : {&m.p1, &m.p2_world})
+      add(*v, n_.position, n_.angle);
+    for (Vector6d* v : {&m.p1d, &m.p2d_world})
+      add(*v, n_.velocity, n_.rate);
   }
 
  private:
   void add(Vector6d& v, double linear, double angular) {
-    for (int k = 0; k < 6; ++k) v[k] += (k < 3 ? linear : angular) * normal_(rng_);
+    for (int k = 0; k < 6; ++k)
+      v[k] += (k < 3 ? linear : angular) * normal_(rng_);
   }
   MeasurementNoise n_;
   std::mt19937_64 rng_;
@@ -81,7 +83,7 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
   if (o.delay_ticks < 0) throw std::invalid_argument("delay_ticks must not be negative");
 
   result = SimulationResult{};
-  result.samples.reserve(static_cast<size_t>(ticks / ticks_per_output + 1));
+  result.samples.reserve(static_cast<size_t>(ticks / ticks_per_output) + 1);
   auto plant = std::make_unique<DualStageData>();
   auto ctrl = std::make_unique<ControllerData>();
   const auto dynamics = [&](const State& x, const Vector12d& U, Vector12d& pdd) {
@@ -215,7 +217,8 @@ PlateMeasurement measurePlates(const DualStageModel& m, const State& x) {
   meas.p1 = x.head<6>();
   meas.p1d = x.segment<6>(12);
   const FrameMotion base = mountedMotion(frameMotion(poseWithRate(meas.p1, meas.p1d)), m.mount);
-  const PoseMotion w = poseMotion(composeMotion(base, frameMotion(poseWithRate(Vector6d(x.segment<6>(6)), Vector6d(x.tail<6>())))));
+  const PoseMotion w =
+      poseMotion(composeMotion(base, frameMotion(poseWithRate(Vector6d(x.segment<6>(6)), Vector6d(x.tail<6>())))));
   meas.p2_world = w.p;
   meas.p2d_world = w.pd;
   return meas;

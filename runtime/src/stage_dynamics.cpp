@@ -19,8 +19,8 @@ Status computeTaskSpaceModel(const StageModel& m, StageData& data, const Vector6
   return Status::success();
 }
 
-Status forwardDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd,
-                       const Vector6d& U, Vector6d& pdd, const Vector6d& Q_plate) {
+Status forwardDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd, const Vector6d& U,
+                       Vector6d& pdd, const Vector6d& Q_plate) {
   if (!U.allFinite()) return Status::failure(StatusCode::not_finite);
   if (Status s = computeTaskSpaceModel(m, data, p, pd, Q_plate); !s.ok()) return s;
   const TaskSpaceModel& t = data.task;
@@ -32,8 +32,8 @@ Status forwardDynamics(const StageModel& m, StageData& data, const Vector6d& p, 
   return Status::success();
 }
 
-Status inverseDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd,
-                       const Vector6d& pdd, Vector6d& U, const Vector6d& Q_plate) {
+Status inverseDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd, const Vector6d& pdd,
+                       Vector6d& U, const Vector6d& Q_plate) {
   if (!pdd.allFinite()) return Status::failure(StatusCode::not_finite);
   if (Status s = computeTaskSpaceModel(m, data, p, pd, Q_plate); !s.ok()) return s;
   const TaskSpaceModel& t = data.task;

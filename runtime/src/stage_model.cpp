@@ -8,17 +8,20 @@ namespace gsp {
 namespace {
 
 void put(StageParameters& p, int offset, const std::array<double, layout::kInertial>& v) {
-  for (int k = 0; k < layout::kInertial; ++k) p[offset + k] = v[k];
+  for (int k = 0; k < layout::kInertial; ++k)
+    p[offset + k] = v[k];
 }
 
 void put(StageParameters& p, int offset, const Eigen::Vector3d& v) {
-  for (int k = 0; k < 3; ++k) p[offset + k] = v[k];
+  for (int k = 0; k < 3; ++k)
+    p[offset + k] = v[k];
 }
 
 std::array<double, layout::kInertial> sum(const std::array<double, layout::kInertial>& a,
                                           const std::array<double, layout::kInertial>& b) {
   std::array<double, layout::kInertial> s;
-  for (int k = 0; k < layout::kInertial; ++k) s[k] = a[k] + b[k];
+  for (int k = 0; k < layout::kInertial; ++k)
+    s[k] = a[k] + b[k];
   return s;
 }
 
@@ -47,7 +50,8 @@ std::array<double, layout::kInertial> inertialParameters(const BodyInertia& b) {
   const Eigen::Matrix3d I = b.inertia + b.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   std::array<double, layout::kInertial> v{};
   v[layout::in_m] = b.mass;
-  for (int k = 0; k < 3; ++k) v[layout::in_h + k] = b.mass * c[k];
+  for (int k = 0; k < 3; ++k)
+    v[layout::in_h + k] = b.mass * c[k];
   v[layout::in_Ixx] = I(0, 0);
   v[layout::in_Iyy] = I(1, 1);
   v[layout::in_Izz] = I(2, 2);
@@ -63,7 +67,8 @@ void setBaseGravity(StageParameters& param, const Eigen::Vector3d& g_base) {
 
 void setMount(StageParameters& param, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) param[layout::param_mount_R + 3 * r + c] = R(r, c);
+    for (int c = 0; c < 3; ++c)
+      param[layout::param_mount_R + 3 * r + c] = R(r, c);
   put(param, layout::param_mount_t, t);
 }
 

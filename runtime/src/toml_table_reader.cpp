@@ -24,7 +24,8 @@ const char* type_name(const toml::node& n) {
 std::string sizes_text(std::initializer_list<size_t> sizes) {
   std::string s;
   size_t i = 0;
-  for (size_t v : sizes) s += (i++ ? " or " : "") + std::to_string(v);
+  for (size_t v : sizes)
+    s += (i++ ? " or " : "") + std::to_string(v);
   return s;
 }
 
@@ -103,10 +104,12 @@ std::vector<double> TomlTableReader::numbers(const toml::node& node, const std::
   const toml::array* a = node.as_array();
   if (!a) fail(&node, key, "expected an array of " + sizes_text(sizes) + " numbers, got " + type_name(node));
   bool size_ok = false;
-  for (size_t s : sizes) size_ok |= a->size() == s;
+  for (size_t s : sizes)
+    size_ok |= a->size() == s;
   if (!size_ok) fail(&node, key, "expected " + sizes_text(sizes) + " numbers, got " + std::to_string(a->size()));
   std::vector<double> v;
-  for (size_t i = 0; i < a->size(); ++i) v.push_back(number(*a->get(i), indexed(key, i)));
+  for (size_t i = 0; i < a->size(); ++i)
+    v.push_back(number(*a->get(i), indexed(key, i)));
   return v;
 }
 
@@ -146,7 +149,8 @@ std::vector<std::string> TomlTableReader::stringsOr(const std::string& key, cons
   const toml::array* a = n->as_array();
   if (!a) fail(n, key, std::string("expected an array of strings, got ") + type_name(*n));
   std::vector<std::string> v;
-  for (size_t i = 0; i < a->size(); ++i) v.push_back(string(*a->get(i), indexed(key, i)));
+  for (size_t i = 0; i < a->size(); ++i)
+    v.push_back(string(*a->get(i), indexed(key, i)));
   return v;
 }
 

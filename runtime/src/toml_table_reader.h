@@ -70,8 +70,7 @@ class TomlTableReader {
   void noUnknownKeys() const;
 
  private:
-  [[noreturn]] void failAt(const toml::source_region& region, const std::string& key,
-                           const std::string& problem) const;
+  [[noreturn]] void failAt(const toml::source_region& region, const std::string& key, const std::string& problem) const;
   std::string dotted(const std::string& key) const;
   std::string string(const toml::node& node, const std::string& key) const;
   TomlTableReader table(const toml::node& node, const std::string& key);

@@ -11,7 +11,8 @@ namespace gsp::test {
 
 template <class real, int N, class Source>
 void fill(real (&to)[N], const Source& from) {
-  for (int k = 0; k < N; ++k) to[k] = static_cast<real>(from[k]);
+  for (int k = 0; k < N; ++k)
+    to[k] = static_cast<real>(from[k]);
 }
 
 // Config is gsp_controller_config or gsp_controller_config_f.

@@ -27,14 +27,13 @@ struct MainJobRecording {
   ControlLaw law;
   ControllerGains gains;
   Vector6d goal2;
-  Vector12d hold;            // plate coordinates the controller was initialised with
-  PlateMeasurement start;    // the plates' world poses and rates at t = 0
+  Vector12d hold;          // plate coordinates the controller was initialised with
+  PlateMeasurement start;  // the plates' world poses and rates at t = 0
   std::vector<PoseMotion> reference1;
   Vector6d home1;
   Eigen::Matrix<double, 24, 1> x0;    // the plant's state (p, p') at t = 0
   std::vector<ControllerTick> ticks;  // at t = k * 1 ms
 };
-
 
 // Plate 1's reference for the main job, planned as `gsp simulate` plans it
 // (translations scaled into the strokes with room for the paper's law's sag).

@@ -20,11 +20,11 @@ struct Step {
 };
 
 struct Sequence {
-  int law;                 // gsp_law
-  double gains[4];         // kp1, kd1, kp2, kd2
-  double hold[24];         // the measurement gsp_controller_init was given
+  int law;          // gsp_law
+  double gains[4];  // kp1, kd1, kp2, kd2
+  double hold[24];  // the measurement gsp_controller_init was given
   int init_status;
-  double init_forces[12];  // the safe output init left
+  double init_forces[12];      // the safe output init left
   int first_step, step_count;  // the sequence's steps in kSteps
 };
 

@@ -40,13 +40,15 @@ inline gsp_reference referenceFromArray(const double* v) {
 
 inline std::vector<double> arrayOf(const PlateMeasurement& m) {
   std::vector<double> v;
-  for (const Vector6d* x : {&m.p1, &m.p1d, &m.p2_world, &m.p2d_world}) v.insert(v.end(), x->data(), x->data() + 6);
+  for (const Vector6d* x : {&m.p1, &m.p1d, &m.p2_world, &m.p2d_world})
+    v.insert(v.end(), x->data(), x->data() + 6);
   return v;
 }
 
 inline std::vector<double> arrayOf(const PoseMotion& ref1, const Vector6d& goal2) {
   std::vector<double> v;
-  for (const Vector6d* x : {&ref1.p, &ref1.pd, &ref1.pdd, &goal2}) v.insert(v.end(), x->data(), x->data() + 6);
+  for (const Vector6d* x : {&ref1.p, &ref1.pd, &ref1.pdd, &goal2})
+    v.insert(v.end(), x->data(), x->data() + 6);
   return v;
 }
 
@@ -60,7 +62,8 @@ inline std::string number(double v) {
 
 inline std::string list(const double* v, int n) {
   std::string s = "{";
-  for (int k = 0; k < n; ++k) s += (k ? ", " : "") + number(v[k]);
+  for (int k = 0; k < n; ++k)
+    s += (k ? ", " : "") + number(v[k]);
   return s + "}";
 }
 
@@ -75,7 +78,8 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     const gsp_measurement hold_c = measurementFromArray(hold.data());
     const gsp_status init_status = gsp_controller_init(&config, &hold_c, &state);
     double init_forces[GSP_LEG_FORCES];
-    for (int k = 0; k < GSP_LEG_FORCES; ++k) init_forces[k] = state.safe_output[k];
+    for (int k = 0; k < GSP_LEG_FORCES; ++k)
+      init_forces[k] = state.safe_output[k];
 
     std::vector<std::pair<std::vector<double>, std::vector<double>>> steps;
     for (size_t k = 0; k < r.ticks.size(); k += 4000)

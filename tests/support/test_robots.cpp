@@ -8,13 +8,12 @@ double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distri
 
 Vector6d randomVector6(Rng& rng, double scale) {
   Vector6d v;
-  for (int k = 0; k < 6; ++k) v[k] = uniform(rng, -scale, scale);
+  for (int k = 0; k < 6; ++k)
+    v[k] = uniform(rng, -scale, scale);
   return v;
 }
 
-Vector6d randomPose(const StageModel& m, Rng& rng, double scale) {
-  return m.home + scale * randomVector6(rng, 0.1);
-}
+Vector6d randomPose(const StageModel& m, Rng& rng, double scale) { return m.home + scale * randomVector6(rng, 0.1); }
 
 Vector24d randomCoordinates(const StageModel& m, Rng& rng) {
   Vector24d X;
@@ -29,7 +28,8 @@ Vector24d randomCoordinates(const StageModel& m, Rng& rng) {
 
 Vector24d randomRates(Rng& rng, double scale) {
   Vector24d v;
-  for (int k = 0; k < 24; ++k) v[k] = uniform(rng, -scale, scale);
+  for (int k = 0; k < 24; ++k)
+    v[k] = uniform(rng, -scale, scale);
   return v;
 }
 

@@ -40,10 +40,9 @@ double uniform(Rng& rng, double lo, double hi);
 // Passes when |a - b| <= tol * max(1, |b|) entry by entry; the message names
 // the worst entry.
 template <class A, class B>
-::testing::AssertionResult CompareMatrices(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
-                                           double tol, const std::string& what = "") {
-  if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << what << ": sizes differ";
+::testing::AssertionResult CompareMatrices(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b, double tol,
+                                           const std::string& what = "") {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return ::testing::AssertionFailure() << what << ": sizes differ";
   double worst = -1;
   Eigen::Index wr = 0, wc = 0;
   for (Eigen::Index r = 0; r < a.rows(); ++r)

@@ -42,13 +42,16 @@ void writeScientific(double v) {
   if (v > 1e300) return write("inf");
   int exponent = 0;
   if (v > 0) {
-    while (v >= 10) v /= 10, ++exponent;
-    while (v < 1) v *= 10, --exponent;
+    while (v >= 10)
+      v /= 10, ++exponent;
+    while (v < 1)
+      v *= 10, --exponent;
   }
   long digits = static_cast<long>(v * 1000 + 0.5);  // four significant digits
   if (digits >= 10000) digits /= 10, ++exponent;
-  const char text[] = {static_cast<char>('0' + digits / 1000), '.', static_cast<char>('0' + digits / 100 % 10),
-                       static_cast<char>('0' + digits / 10 % 10), static_cast<char>('0' + digits % 10), 0};
+  const char text[] = {static_cast<char>('0' + digits / 1000),     '.',
+                       static_cast<char>('0' + digits / 100 % 10), static_cast<char>('0' + digits / 10 % 10),
+                       static_cast<char>('0' + digits % 10),       0};
   write(text);
   write(exponent < 0 ? "e-" : "e+");
   if ((exponent < 0 ? -exponent : exponent) < 10) write("0");

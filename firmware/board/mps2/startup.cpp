@@ -25,9 +25,22 @@ using Handler = void (*)();
 }  // namespace
 
 // Initial stack pointer, reset, then the exceptions up to SysTick (16 words).
-__attribute__((section(".vectors"), used)) const Handler vector_table[16] = {
-    reinterpret_cast<Handler>(__stack_top), Reset_Handler, fault, fault, fault, fault, fault, nullptr, nullptr,
-    nullptr, nullptr, fault, fault, nullptr, fault, fault};
+__attribute__((section(".vectors"), used)) const Handler vector_table[16] = {reinterpret_cast<Handler>(__stack_top),
+                                                                             Reset_Handler,
+                                                                             fault,
+                                                                             fault,
+                                                                             fault,
+                                                                             fault,
+                                                                             fault,
+                                                                             nullptr,
+                                                                             nullptr,
+                                                                             nullptr,
+                                                                             nullptr,
+                                                                             fault,
+                                                                             fault,
+                                                                             nullptr,
+                                                                             fault,
+                                                                             fault};
 
 // Naked, so the compiler cannot place an FPU instruction before CPACR grants
 // access to coprocessors 10 and 11 (a UsageFault otherwise).
@@ -43,8 +56,11 @@ extern "C" __attribute__((naked, noreturn)) void Reset_Handler() {
 }
 
 extern "C" __attribute__((noreturn)) void gsp_start() {
-  for (std::uint32_t *from = __data_load, *to = __data_start; to < __data_end;) *to++ = *from++;
-  for (std::uint32_t* p = __bss_start; p < __bss_end;) *p++ = 0;
-  for (void (**f)() = __init_array_start; f < __init_array_end; ++f) (*f)();
+  for (std::uint32_t *from = __data_load, *to = __data_start; to < __data_end;)
+    *to++ = *from++;
+  for (std::uint32_t* p = __bss_start; p < __bss_end;)
+    *p++ = 0;
+  for (void (**f)() = __init_array_start; f < __init_array_end; ++f)
+    (*f)();
   mps2::exit(main() == 0);
 }

@@ -103,9 +103,9 @@ typedef struct gsp_controller_config {
   double gravity[3];                  /* world gravity, m/s^2, e.g. (0, 0, -9.81) */
   double lower_leg_damping;           /* viscous damping per leg the laws compensate, N s/m (0: none) */
   double upper_leg_damping;
-  gsp_law law;                        /* GSP_LAW_PAPER_PD or GSP_LAW_COMPUTED_TORQUE */
-  double kp1, kd1;                    /* stage 1's gains (units: see the law) */
-  double kp2, kd2;                    /* stage 2's gains */
+  gsp_law law;     /* GSP_LAW_PAPER_PD or GSP_LAW_COMPUTED_TORQUE */
+  double kp1, kd1; /* stage 1's gains (units: see the law) */
+  double kp2, kd2; /* stage 2's gains */
 } gsp_controller_config;
 
 typedef struct gsp_measurement {

@@ -12,12 +12,12 @@ namespace gsp {
 using Matrix18x6d = Eigen::Matrix<double, 18, 6, Eigen::RowMajor>;
 
 struct StageKinematics {
-  Vector6d lengths = Vector6d::Zero();  // d (m)
-  Vector18d q = Vector18d::Zero();      // d, theta, psi, in X order
-  Vector18d qd = Vector18d::Zero();     // q' = H p'
-  Vector18d s = Vector18d::Zero();      // q'' = H p'' + s
-  Matrix18x6d H = Matrix18x6d::Zero();  // dq/dp
-  RowMatrix6d Jd = RowMatrix6d::Zero(); // dd/dp, the rows of H for d
+  Vector6d lengths = Vector6d::Zero();   // d (m)
+  Vector18d q = Vector18d::Zero();       // d, theta, psi, in X order
+  Vector18d qd = Vector18d::Zero();      // q' = H p'
+  Vector18d s = Vector18d::Zero();       // q'' = H p'' + s
+  Matrix18x6d H = Matrix18x6d::Zero();   // dq/dp
+  RowMatrix6d Jd = RowMatrix6d::Zero();  // dd/dp, the rows of H for d
 };
 
 // Closed form; not_finite on NaN/Inf input, unreachable when a leg's axis
@@ -29,8 +29,7 @@ Status inverseKinematics(const StageModel& m, const Vector6d& p, const Vector6d&
 void jointAccelerations(const StageKinematics& k, const Vector6d& pdd, Vector18d& qdd);
 
 // The 24 coordinates X = (q, p) and rates X' = (q', p').
-void fullCoordinates(const StageKinematics& k, const Vector6d& p, const Vector6d& pd, Vector24d& X,
-                     Vector24d& Xd);
+void fullCoordinates(const StageKinematics& k, const Vector6d& p, const Vector6d& pd, Vector24d& X, Vector24d& Xd);
 
 // leg_too_short / leg_too_long naming the first leg outside [leg_min, leg_max].
 Status checkLegStrokes(const StageModel& m, const Vector6d& lengths);

@@ -43,8 +43,7 @@ Status forwardDynamicsKKT(const StageModel& m, StageKktData& data, const Vector6
 
 // Leg forces and multipliers from the 24 equations M X'' + h + P - Q = B U + G^T lambda.
 Status jointReactions(const StageModel& m, StageKktData& data, const Vector6d& p, const Vector6d& pd,
-                      const Vector6d& pdd, Vector6d& U, Vector18d& lambda,
-                      const Vector6d& Q_plate = Vector6d::Zero());
+                      const Vector6d& pdd, Vector6d& U, Vector18d& lambda, const Vector6d& Q_plate = Vector6d::Zero());
 
 // The coupled dual stage in its 48 coordinates.
 struct DualStageKktData {
@@ -58,7 +57,7 @@ struct DualStageKktData {
 
 // The coupled model's p'' from the 84 x 84 KKT system in all 48 coordinates
 // (stage 2 from the explicit base-pose kernels).
-Status coupledForwardDynamicsKKT(const DualStageModel& m, DualStageKktData& d, const Vector12d& p,
-                                 const Vector12d& pd, const Vector12d& U, Vector12d& pdd);
+Status coupledForwardDynamicsKKT(const DualStageModel& m, DualStageKktData& d, const Vector12d& p, const Vector12d& pd,
+                                 const Vector12d& U, Vector12d& pdd);
 
 }  // namespace gsp

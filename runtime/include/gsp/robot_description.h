@@ -41,10 +41,10 @@ struct RobotDescription {
   BodyInertia plate;
   BodyInertia payload;  // fixed to the plate, in plate axes; zero mass when absent
 
-  double leg_min = 0, leg_max = 0;  // distance between the joint centres (m)
-  double leg_damping = 0;           // viscous, N s/m
+  double leg_min = 0, leg_max = 0;                               // distance between the joint centres (m)
+  double leg_damping = 0;                                        // viscous, N s/m
   double force_limit = std::numeric_limits<double>::infinity();  // |U_i| (N)
-  Eigen::Vector3d gravity{0, 0, -9.81};                        // in the base frame (m/s^2)
+  Eigen::Vector3d gravity{0, 0, -9.81};                          // in the base frame (m/s^2)
 
   std::vector<std::string> warnings;  // e.g. inertia tensors that no real body has
 };

@@ -15,9 +15,9 @@ namespace gsp {
 constexpr std::array<double, 6> kPlate2Goal{0, 0, 2.403, 0, 0, 0};
 
 struct ReferencePlan {
-  double duration = 60.0;        // s
-  double period = 1e-3;          // sample spacing: the control period (s)
-  double start_time = 0.0;       // time in the motion that t = 0 maps to (s)
+  double duration = 60.0;   // s
+  double period = 1e-3;     // sample spacing: the control period (s)
+  double start_time = 0.0;  // time in the motion that t = 0 maps to (s)
   Vector6d plate2_goal = Vector6d(kPlate2Goal.data());
   bool scale_translations = true;  // false: a command outside the workspace is an error
   double stroke_margin = 0.1;      // fraction of each stroke the fit keeps free at both ends
@@ -30,7 +30,7 @@ struct ReferencePlan {
 struct PlateReference {
   std::vector<PoseMotion> samples;  // plate 1's reference, samples[k] at t = k * period
   Vector6d home1 = Vector6d::Zero();
-  double translation_scale = 1.0;   // applied to the motion's x, y, z
+  double translation_scale = 1.0;  // applied to the motion's x, y, z
 };
 
 // Fails with the first leg outside its (margin-reduced) stroke, naming the

@@ -173,12 +173,12 @@ ShipResponse shipResponse(const ShipParticulars& ship, double w, double beta);
 // Re{response[j] e^{i w_e t}}, elevation(t) = Re{elevation e^{i w_e t}} at
 // the ship frame's origin.
 struct WaveComponent {
-  double amplitude = 0;            // a (m)
-  double frequency = 0;            // w (rad/s)
-  double heading = 0;              // beta of this component (rad)
-  double phase = 0;                // (rad)
-  double encounter_frequency = 0;  // w_e (rad/s)
-  std::complex<double> elevation;  // a e^{i phase} (m)
+  double amplitude = 0;                            // a (m)
+  double frequency = 0;                            // w (rad/s)
+  double heading = 0;                              // beta of this component (rad)
+  double phase = 0;                                // (rad)
+  double encounter_frequency = 0;                  // w_e (rad/s)
+  std::complex<double> elevation;                  // a e^{i phase} (m)
   std::array<std::complex<double>, 6> response{};  // H a e^{i phase} (m, rad)
 };
 

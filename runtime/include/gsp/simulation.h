@@ -40,8 +40,8 @@ struct SimulationSample {
   double t = 0;
   Vector6d p1, p1_ref, p2_world;
   Vector12d legs, leg_rates, leg_accelerations, U;  // stage 1's six, then stage 2's
-  double error1_position = 0, error1_angle = 0;      // plate 1 against its reference (m, rad)
-  double error2_position = 0, error2_angle = 0;      // plate 2 against its world goal
+  double error1_position = 0, error1_angle = 0;     // plate 1 against its reference (m, rad)
+  double error2_position = 0, error2_angle = 0;     // plate 2 against its world goal
 };
 
 // docs/model.md section 8: position error as the norm of the position error,
@@ -58,9 +58,9 @@ struct SimulationResult {
   // 1 - rms(plate 2's world motion) / rms(plate 1's motion), for positions
   // and for orientations (deviations from plate 2's goal and plate 1's home).
   double compensation_position = 0, compensation_angle = 0;
-  long saturated_commands = 0;   // leg force commands clipped at the limits
-  long controller_faults = 0;    // ticks where the controller held its last output
-  Status status;                 // the first failure, with failure_time
+  long saturated_commands = 0;  // leg force commands clipped at the limits
+  long controller_faults = 0;   // ticks where the controller held its last output
+  Status status;                // the first failure, with failure_time
   double failure_time = 0;
 };
 

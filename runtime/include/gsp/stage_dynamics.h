@@ -35,11 +35,11 @@ Status computeTaskSpaceModel(const StageModel& m, StageData& data, const Vector6
                              const Vector6d& Q_plate = Vector6d::Zero());
 
 // p'' from leg forces U through the reduced model.
-Status forwardDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd,
-                       const Vector6d& U, Vector6d& pdd, const Vector6d& Q_plate = Vector6d::Zero());
+Status forwardDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd, const Vector6d& U,
+                       Vector6d& pdd, const Vector6d& Q_plate = Vector6d::Zero());
 
 // Leg forces for a plate motion: U = J_d^-T (Mbar p'' + Cbar p' + Pbar - Qbar).
-Status inverseDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd,
-                       const Vector6d& pdd, Vector6d& U, const Vector6d& Q_plate = Vector6d::Zero());
+Status inverseDynamics(const StageModel& m, StageData& data, const Vector6d& p, const Vector6d& pd, const Vector6d& pdd,
+                       Vector6d& U, const Vector6d& Q_plate = Vector6d::Zero());
 
 }  // namespace gsp

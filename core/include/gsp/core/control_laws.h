@@ -40,9 +40,9 @@ struct PlateMeasurement {
 // next (the safe output held on a bad step).
 template <typename real>
 struct ControllerData {
-  ModelData<real> dyn;      // the coupled model (computed torque); upper_param is also the paper law's scratch
-  Vec12<real> p, pd;        // the measured state in plate coordinates (p2 relative)
-  PoseMotion<real> goal2;   // stage 2's desired relative motion
+  ModelData<real> dyn;     // the coupled model (computed torque); upper_param is also the paper law's scratch
+  Vec12<real> p, pd;       // the measured state in plate coordinates (p2 relative)
+  PoseMotion<real> goal2;  // stage 2's desired relative motion
   Vec12<real> last_output = Vec12<real>::Zero();
 };
 
@@ -59,18 +59,21 @@ void inverseUpToPermutation(const Eigen::PartialPivLU<Mat6<real>>& lu, Mat6<real
   const Mat6<real>& LU = lu.matrixLU();
   Mat6<real> Li = Mat6<real>::Zero(), Ui = Mat6<real>::Zero();  // L^-1 (unit lower), U^-1 (upper)
   real pivot_inv[6];
-  for (int j = 0; j < 6; ++j) pivot_inv[j] = 1 / LU(j, j);
+  for (int j = 0; j < 6; ++j)
+    pivot_inv[j] = 1 / LU(j, j);
   for (int j = 0; j < 6; ++j) {
     Li(j, j) = 1;
     for (int i = j + 1; i < 6; ++i) {
       real sum = 0;
-      for (int k = j; k < i; ++k) sum += LU(i, k) * Li(k, j);
+      for (int k = j; k < i; ++k)
+        sum += LU(i, k) * Li(k, j);
       Li(i, j) = -sum;
     }
     Ui(j, j) = pivot_inv[j];
     for (int i = j - 1; i >= 0; --i) {
       real sum = 0;
-      for (int k = i + 1; k <= j; ++k) sum += LU(i, k) * Ui(k, j);
+      for (int k = i + 1; k <= j; ++k)
+        sum += LU(i, k) * Ui(k, j);
       Ui(i, j) = -sum * pivot_inv[i];
     }
   }
@@ -103,9 +106,9 @@ FrameMotion<real> upperBaseMotion(const DualStageParameters<real>& m, const Vec6
 }
 
 template <typename real>
-Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, const ControllerGains<real>& g,
-                ControllerData<real>& d, const FrameMotion<real>& base, const PoseMotion<real>& ref1,
-                const Vec6<real>& goal2, Vec12<real>& U) {
+Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+                     const ControllerGains<real>& g, ControllerData<real>& d, const FrameMotion<real>& base,
+                     const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
   const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
                    p2d = d.pd.template tail<6>();
   RowMat6<real> Jd;
@@ -119,7 +122,8 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   // orientation (`base`, plate 1's measured motion composed with the
   // mount); the base's motion is not compensated.
   d.goal2 = poseMotion(relativeMotion(base, frameMotion(stillPose(goal2))));
-  for (int k = 0; k < layout::kParam; ++k) d.dyn.upper_param[k] = m.upper_param[k];
+  for (int k = 0; k < layout::kParam; ++k)
+    d.dyn.upper_param[k] = m.upper_param[k];
   setBaseGravity<real>(d.dyn.upper_param, base.T.R.transpose() * m.gravity);
   taskGravity(p2.data(), d.dyn.upper_param, Jd.data(), Pbar.data());
   T = g.kp2 * (d.goal2.p - p2) + g.kd2 * (d.goal2.pd - p2d) + Pbar - legDamping(m.upper_leg_damping, Jd, p2d);
@@ -128,8 +132,8 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
 
 template <typename real>
 Status<real> computedTorque(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
-                       const ControllerGains<real>& g, ControllerData<real>& d, const PoseMotion<real>& ref1,
-                       const Vec6<real>& goal2, Vec12<real>& U) {
+                            const ControllerGains<real>& g, ControllerData<real>& d, const PoseMotion<real>& ref1,
+                            const Vec6<real>& goal2, Vec12<real>& U) {
   const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
                    p2d = d.pd.template tail<6>();
   Vec12<real> a;
@@ -160,7 +164,7 @@ bool finite(const PlateMeasurement<real>& meas) {
 template <typename real>
 FrameMotion<real> plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas, Vec12<real>& p,
                              Vec12<real>& pd) {
-  const FrameMotion<real> rel = relativeMotion(base, frameMotion(poseWithRate(meas.p2_world, meas.p2d_world)));
+  FrameMotion<real> rel = relativeMotion(base, frameMotion(poseWithRate(meas.p2_world, meas.p2d_world)));
   const PoseMotion<real> rel_pose = poseMotion(rel);
   p << meas.p1, rel_pose.p;
   pd << meas.p1d, rel_pose.pd;
@@ -193,8 +197,8 @@ Status<real> initController(const DualStageParameters<real>& m, ControllerData<r
 // the Status names the stage and the limit.
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
-                       const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
-                       const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
+                            const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
+                            const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
   Status<real> s = Status<real>::failure(StatusCode::bad_measurement);
   if (detail::finite(meas)) {
     // Stage 2's base as measured: the relative state and the paper law's
@@ -221,8 +225,8 @@ Status<real> controllerStep(const DualStageParameters<real>& m, const Controller
 // The same without limits: only NaN, Inf and singular J_d are refused.
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, ControlLaw law, const ControllerGains<real>& g,
-                       ControllerData<real>& d, const PlateMeasurement<real>& meas, const PoseMotion<real>& ref1,
-                       const Vec6<real>& goal2, Vec12<real>& U) {
+                            ControllerData<real>& d, const PlateMeasurement<real>& meas, const PoseMotion<real>& ref1,
+                            const Vec6<real>& goal2, Vec12<real>& U) {
   return controllerStep(m, ControllerLimits<real>{}, law, g, d, meas, ref1, goal2, U);
 }
 

@@ -29,10 +29,10 @@ namespace layout = gen::layout;
 // carries the mount and world gravity.
 template <typename real>
 struct DualStageParameters {
-  const real* lower_param = nullptr;  // kParam entries
-  const real* upper_param = nullptr;  // kParam entries
-  Transform<real> mount;              // stage 2's base frame in plate 1's, as in upper_param
-  Vec3<real> gravity = Vec3<real>::Zero();  // world gravity (m/s^2), as in the param arrays
+  const real* lower_param = nullptr;                  // kParam entries
+  const real* upper_param = nullptr;                  // kParam entries
+  Transform<real> mount;                              // stage 2's base frame in plate 1's, as in upper_param
+  Vec3<real> gravity = Vec3<real>::Zero();            // world gravity (m/s^2), as in the param arrays
   real lower_leg_damping = 0, upper_leg_damping = 0;  // N s/m
 };
 
@@ -49,10 +49,10 @@ struct CoupledModel {
 template <typename real>
 struct ModelData {
   CoupledModel<real> model;
-  real upper_param[layout::kParam];        // the upper stage's parameters, base gravity updated
-  Vec6<real> twist, twist_bias;            // stage 2's base twist and its bias (base_twist kernel)
-  RowMat6<real> A;                         // twist = A p1'
-  Vec3<real> gravity_base;                 // world gravity in stage 2's base axes
+  real upper_param[layout::kParam];  // the upper stage's parameters, base gravity updated
+  Vec6<real> twist, twist_bias;      // stage 2's base twist and its bias (base_twist kernel)
+  RowMat6<real> A;                   // twist = A p1'
+  Vec3<real> gravity_base;           // world gravity in stage 2's base axes
 };
 
 // The plant's forward dynamics: the model and the Cholesky factor of Mbar.
@@ -66,7 +66,8 @@ template <int N, typename real>
 Eigen::Matrix<real, N, N> symmetricFromLower(const real* lower) {
   Eigen::Matrix<real, N, N> M;
   for (int r = 0, k = 0; r < N; ++r)
-    for (int c = 0; c <= r; ++c, ++k) M(r, c) = M(c, r) = lower[k];
+    for (int c = 0; c <= r; ++c, ++k)
+      M(r, c) = M(c, r) = lower[k];
   return M;
 }
 
@@ -78,7 +79,8 @@ Vec6<real> legDamping(real c_d, const RowMat6<real>& Jd, const Vec6<real>& pd) {
 
 template <typename real>
 void setBaseGravity(real* param, const Vec3<real>& g_base) {
-  for (int k = 0; k < 3; ++k) param[layout::param_gravity + k] = g_base[k];
+  for (int k = 0; k < 3; ++k)
+    param[layout::param_gravity + k] = g_base[k];
 }
 
 // The mount as the kernels hold it (rotation row-major, then translation).
@@ -86,7 +88,8 @@ template <typename real>
 Transform<real> mountOf(const real* param) {
   Transform<real> T;
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.R(r, c) = param[layout::param_mount_R + 3 * r + c];
+    for (int c = 0; c < 3; ++c)
+      T.R(r, c) = param[layout::param_mount_R + 3 * r + c];
     T.t[r] = param[layout::param_mount_t + r];
   }
   return T;
@@ -111,7 +114,8 @@ template <typename real>
 void upperBase(const DualStageParameters<real>& m, ModelData<real>& d, const Vec6<real>& p1, const Vec6<real>& p1d) {
   gen::base_twist(p1.data(), p1d.data(), m.upper_param, d.twist.data(), d.A.data(), d.twist_bias.data(),
                   d.gravity_base.data());
-  for (int k = 0; k < layout::kParam; ++k) d.upper_param[k] = m.upper_param[k];
+  for (int k = 0; k < layout::kParam; ++k)
+    d.upper_param[k] = m.upper_param[k];
   setBaseGravity(d.upper_param, d.gravity_base);
 }
 
@@ -133,7 +137,7 @@ bool finite(const Vec12<real>& p, const Vec12<real>& pd) {
 // unreachable when a leg cannot take the pose.
 template <typename real>
 Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
-                            const Vec12<real>& pd) {
+                                 const Vec12<real>& pd) {
   if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
   CoupledModel<real>& c = d.model;
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
@@ -143,8 +147,7 @@ Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<r
   // twist = A p1' and twist' = A p1'' + bias.
   real mq[78];
   Vec12<real> cq, pq;
-  movingTaskSpace(p2.data(), p2d.data(), d.twist.data(), d.upper_param, c.Jd2.data(), mq, cq.data(),
-                         pq.data());
+  movingTaskSpace(p2.data(), p2d.data(), d.twist.data(), d.upper_param, c.Jd2.data(), mq, cq.data(), pq.data());
   const Mat12<real> Mq = symmetricFromLower<12>(mq);
   const Mat6<real> MBB = Mq.template topLeftCorner<6, 6>(), MBp = Mq.template topRightCorner<6, 6>();
   c.Mbar.template topLeftCorner<6, 6>().noalias() = d.A.transpose() * MBB * d.A;
@@ -163,7 +166,7 @@ Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<r
 
 template <typename real>
 Status<real> computeDecoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
-                              const Vec12<real>& pd) {
+                                   const Vec12<real>& pd) {
   if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
   CoupledModel<real>& c = d.model;
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
@@ -223,9 +226,8 @@ Status<real> coupledForwardDynamics(const DualStageParameters<real>& m, DualStag
 }
 
 template <typename real>
-Status<real> decoupledForwardDynamics(const DualStageParameters<real>& m, DualStageData<real>& d,
-                                      const Vec12<real>& p, const Vec12<real>& pd, const Vec12<real>& U,
-                                      Vec12<real>& pdd) {
+Status<real> decoupledForwardDynamics(const DualStageParameters<real>& m, DualStageData<real>& d, const Vec12<real>& p,
+                                      const Vec12<real>& pd, const Vec12<real>& U, Vec12<real>& pdd) {
   if (Status<real> s = computeDecoupledModel(m, d, p, pd); !s.ok()) return s;
   return solveAccelerations(d, U, pdd);
 }

@@ -35,12 +35,12 @@ using KernelPack = void;
 #endif
 
 #if GSP_PACKED_KERNELS
-#define GSP_FAST_KERNEL_CALL(kernel, ...)                           \
-  do {                                                              \
-    if constexpr (kPacked<real>)                                    \
-      gen::kernel##_packed<real, KernelPack>(__VA_ARGS__);          \
-    else                                                            \
-      gen::kernel<real>(__VA_ARGS__);                               \
+#define GSP_FAST_KERNEL_CALL(kernel, ...)                  \
+  do {                                                     \
+    if constexpr (kPacked<real>)                           \
+      gen::kernel##_packed<real, KernelPack>(__VA_ARGS__); \
+    else                                                   \
+      gen::kernel<real>(__VA_ARGS__);                      \
   } while (0)
 #else
 #define GSP_FAST_KERNEL_CALL(kernel, ...) gen::kernel<real>(__VA_ARGS__)
@@ -71,8 +71,8 @@ inline void taskSpace(const real* p, const real* pd, const real* param, real* Jd
 }
 
 template <typename real>
-inline void movingTaskSpace(const real* p, const real* pd, const real* twist, const real* param, real* Jd,
-                            real* Mbar, real* Cbar_pd, real* Pbar) noexcept {
+inline void movingTaskSpace(const real* p, const real* pd, const real* twist, const real* param, real* Jd, real* Mbar,
+                            real* Cbar_pd, real* Pbar) noexcept {
   GSP_FAST_KERNEL_CALL(moving_task_space, p, pd, twist, param, Jd, Mbar, Cbar_pd, Pbar);
 }
 

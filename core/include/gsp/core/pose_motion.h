@@ -62,7 +62,7 @@ AngleTrig<real> angleTrig(const Vec3<real>& a) {
 template <typename real>
 Mat3<real> rotationXYZ(const AngleTrig<real>& t) {
   Mat3<real> R;
-  R << t.cb * t.cg, -t.cb * t.sg, t.sb,                                           //
+  R << t.cb * t.cg, -t.cb * t.sg, t.sb,                                                  //
       t.sa * t.sb * t.cg + t.ca * t.sg, t.ca * t.cg - t.sa * t.sb * t.sg, -t.sa * t.cb,  //
       t.sa * t.sg - t.ca * t.sb * t.cg, t.ca * t.sb * t.sg + t.sa * t.cg, t.ca * t.cb;
   return R;

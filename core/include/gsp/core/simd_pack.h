@@ -77,7 +77,8 @@ struct Pack {
     if constexpr (sizeof(V) == 16 && sizeof(T) == 8) return of(V(_mm_sqrt_pd(__m128d(a.v))));
 #endif
     Pack r;
-    for (int i = 0; i < N; ++i) r.v[i] = std::sqrt(a.v[i]);
+    for (int i = 0; i < N; ++i)
+      r.v[i] = std::sqrt(a.v[i]);
     return r;
   }
 };

@@ -19,8 +19,8 @@ namespace gsp::core {
 // One stage's limits. The defaults check nothing.
 template <typename real>
 struct StageLimits {
-  real leg_min = -std::numeric_limits<real>::infinity();  // m
-  real leg_max = std::numeric_limits<real>::infinity();   // m
+  real leg_min = -std::numeric_limits<real>::infinity();       // m
+  real leg_max = std::numeric_limits<real>::infinity();        // m
   real max_condition = std::numeric_limits<real>::infinity();  // cond_2(J_d) above this is refused
 };
 
@@ -90,7 +90,8 @@ struct EigenBound {
     ++k;
   }
   real backFrom(real x) const {  // lambda_max(C_0) from lambda_max(C_k) = x
-    for (int j = k - 1; j >= 0; --j) x = std::sqrt(t[j] * x);
+    for (int j = k - 1; j >= 0; --j)
+      x = std::sqrt(t[j] * x);
     return x;
   }
   real low() const { return backFrom(real(1) / real(6)); }

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# clang-tidy (.clang-tidy: bugprone, performance and a readability subset,
+# warnings as errors) on every hand-written translation unit of a configured
+# build's compile_commands.json (CMAKE_EXPORT_COMPILE_COMMANDS), generated/
+# left out; then clang-format (.clang-format) on every hand-written source
+# and header, which must already be formatted.
+#
+#   .ci/tidy.sh [BUILD_DIR=build]     GSP_JOBS=2
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+jobs=${GSP_JOBS:-2}
+start=$SECONDS
+./tools/install_packages.sh
+
+# The product's hand-written code: the app, the runtime, the generator and
+# the C interface (the core's headers through them); not the emitter's
+# kernels, and, for CI's time, not the tests, benchmarks and fuzzers (about
+# 10 s of clang-tidy per translation unit on 2 cores).
+run-clang-tidy -quiet -p "$build" -j "$jobs" \
+  '^'"$PWD"'/(app|runtime|generator|firmware/src)/.*\.cpp$' >"$build/clang-tidy.log" 2>&1 ||
+  { grep -E "(warning|error):" "$build/clang-tidy.log" | sort -u | head -50; echo "clang-tidy found problems"; exit 1; }
+echo "== clang-tidy clean after $((SECONDS - start)) s"
+
+unformatted=()
+while read -r file; do
+  clang-format --style=file "$file" | cmp -s - "$file" || unformatted+=("$file")
+done < <(git ls-files '*.cpp' '*.h' | grep -v -e '^generated/' -e '^tests/firmware_reference/controller_cases.h$')
+if ((${#unformatted[@]})); then
+  printf 'not formatted (clang-format -i FILE):\n'; printf '  %s\n' "${unformatted[@]}"
+  exit 1
+fi
+echo "== clang-format clean"
