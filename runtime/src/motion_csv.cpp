@@ -1,5 +1,7 @@
 #include "gsp/motion_csv.h"
 
+#include "gsp/units.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -13,7 +15,6 @@ namespace gsp {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr int kColumns = 7;
 constexpr const char* kExpectedHeader = "time_s,x_m,y_m,z_m,roll_rad|roll_deg,pitch_rad|pitch_deg,yaw_rad|yaw_deg";
 constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m", "z_m", "roll", "pitch", "yaw"};
@@ -149,7 +150,7 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
     double v[kColumns];
     for (int c = 0; c < kColumns; ++c) {
       v[c] = parse_number(fields[c], FieldPlace{source_name, line_no, c, header});
-      if (header.degrees[c]) v[c] *= kDeg;
+      if (header.degrees[c]) v[c] *= kDegToRad;
     }
     if (!r.time.empty() && !(v[0] > r.time.back())) {
       std::ostringstream os;
@@ -186,7 +187,7 @@ void writeMotionCsvRow(std::ostream& out, double t, const Vector6d& pose, AngleU
   write_number(out, t);
   for (int c = 0; c < 6; ++c) {
     out << ',';
-    write_number(out, c >= 3 && angles == AngleUnit::deg ? pose[c] / kDeg : pose[c]);
+    write_number(out, c >= 3 && angles == AngleUnit::deg ? pose[c] / kDegToRad : pose[c]);
   }
   out << '\n';
 }

@@ -1,5 +1,7 @@
 #include "gsp/ship_motion.h"
 
+#include "gsp/units.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +14,6 @@ namespace gsp {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSeaStates = 9;
 constexpr double kSeaStateHeight[kSeaStates] = {0.0, 0.05, 0.3, 0.875, 1.875, 3.25, 5.0, 7.5, 11.5};
 constexpr double kMaxSpreading = 100;  // rejection sampling of cos^(2s) needs ~sqrt(pi s) draws

@@ -5,14 +5,12 @@
 
 #include "gsp/controller.h"
 #include "gsp/motion_source.h"
+#include "gsp/simulation.h"
 
 #include <array>
 #include <vector>
 
 namespace gsp {
-
-// Where the paper holds plate 2: its world pose (m, rad), docs/model.md section 8.
-constexpr std::array<double, 6> kPlate2Goal{0, 0, 2.403, 0, 0, 0};
 
 struct ReferencePlan {
   double duration = 60.0;   // s

@@ -7,6 +7,7 @@
 
 #include "gsp/controller.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -20,6 +21,9 @@ struct MeasurementNoise {
   double rate = 0;      // rad/s
 };
 
+// Where the paper holds plate 2: its world pose (m, rad), docs/model.md section 8.
+constexpr std::array<double, 6> kPlate2Goal{0, 0, 2.403, 0, 0, 0};
+
 struct SimulationOptions {
   double duration = 60.0;        // s
   double dt = 1e-3;              // RK4 step, s
@@ -28,7 +32,7 @@ struct SimulationOptions {
   ControlLaw law = ControlLaw::paper_pd;
   ControllerGains gains = ControllerGains::paper();
   bool coupled_plant = true;  // false: the paper's decoupled model is the plant
-  Vector6d plate2_goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();  // world pose of plate 2
+  Vector6d plate2_goal = Eigen::Map<const Vector6d>(kPlate2Goal.data());  // world pose of plate 2
   MeasurementNoise noise;
   int delay_ticks = 0;  // measurement delay, in control periods
   std::uint64_t seed = 1;
