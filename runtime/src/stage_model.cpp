@@ -1,5 +1,7 @@
 #include "gsp/stage_model.h"
 
+#include "gsp/core/coupled_model.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -62,14 +64,11 @@ std::array<double, layout::kInertial> inertialParameters(const BodyInertia& b) {
 }
 
 void setBaseGravity(StageParameters& param, const Eigen::Vector3d& g_base) {
-  put(param, layout::param_gravity, g_base);
+  core::setBaseGravity(param.data(), g_base);
 }
 
 void setMount(StageParameters& param, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      param[layout::param_mount_R + 3 * r + c] = R(r, c);
-  put(param, layout::param_mount_t, t);
+  core::setMount(param.data(), core::Transform<double>{R, t});
 }
 
 StageModel makeStageModel(const RobotDescription& robot) {

@@ -85,6 +85,15 @@ void setBaseGravity(real* param, const Vec3<real>& g_base) {
 
 // The mount as the kernels hold it (rotation row-major, then translation).
 template <typename real>
+void setMount(real* param, const Transform<real>& mount) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c)
+      param[layout::param_mount_R + 3 * r + c] = mount.R(r, c);
+    param[layout::param_mount_t + r] = mount.t[r];
+  }
+}
+
+template <typename real>
 Transform<real> mountOf(const real* param) {
   Transform<real> T;
   for (int r = 0; r < 3; ++r) {
