@@ -24,11 +24,10 @@ Status forwardDynamics(const StageModel& m, StageData& data, const Vector6d& p, 
   if (!U.allFinite()) return Status::failure(StatusCode::not_finite);
   if (Status s = computeTaskSpaceModel(m, data, p, pd, Q_plate); !s.ok()) return s;
   const TaskSpaceModel& t = data.task;
-  data.mbar_llt.compute(t.Mbar);
-  if (data.mbar_llt.info() != Eigen::Success) return Status::failure(StatusCode::singular_matrix);
+  if (!data.mbar_factor.compute(t.Mbar)) return Status::failure(StatusCode::singular_matrix);
   pdd.noalias() = t.Jd.transpose() * U;
   pdd += t.Qbar - t.Cbar_pd - t.Pbar;
-  data.mbar_llt.solveInPlace(pdd);
+  data.mbar_factor.solveInPlace(pdd);
   return Status::success();
 }
 

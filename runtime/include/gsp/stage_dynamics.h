@@ -8,9 +8,9 @@
 // from the model.
 #pragma once
 
+#include "gsp/core/small_cholesky.h"
 #include "gsp/kinematics.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 namespace gsp {
@@ -27,7 +27,7 @@ struct TaskSpaceModel {
 // The reduced model's workspace (about 1 kB): what its calls read and write.
 struct StageData {
   TaskSpaceModel task;
-  Eigen::LLT<Matrix6d> mbar_llt;
+  core::SmallCholesky<6, double> mbar_factor;
   Eigen::PartialPivLU<Matrix6d> jd_lu;
 };
 

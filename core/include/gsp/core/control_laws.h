@@ -49,7 +49,7 @@ struct ControllerData {
 namespace detail {
 
 // J_d^-1 up to a row permutation, from the LU of J_d^T (P J_d^T = L U, so
-// J_d^-1 = P^T (U^-1 L^-1)^T): all conditionWithin needs, since a
+// J_d^-1 = P^T (U^-1 L^-1)^T): all conditionWithin's refinement needs, since a
 // permutation changes neither the Frobenius norm nor the eigenvalues of
 // J_d^-1 J_d^-T. Plain loops over the two triangles (~150 multiply-adds);
 // Eigen's inverse() takes its blocked matrix-solve path, several times slower
@@ -80,6 +80,37 @@ void inverseUpToPermutation(const Eigen::PartialPivLU<Mat6<real>>& lu, Mat6<real
   Jinv.noalias() = Li.transpose() * Ui.transpose();
 }
 
+// ||J_d^-1||_F from the same LU without forming the inverse: the columns of
+// (L U)^-1 by substitution, summed in squares (half the cost of the inverse,
+// which only the rare refinement near the limit needs).
+template <typename real>
+real inverseFrobenius(const Eigen::PartialPivLU<Mat6<real>>& lu) {
+  const Mat6<real>& LU = lu.matrixLU();
+  real pivot_inv[6];
+  for (int j = 0; j < 6; ++j)
+    pivot_inv[j] = 1 / LU(j, j);
+  real sum = 0;
+  for (int j = 0; j < 6; ++j) {
+    real x[6] = {0, 0, 0, 0, 0, 0};
+    x[j] = 1;
+    for (int i = j + 1; i < 6; ++i) {
+      real s = 0;
+      for (int k = j; k < i; ++k)
+        s -= LU(i, k) * x[k];
+      x[i] = s;
+    }
+    for (int i = 5; i >= 0; --i) {
+      real s = x[i];
+      for (int k = i + 1; k < 6; ++k)
+        s -= LU(i, k) * x[k];
+      x[i] = s * pivot_inv[i];
+    }
+    for (int i = 0; i < 6; ++i)
+      sum += x[i] * x[i];
+  }
+  return std::sqrt(sum);
+}
+
 // U = J_d^-T tau for one stage (the LU and solve of stageLegForces, so the
 // bits are the same), refused when cond_2(J_d) may exceed `max_condition`.
 // The inverse for the bound is only formed when there is a limit.
@@ -89,10 +120,9 @@ Status<real> checkedLegForces(const RowMat6<real>& Jd, const Vec6<real>& tau, re
   const Eigen::PartialPivLU<Mat6<real>> lu(Jd.transpose());
   if (!(std::abs(lu.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(stage);
   if (max_condition < std::numeric_limits<real>::infinity()) {
-    Mat6<real> Jinv;
-    inverseUpToPermutation(lu, Jinv);
     real bound;
-    if (!conditionWithin<real>(Jd, Jinv, max_condition, bound))
+    const auto inverse = [&lu](Mat6<real>& Jinv) { inverseUpToPermutation(lu, Jinv); };
+    if (!conditionWithin<real>(Jd, inverseFrobenius(lu), inverse, max_condition, bound))
       return Status<real>::failure(StatusCode::near_singularity, -1, bound, max_condition).atStage(stage);
   }
   U = lu.solve(tau);

@@ -11,11 +11,11 @@
 
 #include "gsp/core/fast_kernels.h"
 #include "gsp/core/pose_motion.h"
+#include "gsp/core/small_cholesky.h"
 #include "gsp/core/types.h"
 
 #include <gsp_kernels.h>
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -59,7 +59,7 @@ struct ModelData {
 // 5.6 kB in double.
 template <typename real>
 struct DualStageData : ModelData<real> {
-  Eigen::LLT<Mat12<real>> llt;
+  SmallCholesky<12, real> mbar_factor;
 };
 
 template <int N, typename real>
@@ -217,12 +217,11 @@ template <typename real>
 Status<real> solveAccelerations(DualStageData<real>& d, const Vec12<real>& U, Vec12<real>& pdd) {
   if (!U.allFinite()) return Status<real>::failure(StatusCode::not_finite);
   const CoupledModel<real>& c = d.model;
-  d.llt.compute(c.Mbar);
-  if (d.llt.info() != Eigen::Success) return Status<real>::failure(StatusCode::singular_matrix);
+  if (!d.mbar_factor.compute(c.Mbar)) return Status<real>::failure(StatusCode::singular_matrix);
   pdd.template head<6>().noalias() = c.Jd1.transpose() * U.template head<6>();
   pdd.template tail<6>().noalias() = c.Jd2.transpose() * U.template tail<6>();
   pdd += c.Qbar - c.Cbar_pd - c.Pbar;
-  d.llt.solveInPlace(pdd);
+  d.mbar_factor.solveInPlace(pdd);
   return Status<real>::success();
 }
 

@@ -107,9 +107,14 @@ struct EigenBound {
 // all of the main job), then squarings of J^T J and J^-1 J^-T (a few hundred
 // flops each, only near the limit); a pose still undecided after 8 (the
 // bounds 0.7 % apart) is refused, erring on the safe side.
-template <typename real>
-bool conditionWithin(const RowMat6<real>& J, const Mat6<real>& Jinv, real limit, real& bound) {
-  const real frobenius = J.norm() * Jinv.norm();
+//
+// This form takes ||J^-1||_F and a callable that writes J^-1 (up to a row
+// permutation) when the cheap test does not decide, so the common case never
+// forms the inverse.
+template <typename real, typename WriteInverse>
+bool conditionWithin(const RowMat6<real>& J, real inverse_frobenius, const WriteInverse& write_inverse, real limit,
+                     real& bound) {
+  const real frobenius = J.norm() * inverse_frobenius;
   if (frobenius <= limit) {
     bound = frobenius;
     return true;
@@ -118,6 +123,8 @@ bool conditionWithin(const RowMat6<real>& J, const Mat6<real>& Jinv, real limit,
     bound = frobenius / real(6);
     return false;
   }
+  Mat6<real> Jinv;
+  write_inverse(Jinv);
   detail::EigenBound<real> big, small;  // lambda_max(J^T J) = sigma_max^2, lambda_max(J^-1 J^-T) = sigma_min^-2
   big.start(J.transpose() * J);
   small.start(Jinv * Jinv.transpose());
@@ -141,6 +148,13 @@ bool conditionWithin(const RowMat6<real>& J, const Mat6<real>& Jinv, real limit,
     }
   }
   return false;  // not reached
+}
+
+// The same decision from J and its inverse at hand.
+template <typename real>
+bool conditionWithin(const RowMat6<real>& J, const Mat6<real>& Jinv, real limit, real& bound) {
+  return conditionWithin<real>(
+      J, Jinv.norm(), [&Jinv](Mat6<real>& out) { out = Jinv; }, limit, bound);
 }
 
 }  // namespace gsp::core
