@@ -6,6 +6,7 @@ find_package(tomlplusplus REQUIRED)
 add_library(gsp_app STATIC
   dynamics_command.cpp
   dynamics_evaluation.cpp
+  flag_checks.cpp
   json_input.cpp
   kinematics_commands.cpp
   progress_bar.cpp
@@ -17,6 +18,7 @@ add_library(gsp_app STATIC
   simulate_motion.cpp
   simulate_report.cpp
   simulate_run.cpp
+  terminal_safe_output.cpp
   text_output.cpp)
 target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The TOML table reader the scenario files share with the runtime's robot

@@ -4,14 +4,15 @@
 #include "json_input.h"
 #include "text_output.h"
 
+#include "gsp/input_file.h"
 #include "gsp/robot_file.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <iostream>
-#include <iterator>
 #include <memory>
+#include <optional>
 
 namespace gsp::app {
 
@@ -33,6 +34,32 @@ struct Request {
   DynamicsMode mode = DynamicsMode::kForward;
   std::string given_key, answer_key;  // "U" and "pdd", in the mode's order
 };
+
+// The ranges the help states: beyond them no machine of this kind moves, and
+// products of the model's terms could overflow double.
+constexpr double kMaxPose = 100;          // m, rad
+constexpr double kMaxRate = 100;          // m/s, rad/s
+constexpr double kMaxAcceleration = 1e5;  // m/s^2, rad/s^2
+constexpr double kMaxLegForce = 1e8;      // N
+
+Eigen::VectorXd requireGiven(const nlohmann::json& j, const Request& q, int size) {
+  return q.mode == DynamicsMode::kForward ? requireVector(j, "U", size, kMaxLegForce, "N")
+                                          : requireVector(j, "pdd", size, kMaxAcceleration, "m/s^2, rad/s^2");
+}
+
+// Every number printed is finite: a NaN or Inf from inputs within their
+// ranges (an extreme robot file) is a numerical failure (exit 3), not output.
+void requireFinite(const DynamicsResult& r, const Request& q) {
+  const auto fail = [&](const char* what) {
+    throw WorkspaceError(std::string("the result ") + what +
+                         " is not finite (NaN or Inf) for this \"p\", \"pd\" and \"" + q.given_key +
+                         "\": the robot's numbers or the inputs are too large for double");
+  };
+  if (!r.answer.allFinite()) fail(q.answer_key == "U" ? "U" : "p''");
+  if (!r.Mbar.allFinite()) fail("Mbar");
+  if (!r.Jd.allFinite()) fail("J_d");
+  if (!r.gravity_U.allFinite()) fail("gravity U");
+}
 
 Request parseMode(const nlohmann::json& j) {
   const std::string mode = requireString(j, "mode");
@@ -71,9 +98,11 @@ nlohmann::ordered_json resultJson(const std::string& system, const Request& q, c
 std::string runStage(const nlohmann::json& j, const Request& q, const std::string& system, bool json) {
   rejectUnknownKeys(j, {"system", "mode", "p", "pd", q.given_key.c_str()});
   const StageModel m = makeStageModel(load_robot("system", system));
-  const Vector6d p = requireVector(j, "p", 6), pd = requireVector(j, "pd", 6);
-  const Vector6d given = requireVector(j, q.given_key, 6);
+  const Vector6d p = requireVector(j, "p", 6, kMaxPose, "m, rad"),
+                 pd = requireVector(j, "pd", 6, kMaxRate, "m/s, rad/s");
+  const Vector6d given = requireGiven(j, q, 6);
   const DynamicsResult r = evaluateStage(m, q.mode, p, pd, given);
+  requireFinite(r, q);
   if (json) return resultJson(m.robot.name, q, r).dump(2) + "\n";
   return resultText(m.robot.name + (q.mode == DynamicsMode::kForward ? " forward" : " inverse") + " dynamics", q, p, r,
                     legLengthText("legs", r.legs, m.leg_min, m.leg_max));
@@ -93,9 +122,11 @@ std::string runDual(const nlohmann::json& j, const Request& q, bool json) {
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("\"lower\" and \"upper\": ") + e.what());
   }
-  const Vector12d p = requireVector(j, "p", 12), pd = requireVector(j, "pd", 12);
-  const Vector12d given = requireVector(j, q.given_key, 12);
+  const Vector12d p = requireVector(j, "p", 12, kMaxPose, "m, rad"),
+                  pd = requireVector(j, "pd", 12, kMaxRate, "m/s, rad/s");
+  const Vector12d given = requireGiven(j, q, 12);
   const DynamicsResult r = evaluateDualStage(m, model == "coupled", q.mode, p, pd, given);
+  requireFinite(r, q);
   const std::string name = lower.robot.name + " + " + upper.robot.name;
   if (json) {
     nlohmann::ordered_json o = resultJson(name, q, r);
@@ -140,6 +171,8 @@ void addDynamicsCommand(CLI::App& app) {
       "   \"p\": [6], \"pd\": [6], \"U\": [6] (forward) or \"pdd\": [6] (inverse)}\n"
       "p = plate pose in the base frame: x, y, z (m), alpha, beta, gamma (rad), R = Rx Ry Rz;\n"
       "pd, pdd its first and second time derivatives; U = leg forces (N, + extends).\n"
+      "Ranges: |p| <= 100, |pd| <= 100, |pdd| <= 1e5 (each entry, SI), |U| <= 1e8 N; every key once;\n"
+      "at most 16 MiB on stdin.\n"
       "Prints p'' or U, the leg lengths (m), J_d, Mbar and the leg forces that hold p still.\n"
       "\"system\": \"dual\" evaluates the dual stage in 12 plate coordinates, stage 1 first:\n"
       "  p = (plate 1 in the world, plate 2 in its base frame on plate 1), and U, pd, pdd alike;\n"
@@ -149,8 +182,13 @@ void addDynamicsCommand(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "print JSON instead of text");
   cmd->callback([json] {
-    const std::string request((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
-    const CommandResult r = runDynamics(request, *json);
+    std::string problem;
+    const std::optional<std::string> request = readBoundedStream(std::cin, kMaxTextFileBytes, problem);
+    if (!request) {
+      std::cerr << "gsp dynamics: the request on stdin: " << problem << "\n";
+      throw CLI::RuntimeError(2);
+    }
+    const CommandResult r = runDynamics(*request, *json);
     std::cout << r.out;
     std::cerr << r.err;
     if (r.exit_code) throw CLI::RuntimeError(r.exit_code);

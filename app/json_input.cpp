@@ -1,7 +1,11 @@
 #include "json_input.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <set>
+#include <string>
+#include <vector>
 
 namespace gsp::app {
 
@@ -27,10 +31,50 @@ std::string printable(const std::string& s) {
   return out;
 }
 
+// A SAX pass that only tracks each open object's keys: the DOM parser keeps
+// the last of two equal keys without a word.
+class DuplicateKeyFinder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string duplicate;  // the first key seen twice in one object
+
+  bool start_object(std::size_t) override {
+    keys_.emplace_back();
+    return true;
+  }
+  bool end_object() override {
+    keys_.pop_back();
+    return true;
+  }
+  bool key(string_t& k) override {
+    if (!keys_.back().insert(k).second) {
+      duplicate = k;
+      return false;  // stops the pass
+    }
+    return true;
+  }
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  std::vector<std::set<std::string>> keys_;
+};
+
 }  // namespace
 
 nlohmann::json parseJson(const std::string& text, const std::string& source) {
   try {
+    DuplicateKeyFinder finder;
+    nlohmann::json::sax_parse(text, &finder);
+    if (!finder.duplicate.empty())
+      throw InputError(source + ": the key \"" + printable(finder.duplicate) + "\" is given twice in one object");
     nlohmann::json j = nlohmann::json::parse(text);
     if (!j.is_object()) throw InputError(source + ": expected a JSON object");
     return j;
@@ -50,7 +94,8 @@ std::string requireString(const nlohmann::json& j, const std::string& key) {
   return j[key].get<std::string>();
 }
 
-Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, int size) {
+Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, int size, double max_abs,
+                              const char* unit) {
   if (!j.contains(key))
     throw InputError("missing key \"" + key + "\" (an array of " + std::to_string(size) + " numbers)");
   const nlohmann::json& a = j[key];
@@ -62,6 +107,8 @@ Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, i
     if (!a[k].is_number()) throw InputError("\"" + key + "\"[" + std::to_string(k) + "] is not a number");
     v[k] = a[k].get<double>();
     if (!std::isfinite(v[k])) throw InputError("\"" + key + "\"[" + std::to_string(k) + "] is not finite");
+    if (!(std::abs(v[k]) <= max_abs))
+      throw InputError(fmt::format("\"{}\"[{}] = {:g} is outside +-{:g} ({})", key, k, v[k], max_abs, unit));
   }
   return v;
 }

@@ -16,12 +16,16 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An object; a syntax error, a number beyond double's range or a key given
+// twice in one object (nlohmann keeps the last silently) is an InputError.
 nlohmann::json parseJson(const std::string& text, const std::string& source);
 
 std::string requireString(const nlohmann::json& j, const std::string& key);
 
-// A numeric array of exactly `size` finite entries.
-Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, int size);
+// A numeric array of exactly `size` finite entries, each within
+// +-`max_abs` (in `unit`, for the message).
+Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, int size, double max_abs,
+                              const char* unit);
 
 // Fails when the object has keys other than `allowed`.
 void rejectUnknownKeys(const nlohmann::json& j, std::initializer_list<const char*> allowed);

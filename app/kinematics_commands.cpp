@@ -48,7 +48,8 @@ void run_ik(const Options& o) {
   const StageModel m = load(o.robot);
   const Vector6d p = o.pose.empty() ? m.home : as_pose(o.pose, o.degrees);
   StageKinematics k;
-  if (Status s = inverseKinematics(m, p, Vector6d::Zero(), k); !s.ok()) fail(s, "inverse kinematics");
+  if (Status s = inverseKinematics(m, p, Vector6d::Zero(), k); !s.ok())
+    fail(s, fmt::format("{} inverse kinematics at the pose {}", m.robot.name, poseText(p)));
   std::cout << fmt::format("{} inverse kinematics at {}\n", m.robot.name, poseText(p));
   std::cout << legLengthText("leg lengths d", k.lengths, m.leg_min, m.leg_max);
   std::cout << "theta (deg):\n ";
@@ -58,7 +59,8 @@ void run_ik(const Options& o) {
   for (int i = 0; i < kLegs; ++i)
     std::cout << fmt::format(" {:>11.4f}", k.q[12 + i] / kDegToRad);
   std::cout << fmt::format("\ncond(J_d) = {:.4f} (limit {:.4g})\n", conditionNumber(k.Jd), m.max_condition);
-  if (Status s = checkWorkspace(m, p); !s.ok()) fail(s, "the pose is outside the workspace");
+  if (Status s = checkWorkspace(m, p); !s.ok())
+    fail(s, fmt::format("the pose {} is outside {}'s workspace", poseText(p), m.robot.name));
   std::cout << "inside the workspace\n";
 }
 
@@ -67,7 +69,9 @@ void run_fk(const Options& o) {
   const Vector6d d = Eigen::Map<const Vector6d>(o.legs.data());
   const Vector6d seed = o.seed.empty() ? m.home : as_pose(o.seed, o.degrees);
   ForwardKinematicsResult r;
-  if (Status s = forwardKinematics(m, d, seed, r); !s.ok()) fail(s, "forward kinematics");
+  if (Status s = forwardKinematics(m, d, seed, r); !s.ok())
+    fail(s, fmt::format("{} forward kinematics of the leg lengths ({:.6g}) from the seed {}", m.robot.name,
+                        fmt::join(d.data(), d.data() + 6, ", "), poseText(seed)));
   std::cout << fmt::format("{} forward kinematics: {}\n", m.robot.name, poseText(r.p));
   std::cout << fmt::format("{} Newton iterations, largest leg-length residual {:.3g} m\n", r.iterations, r.residual);
 }

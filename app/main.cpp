@@ -1,15 +1,18 @@
 // gsp: the command-line front end (dynamics, kinematics, ship motion and the
 // paper's scenario). Run `gsp --help` for units and frames.
 #include "dynamics_command.h"
+#include "flag_checks.h"
 #include "kinematics_commands.h"
 #include "ship_motion_command.h"
 #include "simulate_command.h"
+#include "terminal_safe_output.h"
 
 #include <CLI/CLI.hpp>
 #include <gsp_kernels.h>
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace {
@@ -17,15 +20,6 @@ namespace {
 std::string versionText() {
   return std::string("gsp ") + GSP_VERSION + "\nkernels: " + gsp::gen::kGeneratorInputsHash + " (gsp-generator " +
          gsp::gen::kGeneratorVersion + ", GiNaC " + gsp::gen::kGinacVersion + ")";
-}
-
-// The argument as typed, with control characters shown as '?' so that no
-// escape sequence reaches the terminal.
-std::string printable(const char* text) {
-  std::string s(text);
-  for (char& c : s)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  return s;
 }
 
 bool isSubcommand(const CLI::App& app, const char* name) {
@@ -57,8 +51,9 @@ int run(int argc, char** argv) {
   gsp::app::addShipMotionCommand(app);
   gsp::app::addKinematicsCommands(app);
   gsp::app::addDynamicsCommand(app);
+  gsp::app::checkNumericFlags(app);
   if (argc > 1 && argv[1][0] != '-' && !isSubcommand(app, argv[1])) {
-    std::cerr << "gsp: unknown subcommand \"" << printable(argv[1]) << "\"; the subcommands are " << subcommandList(app)
+    std::cerr << "gsp: unknown subcommand \"" << argv[1] << "\"; the subcommands are " << subcommandList(app)
               << " (gsp --help)\n";
     return 2;
   }
@@ -74,10 +69,15 @@ int run(int argc, char** argv) {
     // bad input, and their own 2 and 3 pass through.
     const int code = app.exit(e);
     return code == 0 || code == 2 || code == 3 ? code : 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "gsp: out of memory\n";
+    return 3;
   } catch (const std::exception& e) {
-    // A failure no subcommand words itself: a message and exit 1, not abort().
+    // A failure no subcommand words itself (a filesystem error while
+    // writing, say): a message and exit 3, the documented code of a run that
+    // failed, not abort().
     std::cerr << "gsp: " << e.what() << "\n";
-    return 1;
+    return 3;
   }
   return 0;
 }
@@ -86,10 +86,11 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
+    const gsp::app::TerminalSafeOutput terminal_safe;
     return run(argc, argv);
   } catch (...) {
     // Only setting up the command line can get here (out of memory):
     // run() answers everything else itself.
-    return 1;
+    return 3;
   }
 }

@@ -1,6 +1,12 @@
 #include "scenario_file.h"
 
+#include "gsp/input_file.h"
+
 #include "toml_table_reader.h"
+
+#include "gsp/ship_motion.h"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -143,38 +149,56 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
       return problem({key}, std::string("must be a finite number >= 0 (") + unit + "), got " + number_text(v));
     return std::nullopt;
   };
-  for (const auto& check :
-       {positive("time.duration", o.duration, "s"), positive("time.dt", o.dt, "s"),
-        positive("control.rate", o.control_rate, "Hz"), positive("time.output_period", o.output_period, "s"),
-        positive("control.paper.kp1", o.kp1, "N/m"), non_negative("control.paper.kd1", o.kd1, "N s/m"),
-        positive("control.paper.kp2", o.kp2, "N/m"), non_negative("control.paper.kd2", o.kd2, "N s/m"),
-        positive("control.computed_torque.kp", o.ct_kp, "1/s^2"),
-        non_negative("control.computed_torque.kd", o.ct_kd, "1/s"),
-        non_negative("measurement.noise_position", o.noise_position, "m"),
-        non_negative("measurement.noise_angle", o.noise_angle_deg, "deg"),
-        non_negative("measurement.noise_velocity", o.noise_velocity, "m/s"),
-        non_negative("measurement.noise_rate", o.noise_rate_deg, "deg/s"),
-        non_negative("measurement.delay", o.delay, "s")})
+  // lo <= v <= hi (lo excluded with `open_low`); NaN is refused.
+  const auto within = [&](const char* key, double v, double lo, double hi, const char* unit,
+                          bool open_low = false) -> std::optional<OptionProblem> {
+    if (open_low ? v > lo && v <= hi : v >= lo && v <= hi) return std::nullopt;
+    return problem({key}, fmt::format("must be in {}{:g}, {:g}] ({}), got {}", open_low ? "(" : "[", lo, hi, unit,
+                                      number_text(v)));
+  };
+  using L = SimulateLimits;
+  using S = ShipOptionRanges;
+  for (const auto& check : {
+           within("time.duration", o.duration, 0, L::kMaxDuration, "s", true),
+           within("time.dt", o.dt, L::kMinDt, L::kMaxDt, "s"),
+           within("control.rate", o.control_rate, L::kMinRate, L::kMaxRate, "Hz"),
+           within("time.output_period", o.output_period, 0, L::kMaxDuration, "s", true),
+           within("control.paper.kp1", o.kp1, 0, L::kMaxKp, "N/m", true),
+           within("control.paper.kd1", o.kd1, 0, L::kMaxKd, "N s/m"),
+           within("control.paper.kp2", o.kp2, 0, L::kMaxKp, "N/m", true),
+           within("control.paper.kd2", o.kd2, 0, L::kMaxKd, "N s/m"),
+           within("control.computed_torque.kp", o.ct_kp, 0, L::kMaxCtKp, "1/s^2", true),
+           within("control.computed_torque.kd", o.ct_kd, 0, L::kMaxCtKd, "1/s"),
+           within("measurement.noise_position", o.noise_position, 0, L::kMaxNoisePosition, "m"),
+           within("measurement.noise_angle", o.noise_angle_deg, 0, L::kMaxNoiseAngle, "deg"),
+           within("measurement.noise_velocity", o.noise_velocity, 0, L::kMaxNoiseVelocity, "m/s"),
+           within("measurement.noise_rate", o.noise_rate_deg, 0, L::kMaxNoiseRate, "deg/s"),
+           within("measurement.delay", o.delay, 0, L::kMaxDelay, "s"),
+           within("sea.heading", o.heading_deg, -360, 360, "deg"),
+       })
     if (check) return check;
 
   if (o.sea_state < 0 || o.sea_state > 8)
     return problem({"sea.sea_state"}, "must be in 0..8, got " + std::to_string(o.sea_state));
-  if (!std::isnan(o.hs) && !(o.hs >= 0 && std::isfinite(o.hs)))
-    return problem({"sea.significant_height"}, "must be a finite number >= 0 (m), got " + number_text(o.hs));
-  if (!std::isnan(o.tp) && !(o.tp > 0 && std::isfinite(o.tp)))
-    return problem({"sea.peak_period"}, "must be a finite number > 0 (s), got " + number_text(o.tp));
-  if (!std::isfinite(o.heading_deg)) return problem({"sea.heading"}, "must be finite (deg)");
+  // NaN is "not given" here: the flags and the file refuse a NaN they read.
+  if (!std::isnan(o.hs))
+    if (auto p = within("sea.significant_height", o.hs, 0, S::kMaxHs, "m")) return p;
+  if (!std::isnan(o.tp))
+    if (auto p = within("sea.peak_period", o.tp, S::kMinTp, S::kMaxTp, "s")) return p;
   if (!(o.spreading > 0 && o.spreading <= 100))
     return problem({"sea.spreading"}, "must be in (0, 100], got " + number_text(o.spreading));
   if (o.components < 1 || o.components > 100000)
     return problem({"sea.components"}, "must be in 1..100000, got " + std::to_string(o.components));
   if (!(o.margin >= 0 && o.margin < 0.5))
     return problem({"motion.margin"}, "must be in [0, 0.5) (a fraction of each stroke), got " + number_text(o.margin));
-  if (!(o.max_condition >= 1) || std::isnan(o.max_condition))
-    return problem({"limits.max_condition"}, "must be >= 1 (a condition number), got " + number_text(o.max_condition));
+  if (auto p = within("limits.max_condition", o.max_condition, 1, L::kMaxCondition, "a condition number")) return p;
   if (o.goal.size() != 6) return problem({"goal.plate2"}, "expected 6 numbers, got " + std::to_string(o.goal.size()));
-  for (double g : o.goal)
-    if (!std::isfinite(g)) return problem({"goal.plate2"}, "must be finite");
+  for (int k = 0; k < 6; ++k) {
+    const double limit = k < 3 ? L::kMaxGoalOffset : 180;
+    if (!(std::abs(o.goal[k]) <= limit))
+      return problem({"goal.plate2"}, fmt::format("entry {} must be within +-{:g} {}, got {}", k + 1, limit,
+                                                  k < 3 ? "m" : "deg", number_text(o.goal[k])));
+  }
 
   if (o.runs.empty()) return problem({"control.runs"}, "must name at least one run");
   std::set<std::string> seen;
@@ -199,6 +223,13 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
     return problem({"time.output_period", "control.rate"}, "the output period " + number_text(o.output_period) +
                                                                " s is not a whole multiple of the control period " +
                                                                number_text(period) + " s");
+  // The work, refused up front rather than run for days: RK4 steps per run.
+  const double plant_steps = o.duration / o.dt;
+  if (plant_steps > L::kMaxPlantSteps)
+    return problem({"time.dt", "time.duration"},
+                   fmt::format("{:g} s at dt = {:g} s is {:.3g} RK4 steps per run, more than the limit of {:.0e} "
+                               "(about an hour of computing per run)",
+                               o.duration, o.dt, plant_steps, L::kMaxPlantSteps));
   if (o.delay > 0 && !whole_ratio(o.delay, period))
     return problem({"measurement.delay", "control.rate"}, "the delay " + number_text(o.delay) +
                                                               " s is not a whole number of control periods (" +
@@ -223,8 +254,9 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
 }
 
 Scenario readScenarioFile(const std::string& path) {
-  const std::optional<std::string> text = readTextFile(path);
-  if (!text) throw ScenarioFileError(path + ": cannot open the scenario file");
+  std::string problem;
+  const std::optional<std::string> text = readInputFile(path, kMaxTextFileBytes, problem);
+  if (!text) throw ScenarioFileError(path + ": cannot read the scenario file: " + problem);
   return parseScenarioText(*text, path, {}, std::filesystem::path(path).parent_path().string());
 }
 

@@ -19,6 +19,26 @@
 
 namespace gsp::app {
 
+// The ranges of `gsp simulate`'s numbers (scenarios/paper.toml lists them):
+// wide enough for any machine of this kind, narrow enough that no value in
+// them overflows the model or plans a run of days. The sea's own ranges are
+// ShipOptionRanges.
+struct SimulateLimits {
+  static constexpr double kMaxDuration = 864000;           // s (10 days)
+  static constexpr double kMinDt = 1e-6, kMaxDt = 0.01;    // s
+  static constexpr double kMinRate = 1, kMaxRate = 1e5;    // Hz
+  static constexpr double kMaxPlantSteps = 3e8;            // RK4 steps per run: about an hour of computing
+  static constexpr double kMaxKp = 1e8, kMaxKd = 1e7;      // N/m, N s/m (and per rad)
+  static constexpr double kMaxCtKp = 1e6, kMaxCtKd = 2e3;  // 1/s^2, 1/s: up to 1 kHz bandwidth
+  static constexpr double kMaxNoisePosition = 0.1;         // m
+  static constexpr double kMaxNoiseAngle = 10;             // deg
+  static constexpr double kMaxNoiseVelocity = 1;           // m/s
+  static constexpr double kMaxNoiseRate = 100;             // deg/s
+  static constexpr double kMaxDelay = 1;                   // s
+  static constexpr double kMaxCondition = 1e8;             // cond(J_d)
+  static constexpr double kMaxGoalOffset = 10;             // m, plate 2's goal from the world origin
+};
+
 // Everything `gsp simulate` can be told, in the units of its flags (angles
 // in degrees). The defaults are the paper's scenario: plate 2's goal is
 // kPlate2Goal, the gains ControllerGains::paper() and ::computedTorque().

@@ -11,7 +11,6 @@
 #include <exception>
 #include <iostream>
 #include <memory>
-#include <new>
 #include <stdexcept>
 
 namespace gsp::app {
@@ -42,10 +41,9 @@ void addSimulateCommand(CLI::App& app) {
   cmd->callback([flags] {
     int rc;
     try {
-      rc = runSimulate(mergedOptions(*flags));
-    } catch (const std::bad_alloc&) {
-      std::cerr << "gsp simulate: not enough memory for the run (its reference holds one pose per control period)\n";
-      rc = 2;
+      const SimulateOptions options = mergedOptions(*flags);
+      prepareOutputDirectory(options.out);
+      rc = runSimulate(options);
     } catch (const std::exception& e) {
       if (!is_bad_input(e)) throw;
       std::cerr << "gsp simulate: " << e.what() << "\n";

@@ -2,6 +2,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -158,6 +163,19 @@ SimulateOptions mergedOptions(const SimulateFlags& flags) {
     throw ScenarioFileError(w->second + ": " + key + ": " + p->problem);
   }
   return o;
+}
+
+void prepareOutputDirectory(const std::string& out) {
+  namespace fs = std::filesystem;
+  if (out.empty()) throw std::invalid_argument("--out: must name a directory, got an empty path");
+  std::error_code ec;
+  const fs::file_status st = fs::status(out, ec);
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw std::invalid_argument("--out: " + out + " exists and is not a directory");
+  if (!fs::exists(st) && !fs::create_directories(out, ec) && ec)
+    throw std::invalid_argument("--out: cannot create the directory " + out + ": " + ec.message());
+  if (::access(out.c_str(), W_OK | X_OK) != 0)
+    throw std::invalid_argument("--out: cannot write into " + out + ": " + std::strerror(errno));
 }
 
 }  // namespace gsp::app

@@ -38,4 +38,9 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags);
 // offending value.
 SimulateOptions mergedOptions(const SimulateFlags& flags);
 
+// --out as a usable directory before anything runs: created when missing;
+// std::invalid_argument naming --out, the path and the OS's reason when it
+// is empty, is a file, or cannot be created or written into.
+void prepareOutputDirectory(const std::string& out);
+
 }  // namespace gsp::app

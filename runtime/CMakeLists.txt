@@ -12,6 +12,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(gsp_runtime STATIC
+  src/input_file.cpp
   src/robot_file.cpp
   src/robot_validation.cpp
   src/controller.cpp

@@ -201,20 +201,20 @@ const BadCase kBadCases[] = {
     {"zero components", "[sea]\ncomponents = 0\n", "run.toml:2:", "sea.components: must be in 1..100000, got 0"},
     {"unknown crests", "[sea]\ncrests = \"wavy\"\n", "run.toml:2:", "sea.crests: expected \"long\" or \"short\""},
     {"negative duration", "[time]\nduration = -5\n",
-     "run.toml:2:", "time.duration: must be a finite number > 0 (s), got -5"},
-    {"zero dt", "[time]\ndt = 0\n", "run.toml:2:", "time.dt: must be a finite number > 0 (s), got 0"},
+     "run.toml:2:", "time.duration: must be in (0, 864000] (s), got -5"},
+    {"zero dt", "[time]\ndt = 0\n", "run.toml:2:", "time.dt: must be in [1e-06, 0.01] (s), got 0"},
     {"infinite duration", "[time]\nduration = inf\n", "run.toml:2:", "time.duration: must be finite"},
     {"NaN gain", "[control.paper]\nkp1 = nan\n", "run.toml:2:", "control.paper.kp1: must be finite"},
     {"negative Hs", "[sea]\nsignificant_height = -1\n",
-     "run.toml:2:", "sea.significant_height: must be a finite number >= 0"},
-    {"zero Tp", "[sea]\npeak_period = 0\n", "run.toml:2:", "sea.peak_period: must be a finite number > 0"},
+     "run.toml:2:", "sea.significant_height: must be in [0, 20] (m)"},
+    {"zero Tp", "[sea]\npeak_period = 0\n", "run.toml:2:", "sea.peak_period: must be in [0.5, 40] (s)"},
     {"spreading too large", "[sea]\nspreading = 101\n", "run.toml:2:", "sea.spreading: must be in (0, 100]"},
     {"negative noise", "[measurement]\nnoise_angle = -0.1\n",
-     "run.toml:2:", "measurement.noise_angle: must be a finite number >= 0"},
+     "run.toml:2:", "measurement.noise_angle: must be in [0, 10] (deg)"},
     {"margin of half the stroke", "[motion]\nmargin = 0.5\n", "run.toml:2:", "motion.margin: must be in [0, 0.5)"},
-    {"condition limit below 1", "[limits]\nmax_condition = 0.5\n", "run.toml:2:", "limits.max_condition: must be >= 1"},
+    {"condition limit below 1", "[limits]\nmax_condition = 0.5\n", "run.toml:2:", "limits.max_condition: must be in [1, 1e+08]"},
     {"zero gain", "[control.computed_torque]\nkp = 0\n",
-     "run.toml:2:", "control.computed_torque.kp: must be a finite number > 0"},
+     "run.toml:2:", "control.computed_torque.kp: must be in (0, 1e+06] (1/s^2)"},
     {"short goal", "[goal]\nplate2 = [0, 0, 2.4]\n", "run.toml:2:", "goal.plate2: expected 6 numbers, got 3"},
     {"text in the goal", "[goal]\nplate2 = [0, 0, \"z\", 0, 0, 0]\n",
      "run.toml:2:", "goal.plate2[2]: expected a number, got a string"},
@@ -272,7 +272,7 @@ TEST(ScenarioFile, AMissingFileIsNamed) {
     readScenarioFile("/no/such/scenario.toml");
     FAIL() << "a missing file was read";
   } catch (const ScenarioFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/no/such/scenario.toml: cannot open the scenario file");
+    EXPECT_EQ(std::string(e.what()), "/no/such/scenario.toml: cannot read the scenario file: No such file or directory");
   }
 }
 

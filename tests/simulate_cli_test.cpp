@@ -164,7 +164,7 @@ TEST(SimulateCli, AScenarioErrorNamesTheFileLineAndKey) {
   // --duration 1 (in kQuick) overrides the file's value, which is still refused
   // where it is written: the file must be valid on its own.
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_OUTPUT_HAS(o, file + ":3:1: time.duration: must be a finite number > 0 (s), got -5");
+  EXPECT_OUTPUT_HAS(o, file + ":3:1: time.duration: must be in (0, 864000] (s), got -5");
 }
 
 TEST(SimulateCli, FlagsOverrideTheScenarioFile) {

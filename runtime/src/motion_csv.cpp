@@ -1,12 +1,13 @@
 #include "gsp/motion_csv.h"
 
+#include "gsp/input_file.h"
+
 #include "gsp/units.h"
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 #include <system_error>
@@ -170,12 +171,10 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
 }
 
 MotionRecord readMotionCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MotionFileError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw MotionFileError(path + ": read error");
-  return parseMotionCsv(text.str(), path);
+  std::string problem;
+  const std::optional<std::string> text = readInputFile(path, kMaxMotionFileBytes, problem);
+  if (!text) throw MotionFileError(path + ": cannot read the motion file: " + problem);
+  return parseMotionCsv(*text, path);
 }
 
 void writeMotionCsvHeader(std::ostream& out, AngleUnit angles) {

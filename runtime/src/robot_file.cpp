@@ -4,6 +4,7 @@
 #include "robot_validation.h"
 #include "toml_table_reader.h"
 
+#include "gsp/input_file.h"
 #include "gsp/units.h"
 
 #include <cmath>
@@ -124,8 +125,9 @@ RobotDescription parseRobotText(std::string_view text, const std::string& source
 }
 
 RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& options) {
-  const std::optional<std::string> text = readTextFile(path);
-  if (!text) throw RobotFileError(path + ": cannot open the robot file");
+  std::string problem;
+  const std::optional<std::string> text = readInputFile(path, kMaxTextFileBytes, problem);
+  if (!text) throw RobotFileError(path + ": cannot read the robot file: " + problem);
   return parseRobotText(*text, path, options);
 }
 

@@ -16,6 +16,24 @@ namespace {
   throw RobotFileError(r.source + ": " + item + ": " + problem);
 }
 
+// The ranges of a robot file's numbers: far beyond any hexapod of this kind,
+// close enough that the model's products stay well inside double's range
+// (a plate of 1e308 kg made every result Inf).
+constexpr double kMaxMass = 1e6;        // kg
+constexpr double kMaxMoment = 1e7;      // kg m^2
+constexpr double kMaxCoordinate = 100;  // m: joints, centres of mass, leg lengths
+constexpr double kMaxDamping = 1e8;     // N s/m
+constexpr double kMaxForce = 1e8;       // N
+constexpr double kMaxGravity = 100;     // m/s^2
+
+void require_at_most(const RobotDescription& r, const std::string& item, double v, double max, const char* unit) {
+  if (!(std::abs(v) <= max)) {
+    std::ostringstream os;
+    os << "must be within +-" << max << " " << unit << " (got " << v << ")";
+    fail(r, item, os.str());
+  }
+}
+
 std::string leg_name(int i) { return "leg " + std::to_string(i + 1); }
 
 // `leg` >= 0 names the leg in errors; warnings stay one per distinct tensor.
@@ -24,6 +42,11 @@ void check_body(RobotDescription& r, const BodyInertia& b, const std::string& it
   if (may_be_absent && b.mass == 0 && b.inertia.isZero()) return;
   const std::string where = leg >= 0 ? " (" + leg_name(leg) + ")" : "";
   if (!(b.mass > 0)) fail(r, item + ".mass" + where, "must be positive (got " + std::to_string(b.mass) + ")");
+  require_at_most(r, item + ".mass" + where, b.mass, kMaxMass, "kg");
+  for (int k = 0; k < 3; ++k)
+    require_at_most(r, item + ".com" + where, b.com[k], kMaxCoordinate, "m");
+  for (int k = 0; k < 9; ++k)
+    require_at_most(r, item + ".inertia" + where, b.inertia(k), kMaxMoment, "kg m^2");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(b.inertia);
   const Eigen::Vector3d& m = eig.eigenvalues();
   if (!(m.minCoeff() > 0)) {
@@ -85,9 +108,18 @@ void validateRobot(RobotDescription& r, bool strict) {
     fail(r, "legs",
          "length_min (" + std::to_string(r.leg_min) + ") must be less than length_max (" + std::to_string(r.leg_max) +
              ")");
+  require_at_most(r, "legs.length_max", r.leg_max, kMaxCoordinate, "m");
   if (r.leg_damping < 0) fail(r, "legs.damping", "must not be negative");
+  require_at_most(r, "legs.damping", r.leg_damping, kMaxDamping, "N s/m");
   if (!(r.force_limit > 0)) fail(r, "legs.force_limit", "must be positive");
+  if (!std::isinf(r.force_limit)) require_at_most(r, "legs.force_limit", r.force_limit, kMaxForce, "N");  // inf: none
   if (!(r.gravity.allFinite())) fail(r, "gravity", "must be finite");
+  require_at_most(r, "gravity", r.gravity.norm(), kMaxGravity, "m/s^2 in magnitude");
+  for (int i = 0; i < kLegs; ++i)
+    for (int k = 0; k < 3; ++k) {
+      require_at_most(r, "geometry (" + leg_name(i) + "'s base joint)", r.base_joints[i][k], kMaxCoordinate, "m");
+      require_at_most(r, "geometry (" + leg_name(i) + "'s plate joint)", r.plate_joints[i][k], kMaxCoordinate, "m");
+    }
 
   const double tol = 1e-6;  // m: joints closer than this are one joint
   for (int i = 0; i < kLegs; ++i)

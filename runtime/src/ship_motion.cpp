@@ -30,6 +30,15 @@ void require_positive(const std::string& option, double v, const char* unit) {
   if (!(std::isfinite(v) && v > 0)) reject(option, std::string("a finite number > 0 (") + unit + ")", v);
 }
 
+// lo <= v <= hi; NaN is refused.
+void require_within(const std::string& option, double v, double lo, double hi, const char* unit) {
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream req;
+    req << "in [" << lo << ", " << hi << "] (" << unit << ")";
+    reject(option, req.str(), v);
+  }
+}
+
 // sin(x)/x, even, 1 at 0.
 double sinc(double x) { return x == 0 ? 1.0 : std::sin(x) / x; }
 
@@ -113,18 +122,18 @@ double bretschneiderFrequencyAt(double fraction, double tp) {
 }
 
 void validateShipMotionOptions(const ShipMotionOptions& o) {
+  using R = ShipOptionRanges;
   seaStateSignificantHeight(o.sea_state);
-  if (o.significant_height && !(std::isfinite(*o.significant_height) && *o.significant_height >= 0))
-    reject("significant_height", "a finite number >= 0 (m)", *o.significant_height);
-  if (o.peak_period) require_positive("peak_period", *o.peak_period, "s");
-  if (!std::isfinite(o.heading)) reject("heading", "finite (rad)", o.heading);
+  if (o.significant_height) require_within("significant_height", *o.significant_height, 0, R::kMaxHs, "m");
+  if (o.peak_period) require_within("peak_period", *o.peak_period, R::kMinTp, R::kMaxTp, "s");
+  require_within("heading", o.heading, -2 * kPi, 2 * kPi, "rad");
   if (!(std::isfinite(o.spreading_exponent) && o.spreading_exponent > 0 && o.spreading_exponent <= kMaxSpreading))
     reject("spreading_exponent", "a number in (0, 100]", o.spreading_exponent);
   if (o.components < 1 || o.components > kMaxComponents) reject("components", "an integer 1..100000", o.components);
   const ShipParticulars& s = o.ship;
-  require_positive("ship.length", s.length, "m");
-  require_positive("ship.beam", s.beam, "m");
-  require_positive("ship.depth", s.depth, "m");
+  require_within("ship.length", s.length, R::kMinLength, R::kMaxLength, "m");
+  require_within("ship.beam", s.beam, R::kMinBeam, R::kMaxBeam, "m");
+  require_within("ship.depth", s.depth, R::kMinDepth, R::kMaxDepth, "m");
   require_positive("ship.draft", s.draft, "m");
   if (!(s.draft < s.depth)) {
     std::ostringstream req;
@@ -133,9 +142,10 @@ void validateShipMotionOptions(const ShipMotionOptions& o) {
   }
   if (!(std::isfinite(s.block_coefficient) && s.block_coefficient > 0 && s.block_coefficient <= 1))
     reject("ship.block_coefficient", "a number in (0, 1]", s.block_coefficient);
-  if (!(std::isfinite(s.speed) && s.speed >= 0)) reject("ship.speed", "a finite number >= 0 (m/s)", s.speed);
-  require_positive("ship.roll_period", s.roll_period, "s");
-  require_positive("ship.roll_damping_ratio", s.roll_damping_ratio, "-");
+  require_within("ship.speed", s.speed, 0, R::kMaxSpeed, "m/s");
+  require_within("ship.roll_period", s.roll_period, R::kMinRollPeriod, R::kMaxRollPeriod, "s");
+  if (!(s.roll_damping_ratio > 0)) require_positive("ship.roll_damping_ratio", s.roll_damping_ratio, "-");
+  require_within("ship.roll_damping_ratio", s.roll_damping_ratio, 0, R::kMaxRollDamping, "-");
 }
 
 ShipResponse shipResponse(const ShipParticulars& ship, double w, double beta) {
@@ -199,6 +209,11 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
     c.elevation = std::polar(amplitude, c.phase);
     for (int d = 0; d < 6; ++d)
       c.response[d] = h.rao[d] * c.elevation;
+    for (int d = 0; d < 6; ++d)
+      if (!std::isfinite(c.response[d].real()) || !std::isfinite(c.response[d].imag()) ||
+          !std::isfinite(c.encounter_frequency))
+        throw std::domain_error("the ship's response to the wave component at " + std::to_string(c.frequency) +
+                                " rad/s came out non-finite");
     components_.push_back(c);
   }
 }

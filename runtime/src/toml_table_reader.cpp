@@ -1,8 +1,6 @@
 #include "toml_table_reader.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace gsp {
@@ -40,14 +38,6 @@ std::string location(const std::string& file, const toml::source_region& region)
 }
 
 }  // namespace
-
-std::optional<std::string> readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 toml::table parseToml(std::string_view text, const std::string& source_name) {
   try {

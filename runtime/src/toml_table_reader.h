@@ -29,9 +29,6 @@ class TomlInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The text of `path`; nullopt when it cannot be opened or is a directory.
-std::optional<std::string> readTextFile(const std::string& path);
-
 // Parses `text`; a syntax error is a TomlInputError at its place.
 toml::table parseToml(std::string_view text, const std::string& source_name);
 

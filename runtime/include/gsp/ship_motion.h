@@ -104,6 +104,22 @@ struct InvalidShipOption : std::invalid_argument {
   std::string option;
 };
 
+// The ranges validateShipMotionOptions accepts: beyond them the closed-form
+// responses leave their model (or double's range), so a value outside is an
+// error, not a NaN in the output. Hs up to 20 m covers the highest seas
+// recorded (sea state 9 starts at 14 m); Tp 0.5 to 40 s spans the spectra of
+// every sea state; the ship from a workboat to the largest hulls.
+struct ShipOptionRanges {
+  static constexpr double kMaxHs = 20;                              // m
+  static constexpr double kMinTp = 0.5, kMaxTp = 40;                // s
+  static constexpr double kMinLength = 5, kMaxLength = 500;         // m
+  static constexpr double kMinBeam = 1, kMaxBeam = 100;             // m
+  static constexpr double kMinDepth = 0.5, kMaxDepth = 60;          // m
+  static constexpr double kMaxSpeed = 30;                           // m/s
+  static constexpr double kMinRollPeriod = 1, kMaxRollPeriod = 60;  // s
+  static constexpr double kMaxRollDamping = 1;                      // fraction of critical
+};
+
 // Default: the paper's HMS Norfolk, "137 x 15 x 16 m", read as length x beam
 // x depth; the rest are assumptions (the paper publishes none).
 struct ShipParticulars {
