@@ -126,6 +126,14 @@ void validateShipMotionOptions(const ShipMotionOptions& o) {
   seaStateSignificantHeight(o.sea_state);
   if (o.significant_height) require_within("significant_height", *o.significant_height, 0, R::kMaxHs, "m");
   if (o.peak_period) require_within("peak_period", *o.peak_period, R::kMinTp, R::kMaxTp, "s");
+  // A fully developed sea of a tiny Hs has a Tp of microseconds, whose
+  // responses are NaN: the derived Tp is held to the same range.
+  const double hs = o.significant_height.value_or(seaStateSignificantHeight(o.sea_state));
+  if (hs > 0 && !o.peak_period && fullyDevelopedPeakPeriod(hs) < R::kMinTp)
+    reject("significant_height",
+           "at least " + std::to_string(R::kMinTp * R::kMinTp * 0.16 * kShipGravity / (4 * kPi * kPi)) +
+               " m for a fully developed sea (Tp >= 0.5 s), or give the peak period",
+           hs);
   require_within("heading", o.heading, -2 * kPi, 2 * kPi, "rad");
   if (!(std::isfinite(o.spreading_exponent) && o.spreading_exponent > 0 && o.spreading_exponent <= kMaxSpreading))
     reject("spreading_exponent", "a number in (0, 100]", o.spreading_exponent);
