@@ -81,13 +81,15 @@ void run_fk(const Options& o) {
 void addKinematicsCommands(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* ik = app.add_subcommand("ik", "Inverse kinematics: leg lengths (m) and leg angles of a plate pose.");
-  ik->add_option("--robot", o->robot, "E1500, M600 or a robot file")->capture_default_str();
+  ik->add_option("--robot", o->robot, "E1500, M600 or a robot file (TOML, a regular file of at most 16 MiB)")
+      ->capture_default_str();
   ik->add_option("--pose", o->pose, "x y z (m) alpha beta gamma (rad, or deg with --deg); default: home")->expected(6);
   ik->add_flag("--deg", o->degrees, "angles in degrees");
   ik->callback([o] { run_ik(*o); });
 
   auto* fk = app.add_subcommand("fk", "Forward kinematics: the plate pose from six leg lengths (m).");
-  fk->add_option("--robot", o->robot, "E1500, M600 or a robot file")->capture_default_str();
+  fk->add_option("--robot", o->robot, "E1500, M600 or a robot file (TOML, a regular file of at most 16 MiB)")
+      ->capture_default_str();
   fk->add_option("--legs", o->legs, "d1 .. d6 (m)")->expected(6)->required();
   fk->add_option("--seed", o->seed, "starting pose x y z alpha beta gamma; default: home")->expected(6);
   fk->add_flag("--deg", o->degrees, "seed angles in degrees");

@@ -87,7 +87,14 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const gsp::app::TerminalSafeOutput terminal_safe;
-    return run(argc, argv);
+    const int code = run(argc, argv);
+    // What went to stdout is the result: a full disk or a closed pipe
+    // under it is a failure, not exit 0 with half an answer.
+    if (!std::cout.flush()) {
+      std::cerr << "gsp: writing the output to stdout failed\n";
+      return 3;
+    }
+    return code;
   } catch (...) {
     // Only setting up the command line can get here (out of memory):
     // run() answers everything else itself.

@@ -29,12 +29,13 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
   std::vector<FlagOverride>& t = flags.overrides;
   Options& o = flags.given;
   command
-      .add_option("--scenario", flags.scenario,
-                  "read the options from a scenario file (TOML, see scenarios/paper.toml); flags given as well "
-                  "override it")
+      .add_option(
+          "--scenario", flags.scenario,
+          "read the options from a scenario file (TOML, see scenarios/paper.toml, at most 16 MiB); flags given as well "
+          "override it")
       ->check(CLI::ExistingFile);
-  overriding(t, command.add_option("--lower", o.lower, "lower stage: E1500, M600 or a robot file"), "robots.lower",
-             &Options::lower)
+  overriding(t, command.add_option("--lower", o.lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)"),
+             "robots.lower", &Options::lower)
       ->capture_default_str();
   overriding(t, command.add_option("--upper", o.upper, "upper stage"), "robots.upper", &Options::upper)
       ->capture_default_str();
@@ -74,9 +75,10 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
              &Options::seed)
       ->capture_default_str();
   overriding(t,
-             command.add_option("--motion", o.motion_file,
-                                "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw); it must cover "
-                                "the whole run"),
+             command.add_option(
+                 "--motion", o.motion_file,
+                 "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw; at most 1 GiB); it must cover "
+                 "the whole run"),
              "motion.file", &Options::motion_file)
       ->check(CLI::ExistingFile);
   overriding(t, command.add_option("--goal", o.goal, "plate 2's world pose: x y z (m) alpha beta gamma (deg)"),

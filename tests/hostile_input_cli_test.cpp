@@ -43,17 +43,20 @@ std::string write_file(const std::string& name, const std::string& text) {
 }
 
 // Runs gsp with `args`, stdin from `stdin_path`, for at most `deadline`.
+// With `stdout_path`, stdout goes there and only stderr is captured.
 Outcome gsp(const std::vector<std::string>& args, const std::string& stdin_path = "/dev/null",
-            std::chrono::seconds deadline = std::chrono::seconds(30)) {
+            const std::string& stdout_path = "") {
+  const auto deadline = std::chrono::seconds(30);
   const std::string out_path = scratch() + "/output.txt";
   Outcome o;
   const pid_t pid = fork();
   if (pid == 0) {
     const int in = open(stdin_path.c_str(), O_RDONLY);
     const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || out < 0) _exit(127);
+    const int std_out = stdout_path.empty() ? out : open(stdout_path.c_str(), O_WRONLY);
+    if (in < 0 || out < 0 || std_out < 0) _exit(127);
     dup2(in, 0);
-    dup2(out, 1);
+    dup2(std_out, 1);
     dup2(out, 2);
     std::vector<char*> argv{const_cast<char*>(GSP_EXE)};
     for (const std::string& a : args)
@@ -147,6 +150,11 @@ TEST(HostileFiles, AnOutputDirectoryThatIsAFileIsBadInput) {
 TEST(HostileFiles, AnEmptyOutputDirectoryIsBadInput) {
   const Outcome o = gsp({"simulate", "--duration", "0.1", "--out", ""});
   EXPECT_MESSAGE(o, 2, "--out: must name a directory");
+}
+
+TEST(HostileFiles, AFullDiskUnderStdoutIsAFailure) {
+  const Outcome o = gsp({"ik"}, "/dev/null", "/dev/full");
+  EXPECT_MESSAGE(o, 3, "writing the output to stdout failed");
 }
 
 // --- Plans too large: refused up front with the number they would need. ---
