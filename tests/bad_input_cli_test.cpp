@@ -29,13 +29,13 @@ struct Outcome {
 
 // One directory per process: CTest runs each case as its own process, in parallel.
 std::string scratch() {
-  const std::string dir = ::testing::TempDir() + "gsp_bad_input_cli/" + std::to_string(getpid());
+  std::string dir = ::testing::TempDir() + "gsp_bad_input_cli/" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   return dir;
 }
 
 std::string write_file(const std::string& file, const std::string& text) {
-  const std::string path = scratch() + "/" + file;
+  std::string path = scratch() + "/" + file;
   std::ofstream(path) << text;
   return path;
 }

@@ -31,13 +31,13 @@ struct Outcome {
 };
 
 std::string scratch() {
-  const std::string dir = ::testing::TempDir() + "gsp_hostile_input_cli/" + std::to_string(getpid());
+  std::string dir = ::testing::TempDir() + "gsp_hostile_input_cli/" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   return dir;
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = scratch() + "/" + name;
+  std::string path = scratch() + "/" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -105,7 +105,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
   } while (0)
 
 std::string fifo() {
-  const std::string path = scratch() + "/fifo";
+  std::string path = scratch() + "/fifo";
   mkfifo(path.c_str(), 0600);
   return path;
 }

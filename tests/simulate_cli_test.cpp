@@ -29,7 +29,7 @@ std::string quick(double duration = 1) {
 const std::string kQuick = quick();
 
 std::string scratch(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "gsp_simulate_cli/" + name;
+  std::string dir = ::testing::TempDir() + "gsp_simulate_cli/" + name;
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -49,7 +49,7 @@ Outcome gsp_simulate(const std::string& name, const std::string& args) {
 }
 
 std::string write_file(const std::string& name, const std::string& file, const std::string& text) {
-  const std::string path = scratch(name) + "/" + file;
+  std::string path = scratch(name) + "/" + file;
   std::ofstream(path) << text;
   return path;
 }

@@ -56,7 +56,8 @@ void expectDecisionsMatchTheSvd(double rel_tol) {
     for (int n = 0; n < 40; ++n, ++total) {
       const RowMatrix6d J = withCondition(rng, cond);
       const double exact = conditionNumber(J);
-      const core::RowMat6<real> Jr = J.cast<real>();
+      // A copy in float; in double the cast is J itself.
+      const core::RowMat6<real> Jr = J.cast<real>();  // NOLINT(performance-unnecessary-copy-initialization)
       const core::Mat6<real> Jinv = Jr.inverse();
       real bound = 0;
       const bool within = core::conditionWithin<real>(Jr, Jinv, limit, bound);

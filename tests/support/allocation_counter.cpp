@@ -14,11 +14,15 @@ void note() {
 }  // namespace
 
 extern "C" {
+// glibc's own allocator under its exported names: reserved identifiers, and
+// the only way to reach the real malloc from a malloc that replaces it.
+// NOLINTBEGIN(bugprone-reserved-identifier)
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 void __libc_free(void*);
+// NOLINTEND(bugprone-reserved-identifier)
 
 void* malloc(std::size_t n) {
   note();
