@@ -49,10 +49,23 @@ struct Check {
   size_t index = 0;
 };
 
-Check check_reference(const DualStageModel& m, const std::vector<MotionSample>& motion, const Vector6d& home1,
+// The motion sampled at the plan's period, one sample at a time: nothing
+// held, so a day-long plan needs no more memory than a minute's.
+struct PlanSamples {
+  const MotionSource& motion;
+  const ReferencePlan& plan;
+  size_t count;
+  MotionSample at(size_t k) const {
+    MotionSample s;
+    motion.sample(plan.start_time + k * plan.period, s);
+    return s;
+  }
+};
+
+Check check_reference(const DualStageModel& m, const PlanSamples& motion, const Vector6d& home1,
                       const ReferencePlan& plan, double scale, size_t stride, bool conditioning) {
-  for (size_t k = 0; k < motion.size(); k += stride) {
-    const PoseMotion r = reference_at(motion[k], home1, scale);
+  for (size_t k = 0; k < motion.count; k += stride) {
+    const PoseMotion r = reference_at(motion.at(k), home1, scale);
     const bool cond = conditioning && k % 10 == 0;
     Status s = check_pose(m.lower, r.p, plan.stroke_margin, cond);
     if (!s.ok()) {
@@ -70,20 +83,22 @@ Check check_reference(const DualStageModel& m, const std::vector<MotionSample>& 
   return {};
 }
 
+size_t sample_count(const ReferencePlan& plan) {
+  return static_cast<size_t>(std::lround(plan.duration / plan.period)) + 1;
+}
+
 }  // namespace
 
-Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
-                          PlateReference& reference, double& failure_time) {
-  const size_t count = static_cast<size_t>(std::lround(plan.duration / plan.period)) + 1;
+Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
+                         PlateReference& reference, double& failure_time) {
+  const size_t count = sample_count(plan);
   const double end = plan.start_time + (count - 1) * plan.period;
   if (plan.start_time < motion.startTime() || end > motion.endTime())
     throw std::invalid_argument("the motion covers " + std::to_string(motion.startTime()) + " to " +
                                 std::to_string(motion.endTime()) + " s; the run needs " +
                                 std::to_string(plan.start_time) + " to " + std::to_string(end) + " s");
-  std::vector<MotionSample> samples(count);
-  for (size_t k = 0; k < count; ++k)
-    motion.sample(plan.start_time + k * plan.period, samples[k]);
-
+  const PlanSamples samples{motion, plan, count};
+  reference.samples.clear();
   reference.home1 = dualHome(m, plan.plate2_goal).head<6>();
   double scale = 1.0;
   Check c = check_reference(m, samples, reference.home1, plan, 1.0, 1, true);
@@ -109,10 +124,25 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
     return c.status;
   }
   reference.translation_scale = scale;
+  return Status::success();
+}
+
+PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& plan, const PlateReference& reference,
+                            long k) {
+  MotionSample s;
+  motion.sample(plan.start_time + k * plan.period, s);
+  return reference_at(s, reference.home1, reference.translation_scale);
+}
+
+Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
+                          PlateReference& reference, double& failure_time) {
+  const Status s = fitPlateReference(m, motion, plan, reference, failure_time);
+  if (!s.ok()) return s;
+  const size_t count = sample_count(plan);
   reference.samples.resize(count);
   for (size_t k = 0; k < count; ++k)
-    reference.samples[k] = reference_at(samples[k], reference.home1, scale);
-  return Status::success();
+    reference.samples[k] = plateReferenceAt(motion, plan, reference, static_cast<long>(k));
+  return s;
 }
 
 Vector6d paperLawSag(const DualStageModel& m, const Vector12d& p, double kp1) {

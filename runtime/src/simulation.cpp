@@ -53,6 +53,16 @@ struct Accumulator {
   }
 };
 
+// The first recorded row with a leg force at its limit.
+void note_saturation(SaturatedRow& first, const SimulationSample& row, const double limits[2]) {
+  if (first.leg >= 0) return;
+  for (int i = 0; i < 12; ++i)
+    if (std::abs(row.U[i]) >= limits[i / 6]) {
+      first = {row.t, i, row.U[i]};
+      return;
+    }
+}
+
 }  // namespace
 
 Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt, State& x) {
@@ -72,18 +82,15 @@ Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const 
   return s;
 }
 
-Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& reference1, const Vector6d& home1,
-                const SimulationOptions& o, SimulationResult& result, const std::function<void(double)>& progress) {
+Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Vector6d& home1,
+                const SimulationOptions& o, SimulationResult& result, const SampleSink& sink,
+                const std::function<void(double)>& progress) {
   const int steps_per_tick = whole_ratio(o.control_period, o.dt, "control_period / dt");
   const int ticks = whole_ratio(o.duration, o.control_period, "duration / control_period");
   const int ticks_per_output = whole_ratio(o.output_period, o.control_period, "output_period / control_period");
-  if (static_cast<int>(reference1.size()) < ticks + 1)
-    throw std::invalid_argument("the plate 1 reference holds " + std::to_string(reference1.size()) +
-                                " samples; the run needs " + std::to_string(ticks + 1));
   if (o.delay_ticks < 0) throw std::invalid_argument("delay_ticks must not be negative");
 
   result = SimulationResult{};
-  result.samples.reserve(static_cast<size_t>(ticks / ticks_per_output) + 1);
   auto plant = std::make_unique<DualStageData>();
   auto ctrl = std::make_unique<ControllerData>();
   const auto dynamics = [&](const State& x, const Vector12d& U, Vector12d& pdd) {
@@ -95,7 +102,8 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
   // on the coupled plant, at that law's equilibrium below the reference (it
   // does not compensate the M600's weight), so the run has no start-up drop.
   State x;
-  const PoseMotion& r0 = reference1[0];
+  PoseMotion r0;
+  reference1(0, r0);
   PoseMotion start1 = r0;
   PoseMotion goal_rel;
   for (int it = 0; it < 20; ++it) {
@@ -119,9 +127,28 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
   StageKinematics k1, k2;
   const double limits[2] = {o.limit_forces ? m.lower.force_limit : INFINITY,
                             o.limit_forces ? m.upper.force_limit : INFINITY};
+  long ticks_measured = 0;
+  // The means and the compensation rates over the ticks measured so far: at
+  // the end, or where the run fails.
+  const auto finish = [&](Status s) {
+    const double n = std::max(1L, ticks_measured);
+    for (int stage = 0; stage < 2; ++stage) {
+      const Accumulator& a = stage == 0 ? acc1 : acc2;
+      result.stage[stage].mean_position_error = a.sum_p / n;
+      result.stage[stage].mean_angle_error = a.sum_a / n;
+    }
+    result.compensation_position = plate1_sq_p > 0 ? 1 - std::sqrt(plate2_sq_p / plate1_sq_p) : 0;
+    result.compensation_angle = plate1_sq_a > 0 ? 1 - std::sqrt(plate2_sq_a / plate1_sq_a) : 0;
+    return result.status = s;
+  };
+  PoseMotion ref;
 
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * o.control_period;
+    if (k > 0)
+      reference1(k, ref);
+    else
+      ref = r0;
     const PlateMeasurement truth = measurePlates(m, x);
     // The plant's legs must stay inside their strokes.
     Status s = inverseKinematics(m.lower, truth.p1, truth.p1d, k1);
@@ -132,12 +159,12 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
     if (!s.ok()) {
       if (s.stage == 0) s.stage = 2;
       result.failure_time = t;
-      return result.status = s;
+      return finish(s);
     }
 
     // Errors against the references.
     const Transform T1 = poseTransform(truth.p1), T2 = poseTransform(truth.p2_world);
-    const Transform R1 = poseTransform(reference1[k].p);
+    const Transform R1 = poseTransform(ref.p);
     const double e1p = (R1.t - T1.t).norm(), e1a = rotationAngle(R1.R, T1.R);
     const double e2p = (goal.t - T2.t).norm(), e2a = rotationAngle(goal.R, T2.R);
     acc1.add(result.stage[0], e1p, e1a);
@@ -147,14 +174,14 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
     plate1_sq_a += d1a * d1a;
     plate2_sq_p += e2p * e2p;
     plate2_sq_a += e2a * e2a;
+    ++ticks_measured;
 
     // The controller sees the (noisy, delayed) measurement.
     PlateMeasurement seen = truth;
     noise.apply(seen);
     delay_line[static_cast<size_t>(k) % delay_line.size()] = seen;
     const PlateMeasurement& delayed = delay_line[static_cast<size_t>(k + 1) % delay_line.size()];
-    if (!controllerStep(m, o.law, o.gains, *ctrl, k < o.delay_ticks ? seen : delayed, reference1[k], o.plate2_goal, U)
-             .ok())
+    if (!controllerStep(m, o.law, o.gains, *ctrl, k < o.delay_ticks ? seen : delayed, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
     for (int i = 0; i < 12; ++i) {
       const double limit = limits[i / 6];
@@ -170,12 +197,12 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
     if (k % ticks_per_output == 0) {
       if (Status fs = dynamics(x, U, pdd); !fs.ok()) {
         result.failure_time = t;
-        return result.status = fs;
+        return finish(fs);
       }
       SimulationSample row;
       row.t = t;
       row.p1 = truth.p1;
-      row.p1_ref = reference1[k].p;
+      row.p1_ref = ref.p;
       row.p2_world = truth.p2_world;
       row.legs << k1.lengths, k2.lengths;
       row.leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
@@ -188,7 +215,8 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
       row.error1_angle = e1a;
       row.error2_position = e2p;
       row.error2_angle = e2a;
-      result.samples.push_back(row);
+      note_saturation(result.first_saturated_row, row, limits);
+      if (sink) sink(row);
     }
     if (progress && (k % std::max(1, ticks / 100) == 0)) progress(static_cast<double>(k) / ticks);
     if (k == ticks) break;
@@ -197,19 +225,27 @@ Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& referenc
     for (int step = 0; step < steps_per_tick; ++step)
       if (Status ds = plantStep(m, *plant, o.coupled_plant, U, o.dt, x); !ds.ok()) {
         result.failure_time = t + step * o.dt;
-        return result.status = ds;
+        return finish(ds);
       }
   }
-  const double n = ticks + 1;
-  for (int stage = 0; stage < 2; ++stage) {
-    const Accumulator& a = stage == 0 ? acc1 : acc2;
-    result.stage[stage].mean_position_error = a.sum_p / n;
-    result.stage[stage].mean_angle_error = a.sum_a / n;
-  }
-  result.compensation_position = plate1_sq_p > 0 ? 1 - std::sqrt(plate2_sq_p / plate1_sq_p) : 0;
-  result.compensation_angle = plate1_sq_a > 0 ? 1 - std::sqrt(plate2_sq_a / plate1_sq_a) : 0;
   if (progress) progress(1.0);
-  return result.status = Status::success();
+  return finish(Status::success());
+}
+
+Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& reference1, const Vector6d& home1,
+                const SimulationOptions& o, SimulationResult& result, const std::function<void(double)>& progress) {
+  const int ticks = whole_ratio(o.duration, o.control_period, "duration / control_period");
+  const int ticks_per_output = whole_ratio(o.output_period, o.control_period, "output_period / control_period");
+  if (static_cast<int>(reference1.size()) < ticks + 1)
+    throw std::invalid_argument("the plate 1 reference holds " + std::to_string(reference1.size()) +
+                                " samples; the run needs " + std::to_string(ticks + 1));
+  std::vector<SimulationSample> samples;
+  samples.reserve(static_cast<size_t>(ticks / ticks_per_output) + 1);
+  const Status s = simulate(
+      m, [&](long k, PoseMotion& r) { r = reference1[static_cast<size_t>(k)]; }, home1, o, result,
+      [&](const SimulationSample& row) { samples.push_back(row); }, progress);
+  result.samples = std::move(samples);
+  return s;
 }
 
 PlateMeasurement measurePlates(const DualStageModel& m, const State& x) {

@@ -26,7 +26,9 @@ struct ReferencePlan {
 };
 
 struct PlateReference {
-  std::vector<PoseMotion> samples;  // plate 1's reference, samples[k] at t = k * period
+  // Plate 1's reference, samples[k] at t = k * period: filled by
+  // planPlateReference only; fitPlateReference leaves it empty.
+  std::vector<PoseMotion> samples;
   Vector6d home1 = Vector6d::Zero();
   double translation_scale = 1.0;  // applied to the motion's x, y, z
 };
@@ -34,8 +36,20 @@ struct PlateReference {
 // Fails with the first leg outside its (margin-reduced) stroke, naming the
 // stage and the leg; `failure_time` is its time. With scaling on, that is
 // when no scale keeps both stages inside (the rotations alone are too much).
+// Throws std::invalid_argument when the motion does not cover the plan.
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                           PlateReference& reference, double& failure_time);
+
+// The same checks and fit (home1, translation_scale) without the samples:
+// the motion is sampled again for each pass over it, so memory does not grow
+// with the duration; plateReferenceAt() then gives the samples as a run goes.
+Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
+                         PlateReference& reference, double& failure_time);
+
+// Sample k of a fitted reference (t = k * plan.period), equal to what
+// planPlateReference stores as samples[k].
+PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& plan, const PlateReference& reference,
+                            long k);
 
 // The paper's law's static error of plate 1 at `p` on the coupled plant:
 // K_P^-1 (Pbar_coupled - Pbar_own) over plate 1's rows.

@@ -56,15 +56,25 @@ struct StageMetrics {
   double max_leg_force = 0;
 };
 
+// A recorded row where a leg force command sat at its limit.
+struct SaturatedRow {
+  double t = 0;
+  int leg = -1;  // 0..11: stage 1's six, then stage 2's; -1: no recorded row saturated
+  double force = 0;
+};
+
 struct SimulationResult {
+  // The time series, filled only by the overload of simulate() that takes
+  // the reference as a vector; the streaming one hands each row to its sink.
   std::vector<SimulationSample> samples;
   StageMetrics stage[2];
   // 1 - rms(plate 2's world motion) / rms(plate 1's motion), for positions
   // and for orientations (deviations from plate 2's goal and plate 1's home).
   double compensation_position = 0, compensation_angle = 0;
-  long saturated_commands = 0;  // leg force commands clipped at the limits
-  long controller_faults = 0;   // ticks where the controller held its last output
-  Status status;                // the first failure, with failure_time
+  long saturated_commands = 0;       // leg force commands clipped at the limits
+  long controller_faults = 0;        // ticks where the controller held its last output
+  SaturatedRow first_saturated_row;  // with limit_forces, the first recorded row at a limit
+  Status status;                     // the first failure, with failure_time
   double failure_time = 0;
 };
 
@@ -76,9 +86,23 @@ PlateMeasurement measurePlates(const DualStageModel& m, const Eigen::Matrix<doub
 Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt,
                  Eigen::Matrix<double, 24, 1>& x);
 
+// Plate 1's reference at tick k (t = k * control_period), asked for once per
+// tick in order k = 0, 1, ..., duration / control_period.
+using ReferenceAt = std::function<void(long k, PoseMotion& reference)>;
+// Takes each row of the time series as the run makes it.
+using SampleSink = std::function<void(const SimulationSample& row)>;
+
+// The run in memory independent of its duration: the reference comes from
+// `reference1` as the run goes, the rows go to `sink`, the metrics are kept
+// online (a failed run's means cover the ticks it ran). `home1` is the pose
+// the reference moves about (for the compensation rate). `progress` gets the
+// fraction done.
+Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Vector6d& home1,
+                const SimulationOptions& options, SimulationResult& result, const SampleSink& sink,
+                const std::function<void(double)>& progress = {});
+
 // `reference1[k]` is plate 1's reference at t = k * control_period (at least
-// duration / control_period + 1 entries). `home1` is the pose the reference
-// moves about (for the compensation rate). `progress` gets the fraction done.
+// duration / control_period + 1 entries); the rows go to result.samples.
 Status simulate(const DualStageModel& m, const std::vector<PoseMotion>& reference1, const Vector6d& home1,
                 const SimulationOptions& options, SimulationResult& result,
                 const std::function<void(double)>& progress = {});
