@@ -4,12 +4,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
 add_library(gsp_app STATIC
+  atomic_file.cpp
   dynamics_command.cpp
   dynamics_evaluation.cpp
+  external_program.cpp
   json_input.cpp
   kinematics_commands.cpp
+  printable_text.cpp
   progress_bar.cpp
   run_files.cpp
+  run_plots.cpp
   scenario_file.cpp
   ship_motion_command.cpp
   simulate_command.cpp

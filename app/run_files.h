@@ -1,8 +1,10 @@
 // Files a `gsp simulate` run writes: the time series (CSV, the columns'
-// units in their names), the metrics (JSON) and the paper's figures (PNG,
-// drawn by gnuplot: plate motion, errors, and leg lengths, velocities,
-// accelerations and forces, for each stage).
+// units in their names), streamed as the run goes, the metrics (JSON, with
+// the run's status) and the paper's figures (run_plots.h). Each is written
+// atomically (atomic_file.h): a file listed as written is whole.
 #pragma once
+
+#include "atomic_file.h"
 
 #include "gsp/simulation.h"
 
@@ -11,11 +13,27 @@
 
 namespace gsp::app {
 
-// All of one run's files in `directory` (created): time_series.csv,
-// metrics.json and, with `plots` and rows to plot, the figures (a gnuplot
-// problem is a warning on stderr). Returns the files written.
-std::vector<std::string> writeRunFiles(const std::string& directory, const SimulationResult& r,
-                                       const std::string& title, const std::string& lower_name,
-                                       const std::string& upper_name, bool plots);
+class RunFiles {
+ public:
+  // Creates `directory` and starts its time_series.csv under a temporary
+  // name; throws OutputFileError.
+  explicit RunFiles(const std::string& directory);
+
+  // One row of the time series; throws OutputFileError.
+  void add(const SimulationSample& row);
+
+  // Commits the CSV, writes metrics.json (status "ok" or "failed", with the
+  // failure's time and cause) and, with `plots` and rows, the figures (a
+  // gnuplot problem is a warning on stderr). Returns the files written;
+  // throws OutputFileError, and then nothing more is written.
+  std::vector<std::string> finish(const SimulationResult& r, const std::string& title, const std::string& lower_name,
+                                  const std::string& upper_name, bool plots);
+
+ private:
+  std::string directory_, csv_path_;
+  AtomicFile csv_;
+  long rows_ = 0;
+  std::string row_;
+};
 
 }  // namespace gsp::app

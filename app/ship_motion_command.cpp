@@ -1,5 +1,8 @@
 #include "ship_motion_command.h"
 
+#include "atomic_file.h"
+#include "printable_text.h"
+
 #include "gsp/motion_csv.h"
 #include "gsp/ship_motion.h"
 #include "gsp/units.h"
@@ -8,9 +11,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <utility>
 
 namespace gsp::app {
@@ -111,12 +114,22 @@ void run(Options& o) {
     throw CLI::ValidationError(flag_for(e.option), e.what());
   }
 
-  std::ofstream file;
-  if (!o.out.empty()) {
-    file.open(o.out);
-    if (!file) throw CLI::ValidationError("--out", "cannot write " + o.out);
+  // --out is written atomically: the rows go to the file in chunks, and the
+  // file takes its name only once complete; a write error is exit 3.
+  std::unique_ptr<AtomicFile> file;
+  try {
+    if (!o.out.empty()) file = std::make_unique<AtomicFile>(o.out);
+  } catch (const OutputFileError& e) {
+    std::cerr << "gsp ship-motion: " << printable(e.what()) << "\n";
+    throw CLI::RuntimeError(3);
   }
-  std::ostream& out = o.out.empty() ? std::cout : file;
+  std::ostringstream chunk;
+  std::ostream& out = file ? chunk : std::cout;
+  const auto pass_on = [&] {
+    if (!file) return;
+    file->write(chunk.str());
+    chunk.str({});
+  };
   const AngleUnit angles = o.degrees ? AngleUnit::deg : AngleUnit::rad;
   out << fmt::format("# gsp ship-motion: sea state {}, Hs {} m, Tp {} s, heading {} deg, {}, {} components, seed {}\n",
                      mo.sea_state, motion->significantHeight(), motion->peakPeriod(), o.heading_deg,
@@ -132,15 +145,25 @@ void run(Options& o) {
   ShipMotionSampler sampler(*motion, 0.0, o.step);
   Statistics stats;
   MotionSample s;
-  for (long long n = 0; n < count; ++n) {
-    sampler.next(s);
-    const double t = whole_rate ? static_cast<double>(n) / std::round(rate) : static_cast<double>(n) * o.step;
-    writeMotionCsvRow(out, t, s.pose, angles);
-    stats.add(s.pose);
+  try {
+    for (long long n = 0; n < count; ++n) {
+      sampler.next(s);
+      const double t = whole_rate ? static_cast<double>(n) / std::round(rate) : static_cast<double>(n) * o.step;
+      writeMotionCsvRow(out, t, s.pose, angles);
+      stats.add(s.pose);
+      if (n % 1024 == 1023) pass_on();
+    }
+    pass_on();
+    if (file) file->commit();
+  } catch (const OutputFileError& e) {
+    std::cerr << "gsp ship-motion: " << printable(e.what()) << "\n";
+    throw CLI::RuntimeError(3);
   }
   out.flush();
-  if (!out)
-    throw CLI::ValidationError("--out", "writing " + (o.out.empty() ? std::string("stdout") : o.out) + " failed");
+  if (!out) {
+    std::cerr << "gsp ship-motion: writing stdout failed\n";
+    throw CLI::RuntimeError(3);
+  }
   std::cerr << summary(*motion, o, count, stats);
 }
 

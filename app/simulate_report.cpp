@@ -1,5 +1,7 @@
 #include "simulate_report.h"
 
+#include "printable_text.h"
+
 #include "gsp/units.h"
 
 #include <fmt/format.h>
@@ -23,20 +25,13 @@ std::string figure(double v) { return v >= 1e-3 || v == 0 ? fmt::format("{:.4f}"
 
 // Saturation is --force-limits' documented behaviour; it is never silent:
 // the count, and the first recorded row where a leg sat at its limit.
-void report_saturation(const SimulateRun& r, const DualStageModel& m) {
+void report_saturation(const SimulateRun& r) {
   const SimulationResult& res = r.result;
   if (res.saturated_commands == 0) return;
   std::string first = "between the recorded rows";
-  for (const SimulationSample& row : res.samples) {
-    int leg = -1;
-    for (int i = 0; i < 12 && leg < 0; ++i)
-      if (std::abs(row.U[i]) >= (i < 6 ? m.lower.force_limit : m.upper.force_limit)) leg = i;
-    if (leg >= 0) {
-      first = fmt::format("first recorded at t = {:.3f} s, stage {} leg {} at {:.1f} N", row.t, leg / 6 + 1,
-                          leg % 6 + 1, row.U[leg]);
-      break;
-    }
-  }
+  if (const SaturatedRow& row = res.first_saturated_row; row.leg >= 0)
+    first = fmt::format("first recorded at t = {:.3f} s, stage {} leg {} at {:.1f} N", row.t, row.leg / 6 + 1,
+                        row.leg % 6 + 1, row.force);
   std::cerr << fmt::format("warning: {}: {} leg force commands saturated at the force limits (--force-limits; {})\n",
                            r.label, res.saturated_commands, first);
 }
@@ -50,17 +45,17 @@ void warnMissingForceLimits(const SimulateOptions& o, const DualStageModel& m) {
       std::cerr << fmt::format(
           "warning: --force-limits: {}'s robot file sets no legs.force_limit, so its leg forces "
           "are not limited\n",
-          s->robot.name);
+          printable(s->robot.name));
 }
 
 void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::string& motion_description,
                const ReferencePlan& plan, const PlateReference& reference) {
-  fmt::print("gsp simulate: {:.0f} s of {}\n", o.duration, motion_description);
+  fmt::print("gsp simulate: {:.0f} s of {}\n", o.duration, printable(motion_description));
   fmt::print(
       "{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
       "RK4 {:.3g} ms\n",
-      m.lower.robot.name, m.upper.robot.name, plan.plate2_goal[0], plan.plate2_goal[1], plan.plate2_goal[2],
-      o.control_rate, o.dt * 1e3);
+      printable(m.lower.robot.name), printable(m.upper.robot.name), plan.plate2_goal[0], plan.plate2_goal[1],
+      plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
   fmt::print(
       "translations scaled by {:.4f} to keep both stages inside their strokes ({:.0f} % margin{}); "
       "rotations 1:1\n",
@@ -69,11 +64,11 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
                                  : "");
 }
 
-void reportRunProblems(const SimulateRun& r, const DualStageModel& m) {
+void reportRunProblems(const SimulateRun& r) {
   if (!r.result.status.ok())
     std::cerr << fmt::format("gsp simulate: {}: failed at t = {:.3f} s: {}\n", r.label, r.result.failure_time,
                              describe(r.result.status));
-  report_saturation(r, m);
+  report_saturation(r);
   if (r.result.controller_faults)
     std::cerr << fmt::format("warning: {}: the controller refused {} measurements and held its last output\n", r.label,
                              r.result.controller_faults);
@@ -84,7 +79,7 @@ void printResults(const std::vector<SimulateRun>& runs, const std::string& lower
              "max e_R", "max |U|");
   fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)");
   for (int s = 0; s < 2; ++s) {
-    const std::string name = s == 0 ? lower_name : upper_name;
+    const std::string name = printable(s == 0 ? lower_name : upper_name);
     const Published& p = kPaper[s];
     fmt::print("{:<7} {:<34} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f} {:>11.4f}\n", name, "the paper (published)",
                p.mean_p_cm, p.mean_a_deg, p.max_p_cm, p.max_a_deg, p.max_force);
@@ -113,7 +108,7 @@ void printFiles(const std::vector<SimulateRun>& runs, double duration, double wa
   fmt::print("\nfiles:\n");
   for (const SimulateRun& r : runs)
     for (const std::string& f : r.files)
-      fmt::print("  {}\n", f);
+      fmt::print("  {}\n", printable(f));
   fmt::print("wall time {:.2f} s for {} runs of {:.0f} s\n", wall_seconds, runs.size(), duration);
 }
 

@@ -21,7 +21,7 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
 
 // A failed run, saturated force commands (the count and the first recorded
 // row at a limit) and refused measurements, on stderr.
-void reportRunProblems(const SimulateRun& r, const DualStageModel& m);
+void reportRunProblems(const SimulateRun& r);
 
 // The metrics of every run under the paper's (docs/model.md section 8), and
 // the compensation rates.

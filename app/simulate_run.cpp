@@ -1,5 +1,7 @@
 #include "simulate_run.h"
 
+#include "atomic_file.h"
+#include "printable_text.h"
 #include "progress_bar.h"
 #include "run_files.h"
 #include "simulate_motion.h"
@@ -70,7 +72,7 @@ ReferencePlan make_plan(const SimulateOptions& o, const DualStageModel& m, const
 }
 
 // A recorded motion must cover the whole run; the span check of
-// planPlateReference would otherwise stop it with a less helpful message.
+// fitPlateReference would otherwise stop it with a less helpful message.
 void check_motion_span(const SimulateOptions& o, const MotionSource& motion, const ReferencePlan& plan) {
   if (o.motion_file.empty()) return;
   const double needed = std::lround(plan.duration / plan.period) * plan.period;
@@ -110,7 +112,7 @@ int runSimulate(const SimulateOptions& o) {
   check_motion_span(o, *motion, plan);
   PlateReference reference;
   double failure_time = 0;
-  if (Status s = planPlateReference(m, *motion, plan, reference, failure_time); !s.ok()) {
+  if (Status s = fitPlateReference(m, *motion, plan, reference, failure_time); !s.ok()) {
     const std::string motion_time =
         plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", plan.start_time + failure_time) : "";
     std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
@@ -119,14 +121,24 @@ int runSimulate(const SimulateOptions& o) {
   }
   printPlan(o, m, description, plan, reference);
 
-  std::filesystem::create_directories(o.out);
+  // Plate 1's reference sampled from the motion as each run goes, and each
+  // row streamed to its CSV: nothing held grows with the duration.
+  const ReferenceAt reference_at = [&](long k, PoseMotion& r) { r = plateReferenceAt(*motion, plan, reference, k); };
   int exit_code = 0;
-  for (SimulateRun& r : runs) {
-    simulate(m, reference.samples, reference.home1, r.options, r.result, progressBar(r.label));
-    if (!r.result.status.ok()) exit_code = 3;
-    reportRunProblems(r, m);
-    r.files = writeRunFiles((std::filesystem::path(o.out) / r.key).string(), r.result, r.label, m.lower.robot.name,
-                            m.upper.robot.name, !o.no_plots);
+  try {
+    for (SimulateRun& r : runs) {
+      RunFiles files((std::filesystem::path(o.out) / r.key).string());
+      simulate(
+          m, reference_at, reference.home1, r.options, r.result, [&](const SimulationSample& row) { files.add(row); },
+          progressBar(r.label));
+      if (!r.result.status.ok()) exit_code = 3;
+      reportRunProblems(r);
+      r.files = files.finish(r.result, r.label, m.lower.robot.name, m.upper.robot.name, !o.no_plots);
+    }
+  } catch (const OutputFileError& e) {
+    // A file that could not be written is never listed as written.
+    std::cerr << "gsp simulate: " << printable(e.what()) << "\n";
+    return 3;
   }
   printResults(runs, m.lower.robot.name, m.upper.robot.name);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,6 +1,6 @@
 // gsp simulate's runs: the robots and the motion the options name, plate 1's
-// reference planned once for all runs, then each law on its plant, its files
-// written under the output directory.
+// reference fitted once for all runs, then each law on its plant, its files
+// streamed under the output directory.
 #pragma once
 
 #include "scenario_file.h"
@@ -28,8 +28,8 @@ class RunInputError : public std::runtime_error {
 };
 
 // Runs the scenario and prints its report. Returns 0, or 3 when the motion
-// leaves the workspace or a run fails; throws RunInputError, RobotFileError
-// and MotionFileError for bad input.
+// leaves the workspace, a run fails or an output file cannot be written;
+// throws RunInputError, RobotFileError and MotionFileError for bad input.
 int runSimulate(const SimulateOptions& o);
 
 }  // namespace gsp::app

@@ -69,6 +69,13 @@ gsp_test(bad_input_cli_test bad_input_cli_test.cpp)
 target_compile_definitions(bad_input_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   GSP_VERSION="${PROJECT_VERSION}")
 add_dependencies(bad_input_cli_test gsp)
+gsp_test(output_files_cli_test output_files_cli_test.cpp)
+target_link_libraries(output_files_cli_test PRIVATE gsp_app)  # for nlohmann_json
+target_compile_definitions(output_files_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(output_files_cli_test gsp)
+gsp_test(atomic_file_test atomic_file_test.cpp)
+target_link_libraries(atomic_file_test PRIVATE gsp_app)
+gsp_test(streaming_simulation_test streaming_simulation_test.cpp)
 
 # The soak: an hour of the main job per law, minutes each. CONFIGURATIONS
 # keeps it out of a plain `ctest`; run it with `ctest -C soak -L soak -j2`.
@@ -78,3 +85,12 @@ foreach(law PapersLaw ComputedTorque)
   add_test(NAME soak_${law} COMMAND soak_test --gtest_filter=Soak.*${law}* CONFIGURATIONS soak)
   set_tests_properties(soak_${law} PROPERTIES LABELS soak TIMEOUT 1800)
 endforeach()
+
+# The day-long soak: 24 h of the main job through gsp simulate, its peak
+# memory under 200 MB. Run it with `ctest -C soak -L soak`.
+add_executable(day_soak_test day_soak_test.cpp)
+target_link_libraries(day_soak_test PRIVATE gsp_test_support gsp_app GTest::gtest_main)
+target_compile_definitions(day_soak_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>")
+add_dependencies(day_soak_test gsp)
+add_test(NAME soak_DayOfTheMainJob COMMAND day_soak_test CONFIGURATIONS soak)
+set_tests_properties(soak_DayOfTheMainJob PROPERTIES LABELS soak TIMEOUT 14400)

@@ -1,0 +1,211 @@
+// What gsp writes and runs, tried as a hostile user would: shell and
+// gnuplot syntax in paths and robot names runs nothing, control bytes never
+// reach the terminal raw, a file that cannot be written is exit 3 naming it
+// and the OS reason and is never listed (nor left half-written), and a
+// failed run's metrics say it failed.
+#include "gsp_process.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace gsp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scratch(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "gsp_output_files_cli/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+GspOutcome gsp(const std::vector<std::string>& args, const std::string& cwd = "", long file_size_limit = 0) {
+  return runGsp(GSP_EXE, args, cwd, file_size_limit);
+}
+
+std::vector<std::string> quick(const std::string& out, double duration = 1) {
+  return {"simulate", "--out", out, "--runs", "computed-torque", "--no-plots", "--duration", std::to_string(duration)};
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped E1500 under another name.
+std::string renamed_e1500(const std::string& dir, const std::string& toml_name) {
+  std::string text = read(GSP_SOURCE_DIR "/robots/E1500.toml");
+  const std::string key = "name = \"E1500\"";
+  const size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "name = \"" + toml_name + "\"");
+  const std::string path = dir + "/renamed.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Names in `dir` a reader could mistake for an output: temporaries are hidden.
+std::vector<std::string> hidden_files(const std::string& dir) {
+  std::vector<std::string> hidden;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string()[0] == '.') hidden.push_back(e.path().string());
+  return hidden;
+}
+
+// The time as the message prints it.
+std::string fmt_time(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "failed at t = %.3f s", t);
+  return buf;
+}
+
+#define EXPECT_OUTPUT_HAS(outcome, text) \
+  EXPECT_NE((outcome).output.find(text), std::string::npos) << "missing: " << (text) << "\n" << (outcome).output
+
+TEST(OutputFilesCli, ShellAndGnuplotSyntaxInTheOutPathAndRobotNameRunNothing) {
+  const std::string dir = scratch("shell");
+  const std::string out = dir + "/x$(touch F)`touch G`'\"";
+  const std::string robot = renamed_e1500(dir, "E`touch H`@x'1500");
+  const GspOutcome o =
+      gsp({"simulate", "--out", out, "--runs", "computed-torque", "--duration", "0.5", "--lower", robot}, dir);
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  const std::string run = out + "/computed-torque";
+  for (const std::string& where : {dir, run})
+    for (const char* name : {"F", "G", "H"})
+      EXPECT_FALSE(fs::exists(where + "/" + name)) << where << "/" << name << " was created\n" << o.output;
+  EXPECT_TRUE(fs::exists(run + "/metrics.json"));
+  // The title is a single-quoted gnuplot string, the file names relative.
+  const std::string script = read(run + "/plots.gp");
+  EXPECT_NE(script.find("'computed torque, coupled plant: E`touch H`@x''1500 legs'"), std::string::npos) << script;
+  EXPECT_EQ(script.find(out), std::string::npos) << script;
+}
+
+TEST(OutputFilesCli, ControlCharactersInARobotNameReachTheTerminalEscaped) {
+  const std::string dir = scratch("control");
+  const std::string robot = renamed_e1500(dir, "E\\u001b[31mRED");
+  const GspOutcome o =
+      gsp({"simulate", "--out", dir + "/out", "--runs", "computed-torque", "--duration", "0.5", "--lower", robot});
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.output.find('\x1b'), std::string::npos) << o.output;
+  EXPECT_OUTPUT_HAS(o, "E\\x1b[31mRED");
+}
+
+TEST(OutputFilesCli, ASuccessfulRunsMetricsSayOkAndNoTemporaryStays) {
+  const std::string dir = scratch("ok");
+  const GspOutcome o = gsp(quick(dir + "/out"));
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  const std::string run = dir + "/out/computed-torque";
+  const auto metrics = nlohmann::json::parse(read(run + "/metrics.json"));
+  EXPECT_EQ(metrics.at("status"), "ok");
+  EXPECT_FALSE(metrics.contains("failure"));
+  EXPECT_TRUE(hidden_files(run).empty());
+  EXPECT_OUTPUT_HAS(o, "files:\n  " + run + "/time_series.csv\n  " + run + "/metrics.json\n");
+}
+
+TEST(OutputFilesCli, AFailedRunWritesItsFailureIntoItsMetricsAndExits3) {
+  const std::string dir = scratch("failed");
+  // Computed torque fed 50 ms old measurements oscillates the M600 out of
+  // its strokes within a fifth of a second.
+  const GspOutcome o = gsp({"simulate", "--out", dir + "/out", "--runs", "computed-torque", "--no-plots", "--duration",
+                            "2", "--delay", "0.05"});
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_OUTPUT_HAS(o, "failed at t = ");
+  const auto metrics = nlohmann::json::parse(read(dir + "/out/computed-torque/metrics.json"));
+  EXPECT_EQ(metrics.at("status"), "failed");
+  const double t = metrics.at("failure").at("time_s");
+  EXPECT_GT(t, 0);
+  EXPECT_LT(t, 2);
+  EXPECT_OUTPUT_HAS(o, fmt_time(t));
+  EXPECT_NE(metrics.at("failure").at("cause").get<std::string>().find("leg"), std::string::npos) << metrics.dump();
+}
+
+TEST(OutputFilesCli, AFileSizeLimitIsAWriteErrorThatLeavesNoPartialFile) {
+  const std::string dir = scratch("fsize");
+  const GspOutcome o = gsp(quick(dir + "/out", 5), "", 64 * 1024);
+  const std::string run = dir + "/out/computed-torque";
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_OUTPUT_HAS(o, "cannot write " + run + "/time_series.csv: File too large");
+  EXPECT_EQ(o.output.find("files:"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(run + "/time_series.csv"));
+  EXPECT_TRUE(hidden_files(run).empty());
+}
+
+TEST(OutputFilesCli, MetricsThatCannotBeWrittenAreAnErrorAndNotListed) {
+  const std::string dir = scratch("metrics");
+  const std::string run = dir + "/out/computed-torque";
+  fs::create_directories(run + "/metrics.json");  // a directory where the file goes
+  const GspOutcome o = gsp(quick(dir + "/out"));
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_OUTPUT_HAS(o, "cannot write " + run + "/metrics.json: Is a directory");
+  EXPECT_EQ(o.output.find("files:"), std::string::npos) << o.output;
+  EXPECT_TRUE(hidden_files(run).empty());
+}
+
+TEST(OutputFilesCli, AnOutDirectoryThatCannotBeMadeIsExit3NamingIt) {
+  const std::string dir = scratch("not_a_directory");
+  std::ofstream(dir + "/file") << "a file\n";
+  const GspOutcome o = gsp(quick(dir + "/file"));
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_OUTPUT_HAS(o, "cannot create the directory " + dir + "/file/computed-torque");
+}
+
+TEST(OutputFilesCli, ShipMotionToAFullDiskIsExit3WithTheReason) {
+  const GspOutcome o = gsp({"ship-motion", "--duration", "10", "--out", "/dev/full"});
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_OUTPUT_HAS(o, "cannot write /dev/full: No space left on device");
+  struct stat st;
+  ASSERT_EQ(::stat("/dev/full", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device must be written, never replaced";
+}
+
+TEST(OutputFilesCli, ShipMotionUnderAFileSizeLimitKeepsTheOldFile) {
+  const std::string dir = scratch("ship_fsize");
+  const std::string path = dir + "/motion.csv";
+  std::ofstream(path) << "old\n";
+  const GspOutcome o = gsp({"ship-motion", "--duration", "600", "--out", path}, "", 16 * 1024);
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_OUTPUT_HAS(o, "cannot write " + path + ": File too large");
+  EXPECT_EQ(read(path), "old\n");
+  EXPECT_TRUE(hidden_files(dir).empty());
+}
+
+TEST(OutputFilesCli, ShipMotionWritesItsFileWhole) {
+  const std::string dir = scratch("ship_ok");
+  const std::string path = dir + "/motion.csv";
+  const GspOutcome o = gsp({"ship-motion", "--duration", "10", "--out", path});
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  const std::string text = read(path);
+  EXPECT_EQ(text.rfind("# gsp ship-motion", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2 + 1001);  // comment, header, 0 to 10 s at 0.01 s
+  EXPECT_TRUE(hidden_files(dir).empty());
+}
+
+// The memory of a run does not grow with its duration: ten times longer,
+// the same peak within a few MB (the reference and the time series stream).
+TEST(OutputFilesCli, PeakMemoryDoesNotGrowWithTheDuration) {
+  const std::string dir = scratch("memory");
+  const auto run = [&](double duration) {
+    std::vector<std::string> args = quick(dir + "/out", duration);
+    args.insert(args.end(), {"--output-period", "1"});
+    const GspOutcome o = gsp(args);
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    return o.max_rss_kb;
+  };
+  const long short_kb = run(10), long_kb = run(100);
+  EXPECT_LT(long_kb, short_kb + 8 * 1024) << "10 s: " << short_kb << " kB, 100 s: " << long_kb << " kB";
+}
+
+}  // namespace
+}  // namespace gsp::test
