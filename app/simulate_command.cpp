@@ -37,14 +37,15 @@ void addSimulateCommand(CLI::App& app) {
       "and on the coupled plant) and a computed-torque law on the coupled plant; prints the metrics beside\n"
       "the paper's, writes time series (CSV), metrics (JSON) and the paper's figures (PNG) under --out.\n"
       "Exit codes: 0 done, 2 bad input (flags, scenario, robot or motion files), 3 the motion leaves the\n"
-      "workspace or a run fails (the message names the time, the stage and the leg).");
+      "workspace or a run fails (the message names the time, the stage and the leg; a failed run's\n"
+      "metrics.json says \"status\": \"failed\"), or an output file cannot be written (named, with the reason).");
   addSimulateFlags(*cmd, *flags);
   cmd->callback([flags] {
     int rc;
     try {
       rc = runSimulate(mergedOptions(*flags));
     } catch (const std::bad_alloc&) {
-      std::cerr << "gsp simulate: not enough memory for the run (its reference holds one pose per control period)\n";
+      std::cerr << "gsp simulate: not enough memory for the run\n";
       rc = 2;
     } catch (const std::exception& e) {
       if (!is_bad_input(e)) throw;

@@ -110,9 +110,13 @@ int runSimulate(const SimulateOptions& o) {
     runs.push_back(make_run(key, o));
   const ReferencePlan plan = make_plan(o, m, *motion, runs);
   check_motion_span(o, *motion, plan);
+  // A short run holds its reference, planned once for all runs; a longer
+  // one (past kPlanSamplesHeld) samples it from the motion as each run goes.
+  const bool hold = std::lround(plan.duration / plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
   PlateReference reference;
   double failure_time = 0;
-  if (Status s = fitPlateReference(m, *motion, plan, reference, failure_time); !s.ok()) {
+  const auto plan_reference = hold ? planPlateReference : fitPlateReference;
+  if (Status s = plan_reference(m, *motion, plan, reference, failure_time); !s.ok()) {
     const std::string motion_time =
         plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", plan.start_time + failure_time) : "";
     std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
@@ -121,9 +125,10 @@ int runSimulate(const SimulateOptions& o) {
   }
   printPlan(o, m, description, plan, reference);
 
-  // Plate 1's reference sampled from the motion as each run goes, and each
-  // row streamed to its CSV: nothing held grows with the duration.
-  const ReferenceAt reference_at = [&](long k, PoseMotion& r) { r = plateReferenceAt(*motion, plan, reference, k); };
+  // Each row streams to its CSV: nothing held grows with the duration.
+  const ReferenceAt reference_at = [&](long k, PoseMotion& r) {
+    r = hold ? reference.samples[static_cast<size_t>(k)] : plateReferenceAt(*motion, plan, reference, k);
+  };
   int exit_code = 0;
   try {
     for (SimulateRun& r : runs) {

@@ -192,8 +192,9 @@ TEST(OutputFilesCli, ShipMotionWritesItsFileWhole) {
   EXPECT_TRUE(hidden_files(dir).empty());
 }
 
-// The memory of a run does not grow with its duration: ten times longer,
-// the same peak within a few MB (the reference and the time series stream).
+// The memory of a run does not grow with its duration: 270 s (past the
+// 2^18 samples a plan holds, so the reference is sampled as the run goes)
+// peaks within a few MB of 10 s; holding the reference took 80 MB more.
 TEST(OutputFilesCli, PeakMemoryDoesNotGrowWithTheDuration) {
   const std::string dir = scratch("memory");
   const auto run = [&](double duration) {
@@ -203,8 +204,8 @@ TEST(OutputFilesCli, PeakMemoryDoesNotGrowWithTheDuration) {
     EXPECT_EQ(o.exit_code, 0) << o.output;
     return o.max_rss_kb;
   };
-  const long short_kb = run(10), long_kb = run(100);
-  EXPECT_LT(long_kb, short_kb + 8 * 1024) << "10 s: " << short_kb << " kB, 100 s: " << long_kb << " kB";
+  const long short_kb = run(10), long_kb = run(270);
+  EXPECT_LT(long_kb, short_kb + 8 * 1024) << "10 s: " << short_kb << " kB, 270 s: " << long_kb << " kB";
 }
 
 }  // namespace

@@ -49,22 +49,38 @@ struct Check {
   size_t index = 0;
 };
 
-// The motion sampled at the plan's period, one sample at a time: nothing
-// held, so a day-long plan needs no more memory than a minute's.
-struct PlanSamples {
-  const MotionSource& motion;
-  const ReferencePlan& plan;
-  size_t count;
-  MotionSample at(size_t k) const {
+// The motion sampled at the plan's period. A plan of up to
+// kPlanSamplesHeld samples holds them (sampling a 200-component sea costs
+// more than the checks, and the fit passes over the samples several times);
+// a longer one samples again on each pass, so that a day-long plan needs no
+// more memory than a few minutes'. Both give the same samples.
+class PlanSamples {
+ public:
+  PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count)
+      : motion_(motion), plan_(plan), count_(count) {
+    if (count > kPlanSamplesHeld) return;
+    held_.resize(count);
+    for (size_t k = 0; k < count; ++k)
+      held_[k] = sample(k);
+  }
+  size_t count() const { return count_; }
+  MotionSample at(size_t k) const { return held_.empty() ? sample(k) : held_[k]; }
+
+ private:
+  MotionSample sample(size_t k) const {
     MotionSample s;
-    motion.sample(plan.start_time + k * plan.period, s);
+    motion_.sample(plan_.start_time + k * plan_.period, s);
     return s;
   }
+  const MotionSource& motion_;
+  const ReferencePlan& plan_;
+  size_t count_;
+  std::vector<MotionSample> held_;
 };
 
 Check check_reference(const DualStageModel& m, const PlanSamples& motion, const Vector6d& home1,
                       const ReferencePlan& plan, double scale, size_t stride, bool conditioning) {
-  for (size_t k = 0; k < motion.count; k += stride) {
+  for (size_t k = 0; k < motion.count(); k += stride) {
     const PoseMotion r = reference_at(motion.at(k), home1, scale);
     const bool cond = conditioning && k % 10 == 0;
     Status s = check_pose(m.lower, r.p, plan.stroke_margin, cond);
@@ -87,17 +103,16 @@ size_t sample_count(const ReferencePlan& plan) {
   return static_cast<size_t>(std::lround(plan.duration / plan.period)) + 1;
 }
 
-}  // namespace
-
-Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
-                         PlateReference& reference, double& failure_time) {
-  const size_t count = sample_count(plan);
-  const double end = plan.start_time + (count - 1) * plan.period;
+void check_span(const MotionSource& motion, const ReferencePlan& plan) {
+  const double end = plan.start_time + (sample_count(plan) - 1) * plan.period;
   if (plan.start_time < motion.startTime() || end > motion.endTime())
     throw std::invalid_argument("the motion covers " + std::to_string(motion.startTime()) + " to " +
                                 std::to_string(motion.endTime()) + " s; the run needs " +
                                 std::to_string(plan.start_time) + " to " + std::to_string(end) + " s");
-  const PlanSamples samples{motion, plan, count};
+}
+
+Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferencePlan& plan, PlateReference& reference,
+           double& failure_time) {
   reference.samples.clear();
   reference.home1 = dualHome(m, plan.plate2_goal).head<6>();
   double scale = 1.0;
@@ -127,6 +142,14 @@ Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, co
   return Status::success();
 }
 
+}  // namespace
+
+Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
+                         PlateReference& reference, double& failure_time) {
+  check_span(motion, plan);
+  return fit(m, PlanSamples(motion, plan, sample_count(plan)), plan, reference, failure_time);
+}
+
 PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& plan, const PlateReference& reference,
                             long k) {
   MotionSample s;
@@ -136,12 +159,13 @@ PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& pla
 
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                           PlateReference& reference, double& failure_time) {
-  const Status s = fitPlateReference(m, motion, plan, reference, failure_time);
+  check_span(motion, plan);
+  const PlanSamples samples(motion, plan, sample_count(plan));
+  const Status s = fit(m, samples, plan, reference, failure_time);
   if (!s.ok()) return s;
-  const size_t count = sample_count(plan);
-  reference.samples.resize(count);
-  for (size_t k = 0; k < count; ++k)
-    reference.samples[k] = plateReferenceAt(motion, plan, reference, static_cast<long>(k));
+  reference.samples.resize(samples.count());
+  for (size_t k = 0; k < samples.count(); ++k)
+    reference.samples[k] = reference_at(samples.at(k), reference.home1, reference.translation_scale);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include "gsp/simulation.h"
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace gsp {
@@ -25,6 +26,10 @@ struct ReferencePlan {
   Vector6d plate1_sag = Vector6d::Zero();
 };
 
+// The most motion samples a plan holds while it fits (about 38 MB, 4.4 min at
+// 1 kHz); a longer plan samples the motion again on each pass.
+constexpr std::size_t kPlanSamplesHeld = std::size_t{1} << 18;
+
 struct PlateReference {
   // Plate 1's reference, samples[k] at t = k * period: filled by
   // planPlateReference only; fitPlateReference leaves it empty.
@@ -40,9 +45,10 @@ struct PlateReference {
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                           PlateReference& reference, double& failure_time);
 
-// The same checks and fit (home1, translation_scale) without the samples:
-// the motion is sampled again for each pass over it, so memory does not grow
-// with the duration; plateReferenceAt() then gives the samples as a run goes.
+// The same checks and fit (home1, translation_scale) without the samples;
+// past kPlanSamplesHeld samples the motion is sampled again for each pass
+// over it, so memory does not grow with the duration. plateReferenceAt()
+// then gives the samples as a run goes.
 Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                          PlateReference& reference, double& failure_time);
 
