@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,6 +31,53 @@ mode_t default_file_mode() {
   const mode_t mask = ::umask(0);
   ::umask(mask);
   return 0666 & ~mask;
+}
+
+// The temporaries being written, for an interrupt (Ctrl-C, a kill) to
+// remove: no hidden partial file outlives the process. Slots hold the
+// AtomicFile's own string, registered only while it exists.
+constexpr int kLiveSlots = 16;
+std::atomic<const char*> live_temporaries[kLiveSlots];
+
+extern "C" void remove_temporaries_and_die(int signal) {
+  for (auto& slot : live_temporaries)
+    if (const char* path = slot.load()) ::unlink(path);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+// Installs the handler for the signals that end a run, unless the program
+// already handles (or ignores) them itself.
+void install_interrupt_cleanup() {
+  static const bool installed = [] {
+    for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction current {};
+      if (::sigaction(signal, nullptr, &current) == 0 && current.sa_handler == SIG_DFL) {
+        struct sigaction cleanup {};
+        cleanup.sa_handler = remove_temporaries_and_die;
+        sigemptyset(&cleanup.sa_mask);
+        ::sigaction(signal, &cleanup, nullptr);
+      }
+    }
+    return true;
+  }();
+  (void)installed;
+}
+
+void register_temporary(const char* path) {
+  install_interrupt_cleanup();
+  for (auto& slot : live_temporaries) {
+    const char* empty = nullptr;
+    if (slot.compare_exchange_strong(empty, path)) return;
+  }
+  // All slots taken: this temporary is still removed on every error, only not on an interrupt.
+}
+
+void unregister_temporary(const char* path) {
+  for (auto& slot : live_temporaries) {
+    const char* mine = path;
+    if (slot.compare_exchange_strong(mine, nullptr)) return;
+  }
 }
 
 }  // namespace
@@ -57,6 +106,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(path_
   fd_ = ::mkostemp(writable.data(), O_CLOEXEC);
   if (fd_ < 0) throw outputFileError(path_, errno);
   temporary_ = writable.data();
+  register_temporary(temporary_.c_str());
   if (::fchmod(fd_, default_file_mode()) != 0) fail(errno);
   buffer_.reserve(kBufferBytes);
 }
@@ -64,6 +114,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(path_
 AtomicFile::~AtomicFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!committed_ && !temporary_.empty()) ::unlink(temporary_.c_str());
+  if (!temporary_.empty()) unregister_temporary(temporary_.c_str());
 }
 
 void AtomicFile::write(std::string_view text) {
@@ -99,12 +150,16 @@ void AtomicFile::commit() {
   if (::close(fd) != 0) fail(errno);
   if (!in_place && ::rename(temporary_.c_str(), target_.c_str()) != 0) fail(errno);
   committed_ = true;
+  if (!in_place) unregister_temporary(temporary_.c_str());
 }
 
 void AtomicFile::fail(int error) {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  if (!temporary_.empty()) ::unlink(temporary_.c_str());
+  if (!temporary_.empty()) {
+    ::unlink(temporary_.c_str());
+    unregister_temporary(temporary_.c_str());
+  }
   temporary_.clear();
   throw outputFileError(path_, error);
 }

@@ -19,6 +19,8 @@ class OutputFileError : public std::runtime_error {
 // "cannot write <path>: <strerror(error)>"
 OutputFileError outputFileError(const std::string& path, int error);
 
+// An interrupt (SIGINT, SIGTERM, SIGHUP, unless the program handles them)
+// removes the temporaries being written before the process ends.
 // A target that exists and is not a regular file (/dev/null, /dev/stdout, a
 // FIFO) is written in place: renaming over it would replace the device. A
 // symbolic link is followed: its target is replaced, the link kept.

@@ -7,7 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cstdio>
 #include <filesystem>
@@ -159,6 +164,42 @@ TEST(OutputFilesCli, AnOutDirectoryThatCannotBeMadeIsExit3NamingIt) {
   const GspOutcome o = gsp(quick(dir + "/file"));
   EXPECT_EQ(o.exit_code, 3) << o.output;
   EXPECT_OUTPUT_HAS(o, "cannot create the directory " + dir + "/file/computed-torque");
+}
+
+// Ended mid-run by a signal, gsp leaves no hidden temporary behind.
+TEST(OutputFilesCli, AnInterruptedRunLeavesNoTemporary) {
+  const std::string dir = scratch("interrupted");
+  const std::string run = dir + "/out/computed-torque";
+  std::vector<std::string> args{GSP_EXE};
+  for (const std::string& a : quick(dir + "/out", 200))
+    args.push_back(a);
+  std::vector<char*> argv;
+  for (std::string& a : args)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Wait until the time series is being written, then interrupt.
+  bool writing = false;
+  for (int i = 0; i < 3000 && !writing; ++i) {
+    writing = fs::exists(run) && !hidden_files(run).empty();
+    if (!writing) ::usleep(10000);
+  }
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(writing) << "the run never started its time series";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the interrupt: make it longer";
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_TRUE(hidden_files(run).empty());
+  EXPECT_FALSE(fs::exists(run + "/time_series.csv"));
 }
 
 TEST(OutputFilesCli, ShipMotionToAFullDiskIsExit3WithTheReason) {
