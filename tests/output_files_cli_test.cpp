@@ -237,6 +237,9 @@ TEST(OutputFilesCli, ShipMotionWritesItsFileWhole) {
 // 2^18 samples a plan holds, so the reference is sampled as the run goes)
 // peaks within a few MB of 10 s; holding the reference took 80 MB more.
 TEST(OutputFilesCli, PeakMemoryDoesNotGrowWithTheDuration) {
+#ifdef GSP_SANITIZED_BUILD
+  GTEST_SKIP() << "peak memory under a sanitizer measures the sanitizer";
+#endif
   const std::string dir = scratch("memory");
   const auto run = [&](double duration) {
     std::vector<std::string> args = quick(dir + "/out", duration);
