@@ -126,12 +126,16 @@ int runSimulate(const SimulateOptions& o) {
   printPlan(o, m, description, plan, reference);
 
   // Each row streams to its CSV: nothing held grows with the duration.
-  const ReferenceAt reference_at = [&](long k, PoseMotion& r) {
-    r = hold ? reference.samples[static_cast<size_t>(k)] : plateReferenceAt(*motion, plan, reference, k);
-  };
   int exit_code = 0;
   try {
     for (SimulateRun& r : runs) {
+      PlateReferenceStream stream(*motion, plan, reference);
+      const ReferenceAt reference_at = [&](long k, PoseMotion& p) {
+        if (hold)
+          p = reference.samples[static_cast<size_t>(k)];
+        else
+          stream.next(p);  // simulate() asks for k = 0, 1, ... in order
+      };
       RunFiles files((std::filesystem::path(o.out) / r.key).string());
       simulate(
           m, reference_at, reference.home1, r.options, r.result, [&](const SimulationSample& row) { files.add(row); },

@@ -8,6 +8,7 @@
 #include "gsp/ship_motion.h"
 #include "gsp/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gsp::test {
@@ -44,6 +45,26 @@ TEST(StreamingSimulation, TheFittedReferenceEqualsThePlannedSamples) {
     const PoseMotion& p = planned.samples[static_cast<size_t>(k)];
     ASSERT_TRUE(r.p == p.p && r.pd == p.pd && r.pdd == p.pdd) << "sample " << k;
   }
+}
+
+// The stream a long run takes its reference from samples a generated sea
+// with ShipMotionSampler: within 1e-12 of each component's peak of the
+// planned samples (ShipMotion::sample).
+TEST(StreamingSimulation, TheReferenceStreamFollowsThePlannedSamples) {
+  const ShipMotion sea{ShipMotionOptions{}};
+  const ReferencePlan plan = main_job_plan(3.0);
+  PlateReference planned;
+  double t = 0;
+  ASSERT_TRUE(planPlateReference(dual(), sea, plan, planned, t).ok());
+  PlateReferenceStream stream(sea, plan, planned);
+  double worst = 0;
+  for (const PoseMotion& p : planned.samples) {
+    PoseMotion r;
+    stream.next(r);
+    worst = std::max({worst, (r.p - p.p).cwiseAbs().maxCoeff(), (r.pd - p.pd).cwiseAbs().maxCoeff()});
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(planned.samples.back().pd.norm(), 0) << "a moving reference";
 }
 
 TEST(StreamingSimulation, StreamedRowsEqualTheStoredOnes) {

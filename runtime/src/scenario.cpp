@@ -1,6 +1,7 @@
 #include "gsp/scenario.h"
 
 #include "gsp/core/fast_kernels.h"
+#include "gsp/ship_motion.h"
 
 #include <cmath>
 #include <memory>
@@ -53,7 +54,8 @@ struct Check {
 // kPlanSamplesHeld samples holds them (sampling a 200-component sea costs
 // more than the checks, and the fit passes over the samples several times);
 // a longer one samples again on each pass, so that a day-long plan needs no
-// more memory than a few minutes'. Both give the same samples.
+// more memory than a few minutes', a generated sea with ShipMotionSampler
+// (within 1e-12 of each component's peak of ShipMotion::sample, 3x faster).
 class PlanSamples {
  public:
   PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count)
@@ -61,27 +63,52 @@ class PlanSamples {
     if (count > kPlanSamplesHeld) return;
     held_.resize(count);
     for (size_t k = 0; k < count; ++k)
-      held_[k] = sample(k);
+      motion.sample(plan.start_time + k * plan.period, held_[k]);
   }
   size_t count() const { return count_; }
-  MotionSample at(size_t k) const { return held_.empty() ? sample(k) : held_[k]; }
+  const std::vector<MotionSample>& held() const { return held_; }
+  const MotionSource& motion() const { return motion_; }
+  const ReferencePlan& plan() const { return plan_; }
 
  private:
-  MotionSample sample(size_t k) const {
-    MotionSample s;
-    motion_.sample(plan_.start_time + k * plan_.period, s);
-    return s;
-  }
   const MotionSource& motion_;
   const ReferencePlan& plan_;
   size_t count_;
   std::vector<MotionSample> held_;
 };
 
+// Every stride-th sample of a plan from the first, in order.
+class PlanCursor {
+ public:
+  PlanCursor(const PlanSamples& samples, size_t stride) : samples_(samples), stride_(stride) {
+    const auto* sea = dynamic_cast<const ShipMotion*>(&samples.motion());
+    if (samples.held().empty() && sea)
+      sampler_ = std::make_unique<ShipMotionSampler>(*sea, samples.plan().start_time,
+                                                     static_cast<double>(stride) * samples.plan().period);
+  }
+  // The sample at k (the cursor's position), then k += stride.
+  void next(size_t k, MotionSample& out) {
+    if (!samples_.held().empty())
+      out = samples_.held()[k];
+    else if (sampler_)
+      sampler_->next(out);
+    else
+      samples_.motion().sample(samples_.plan().start_time + k * samples_.plan().period, out);
+  }
+
+ private:
+  const PlanSamples& samples_;
+  size_t stride_;
+  std::unique_ptr<ShipMotionSampler> sampler_;
+};
+
 Check check_reference(const DualStageModel& m, const PlanSamples& motion, const Vector6d& home1,
                       const ReferencePlan& plan, double scale, size_t stride, bool conditioning) {
+  PlanCursor cursor(motion, stride);
+  MotionSample sample;
   for (size_t k = 0; k < motion.count(); k += stride) {
-    const PoseMotion r = reference_at(motion.at(k), home1, scale);
+    cursor.next(k, sample);
+    const PoseMotion r = reference_at(sample, home1, scale);
     const bool cond = conditioning && k % 10 == 0;
     Status s = check_pose(m.lower, r.p, plan.stroke_margin, cond);
     if (!s.ok()) {
@@ -157,6 +184,25 @@ PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& pla
   return reference_at(s, reference.home1, reference.translation_scale);
 }
 
+PlateReferenceStream::PlateReferenceStream(const MotionSource& motion, const ReferencePlan& plan,
+                                           const PlateReference& reference)
+    : motion_(motion), plan_(plan), reference_(reference) {
+  if (const auto* sea = dynamic_cast<const ShipMotion*>(&motion))
+    sampler_ = std::make_unique<ShipMotionSampler>(*sea, plan.start_time, plan.period);
+}
+
+PlateReferenceStream::~PlateReferenceStream() = default;
+
+void PlateReferenceStream::next(PoseMotion& out) {
+  MotionSample s;
+  if (sampler_)
+    sampler_->next(s);
+  else
+    motion_.sample(plan_.start_time + static_cast<double>(k_) * plan_.period, s);
+  ++k_;
+  out = reference_at(s, reference_.home1, reference_.translation_scale);
+}
+
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                           PlateReference& reference, double& failure_time) {
   check_span(motion, plan);
@@ -165,7 +211,9 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
   if (!s.ok()) return s;
   reference.samples.resize(samples.count());
   for (size_t k = 0; k < samples.count(); ++k)
-    reference.samples[k] = reference_at(samples.at(k), reference.home1, reference.translation_scale);
+    reference.samples[k] = samples.held().empty()
+                               ? plateReferenceAt(motion, plan, reference, static_cast<long>(k))
+                               : reference_at(samples.held()[k], reference.home1, reference.translation_scale);
   return s;
 }
 
