@@ -1,20 +1,15 @@
-// Keeps control characters that came from input (a robot name, a file's
-// bytes quoted in a message) from reaching the terminal raw: while a
-// TerminalSafeOutput lives, std::cout and std::cerr write every C0 control
-// but tab, newline and carriage return, DEL, and the C1 controls (UTF-8
-// C2 80..C2 9F) as the text \xNN, so no escape sequence can recolour,
-// retitle or rewrite the user's terminal. Other UTF-8 passes unchanged.
+// Keeps control characters that came from input from reaching the terminal
+// raw through std::cout and std::cerr: while a TerminalSafeOutput lives,
+// both escape them as printable_text.h does (tab, newline and carriage
+// return pass), so no message that quotes input can recolour, retitle or
+// rewrite the user's terminal. Output through C stdio (fmt::print) passes
+// its pieces of input through printable() itself.
 #pragma once
 
 #include <memory>
-#include <ostream>
 #include <streambuf>
-#include <string>
 
 namespace gsp::app {
-
-// `text` with the same escapes, for messages built before printing.
-std::string terminalSafe(const std::string& text);
 
 class TerminalSafeOutput {
  public:
