@@ -78,7 +78,9 @@ TEST(MotionCsv, ReadsAFileFromDisk) {
     readMotionCsv(path);
     ADD_FAILURE() << "a missing file was read";
   } catch (const MotionFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": cannot read the motion file: No such file or directory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path + ": cannot read the motion file: No such file or directory"),
+              std::string::npos)
+        << e.what();
   }
 }
 

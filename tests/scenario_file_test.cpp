@@ -212,7 +212,8 @@ const BadCase kBadCases[] = {
     {"negative noise", "[measurement]\nnoise_angle = -0.1\n",
      "run.toml:2:", "measurement.noise_angle: must be in [0, 10] (deg)"},
     {"margin of half the stroke", "[motion]\nmargin = 0.5\n", "run.toml:2:", "motion.margin: must be in [0, 0.5)"},
-    {"condition limit below 1", "[limits]\nmax_condition = 0.5\n", "run.toml:2:", "limits.max_condition: must be in [1, 1e+08]"},
+    {"condition limit below 1", "[limits]\nmax_condition = 0.5\n",
+     "run.toml:2:", "limits.max_condition: must be in [1, 1e+08]"},
     {"zero gain", "[control.computed_torque]\nkp = 0\n",
      "run.toml:2:", "control.computed_torque.kp: must be in (0, 1e+06] (1/s^2)"},
     {"short goal", "[goal]\nplate2 = [0, 0, 2.4]\n", "run.toml:2:", "goal.plate2: expected 6 numbers, got 3"},
@@ -272,7 +273,8 @@ TEST(ScenarioFile, AMissingFileIsNamed) {
     readScenarioFile("/no/such/scenario.toml");
     FAIL() << "a missing file was read";
   } catch (const ScenarioFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/no/such/scenario.toml: cannot read the scenario file: No such file or directory");
+    EXPECT_EQ(std::string(e.what()),
+              "/no/such/scenario.toml: cannot read the scenario file: No such file or directory");
   }
 }
 
