@@ -188,15 +188,20 @@ TEST(OutputFilesCli, AnInterruptedRunLeavesNoTemporary) {
     ::_exit(127);
   }
   ASSERT_GT(pid, 0);
-  // Wait until the time series is being written, then interrupt.
-  bool writing = false;
-  for (int i = 0; i < 3000 && !writing; ++i) {
-    writing = fs::exists(run) && !hidden_files(run).empty();
-    if (!writing) ::usleep(10000);
-  }
-  ::kill(pid, SIGTERM);
+  // Wait until the time series is being written, then interrupt. The wait
+  // is long (a sanitizer build on a loaded machine plans slowly) but ends
+  // as soon as the run does.
+  bool writing = false, ended = false;
   int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  for (int i = 0; i < 30000 && !writing && !ended; ++i) {
+    writing = fs::exists(run) && !hidden_files(run).empty();
+    ended = !writing && ::waitpid(pid, &status, WNOHANG) == pid;
+    if (!writing && !ended) ::usleep(10000);
+  }
+  if (!ended) {
+    ::kill(pid, SIGTERM);
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  }
   ASSERT_TRUE(writing) << "the run never started its time series";
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the interrupt: make it longer";
   EXPECT_EQ(WTERMSIG(status), SIGTERM);
