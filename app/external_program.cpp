@@ -20,6 +20,7 @@ ProgramOutcome runProgram(const std::vector<std::string>& argv, const std::strin
                           const std::string& log_path) {
   ProgramOutcome outcome;
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (const std::string& a : argv)
     args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);

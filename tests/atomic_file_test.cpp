@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string scratch(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "gsp_atomic_file/" + name;
+  std::string dir = ::testing::TempDir() + "gsp_atomic_file/" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

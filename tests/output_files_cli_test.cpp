@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string scratch(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "gsp_output_files_cli/" + name;
+  std::string dir = ::testing::TempDir() + "gsp_output_files_cli/" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -56,7 +56,7 @@ std::string renamed_e1500(const std::string& dir, const std::string& toml_name) 
   const size_t at = text.find(key);
   EXPECT_NE(at, std::string::npos);
   text.replace(at, key.size(), "name = \"" + toml_name + "\"");
-  const std::string path = dir + "/renamed.toml";
+  std::string path = dir + "/renamed.toml";
   std::ofstream(path) << text;
   return path;
 }
@@ -176,6 +176,7 @@ TEST(OutputFilesCli, AnInterruptedRunLeavesNoTemporary) {
   for (const std::string& a : quick(dir + "/out", 200))
     args.push_back(a);
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args)
     argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -31,6 +31,7 @@ inline GspOutcome runGsp(const std::string& exe, const std::vector<std::string>&
   std::vector<std::string> all{exe};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(all.size() + 1);
   for (std::string& a : all)
     argv.push_back(a.data());
   argv.push_back(nullptr);
