@@ -6,20 +6,18 @@
 // terminal raw. Each case checks the exit code (2 bad input, 3 a failure of
 // the run) and that the message names what was wrong; a hang is a failure
 // (the child is killed after a deadline).
+#include "gsp_process.h"
+
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -42,46 +40,16 @@ std::string write_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-// Runs gsp with `args`, stdin from `stdin_path`, for at most `deadline`.
-// With `stdout_path`, stdout goes there and only stderr is captured.
+// gsp with `args` (no shell), stdin from `stdin_path`; with `stdout_path`,
+// stdout goes there and only stderr is captured. A run past 30 s is a hang.
 Outcome gsp(const std::vector<std::string>& args, const std::string& stdin_path = "/dev/null",
             const std::string& stdout_path = "") {
-  const auto deadline = std::chrono::seconds(30);
-  const std::string out_path = scratch() + "/output.txt";
-  Outcome o;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int in = open(stdin_path.c_str(), O_RDONLY);
-    const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int std_out = stdout_path.empty() ? out : open(stdout_path.c_str(), O_WRONLY);
-    if (in < 0 || out < 0 || std_out < 0) _exit(127);
-    dup2(in, 0);
-    dup2(std_out, 1);
-    dup2(out, 2);
-    std::vector<char*> argv{const_cast<char*>(GSP_EXE)};
-    for (const std::string& a : args)
-      argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(GSP_EXE, argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  const auto end = std::chrono::steady_clock::now() + deadline;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > end) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      o.hung = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  std::ifstream in(out_path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  o.output = s.str();
-  return o;
+  gsp::test::GspRunOptions run;
+  run.stdin_path = stdin_path;
+  run.stdout_path = stdout_path;
+  run.deadline_seconds = 30;
+  const gsp::test::GspOutcome o = gsp::test::runGsp(GSP_EXE, args, run);
+  return {o.exit_code, o.exit_code == 128 + SIGALRM, o.output};
 }
 
 std::string shipped_robot(const std::string& name) {

@@ -35,7 +35,10 @@ std::string scratch(const std::string& name) {
 }
 
 GspOutcome gsp(const std::vector<std::string>& args, const std::string& cwd = "", long file_size_limit = 0) {
-  return runGsp(GSP_EXE, args, cwd, file_size_limit);
+  GspRunOptions run;
+  run.cwd = cwd;
+  run.file_size_limit = file_size_limit;
+  return runGsp(GSP_EXE, args, run);
 }
 
 std::vector<std::string> quick(const std::string& out, double duration = 1) {

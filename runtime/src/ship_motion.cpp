@@ -152,8 +152,8 @@ void validateShipMotionOptions(const ShipMotionOptions& o) {
     reject("ship.block_coefficient", "a number in (0, 1]", s.block_coefficient);
   require_within("ship.speed", s.speed, 0, R::kMaxSpeed, "m/s");
   require_within("ship.roll_period", s.roll_period, R::kMinRollPeriod, R::kMaxRollPeriod, "s");
-  if (!(s.roll_damping_ratio > 0)) require_positive("ship.roll_damping_ratio", s.roll_damping_ratio, "-");
-  require_within("ship.roll_damping_ratio", s.roll_damping_ratio, 0, R::kMaxRollDamping, "-");
+  if (!(s.roll_damping_ratio > 0 && s.roll_damping_ratio <= R::kMaxRollDamping))
+    reject("ship.roll_damping_ratio", "a number in (0, 1] (fraction of critical)", s.roll_damping_ratio);
 }
 
 ShipResponse shipResponse(const ShipParticulars& ship, double w, double beta) {

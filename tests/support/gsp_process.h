@@ -1,7 +1,8 @@
 // Runs the gsp binary as a user would, but without a shell: the arguments
 // reach it exactly as given (a test of shell syntax in a path must not have
-// its own shell expand it), with an optional file size limit, and reports
-// the exit code, stdout and stderr together, and the child's peak memory.
+// its own shell expand it), with optional stdin and stdout files, a file size
+// limit and a deadline, and reports the exit code, stdout and stderr
+// together, and the child's peak memory.
 #pragma once
 
 #include <fcntl.h>
@@ -21,10 +22,16 @@ struct GspOutcome {
   long max_rss_kb = 0;
 };
 
-// `file_size_limit` > 0: RLIMIT_FSIZE in bytes, with SIGXFSZ ignored so a
-// write past it fails with EFBIG rather than killing the process.
-inline GspOutcome runGsp(const std::string& exe, const std::vector<std::string>& args, const std::string& cwd = "",
-                         long file_size_limit = 0) {
+// How the child runs; the defaults are a plain run with stdin from /dev/null.
+struct GspRunOptions {
+  std::string cwd;           // empty: the test's own
+  long file_size_limit = 0;  // > 0: RLIMIT_FSIZE in bytes, SIGXFSZ ignored (writes fail with EFBIG)
+  std::string stdin_path = "/dev/null";
+  std::string stdout_path;        // empty: captured with stderr; else stdout goes there
+  unsigned deadline_seconds = 0;  // > 0: SIGALRM ends a hung child (exit code 128 + SIGALRM)
+};
+
+inline GspOutcome runGsp(const std::string& exe, const std::vector<std::string>& args, const GspRunOptions& run = {}) {
   GspOutcome o;
   int out[2];
   if (::pipe(out) != 0) return o;
@@ -37,16 +44,21 @@ inline GspOutcome runGsp(const std::string& exe, const std::vector<std::string>&
   argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::dup2(out[1], 1);
+    const int in = ::open(run.stdin_path.c_str(), O_RDONLY);
+    const int std_out = run.stdout_path.empty() ? out[1] : ::open(run.stdout_path.c_str(), O_WRONLY);
+    if (in < 0 || std_out < 0) ::_exit(125);
+    ::dup2(in, 0);
+    ::dup2(std_out, 1);
     ::dup2(out[1], 2);
     ::close(out[0]);
     ::close(out[1]);
-    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(125);
-    if (file_size_limit > 0) {
+    if (!run.cwd.empty() && ::chdir(run.cwd.c_str()) != 0) ::_exit(125);
+    if (run.file_size_limit > 0) {
       std::signal(SIGXFSZ, SIG_IGN);
-      const rlimit limit{static_cast<rlim_t>(file_size_limit), static_cast<rlim_t>(file_size_limit)};
+      const rlimit limit{static_cast<rlim_t>(run.file_size_limit), static_cast<rlim_t>(run.file_size_limit)};
       if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(125);
     }
+    if (run.deadline_seconds > 0) ::alarm(run.deadline_seconds);  // survives exec
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
