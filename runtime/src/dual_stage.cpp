@@ -5,7 +5,8 @@
 namespace gsp {
 
 core::DualStageParameters<double> DualStageModel::view() const {
-  return {lower.param.data(), upper.param.data(), mount, lower.robot.gravity, lower.leg_damping, upper.leg_damping};
+  return {lower.param.data(), upper.param.data(), mount, upper.robot.gravity, lower.leg_damping, upper.leg_damping,
+          mounting};
 }
 
 core::ControllerLimits<double> DualStageModel::limits() const {
@@ -20,6 +21,19 @@ DualStageModel makeDualStageModel(const StageModel& lower, const StageModel& upp
   setMount(m.upper.param, mount.R, mount.t);
   return m;
 }
+
+DualStageModel makeDeckModel(const StageModel& upper, const Transform& mount) {
+  DualStageModel m;
+  m.upper = upper;
+  m.mount = mount;
+  m.mounting = Mounting::deck;
+  m.lower.robot.name = "deck";
+  m.lower.robot.gravity = upper.robot.gravity;
+  setMount(m.upper.param, mount.R, mount.t);
+  return m;
+}
+
+Vector6d deckGoal(const DualStageModel& m) { return poseOf(compose(m.mount, poseTransform(m.upper.home))); }
 
 Vector12d dualHome(const DualStageModel& m, const Vector6d& plate2_world) {
   // plate2_world = pose(p1) * mount * pose(home2): solve for p1, then level it.
@@ -55,6 +69,16 @@ Status coupledInverseDynamics(const DualStageModel& m, DualStageData& d, const V
 Status decoupledInverseDynamics(const DualStageModel& m, DualStageData& d, const Vector12d& p, const Vector12d& pd,
                                 const Vector12d& pdd, Vector12d& U) {
   return core::decoupledInverseDynamics(m.view(), d, p, pd, pdd, U);
+}
+
+Status deckForwardDynamics(const DualStageModel& m, DualStageData& d, const Vector12d& p, const Vector12d& pd,
+                           const Vector6d& p1dd, const Vector12d& U, Vector12d& pdd) {
+  return core::deckForwardDynamics(m.view(), d, p, pd, p1dd, U, pdd);
+}
+
+Status deckInverseDynamics(const DualStageModel& m, DualStageData& d, const Vector12d& p, const Vector12d& pd,
+                           const Vector12d& pdd, Vector12d& U) {
+  return core::deckInverseDynamics(m.view(), d, p, pd, pdd, U);
 }
 
 }  // namespace gsp

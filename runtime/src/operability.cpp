@@ -26,7 +26,8 @@ std::string number(double v) {
 // case's metrics.
 class Monitor {
  public:
-  Monitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out) : limits_(limits), out_(out) {
+  Monitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out)
+      : limits_(limits), out_(out), first_leg_(m.mounting == Mounting::deck ? 6 : 0) {
     const StageModel* stages[2] = {&m.lower, &m.upper};
     for (int k = 0; k < 2; ++k) {
       const double range = stages[k]->leg_max - stages[k]->leg_min;
@@ -44,14 +45,14 @@ class Monitor {
     sum_a_ += row.error2_angle * row.error2_angle;
     out_.max_position_error = std::max(out_.max_position_error, row.error2_position);
     out_.max_angle_error = std::max(out_.max_angle_error, row.error2_angle);
-    for (int j = 0; j < 12; ++j) {
+    for (int j = first_leg_; j < 12; ++j) {
       const int k = j / 6;
       out_.max_leg_speed = std::max(out_.max_leg_speed, std::abs(row.leg_rates[j]));
       out_.max_leg_force = std::max(out_.max_leg_force, std::abs(row.U[j]));
       out_.max_stroke_use = std::max(out_.max_stroke_use, std::abs(row.legs[j] - mid_[k]) / half_[k]);
     }
     // The first limit in the order of OperabilityLimit, per leg within each.
-    for (int j = 0; j < 12; ++j) {
+    for (int j = first_leg_; j < 12; ++j) {
       const int k = j / 6;
       if (row.legs[j] < lo_[k] || row.legs[j] > hi_[k]) {
         const bool low = row.legs[j] < lo_[k];
@@ -60,12 +61,12 @@ class Monitor {
                   " its stroke with its margin (" + (low ? "min " : "max ") + number(low ? lo_[k] : hi_[k]) + " m)");
       }
     }
-    for (int j = 0; j < 12; ++j)
+    for (int j = first_leg_; j < 12; ++j)
       if (std::abs(row.leg_rates[j]) > limits_.leg_speed)
         reach(OperabilityLimit::leg_speed, row.t, j / 6 + 1, j % 6 + 1, std::abs(row.leg_rates[j]), limits_.leg_speed,
               stage_leg(j / 6 + 1, j % 6 + 1) + " moves at " + number(std::abs(row.leg_rates[j])) + " m/s, over " +
                   number(limits_.leg_speed) + " m/s");
-    for (int j = 0; j < 12; ++j)
+    for (int j = first_leg_; j < 12; ++j)
       if (std::abs(row.U[j]) > limits_.leg_force)
         reach(OperabilityLimit::leg_force, row.t, j / 6 + 1, j % 6 + 1, std::abs(row.U[j]), limits_.leg_force,
               stage_leg(j / 6 + 1, j % 6 + 1) + " force " + number(std::abs(row.U[j])) + " N, over " +
@@ -101,6 +102,7 @@ class Monitor {
 
   const OperabilityLimits& limits_;
   CaseOutcome& out_;
+  int first_leg_;  // on the deck stage 1's six are not legs
   double lo_[2], hi_[2], mid_[2], half_[2];
   long rows_ = 0;
   double sum_p_ = 0, sum_a_ = 0;

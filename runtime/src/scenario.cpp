@@ -139,7 +139,7 @@ Check check_reference(const DualStageModel& m, const PlanSamples& motion, const 
     cursor.next(k, sample);
     const PoseMotion r = reference_at(sample, home1, scale);
     const bool cond = conditioning && k % 10 == 0;
-    Status s = check_pose(m.lower, r.p, plan.stroke_margin, cond);
+    Status s = m.mounting == Mounting::deck ? Status::success() : check_pose(m.lower, r.p, plan.stroke_margin, cond);
     if (!s.ok()) {
       s.stage = 1;
       return {s, k};
@@ -184,12 +184,15 @@ Scales scales_at(const ReferencePlan& plan, double s) {
 Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferencePlan& plan, PlateReference& reference,
            double& failure_time) {
   reference = PlateReference{};
-  reference.home1 = dualHome(m, plan.plate2_goal).head<6>();
+  // On the deck plate 1 is the ship's frame, at rest at the world origin,
+  // and the motion is the ship's own: a scale left empty is 1, not fitted.
+  const bool deck = m.mounting == Mounting::deck;
+  reference.home1 = deck ? Vector6d::Zero() : Vector6d(dualHome(m, plan.plate2_goal).head<6>());
   reference.motion_peak = motion_peak(samples);
   const auto check = [&](double s, size_t stride, bool conditioning) {
     return check_reference(m, samples, reference.home1, plan, scales_at(plan, s), stride, conditioning);
   };
-  const bool fitted = !plan.translation_scale || !plan.rotation_scale;
+  const bool fitted = !deck && (!plan.translation_scale || !plan.rotation_scale);
   double scale = 1.0;
   Check c = check(1.0, 1, true);
   if (!c.status.ok() && fitted) {

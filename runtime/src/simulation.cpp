@@ -82,6 +82,48 @@ Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const 
   return s;
 }
 
+PoseMotion interpolateMotion(const PoseMotion& a, const PoseMotion& b, double h, double t) {
+  // p(t) = c0 + c1 t + ... + c5 t^5 meeting a's p, p', p'' at 0 and b's at h.
+  const Vector6d dp = b.p - a.p - h * a.pd - 0.5 * h * h * a.pdd;
+  const Vector6d dv = b.pd - a.pd - h * a.pdd;
+  const Vector6d da = b.pdd - a.pdd;
+  const double h2 = h * h, h3 = h2 * h;
+  const Vector6d c3 = (10 * dp - 4 * h * dv + 0.5 * h2 * da) / h3;
+  const Vector6d c4 = (-15 * dp + 7 * h * dv - h2 * da) / (h3 * h);
+  const Vector6d c5 = (6 * dp - 3 * h * dv + 0.5 * h2 * da) / (h3 * h2);
+  PoseMotion r;
+  r.p = a.p + t * (a.pd + t * (0.5 * a.pdd + t * (c3 + t * (c4 + t * c5))));
+  r.pd = a.pd + t * (a.pdd + t * (3 * c3 + t * (4 * c4 + t * 5 * c5)));
+  r.pdd = a.pdd + t * (6 * c3 + t * (12 * c4 + t * 20 * c5));
+  return r;
+}
+
+Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d& U, const PoseMotion& from,
+                     const PoseMotion& to, double h, double t0, double dt, State& x) {
+  using Half = Eigen::Matrix<double, 12, 1>;  // p2, p2'
+  const auto derivative = [&](double t, const Half& y, Half& dy) {
+    const PoseMotion base = interpolateMotion(from, to, h, t);
+    Vector12d p, pd, a;
+    p << base.p, y.head<6>();
+    pd << base.pd, y.tail<6>();
+    const Status s = deckForwardDynamics(m, d, p, pd, base.pdd, U, a);
+    dy << y.tail<6>(), a.tail<6>();
+    return s;
+  };
+  Half y;
+  y << x.segment<6>(6), x.tail<6>();
+  Half k1, k2, k3, k4;
+  Status s = derivative(t0, y, k1);
+  if (s.ok()) s = derivative(t0 + 0.5 * dt, y + 0.5 * dt * k1, k2);
+  if (s.ok()) s = derivative(t0 + 0.5 * dt, y + 0.5 * dt * k2, k3);
+  if (s.ok()) s = derivative(t0 + dt, y + dt * k3, k4);
+  if (!s.ok()) return s;
+  y += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  const PoseMotion base = interpolateMotion(from, to, h, t0 + dt);
+  x << base.p, y.head<6>(), base.pd, y.tail<6>();
+  return s;
+}
+
 Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Vector6d& home1,
                 const SimulationOptions& o, SimulationResult& result, const SampleSink& sink,
                 const std::function<void(double)>& progress) {
@@ -89,6 +131,9 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   const int ticks = whole_ratio(o.duration, o.control_period, "duration / control_period");
   const int ticks_per_output = whole_ratio(o.output_period, o.control_period, "output_period / control_period");
   if (o.delay_ticks < 0) throw std::invalid_argument("delay_ticks must not be negative");
+  const bool deck = m.mounting == Mounting::deck;
+  if (deck && !o.coupled_plant)
+    throw std::invalid_argument("on the deck the plant is stage 2 on the moving ship: coupled_plant must be true");
 
   result = SimulationResult{};
   auto plant = std::make_unique<DualStageData>();
@@ -97,10 +142,15 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     return o.coupled_plant ? coupledForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), U, pdd)
                            : decoupledForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), U, pdd);
   };
+  // On the deck: plate 1's acceleration is the deck's, at tick time.
+  const auto deck_dynamics = [&](const State& x, const Vector6d& p1dd, const Vector12d& U, Vector12d& pdd) {
+    return deckForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), p1dd, U, pdd);
+  };
 
   // Start on the reference with stage 2 at its goal, or, for the paper's law
   // on the coupled plant, at that law's equilibrium below the reference (it
   // does not compensate the M600's weight), so the run has no start-up drop.
+  // On the deck plate 1 is the ship, exactly on its motion.
   State x;
   PoseMotion r0;
   reference1(0, r0);
@@ -110,7 +160,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     const FrameMotion base0 = mountedMotion(frameMotion(start1), m.mount);
     goal_rel = poseMotion(relativeMotion(base0, frameMotion(stillPose(o.plate2_goal))));
     x << start1.p, goal_rel.p, start1.pd, goal_rel.pd;
-    if (o.law != ControlLaw::paper_pd || !o.coupled_plant) break;
+    if (o.law != ControlLaw::paper_pd || !o.coupled_plant || deck) break;
     const Vector6d next = r0.p - paperLawSag(m, x.head<12>(), o.gains.kp1);
     const double change = (next - start1.p).norm();
     start1.p = next;
@@ -141,18 +191,18 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     result.compensation_angle = plate1_sq_a > 0 ? 1 - std::sqrt(plate2_sq_a / plate1_sq_a) : 0;
     return result.status = s;
   };
-  PoseMotion ref;
+  PoseMotion ref, next = r0;
 
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * o.control_period;
-    if (k > 0)
-      reference1(k, ref);
-    else
-      ref = r0;
-    const PlateMeasurement truth = measurePlates(m, x);
-    // The plant's legs must stay inside their strokes.
-    Status s = inverseKinematics(m.lower, truth.p1, truth.p1d, k1);
-    if (s.ok()) s = checkLegStrokes(m.lower, k1.lengths);
+    ref = next;
+    PlateMeasurement truth = measurePlates(m, x);
+    if (deck) truth.p1dd = ref.pdd;  // the ship's motion sensor's acceleration
+    // The plant's legs must stay inside their strokes (on the deck only
+    // stage 2 has legs).
+    Status s = Status::success();
+    if (!deck) s = inverseKinematics(m.lower, truth.p1, truth.p1d, k1);
+    if (s.ok() && !deck) s = checkLegStrokes(m.lower, k1.lengths);
     if (!s.ok()) s.stage = 1;
     if (s.ok()) s = inverseKinematics(m.upper, x.segment<6>(6), x.tail<6>(), k2);
     if (s.ok()) s = checkLegStrokes(m.upper, k2.lengths);
@@ -195,7 +245,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
           std::max(result.stage[stage].max_leg_force, U.segment<6>(6 * stage).cwiseAbs().maxCoeff());
 
     if (k % ticks_per_output == 0) {
-      if (Status fs = dynamics(x, U, pdd); !fs.ok()) {
+      if (Status fs = deck ? deck_dynamics(x, ref.pdd, U, pdd) : dynamics(x, U, pdd); !fs.ok()) {
         result.failure_time = t;
         return finish(fs);
       }
@@ -206,8 +256,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       row.p2_world = truth.p2_world;
       row.legs << k1.lengths, k2.lengths;
       row.leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
-      Vector18d q1dd, q2dd;
-      jointAccelerations(k1, pdd.head<6>(), q1dd);
+      Vector18d q1dd = Vector18d::Zero(), q2dd;
+      if (!deck) jointAccelerations(k1, pdd.head<6>(), q1dd);
       jointAccelerations(k2, pdd.tail<6>(), q2dd);
       row.leg_accelerations << q1dd.head<6>(), q2dd.head<6>();
       row.U = U;
@@ -222,8 +272,11 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     if (k == ticks) break;
 
     // Fixed-step RK4 with the leg forces held over the control period.
+    reference1(k + 1, next);
     for (int step = 0; step < steps_per_tick; ++step)
-      if (Status ds = plantStep(m, *plant, o.coupled_plant, U, o.dt, x); !ds.ok()) {
+      if (Status ds = deck ? deckPlantStep(m, *plant, U, ref, next, o.control_period, step * o.dt, o.dt, x)
+                           : plantStep(m, *plant, o.coupled_plant, U, o.dt, x);
+          !ds.ok()) {
         result.failure_time = t + step * o.dt;
         return finish(ds);
       }

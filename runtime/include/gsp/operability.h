@@ -5,7 +5,9 @@
 // reached for its whole duration. The first limit reached (in time; at one
 // instant, in the order of OperabilityLimit) is the case's outcome, with its
 // value, bound, time, stage and leg. The scatter diagram that weighs cases
-// into a percentage of time is scatter_diagram.h.
+// into a percentage of time is scatter_diagram.h. On the deck
+// (makeDeckModel) the M600 stands on the ship itself: the ship's motion
+// moves its base at full scale, and only its own legs are limits.
 #pragma once
 
 #include "gsp/controller.h"
@@ -51,7 +53,7 @@ struct OperabilitySetup {
   ControllerGains gains = ControllerGains::computedTorque();
   bool coupled_plant = true;
   Vector6d plate2_goal = Vector6d(kPlate2Goal.data());
-  double translation_scale = 1, rotation_scale = 1;  // of the motion in plate 1's reference
+  double translation_scale = 1, rotation_scale = 1;  // of the motion in plate 1's reference (1 on the deck)
   Crests crests = Crests::long_crested;
   double spreading_exponent = 2;
   int components = 200;

@@ -27,7 +27,9 @@ struct ReferencePlan {
   // sample keeps both stages' legs inside their margin-reduced strokes and
   // J_d conditioned, the lower stage on the reference and the upper one
   // holding plate 2's goal. The motion and the robots alone decide it,
-  // never a law's tracking.
+  // never a law's tracking. On the deck (DualStageModel::mounting) plate 1
+  // is the ship's frame about the world origin, an empty scale is 1 and only
+  // stage 2 is checked.
   std::optional<double> translation_scale, rotation_scale;
   double stroke_margin = 0.1;  // fraction of each stroke kept free at both ends
 };

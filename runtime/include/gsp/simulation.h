@@ -3,6 +3,12 @@
 // RK4 (no constraint drift: legs follow from inverse kinematics), the
 // controller at a fixed rate with the leg forces held between ticks, fed the
 // plates' measured world poses and rates with optional noise and delay.
+//
+// On the deck (DualStageModel::mounting) only stage 2 is integrated: plate
+// 1 is the ship's frame, its motion the reference itself, exact at each
+// control tick and between them the quintic through both ticks' poses,
+// rates and accelerations (interpolateMotion). Stage 1's legs and forces
+// are then zero in every row and plate 1's error is zero.
 #pragma once
 
 #include "gsp/controller.h"
@@ -86,8 +92,22 @@ PlateMeasurement measurePlates(const DualStageModel& m, const Eigen::Matrix<doub
 Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt,
                  Eigen::Matrix<double, 24, 1>& x);
 
+// The quintic Hermite interpolant between a at t = 0 and b at t = h, at t
+// (pose, rate and acceleration): exact for motions of degree 5, within
+// h^6 max|p^(6)| / 720 of a smooth one (1e-21 m for a metre of heave at 1
+// rad/s and h = 1 ms).
+PoseMotion interpolateMotion(const PoseMotion& a, const PoseMotion& b, double h, double t);
+
+// One RK4 step of the deck's plant (stage 2's p2, p2' in x's rows 6..11
+// and 18..23) with the leg forces U held, from t0 to t0 + dt inside the
+// control period [0, h] that `from` and `to` bound; plate 1's rows are set
+// to the motion at t0 + dt.
+Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d& U, const PoseMotion& from,
+                     const PoseMotion& to, double h, double t0, double dt, Eigen::Matrix<double, 24, 1>& x);
+
 // Plate 1's reference at tick k (t = k * control_period), asked for once per
-// tick in order k = 0, 1, ..., duration / control_period.
+// tick in order k = 0, 1, ..., duration / control_period (on the deck: the
+// deck's motion).
 using ReferenceAt = std::function<void(long k, PoseMotion& reference)>;
 // Takes each row of the time series as the run makes it.
 using SampleSink = std::function<void(const SimulationSample& row)>;

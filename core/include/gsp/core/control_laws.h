@@ -34,6 +34,11 @@ template <typename real>
 struct PlateMeasurement {
   Vec6<real> p1 = Vec6<real>::Zero(), p1d = Vec6<real>::Zero();              // plate 1 in the world
   Vec6<real> p2_world = Vec6<real>::Zero(), p2d_world = Vec6<real>::Zero();  // plate 2 in the world
+  // Plate 1's acceleration (pose coordinates, m/s^2 and rad/s^2): read on
+  // the deck only, where the ship's motion sensor gives it and the
+  // computed-torque law feeds it forward. In the lab the law uses plate 1's
+  // commanded acceleration instead.
+  Vec6<real> p1dd = Vec6<real>::Zero();
 };
 
 // The controller's workspace; only last_output carries from one step to the
@@ -142,11 +147,15 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
                    p2d = d.pd.template tail<6>();
   RowMat6<real> Jd;
-  Vec6<real> Pbar;
-  taskGravity(p1.data(), m.lower_param, Jd.data(), Pbar.data());
-  Vec6<real> T = g.kp1 * (ref1.p - p1) + g.kd1 * (ref1.pd - p1d) + Pbar - legDamping(m.lower_leg_damping, Jd, p1d);
-  if (Status<real> s = checkedLegForces<real>(Jd, T, lim.lower.max_condition, 1, U.template head<6>()); !s.ok())
-    return s;
+  Vec6<real> Pbar, T;
+  if (m.mounting == Mounting::deck) {
+    U.template head<6>().setZero();
+  } else {
+    taskGravity(p1.data(), m.lower_param, Jd.data(), Pbar.data());
+    T = g.kp1 * (ref1.p - p1) + g.kd1 * (ref1.pd - p1d) + Pbar - legDamping(m.lower_leg_damping, Jd, p1d);
+    if (Status<real> s = checkedLegForces<real>(Jd, T, lim.lower.max_condition, 1, U.template head<6>()); !s.ok())
+      return s;
+  }
 
   // Stage 2 on its own, gravity in its base frame from plate 1's measured
   // orientation (`base`, plate 1's measured motion composed with the
@@ -160,24 +169,34 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   return checkedLegForces<real>(Jd, T, lim.upper.max_condition, 2, U.template tail<6>());
 }
 
+// In the lab plate 1 follows its reference under stage 1's law; on the deck
+// it moves with the ship, and its measured acceleration `p1dd` is fed forward.
 template <typename real>
 Status<real> computedTorque(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
                             const ControllerGains<real>& g, ControllerData<real>& d, const PoseMotion<real>& ref1,
-                            const Vec6<real>& goal2, Vec12<real>& U) {
+                            const Vec6<real>& p1dd, const Vec6<real>& goal2, Vec12<real>& U) {
   const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
                    p2d = d.pd.template tail<6>();
+  const bool deck = m.mounting == Mounting::deck;
   Vec12<real> a;
-  a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1);
+  if (deck)
+    a.template head<6>() = p1dd;
+  else
+    a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1);
   // Stage 2 follows the goal as seen from its base, which moves with plate 1's
-  // commanded acceleration.
+  // commanded (on the deck: measured) acceleration.
   d.goal2 = poseMotion(relativeMotion(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())),
                                       frameMotion(stillPose(goal2))));
   a.template tail<6>() = d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2);
-  if (Status<real> s = computeCoupledModel(m, d.dyn, d.p, d.pd); !s.ok()) return s;
+  if (Status<real> s = deck ? computeMountedModel(m, d.dyn, d.p, d.pd) : computeCoupledModel(m, d.dyn, d.p, d.pd);
+      !s.ok())
+    return s;
   const CoupledModel<real>& c = d.dyn.model;
   Vec12<real> tau = c.Cbar_pd + c.Pbar - c.Qbar;
   tau.noalias() += c.Mbar * a;
-  if (Status<real> s =
+  if (deck)
+    U.template head<6>().setZero();
+  else if (Status<real> s =
           checkedLegForces<real>(c.Jd1, tau.template head<6>(), lim.lower.max_condition, 1, U.template head<6>());
       !s.ok())
     return s;
@@ -185,8 +204,9 @@ Status<real> computedTorque(const DualStageParameters<real>& m, const Controller
 }
 
 template <typename real>
-bool finite(const PlateMeasurement<real>& meas) {
-  return meas.p1.allFinite() && meas.p1d.allFinite() && meas.p2_world.allFinite() && meas.p2d_world.allFinite();
+bool finite(const PlateMeasurement<real>& meas, Mounting mounting) {
+  return meas.p1.allFinite() && meas.p1d.allFinite() && meas.p2_world.allFinite() && meas.p2d_world.allFinite() &&
+         (mounting == Mounting::lab || meas.p1dd.allFinite());
 }
 
 // measuredPlateState with stage 2's base motion `base` already computed;
@@ -212,25 +232,27 @@ void measuredPlateState(const DualStageParameters<real>& m, const PlateMeasureme
 }
 
 // The safe output before the first step: the leg forces that hold `p_hold`
-// (plate coordinates) still on the coupled model. last_output is left as it
-// was on failure.
+// (plate coordinates) still on the coupled model (on the deck: stage 2's on
+// a still deck). last_output is left as it was on failure.
 template <typename real>
 Status<real> initController(const DualStageParameters<real>& m, ControllerData<real>& d, const Vec12<real>& p_hold) {
-  return coupledInverseDynamics<real>(m, d.dyn, p_hold, Vec12<real>::Zero(), Vec12<real>::Zero(), d.last_output);
+  const Vec12<real> zero = Vec12<real>::Zero();
+  return m.mounting == Mounting::deck ? deckInverseDynamics<real>(m, d.dyn, p_hold, zero, zero, d.last_output)
+                                      : coupledInverseDynamics<real>(m, d.dyn, p_hold, zero, zero, d.last_output);
 }
 
 // One controller step: the leg forces U = (U1, U2). `ref1` is plate 1's
-// reference motion in the world, `goal2` plate 2's world goal. The measured
-// poses are checked against `lim` first (strokes every tick, both stages,
-// before the law runs; the condition number on the J_d each law computes
-// anyway). On any failure U is the safe output, the last good U, held, and
+// reference motion in the world, `goal2` plate 2's world goal. On the deck
+// ref1 is not read and U1 is zero. The measured poses are checked against
+// `lim` first (strokes every tick, both stages, before the law runs; the
+// condition number on the J_d each law computes anyway). On any failure U is the safe output, the last good U, held, and
 // the Status names the stage and the limit.
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
                             const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
                             const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
   Status<real> s = Status<real>::failure(StatusCode::bad_measurement);
-  if (detail::finite(meas)) {
+  if (detail::finite(meas, m.mounting)) {
     // Stage 2's base as measured: the relative state and the paper law's
     // gravity both need it.
     // Each plate's transform serves its stroke check too: no angle's sine
@@ -238,12 +260,13 @@ Status<real> controllerStep(const DualStageParameters<real>& m, const Controller
     const FrameMotion<real> plate1 = frameMotion(PoseMotion<real>{meas.p1, meas.p1d, Vec6<real>::Zero()});
     const FrameMotion<real> base = mountedMotion(plate1, m.mount);
     const FrameMotion<real> plate2 = detail::plateState(base, meas, d.p, d.pd);
-    s = checkStrokes(m.lower_param, lim.lower, 1, plate1.T);
+    // On the deck plate 1 is the ship: no stage 1 legs to check.
+    s = m.mounting == Mounting::deck ? Status<real>::success() : checkStrokes(m.lower_param, lim.lower, 1, plate1.T);
     if (s.ok()) s = checkStrokes(m.upper_param, lim.upper, 2, plate2.T);
     if (s.ok()) {
       Vec12<real> out;
       s = law == ControlLaw::paper_pd ? detail::paperPd(m, lim, g, d, base, ref1, goal2, out)
-                                      : detail::computedTorque(m, lim, g, d, ref1, goal2, out);
+                                      : detail::computedTorque(m, lim, g, d, ref1, meas.p1dd, goal2, out);
       if (s.ok() && !out.allFinite()) s = Status<real>::failure(StatusCode::not_finite);
       if (s.ok()) d.last_output = out;
     }

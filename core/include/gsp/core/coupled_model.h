@@ -7,6 +7,9 @@
 // stage 2's energies with absolute velocities and world gravity.
 // Decoupled (the paper's eq. 31): each stage on its own still base, stage 2
 // with gravity in its base frame; block-diagonal.
+// On the deck (Mounting::deck): stage 2 alone, its base moving with the
+// ship; plate 1 is then the ship's frame, its motion prescribed, and only
+// stage 2's rows hold equations of motion.
 #pragma once
 
 #include "gsp/core/fast_kernels.h"
@@ -24,6 +27,12 @@ namespace gsp::core {
 
 namespace layout = gen::layout;
 
+// Where stage 2 stands. lab: on plate 1 of the lower stage (the paper's
+// set-up, the E1500 reproducing the ship's motion). deck: on a ship's deck,
+// plate 1 being the ship's frame at its motion reference point and the mount
+// the lever arm from there to stage 2's base; there is no lower stage.
+enum class Mounting { lab, deck };
+
 // The constants of both stages. The parameter arrays (layout in
 // gsp_kernels.h) are the caller's and must outlive the view; the upper one
 // carries the mount and world gravity.
@@ -34,6 +43,7 @@ struct DualStageParameters {
   Transform<real> mount;                              // stage 2's base frame in plate 1's, as in upper_param
   Vec3<real> gravity = Vec3<real>::Zero();            // world gravity (m/s^2), as in the param arrays
   real lower_leg_damping = 0, upper_leg_damping = 0;  // N s/m
+  Mounting mounting = Mounting::lab;                  // deck: lower_param is not read
 };
 
 template <typename real>
@@ -142,18 +152,18 @@ bool finite(const Vec12<real>& p, const Vec12<real>& pd) {
 
 }  // namespace detail
 
-// Status: not_finite for NaN or Inf in p or p' (d left as it was),
-// unreachable when a leg cannot take the pose.
+namespace detail {
+
+// Stage 2 over (its base twist, p2), mapped to (p1, p2) by twist = A p1'
+// and twist' = A p1'' + bias: every term of the coupled model but stage 1's
+// own.
 template <typename real>
-Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
-                                 const Vec12<real>& pd) {
-  if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
+void setUpperStage(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                   const Vec12<real>& pd) {
   CoupledModel<real>& c = d.model;
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
                    p2d = pd.template tail<6>();
-  detail::upperBase(m, d, p1, p1d);
-  // Stage 2 over (its base twist, p2), then mapped to (p1, p2) by
-  // twist = A p1' and twist' = A p1'' + bias.
+  upperBase(m, d, p1, p1d);
   real mq[78];
   Vec12<real> cq, pq;
   movingTaskSpace(p2.data(), p2d.data(), d.twist.data(), d.upper_param, c.Jd2.data(), mq, cq.data(), pq.data());
@@ -169,8 +179,34 @@ Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<r
   c.Pbar.template head<6>().noalias() = d.A.transpose() * pq.template head<6>();
   c.Pbar.template tail<6>() = pq.template tail<6>();
   c.Qbar.template tail<6>() = legDamping(m.upper_leg_damping, c.Jd2, p2d);
-  detail::addLowerStage(m, c, p1, p1d);
-  return detail::checkModel(c);
+}
+
+}  // namespace detail
+
+// Status: not_finite for NaN or Inf in p or p' (d left as it was),
+// unreachable when a leg cannot take the pose.
+template <typename real>
+Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                                 const Vec12<real>& pd) {
+  if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
+  detail::setUpperStage(m, d, p, pd);
+  detail::addLowerStage(m, d.model, Vec6<real>(p.template head<6>()), Vec6<real>(pd.template head<6>()));
+  return detail::checkModel(d.model);
+}
+
+// Stage 2 on a base moving with plate 1 (the deck): the coupled model
+// without stage 1. Its rows 6..11 are stage 2's equations of motion,
+//   Mbar_21 p1'' + Mbar_22 p2'' + Cbar_pd_2 + Pbar_2 = J_d2^T U2 + Qbar_2,
+// with plate 1's motion given; rows 0..5 hold only stage 2's load on its
+// base (Jd1 stays zero). Status as computeCoupledModel's.
+template <typename real>
+Status<real> computeMountedModel(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                                 const Vec12<real>& pd) {
+  if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
+  detail::setUpperStage(m, d, p, pd);
+  d.model.Jd1.setZero();
+  d.model.Qbar.template head<6>().setZero();
+  return detail::checkModel(d.model);
 }
 
 template <typename real>
@@ -253,6 +289,44 @@ Status<real> decoupledInverseDynamics(const DualStageParameters<real>& m, ModelD
                                       const Vec12<real>& pd, const Vec12<real>& pdd, Vec12<real>& U) {
   if (Status<real> s = computeDecoupledModel(m, d, p, pd); !s.ok()) return s;
   return inverseDynamics(d.model, pdd, U);
+}
+
+// The deck's plant: p2'' from the leg forces U2 (U's tail) with plate 1's
+// motion prescribed (p1, p1' in p and pd, its acceleration p1dd):
+//   Mbar_22 p2'' = J_d2^T U2 + Qbar_2 - Cbar_pd_2 - Pbar_2 - Mbar_21 p1''.
+// pdd is (p1dd, p2''). A 6 x 6 Cholesky factor on the stack.
+template <typename real>
+Status<real> deckForwardDynamics(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                                 const Vec12<real>& pd, const Vec6<real>& p1dd, const Vec12<real>& U,
+                                 Vec12<real>& pdd) {
+  if (!U.allFinite() || !p1dd.allFinite()) return Status<real>::failure(StatusCode::not_finite);
+  if (Status<real> s = computeMountedModel(m, d, p, pd); !s.ok()) return s;
+  const CoupledModel<real>& c = d.model;
+  SmallCholesky<6, real> factor;
+  if (!factor.compute(Mat6<real>(c.Mbar.template bottomRightCorner<6, 6>())))
+    return Status<real>::failure(StatusCode::singular_matrix).atStage(2);
+  Vec6<real> a2 = c.Qbar.template tail<6>() - c.Cbar_pd.template tail<6>() - c.Pbar.template tail<6>();
+  a2.noalias() += c.Jd2.transpose() * U.template tail<6>();
+  a2.noalias() -= c.Mbar.template bottomLeftCorner<6, 6>() * p1dd;
+  factor.solveInPlace(a2);
+  pdd << p1dd, a2;
+  return Status<real>::success();
+}
+
+// U2 = J_d2^-T (Mbar_21 p1'' + Mbar_22 p2'' + Cbar_pd_2 + Pbar_2 - Qbar_2) on
+// the deck (U1 = 0: there is no lower stage).
+template <typename real>
+Status<real> deckInverseDynamics(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
+                                 const Vec12<real>& pd, const Vec12<real>& pdd, Vec12<real>& U) {
+  if (!pdd.allFinite()) return Status<real>::failure(StatusCode::not_finite);
+  if (Status<real> s = computeMountedModel(m, d, p, pd); !s.ok()) return s;
+  const CoupledModel<real>& c = d.model;
+  Vec6<real> tau = c.Cbar_pd.template tail<6>() + c.Pbar.template tail<6>() - c.Qbar.template tail<6>();
+  tau.noalias() += c.Mbar.template bottomRows<6>() * pdd;
+  const Eigen::PartialPivLU<Mat6<real>> lu(c.Jd2.transpose());
+  if (!(std::abs(lu.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(2);
+  U << Vec6<real>::Zero(), lu.solve(tau);
+  return Status<real>::success();
 }
 
 }  // namespace gsp::core
