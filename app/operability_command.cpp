@@ -27,6 +27,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <thread>
 #include <tuple>
 
@@ -35,6 +36,11 @@ namespace gsp::app {
 namespace {
 
 using Options = OperabilityOptions;
+
+// How far from the motion reference point a deck-mounted stage may stand
+// (m): farther than any ship's half-length, the ship's linearised motion
+// means little.
+constexpr double kMaxLeverArm = 500;
 
 // A flag and how it overrides the grid file's value.
 struct Override {
@@ -64,6 +70,23 @@ void checkOptions(const Options& o) {
   within(o.limits.condition, 1, 1e8, "--max-condition (limits.condition)");
   within(o.limits.position_error, 1e-12, 100, "--max-position-error (limits.position_error)");
   within(o.angle_error_deg, 1e-12, 180, "--max-angle-error (limits.angle_error)");
+  if (o.mounting != "lab" && o.mounting != "deck")
+    throw CLI::ValidationError("--mounting (case.mounting)", "expected lab or deck, got " + o.mounting);
+  if (o.lever_arm.size() != 3) throw CLI::ValidationError("--lever-arm (case.lever_arm)", "give x,y,z in metres");
+  for (double v : o.lever_arm)
+    within(v, -kMaxLeverArm, kMaxLeverArm, "--lever-arm (case.lever_arm)");
+  if (o.mounting != "deck") return;
+  // What only the lab has: said, not silently ignored.
+  if (o.law == "paper-decoupled")
+    throw CLI::ValidationError("--law (case.law)",
+                               "paper-decoupled puts stage 2 on a still base: on the deck the plant is the moving "
+                               "ship; use paper or computed-torque");
+  double t = NAN, r = NAN;
+  parseReferenceScale(o.scale, t, r);
+  if (t != 1 || r != 1)
+    throw CLI::ValidationError("--scale (case.scale)", "on the deck the ship's own motion moves the base: no scale");
+  if (o.lower != OperabilityOptions{}.lower)
+    throw CLI::ValidationError("--lower (case.lower)", "on the deck there is no lower stage");
 }
 
 // Bad input is 2 (a grid, robot or scatter file, a value out of range, a
@@ -127,13 +150,48 @@ std::vector<SweepCase> make_cases(const Options& o) {
   return cases;
 }
 
+// "x,y,z" in metres, exactly three numbers.
+std::vector<double> leverArmOf(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    size_t used = 0;
+    double x = NAN;
+    try {
+      x = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size())
+      throw CLI::ValidationError("--lever-arm", "expected X,Y,Z in metres, got \"" + text + "\"");
+    v.push_back(x);
+  }
+  if (v.size() != 3 || text.back() == ',')
+    throw CLI::ValidationError("--lever-arm", "expected X,Y,Z in metres, got \"" + text + "\"");
+  return v;
+}
+
+// "lab", or "deck at x, y, z m".
+std::string where_text(const Options& o) {
+  if (o.mounting != "deck") return "lab";
+  return fmt::format("deck at {:g}, {:g}, {:g} m", o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
+}
+
+DualStageModel make_model(const Options& o) {
+  const StageModel upper = makeStageModel(loadRobot(o.upper));
+  if (o.mounting != "deck") return makeDualStageModel(makeStageModel(loadRobot(o.lower)), upper);
+  Transform lever;
+  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
+  return makeDeckModel(upper, lever);
+}
+
 // What decides the results: a resumed sweep must have the same, or its
 // journal is refused. Also recorded in the outputs' provenance.
 std::string sweep_key(const Options& o, const DualStageModel& m) {
   return fmt::format(
-      "gsp {} kernels {} | lower {} {} | upper {} {} | hs {} | tp {} | headings {} | seeds {} | duration {} | law {} | "
-      "scale {} | margin {} speed {} force {} condition {} position {} angle {} | crests {} components {}",
-      gspVersion(), kernelsInputsHash(), m.lower.robot.name, m.lower.robot.text_sha256, m.upper.robot.name,
+      "gsp {} kernels {} | {} | lower {} {} | upper {} {} | hs {} | tp {} | headings {} | seeds {} | duration {} | "
+      "law {} | scale {} | margin {} speed {} force {} condition {} position {} angle {} | crests {} components {}",
+      gspVersion(), kernelsInputsHash(), where_text(o), m.lower.robot.name, m.lower.robot.text_sha256, m.upper.robot.name,
       m.upper.robot.text_sha256, fmt::join(o.hs, " "), fmt::join(o.tp, " "), fmt::join(o.headings, " "), o.seeds,
       o.duration, o.law, o.scale, o.limits.stroke_margin, o.limits.leg_speed, o.limits.leg_force, o.limits.condition,
       o.limits.position_error, o.angle_error_deg, o.short_crested ? "short" : "long", o.components);
@@ -198,8 +256,9 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
 void run(const Options& o) {
   std::unique_ptr<MpiWorld> world;
   if (launchedByMpi()) world = std::make_unique<MpiWorld>();
-  const OperabilitySetup setup = make_setup(o);
-  const DualStageModel m = makeDualStageModel(makeStageModel(loadRobot(o.lower)), makeStageModel(loadRobot(o.upper)));
+  const DualStageModel m = make_model(o);
+  OperabilitySetup setup = make_setup(o);
+  if (m.mounting == Mounting::deck) setup.plate2_goal = deckGoal(m);
   std::vector<SweepCase> cases = make_cases(o);
   if (world && world->size() > 1 && world->rank() != 0) {
     runSweepOverRanks(*world, m, setup, cases, {});
@@ -234,8 +293,8 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
   } else if (std::filesystem::exists(journal)) {
     throw CLI::ValidationError("--out", journal + " holds an interrupted sweep: --resume goes on with it");
   }
-  fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {} on {} {}{}\n",
-             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, o.law, jobs,
+  fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} on {} {}{}\n",
+             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o), o.law, jobs,
              ranks ? "MPI ranks (and a coordinating one)" : "threads",
              resumed ? fmt::format(", {} resumed from {}", resumed, printable(journal)) : "");
   std::fflush(stdout);
@@ -268,9 +327,14 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
   std::vector<std::string> files = writeOperabilityFiles(report, o.out);
   if (!o.no_plots) {
     std::string problem;
-    const std::string title = fmt::format(
-        "{} below, {} above, {}; {:g} s cases at scale {}{}", m.lower.robot.name, m.upper.robot.name, o.law, o.duration,
-        o.scale, o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
+    const std::string stages =
+        m.mounting == Mounting::deck
+            ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {}; {:g} s cases", m.upper.robot.name,
+                          o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], o.law, o.duration)
+            : fmt::format("{} below, {} above, {}; {:g} s cases at scale {}", m.lower.robot.name, m.upper.robot.name,
+                          o.law, o.duration, o.scale);
+    const std::string title =
+        stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
     const std::vector<std::string> pngs = plotOperability(report, o.out, title, problem);
     if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
     files.insert(files.end(), pngs.begin(), pngs.end());
@@ -293,7 +357,8 @@ void addOperabilityCommand(CLI::App& app) {
       "operability",
       "Operability of the dual stage at sea: for each sea state (Hs, Tp), heading and seed of a grid, the E1500\n"
       "reproduces the ship's motion (at full scale unless --scale says otherwise) and the M600 holds plate 2 at\n"
-      "its world goal under one law; a case is workable when it reaches no limit for its whole duration, else\n"
+      "its world goal under one law; with --mounting deck the M600 stands on the ship itself at --lever-arm and\n"
+      "holds plate 2 above that point. A case is workable when it reaches no limit for its whole duration, else\n"
       "its outcome is the first limit reached. With a wave scatter diagram (--scatter), the share of time the\n"
       "system works at each heading. Writes cases.csv and cases.json under --out; an interrupted sweep resumes\n"
       "with --resume. Exit codes: 0 done (whatever the outcomes), 2 bad input, 3 an output cannot be written.");
@@ -310,6 +375,15 @@ void addOperabilityCommand(CLI::App& app) {
   cmd->add_option("--duration", o->duration, "simulated time per case (s)")
       ->check(CLI::Range(0.01, 3600.0))
       ->capture_default_str();
+  cmd->add_option("--mounting", o->mounting,
+                  "lab: the E1500 below reproduces the ship's motion; deck: the upper stage alone on the ship")
+      ->check(CLI::IsMember({"lab", "deck"}))
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+         "--lever-arm", [o](const std::string& text) { o->lever_arm = leverArmOf(text); },
+         "deck: the upper stage's base in the ship frame, X,Y,Z (m; x forward, y to port, z up, from midships at "
+         "the waterline)")
+      ->default_str("0,0,0");
   cmd->add_option("--law", o->law, "computed-torque, paper (coupled plant) or paper-decoupled")
       ->check(CLI::IsMember({"computed-torque", "paper", "paper-decoupled"}))
       ->capture_default_str();
@@ -358,6 +432,8 @@ void addOperabilityCommand(CLI::App& app) {
   over("--headings", [](Options& to, const Options& from) { to.headings = from.headings; });
   over("--seeds", [](Options& to, const Options& from) { to.seeds = from.seeds; });
   over("--duration", [](Options& to, const Options& from) { to.duration = from.duration; });
+  over("--mounting", [](Options& to, const Options& from) { to.mounting = from.mounting; });
+  over("--lever-arm", [](Options& to, const Options& from) { to.lever_arm = from.lever_arm; });
   over("--law", [](Options& to, const Options& from) { to.law = from.law; });
   over("--scale", [](Options& to, const Options& from) { to.scale = from.scale; });
   over("--stroke-margin",

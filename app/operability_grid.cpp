@@ -35,6 +35,12 @@ void read(TomlTableReader& top, const std::string& directory, OperabilityOptions
     t->noUnknownKeys();
   }
   if (auto t = top.optionalTable("case")) {
+    if (const toml::node* n = t->find("mounting")) {
+      o.mounting = t->string("mounting");
+      if (o.mounting != "lab" && o.mounting != "deck")
+        t->fail(n, "mounting", "expected \"lab\" or \"deck\", got \"" + o.mounting + "\"");
+    }
+    if (const toml::node* n = t->find("lever_arm")) o.lever_arm = t->numbers(*n, "lever_arm", {3});
     if (const toml::node* n = t->find("law")) {
       o.law = t->string("law");
       if (o.law != "computed-torque" && o.law != "paper" && o.law != "paper-decoupled")

@@ -8,9 +8,11 @@
 //   seeds = 1                   # per sea state                       --seeds
 //   duration = 60               # s per case                          --duration
 //   [case]
-//   law = "computed-torque"     # or "paper", "paper-decoupled"        --law
-//   scale = 1                   # or [translations, rotations]        --scale
-//   lower = "E1500"             # a robot or a robot file (relative to the grid file)   --lower
+//   mounting = "lab"            # or "deck": the upper stage alone on the ship   --mounting
+//   lever_arm = [0, 0, 0]       # m, deck only: its base in the ship frame       --lever-arm
+//   law = "computed-torque"     # or "paper", "paper-decoupled" (lab)  --law
+//   scale = 1                   # or [translations, rotations] (lab)  --scale
+//   lower = "E1500"             # a robot or a robot file (relative to the grid file; lab)   --lower
 //   upper = "M600"              #                                     --upper
 //   crests = "long"             # or "short"                          --short-crested
 //   components = 200            #                                     --components
@@ -37,6 +39,10 @@ struct OperabilityOptions {
   std::vector<double> hs{1, 2, 3, 4, 5}, tp{6, 8, 10, 12}, headings{180, 150, 120, 90};
   int seeds = 1;
   double duration = 60;
+  std::string mounting = "lab";  // or "deck"
+  // Deck: stage 2's base in the ship frame (m; x forward, y to port, z up
+  // from the motion reference point, midships at the waterline).
+  std::vector<double> lever_arm{0, 0, 0};
   std::string law = "computed-torque";
   std::string scale = "1";
   OperabilityLimits limits;

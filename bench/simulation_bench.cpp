@@ -58,21 +58,33 @@ void BM_PlanReference(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanReference)->Name("main_job_60s/plan_reference")->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// One operability case of the sweep in the README (60 s of computed torque,
+// One operability case of the sweeps in the README (60 s of computed torque,
 // every tick checked against the limits): its inverse is the sweep's rate
 // in cases per core-second. A workable case (Hs 1 m, Tp 6 s, head seas)
-// runs its whole minute; one that ends at a limit costs less.
-void BM_OperabilityCase(benchmark::State& state) {
-  const OperabilitySetup setup;
+// runs its whole minute; one that ends at a limit costs less. The dual
+// stage in the lab, and the M600 alone on the deck (midships, 10.5 m up).
+void BM_OperabilityCase(benchmark::State& state, bool on_deck) {
+  Transform upper_deck;
+  upper_deck.t << 0, 0, 10.5;
+  const DualStageModel m = on_deck ? makeDeckModel(bench::m600(), upper_deck) : bench::dual();
+  OperabilitySetup setup;
+  if (on_deck) setup.plate2_goal = deckGoal(m);
   CaseOutcome outcome;
   for (auto _ : state) {
-    outcome = evaluateCase(bench::dual(), setup, {1.0, 6.0, 180.0, 1});
+    outcome = evaluateCase(m, setup, {1.0, 6.0, 180.0, 1});
     benchmark::DoNotOptimize(outcome);
   }
   if (!outcome.workable()) state.SkipWithError(("the case was to be workable: " + outcome.cause).c_str());
   state.counters["cases_per_core_second"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_OperabilityCase)->Name("operability/case_60s_workable")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_OperabilityCase, lab, false)
+    ->Name("operability/case_60s_workable")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK_CAPTURE(BM_OperabilityCase, deck, true)
+    ->Name("operability/deck_case_60s_workable")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 }  // namespace
 

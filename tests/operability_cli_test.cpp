@@ -193,4 +193,42 @@ TEST(OperabilityCli, BadInputNamesTheFlag) {
       << scatter.output;
 }
 
+// The M600 on the deck from flags and from a grid file alike, its outcomes
+// naming stage 2 only; what only the lab has is refused, naming the flag.
+TEST(OperabilityCli, TheUpperStageOnTheDeck) {
+  const std::string dir = scratch("deck");
+  const std::vector<std::string> deck{"operability", "--mounting", "deck", "--hs",      "0.25,2",    "--tp",
+                                      "8",           "--headings", "180",  "--duration", "3",  "--no-plots"};
+  std::vector<std::string> flags = deck;
+  flags.insert(flags.end(), {"--lever-arm", "-40,0,6", "--out", dir + "/flags"});
+  const GspOutcome run = runGsp(GSP_EXE, flags);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("deck at -40, 0, 6 m, computed-torque"), std::string::npos) << run.output;
+  const std::string csv = read(dir + "/flags/cases.csv");
+  EXPECT_NE(csv.find("workable"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("stage 2 leg"), std::string::npos) << "Hs 2 m puts a leg past its stroke: " << csv;
+  EXPECT_EQ(csv.find("stage 1"), std::string::npos) << csv;
+
+  std::ofstream(dir + "/grid.toml") << "[grid]\nhs = [0.25, 2]\ntp = [8]\nheadings = [180]\nduration = 3\n"
+                                       "[case]\nmounting = \"deck\"\nlever_arm = [-40, 0, 6]\n";
+  const GspOutcome file = runGsp(
+      GSP_EXE, {"operability", "--grid", dir + "/grid.toml", "--out", dir + "/file", "--no-plots", "--jobs", "1"});
+  ASSERT_EQ(file.exit_code, 0) << file.output;
+  EXPECT_EQ(read(dir + "/file/cases.csv"), csv);
+
+  const auto refused = [&](std::vector<std::string> extra, const std::string& message) {
+    std::vector<std::string> args = deck;
+    args.insert(args.end(), {"--out", dir + "/refused"});
+    args.insert(args.end(), extra.begin(), extra.end());
+    const GspOutcome r = runGsp(GSP_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  };
+  refused({"--law", "paper-decoupled"}, "--law (case.law): paper-decoupled puts stage 2 on a still base");
+  refused({"--scale", "0.5"}, "--scale (case.scale): on the deck the ship's own motion moves the base");
+  refused({"--lower", "M600"}, "--lower (case.lower): on the deck there is no lower stage");
+  refused({"--lever-arm", "0,0,900"}, "--lever-arm (case.lever_arm): 900 is outside -500..500");
+  refused({"--lever-arm", "0,0"}, "--lever-arm: expected X,Y,Z in metres, got \"0,0\"");
+}
+
 }  // namespace
