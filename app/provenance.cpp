@@ -84,7 +84,12 @@ std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, co
                       {"generator", kernelsGeneratorVersion()},
                       {"ginac", kernelsGinacVersion()}};
   j["run"] = {{"key", run.key}, {"label", run.label}};
-  j["robots"] = {{"lower", robot_json(m.lower.robot)}, {"upper", robot_json(m.upper.robot)}};
+  if (m.mounting == Mounting::deck)
+    j["robots"] = {{"upper", robot_json(m.upper.robot)},
+                   {"mounting", "deck"},
+                   {"lever_arm_m", {m.mount.t[0], m.mount.t[1], m.mount.t[2]}}};
+  else
+    j["robots"] = {{"lower", robot_json(m.lower.robot)}, {"upper", robot_json(m.upper.robot)}, {"mounting", "lab"}};
   j["motion"] = motion_json(motion);
   j["reference"] = reference_json(o, reference);
   j["scenario"] = Json::parse(scenarioJson(o));

@@ -38,7 +38,8 @@ std::string time_series_header() {
   return h;
 }
 
-nlohmann::ordered_json metrics_json(const SimulationResult& r) {
+// On the deck there is no stage 1: its metrics are left out.
+nlohmann::ordered_json metrics_json(const SimulationResult& r, bool on_deck) {
   nlohmann::ordered_json j;
   // A run that reached a limit is a result: "not workable", with the first
   // limit it reached (the means and maxima cover the ticks before it).
@@ -55,7 +56,7 @@ nlohmann::ordered_json metrics_json(const SimulationResult& r) {
     j["limit"] = limit;
   }
   const char* const names[2] = {"stage1", "stage2"};
-  for (int s = 0; s < 2; ++s) {
+  for (int s = on_deck ? 1 : 0; s < 2; ++s) {
     const StageMetrics& m = r.stage[s];
     j[names[s]] = {{"mean_position_error_m", m.mean_position_error},
                    {"mean_orientation_error_rad", m.mean_angle_error},
@@ -108,7 +109,7 @@ std::vector<std::string> RunFiles::finish(const SimulationResult& r, const RunPl
   csv_.commit();
   std::vector<std::string> files{csv_path_};
   const std::string metrics = (fs::path(directory_) / "metrics.json").string();
-  writeFileAtomically(metrics, metrics_json(r).dump(2) + "\n");
+  writeFileAtomically(metrics, metrics_json(r, figures.on_deck).dump(2) + "\n");
   files.push_back(metrics);
   if (plots && rows_ > 0) {
     std::string problem;

@@ -88,7 +88,10 @@ std::vector<std::string> plotRun(const std::string& directory, const RunPlotCont
                       axis_curves(angles, ship, " ship", "", true) +
                           axis_curves(angles, reference, " plate 1 reference", "dt 2", false));
     }
-    figure("ship_motion", "the ship's motion (solid), plate 1's reference about home (dashed)", 2, 1, panels);
+    figure("ship_motion",
+           c.on_deck ? "the ship's motion, the deck's at full scale (the reference dashed)"
+                     : "the ship's motion (solid), plate 1's reference about home (dashed)",
+           2, 1, panels);
   }
 
   const std::string lower = fileNamePart(c.lower_name), upper = fileNamePart(c.upper_name);
@@ -106,8 +109,10 @@ std::vector<std::string> plotRun(const std::string& directory, const RunPlotCont
                     axis_curves(angles, actual, "", "", true) + axis_curves(angles, ref, " ref", "dt 2", false));
       error += panel(angles ? "angle error (deg)" : "position error (mm)", axis_curves(angles, diff, "", "", true));
     }
-    figure("stage1_" + lower + "_plate", c.lower_name + " plate 1 and its reference (dashed)", 2, 1, pose);
-    figure("stage1_" + lower + "_errors", c.lower_name + " plate 1 - reference", 2, 1, error);
+    if (!c.on_deck) {
+      figure("stage1_" + lower + "_plate", c.lower_name + " plate 1 and its reference (dashed)", 2, 1, pose);
+      figure("stage1_" + lower + "_errors", c.lower_name + " plate 1 - reference", 2, 1, error);
+    }
   }
   // Plate 2's deviation from its goal per axis, and its error.
   {
@@ -127,7 +132,7 @@ std::vector<std::string> plotRun(const std::string& directory, const RunPlotCont
                panel("orientation error (deg)",
                      fmt::format("'' using 1:(${}*180/pi) with lines title 'angle of R_d^T R'", err + 1)));
   }
-  for (int stage = 0; stage < 2; ++stage) {
+  for (int stage = c.on_deck ? 1 : 0; stage < 2; ++stage) {
     const int offset = 6 * stage;
     const std::string& name = stage == 0 ? c.lower_name : c.upper_name;
     figure(

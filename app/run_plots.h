@@ -3,7 +3,8 @@
 // ship's motion at full scale beside plate 1's scaled reference (Fig. 6),
 // plate 1 against its reference and its error per axis, plate 2's deviation
 // from its goal per axis and its error, and each stage's leg lengths (with
-// the strokes), velocities, accelerations and forces (with the limits).
+// the strokes), velocities, accelerations and forces (with the limits). On
+// the deck, only the ship's motion and stage 2's figures.
 #pragma once
 
 #include "gnuplot_figures.h"
@@ -20,6 +21,7 @@ struct RunPlotContext {
   std::string title;    // the run's label
   std::string setting;  // the sea, the heading and the scale, for every title
   std::string lower_name, upper_name;
+  bool on_deck = false;  // no stage 1: its figures are not drawn
   Vector6d home1 = Vector6d::Zero(), goal2 = Vector6d::Zero();
   double translation_scale = 1, rotation_scale = 1;
   double leg_min[2] = {0, 0}, leg_max[2] = {0, 0};

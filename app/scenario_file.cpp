@@ -61,6 +61,8 @@ void read_tables(TomlTableReader& top, const std::string& directory, SimulateOpt
   if (auto t = top.optionalTable("robots")) {
     o.lower = pathFromInputFile(directory, non_empty(*t, "lower", o.lower), true);
     o.upper = pathFromInputFile(directory, non_empty(*t, "upper", o.upper), true);
+    o.mounting = non_empty(*t, "mounting", o.mounting);
+    if (const toml::node* n = t->find("lever_arm")) o.lever_arm = t->numbers(*n, "lever_arm", {3});
     t->noUnknownKeys();
   }
   const bool has_sea = top.optionalTable("sea").has_value();
@@ -188,6 +190,43 @@ std::string referenceScaleText(double translations, double rotations) {
   return one(translations) + "," + one(rotations);
 }
 
+std::vector<double> parseLeverArm(const std::string& text) {
+  std::vector<double> v;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    size_t used = 0;
+    double x = NAN;
+    try {
+      x = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size())
+      throw std::invalid_argument(fmt::format("expected X,Y,Z in metres, got \"{}\"", text));
+    if (!(std::abs(x) <= SimulateLimits::kMaxLeverArm))
+      throw std::invalid_argument(
+          fmt::format("{} is outside -{:g}..{:g} m", part, SimulateLimits::kMaxLeverArm, SimulateLimits::kMaxLeverArm));
+    v.push_back(x);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 3) throw std::invalid_argument(fmt::format("expected X,Y,Z in metres, got \"{}\"", text));
+  return v;
+}
+
+std::vector<std::string> defaultRuns(const std::string& mounting) {
+  if (mounting == "deck") return {"paper", "computed-torque"};
+  return simulateRunNames();
+}
+
+void applyMountingDefaults(SimulateOptions& o, const std::map<std::string, std::string>& where) {
+  if (o.mounting != "deck") return;
+  if (!where.count("control.runs")) o.runs = defaultRuns(o.mounting);
+  if (!where.count("goal.plate2")) o.goal.clear();
+}
+
 const std::vector<std::string>& simulateRunNames() {
   static const std::vector<std::string> names{"paper-decoupled", "paper", "computed-torque"};
   return names;
@@ -254,9 +293,33 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   if (!(o.margin >= 0 && o.margin < 0.5))
     return problem({"motion.margin"}, "must be in [0, 0.5) (a fraction of each stroke), got " + number_text(o.margin));
   if (auto p = within("limits.max_condition", o.max_condition, 1, L::kMaxCondition, "a condition number")) return p;
-  if (o.goal.size() != 6) return problem({"goal.plate2"}, "expected 6 numbers, got " + std::to_string(o.goal.size()));
-  for (int k = 0; k < 6; ++k) {
-    const double limit = k < 3 ? L::kMaxGoalOffset : 180;
+  if (o.mounting != "lab" && o.mounting != "deck")
+    return problem({"robots.mounting"}, "expected \"lab\" or \"deck\", got \"" + o.mounting + "\"");
+  if (o.lever_arm.size() != 3)
+    return problem({"robots.lever_arm"}, "expected 3 numbers, got " + std::to_string(o.lever_arm.size()));
+  for (double v : o.lever_arm)
+    if (auto p = within("robots.lever_arm", v, -L::kMaxLeverArm, L::kMaxLeverArm, "m")) return p;
+  const bool deck = o.mounting == "deck";
+  if (deck) {
+    // What only the lab has: said, not silently ignored.
+    if (o.lower != SimulateOptions{}.lower)
+      return problem({"robots.lower", "robots.mounting"}, "on the deck there is no lower stage");
+    if (std::find(o.runs.begin(), o.runs.end(), "paper-decoupled") != o.runs.end())
+      return problem({"control.runs", "robots.mounting"},
+                     "paper-decoupled puts stage 2 on a still base: on the deck the plant is the moving ship; run "
+                     "paper or computed-torque");
+    for (double v : {o.translation_scale, o.rotation_scale})
+      if (!std::isnan(v) && v != 1)
+        return problem({"motion.scale", "robots.mounting"}, "on the deck the ship's own motion moves the base: no scale");
+  }
+  if (o.goal.empty() && deck) {
+    // Plate 2's goal over the mount, set once the robot is known.
+  } else if (o.goal.size() != 6) {
+    return problem({"goal.plate2"}, "expected 6 numbers, got " + std::to_string(o.goal.size()));
+  }
+  for (size_t k = 0; k < o.goal.size(); ++k) {
+    // On the deck the goal is over the mount, as far out as the lever arm.
+    const double limit = k >= 3 ? 180 : deck ? L::kMaxLeverArm + L::kMaxGoalOffset : L::kMaxGoalOffset;
     if (!(std::abs(o.goal[k]) <= limit))
       return problem({"goal.plate2"}, fmt::format("entry {} must be within +-{:g} {}, got {}", k + 1, limit,
                                                   k < 3 ? "m" : "deg", number_text(o.goal[k])));
@@ -305,6 +368,7 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
   s.options = base;
   readTomlText<ScenarioFileError>(
       text, source_name, [&](TomlTableReader& top) { read_tables(top, base_directory, s.options); }, &s.where);
+  applyMountingDefaults(s.options, s.where);
   if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) {
     // Blame the first key involved that the file sets; the defaults are valid.
     for (const std::string& key : p->keys)

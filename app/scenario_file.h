@@ -36,8 +36,9 @@ struct SimulateLimits {
   static constexpr double kMaxNoiseRate = 100;             // deg/s
   static constexpr double kMaxDelay = 1;                   // s
   static constexpr double kMaxCondition = 1e8;             // cond(J_d)
-  static constexpr double kMaxGoalOffset = 10;             // m, plate 2's goal from the world origin
+  static constexpr double kMaxGoalOffset = 10;             // m, plate 2's goal from the world origin (deck: + lever arm)
   static constexpr double kMaxScale = 10;                  // of the motion in plate 1's reference
+  static constexpr double kMaxLeverArm = 500;              // m from the ship's motion reference point
 };
 
 // Whether a robot given as `name_or_path` is a robot file (it holds a '/'
@@ -57,11 +58,22 @@ void parseReferenceScale(const std::string& text, double& translations, double& 
 // The scale as parseReferenceScale reads it ("auto", "0.5", "0.2,auto").
 std::string referenceScaleText(double translations, double rotations);
 
+// A lever arm as written (--lever-arm): "X,Y,Z", three numbers in metres,
+// each within SimulateLimits::kMaxLeverArm. Throws std::invalid_argument
+// saying what is wrong.
+std::vector<double> parseLeverArm(const std::string& text);
+
 // Everything `gsp simulate` can be told, in the units of its flags (angles
 // in degrees). The defaults are the paper's scenario: plate 2's goal is
 // kPlate2Goal, the gains ControllerGains::paper() and ::computedTorque().
 struct SimulateOptions {
   std::string lower = "E1500", upper = "M600";
+  // "lab": the lower stage reproduces the motion under the upper one;
+  // "deck": the upper stage alone on the ship, its base at lever_arm (m, in
+  // the ship frame from the motion reference point; x forward, y to port,
+  // z up).
+  std::string mounting = "lab";
+  std::vector<double> lever_arm{0, 0, 0};
   double duration = 60, dt = 1e-3, control_rate = 1000, output_period = 0.01;
   int sea_state = 6;
   double hs = NAN, tp = NAN, heading_deg = 180, spreading = 2;  // NaN: the sea state's Hs, a fully developed Tp
@@ -74,7 +86,7 @@ struct SimulateOptions {
                            kPlate2Goal[2],
                            kPlate2Goal[3] * kRadToDeg,
                            kPlate2Goal[4] * kRadToDeg,
-                           kPlate2Goal[5] * kRadToDeg};
+                           kPlate2Goal[5] * kRadToDeg};  // empty on the deck: over the mount
   std::vector<std::string> runs{"paper-decoupled", "paper", "computed-torque"};
   double kp1 = ControllerGains::paper().kp1, kd1 = ControllerGains::paper().kd1;
   double kp2 = ControllerGains::paper().kp2, kd2 = ControllerGains::paper().kd2;
@@ -91,6 +103,15 @@ struct SimulateOptions {
 
 // The names `runs` accepts.
 const std::vector<std::string>& simulateRunNames();
+
+// The runs `gsp simulate` makes when none are named: all three in the lab;
+// on the deck the two that have a meaning there (paper, computed-torque).
+std::vector<std::string> defaultRuns(const std::string& mounting);
+
+// On the deck, the runs and the goal that `where` (key -> where it was set)
+// does not name become the deck's own: defaultRuns, and an empty goal
+// (plate 2 over the mount, set once the robot is known).
+void applyMountingDefaults(SimulateOptions& o, const std::map<std::string, std::string>& where);
 
 // "file:line:column: key: problem".
 class ScenarioFileError : public std::runtime_error {

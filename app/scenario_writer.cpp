@@ -45,7 +45,10 @@ void put_scale(toml::table& motion, double translations, double rotations) {
 
 toml::table scenario_table(const SimulateOptions& o) {
   toml::table top;
-  top.insert("robots", toml::table{{"lower", robot_entry(o.lower)}, {"upper", robot_entry(o.upper)}});
+  top.insert("robots", toml::table{{"lower", robot_entry(o.lower)},
+                                   {"upper", robot_entry(o.upper)},
+                                   {"mounting", o.mounting},
+                                   {"lever_arm", numbers(o.lever_arm)}});
   toml::table motion;
   if (o.motion_file.empty()) {
     toml::table sea{

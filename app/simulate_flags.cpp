@@ -39,6 +39,27 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
       ->capture_default_str();
   overriding(t, command.add_option("--upper", o.upper, "upper stage"), "robots.upper", &Options::upper)
       ->capture_default_str();
+  overriding(t,
+             command.add_option("--mounting", o.mounting,
+                                "lab: the lower stage reproduces the motion under the upper one; deck: the upper "
+                                "stage alone on the ship at --lever-arm (runs paper and computed-torque)"),
+             "robots.mounting", &Options::mounting)
+      ->check(CLI::IsMember({"lab", "deck"}))
+      ->capture_default_str();
+  overriding(t,
+             command.add_option_function<std::string>(
+                 "--lever-arm",
+                 [&o](const std::string& text) {
+                   try {
+                     o.lever_arm = parseLeverArm(text);
+                   } catch (const std::invalid_argument& e) {
+                     throw CLI::ValidationError("--lever-arm", e.what());
+                   }
+                 },
+                 "deck: the upper stage's base in the ship frame, X,Y,Z (m; x forward, y to port, z up, from "
+                 "midships at the waterline)"),
+             "robots.lever_arm", &Options::lever_arm)
+      ->default_str("0,0,0");
   overriding(t, command.add_option("--duration", o.duration, "simulated time (s)"), "time.duration", &Options::duration)
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -169,6 +190,7 @@ SimulateOptions mergedOptions(const SimulateFlags& flags) {
     }
   o.out = flags.given.out;
   o.no_plots = flags.given.no_plots;
+  applyMountingDefaults(o, where);
   if (const std::optional<OptionProblem> p = findOptionProblem(o)) {
     std::string key = p->keys.front();
     for (const std::string& k : p->keys)

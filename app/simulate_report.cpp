@@ -51,11 +51,19 @@ void warnMissingForceLimits(const SimulateOptions& o, const DualStageModel& m) {
 void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::string& motion_description,
                const ReferencePlan& plan, const PlateReference& reference) {
   fmt::print("gsp simulate: {:.0f} s of {}\n", o.duration, printable(motion_description));
-  fmt::print(
+  if (m.mounting == Mounting::deck) {
+    fmt::print(
+        "{} on the deck, its base at ({:g}, {:g}, {:g}) m in the ship frame; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) "
+        "m in the world; control {:.0f} Hz, RK4 {:.3g} ms\n",
+        printable(m.upper.robot.name), o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], plan.plate2_goal[0],
+        plan.plate2_goal[1], plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
+  } else {
+    fmt::print(
       "{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
       "RK4 {:.3g} ms\n",
-      printable(m.lower.robot.name), printable(m.upper.robot.name), plan.plate2_goal[0], plan.plate2_goal[1],
-      plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
+        printable(m.lower.robot.name), printable(m.upper.robot.name), plan.plate2_goal[0], plan.plate2_goal[1],
+        plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
+  }
   fmt::print("{}\n", describeReference(o, reference));
 }
 
@@ -65,6 +73,10 @@ std::string describeReference(const SimulateOptions& o, const PlateReference& re
       "the motion's peaks: surge {:.3f} m, sway {:.3f} m, heave {:.3f} m, roll {:.2f} deg, pitch {:.2f} deg, yaw "
       "{:.2f} deg\n",
       peak[0], peak[1], peak[2], peak[3] * kRadToDeg, peak[4] * kRadToDeg, peak[5] * kRadToDeg);
+  if (o.mounting == "deck")
+    return text + fmt::format("the deck moves with the ship's motion at full scale; each stroke kept {:.0f} % clear "
+                              "at both ends in the check of that motion",
+                              100 * o.margin);
   const double ts = reference.translation_scale, rs = reference.rotation_scale;
   text += ts == 1 && rs == 1 ? std::string("plate 1's reference: the motion at full scale")
                              : fmt::format("plate 1's reference: translations x {:.4f}, rotations x {:.4f}", ts, rs);
@@ -93,19 +105,19 @@ void reportRunProblems(const SimulateRun& r) {
 
 bool isPapersScenario(const SimulateOptions& o) {
   const SimulateOptions paper;
-  return o.lower == paper.lower && o.upper == paper.upper && o.motion_file.empty() && o.sea_state == paper.sea_state &&
+  return o.mounting == paper.mounting && o.lower == paper.lower && o.upper == paper.upper && o.motion_file.empty() &&
+         o.sea_state == paper.sea_state &&
          std::isnan(o.hs) && std::isnan(o.tp) && o.heading_deg == paper.heading_deg &&
          o.short_crested == paper.short_crested && o.components == paper.components && o.seed == paper.seed &&
          o.duration == paper.duration && o.goal == paper.goal;
 }
 
-void printResults(const std::vector<SimulateRun>& runs, const std::string& lower_name, const std::string& upper_name,
-                  bool paper_scenario) {
+void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario) {
   fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "stage", "", "mean |e_p|", "mean e_R", "max |e_p|",
              "max e_R", "max |U|");
   fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)");
-  for (int s = 0; s < 2; ++s) {
-    const std::string name = printable(s == 0 ? lower_name : upper_name);
+  for (int s = m.mounting == Mounting::deck ? 1 : 0; s < 2; ++s) {
+    const std::string name = printable(s == 0 ? m.lower.robot.name : m.upper.robot.name);
     const Published& p = kPaper[s];
     if (paper_scenario)
       fmt::print("{:<7} {:<34} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f} {:>11.4f}\n", name, "the paper (published)",
@@ -121,7 +133,8 @@ void printResults(const std::vector<SimulateRun>& runs, const std::string& lower
                  figure(sm.max_position_error * 100), figure(sm.max_angle_error / kDegToRad), sm.max_leg_force);
     }
   }
-  fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of plate 1's):\n");
+  fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of {}):\n",
+             m.mounting == Mounting::deck ? "the deck's" : "plate 1's");
   for (const SimulateRun& r : runs)
     if (r.result.status.ok())
       fmt::print(

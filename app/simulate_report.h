@@ -35,8 +35,8 @@ bool isPapersScenario(const SimulateOptions& o);
 
 // The metrics of every run, under the paper's for its scenario
 // (docs/model.md section 8), and the compensation rates.
-void printResults(const std::vector<SimulateRun>& runs, const std::string& lower_name, const std::string& upper_name,
-                  bool paper_scenario);
+// On the deck there is no stage 1 to report.
+void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario);
 
 // The files written (the scenario as run, then each run's) and the wall time.
 void printFiles(const std::string& scenario_file, const std::vector<SimulateRun>& runs, double duration,

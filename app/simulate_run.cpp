@@ -53,12 +53,15 @@ SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   s.delay_ticks = static_cast<int>(std::lround(o.delay * o.control_rate));
   s.seed = o.seed;
   s.limit_forces = o.force_limits;
+  const bool deck = o.mounting == "deck";
   if (key == "computed-torque") {
-    r.label = "computed torque, coupled plant";
+    r.label = deck ? "computed torque, on the deck" : "computed torque, coupled plant";
     s.law = ControlLaw::computed_torque;
     s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd};
   } else {
-    r.label = key == "paper" ? "paper's law, coupled plant" : "paper's law, decoupled plant";
+    r.label = deck                ? "paper's law, on the deck"
+              : key == "paper"    ? "paper's law, coupled plant"
+                                  : "paper's law, decoupled plant";
     s.law = ControlLaw::paper_pd;
     s.gains = {o.kp1, o.kd1, o.kp2, o.kd2};
     s.coupled_plant = key == "paper";
@@ -96,6 +99,11 @@ void check_motion_span(const SimulateOptions& o, const MotionSource& motion, con
 std::string workspace_hint(const SimulateOptions& o, const Status& s) {
   if (s.code == StatusCode::near_singularity) return " (the limit is --max-condition, limits.max_condition)";
   if (s.code != StatusCode::leg_too_short && s.code != StatusCode::leg_too_long) return "";
+  if (o.mounting == "deck")
+    return fmt::format(
+        " (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin; the ship's motion at the mount: "
+        "--lever-arm, a calmer sea)",
+        100 * o.margin);
   return fmt::format(
       " (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin; the scale {}: --scale, "
       "motion.scale)",
@@ -108,6 +116,8 @@ std::string setting(const SimulateOptions& o, const MotionSource& motion, const 
   if (const auto* ship = dynamic_cast<const ShipMotion*>(&motion))
     sea = fmt::format("sea state {}, Hs {:.2f} m, Tp {:.1f} s, heading {:g} deg", o.sea_state,
                       ship->significantHeight(), ship->peakPeriod(), o.heading_deg);
+  if (o.mounting == "deck")
+    return fmt::format("{}; on the deck at ({:g}, {:g}, {:g}) m", sea, o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
   return fmt::format("{}; reference x {:.4g} / x {:.4g} (translations / rotations)", sea, reference.translation_scale,
                      reference.rotation_scale);
 }
@@ -119,6 +129,7 @@ RunPlotContext plot_context(const SimulateRun& r, const DualStageModel& m, const
   c.setting = setting_text;
   c.lower_name = m.lower.robot.name;
   c.upper_name = m.upper.robot.name;
+  c.on_deck = m.mounting == Mounting::deck;
   c.home1 = reference.home1;
   c.goal2 = plan.plate2_goal;
   c.translation_scale = reference.translation_scale;
@@ -132,12 +143,27 @@ RunPlotContext plot_context(const SimulateRun& r, const DualStageModel& m, const
   return c;
 }
 
+// The lab's two stages, or the upper one on the deck at the lever arm.
+DualStageModel make_model(const SimulateOptions& o) {
+  if (o.mounting != "deck") return makeDualStageModel(load_stage(o.lower), load_stage(o.upper));
+  Transform lever;
+  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
+  return makeDeckModel(load_stage(o.upper), lever);
+}
+
 }  // namespace
 
-int runSimulate(const SimulateOptions& o) {
+int runSimulate(const SimulateOptions& asked) {
   const auto t0 = std::chrono::steady_clock::now();
-  DualStageModel m = makeDualStageModel(load_stage(o.lower), load_stage(o.upper));
-  m.lower.max_condition = m.upper.max_condition = o.max_condition;
+  DualStageModel m = make_model(asked);
+  m.lower.max_condition = m.upper.max_condition = asked.max_condition;
+  // The options as run: on the deck a goal not given is over the mount.
+  SimulateOptions o = asked;
+  if (o.goal.empty()) {
+    const Vector6d g = deckGoal(m);
+    for (int k = 0; k < 6; ++k)
+      o.goal.push_back(g[k] * (k < 3 ? 1 : kRadToDeg) + 0.0);  // + 0.0: no "-0" in the scenario written
+  }
   warnMissingForceLimits(o, m);
   std::string description;
   const std::unique_ptr<MotionSource> motion = makeMotion(o, description);
@@ -149,7 +175,7 @@ int runSimulate(const SimulateOptions& o) {
   check_motion_span(o, *motion, plan);
   // A short run holds its reference, planned once for all runs; a longer
   // one (past kPlanSamplesHeld) samples it from the motion as each run goes.
-  const bool hold = std::lround(plan.duration / plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
+  bool hold = std::lround(plan.duration / plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
   PlateReference reference;
   double failure_time = 0;
   const auto plan_reference = hold ? planPlateReference : fitPlateReference;
@@ -158,14 +184,24 @@ int runSimulate(const SimulateOptions& o) {
         plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", plan.start_time + failure_time) : "";
     // Both scales fitted fail only when plate 2's goal cannot be held over
     // plate 1's home: the goal (or the robots) is the bad input.
-    if (!plan.translation_scale && !plan.rotation_scale)
+    if (!plan.translation_scale && !plan.rotation_scale && m.mounting == Mounting::lab)
       throw RunInputError(
           fmt::format("plate 2's goal cannot be held even with plate 1 at its home: {}{} (--goal, "
                       "goal.plate2)",
                       describe(s), workspace_hint(o, s)));
-    std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
-                             failure_time, motion_time, describe(s), workspace_hint(o, s));
-    return 3;
+    if (m.mounting == Mounting::lab) {
+      std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
+                               failure_time, motion_time, describe(s), workspace_hint(o, s));
+      return 3;
+    }
+    // On the deck nothing can scale the ship's motion down: the runs go to
+    // the limit they reach, each its own result. The reference (the deck's
+    // motion, home at the origin, full scale) is then sampled as they go.
+    std::cerr << fmt::format(
+        "warning: on the deck the ship's motion asks more than stage 2's strokes at t = {:.3f} s{}: {}{}; the runs "
+        "go on to the limit they reach\n",
+        failure_time, motion_time, describe(s), workspace_hint(o, s));
+    hold = false;
   }
   printPlan(o, m, description, plan, reference);
   const std::string scenario_file = (std::filesystem::path(o.out) / "scenario.toml").string();
@@ -202,7 +238,7 @@ int runSimulate(const SimulateOptions& o) {
     std::cerr << "gsp simulate: " << printable(e.what()) << "\n";
     return 3;
   }
-  printResults(runs, m.lower.robot.name, m.upper.robot.name, isPapersScenario(o));
+  printResults(runs, m, isPapersScenario(o));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   printFiles(scenario_file, runs, o.duration, wall);
   return 0;

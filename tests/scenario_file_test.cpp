@@ -48,6 +48,8 @@ void expect_same_options(const SimulateOptions& a, const SimulateOptions& b) {
   EXPECT_EQ(a.motion_file, b.motion_file);
   EXPECT_EQ(a.goal, b.goal);
   EXPECT_EQ(a.runs, b.runs);
+  EXPECT_EQ(a.mounting, b.mounting);
+  EXPECT_EQ(a.lever_arm, b.lever_arm);
   EXPECT_EQ(a.kp1, b.kp1);
   EXPECT_EQ(a.kd1, b.kd1);
   EXPECT_EQ(a.kp2, b.kp2);
@@ -61,9 +63,13 @@ void expect_same_options(const SimulateOptions& a, const SimulateOptions& b) {
   EXPECT_EQ(a.delay, b.delay);
   EXPECT_EQ(a.force_limits, b.force_limits);
   EXPECT_EQ(std::isnan(a.translation_scale), std::isnan(b.translation_scale));
-  if (!std::isnan(a.translation_scale)) EXPECT_EQ(a.translation_scale, b.translation_scale);
+  if (!std::isnan(a.translation_scale)) {
+    EXPECT_EQ(a.translation_scale, b.translation_scale);
+  }
   EXPECT_EQ(std::isnan(a.rotation_scale), std::isnan(b.rotation_scale));
-  if (!std::isnan(a.rotation_scale)) EXPECT_EQ(a.rotation_scale, b.rotation_scale);
+  if (!std::isnan(a.rotation_scale)) {
+    EXPECT_EQ(a.rotation_scale, b.rotation_scale);
+  }
   EXPECT_EQ(a.margin, b.margin);
   EXPECT_EQ(a.max_condition, b.max_condition);
 }
@@ -199,6 +205,13 @@ TEST(ScenarioFile, AWrittenScenarioReadsBackIntoTheSameOptions) {
   sea.seed = 123456789012345ULL;
   sea.translation_scale = sea.rotation_scale = 0.125;
   EXPECT_NO_FATAL_FAILURE(expect_same_options(parseScenarioText(scenarioText(sea), "w.toml").options, sea));
+
+  SimulateOptions deck;
+  deck.mounting = "deck";
+  deck.lever_arm = {-40, 2.5, 6};
+  deck.runs = {"computed-torque"};
+  deck.goal = {-40, 2.5, 6.62, 0, 0, 0};
+  EXPECT_NO_FATAL_FAILURE(expect_same_options(parseScenarioText(scenarioText(deck), "w.toml").options, deck));
 }
 
 TEST(ScenarioFile, KeysLeftOutKeepTheOptionsItIsReadOnto) {
