@@ -191,10 +191,11 @@ std::string sweep_key(const Options& o, const DualStageModel& m) {
   return fmt::format(
       "gsp {} kernels {} | {} | lower {} {} | upper {} {} | hs {} | tp {} | headings {} | seeds {} | duration {} | "
       "law {} | scale {} | margin {} speed {} force {} condition {} position {} angle {} | crests {} components {}",
-      gspVersion(), kernelsInputsHash(), where_text(o), m.lower.robot.name, m.lower.robot.text_sha256, m.upper.robot.name,
-      m.upper.robot.text_sha256, fmt::join(o.hs, " "), fmt::join(o.tp, " "), fmt::join(o.headings, " "), o.seeds,
-      o.duration, o.law, o.scale, o.limits.stroke_margin, o.limits.leg_speed, o.limits.leg_force, o.limits.condition,
-      o.limits.position_error, o.angle_error_deg, o.short_crested ? "short" : "long", o.components);
+      gspVersion(), kernelsInputsHash(), where_text(o), m.lower.robot.name, m.lower.robot.text_sha256,
+      m.upper.robot.name, m.upper.robot.text_sha256, fmt::join(o.hs, " "), fmt::join(o.tp, " "),
+      fmt::join(o.headings, " "), o.seeds, o.duration, o.law, o.scale, o.limits.stroke_margin, o.limits.leg_speed,
+      o.limits.leg_force, o.limits.condition, o.limits.position_error, o.angle_error_deg,
+      o.short_crested ? "short" : "long", o.components);
 }
 
 // Reads the journal of an earlier run of the same sweep into `cases`.

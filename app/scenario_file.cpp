@@ -310,7 +310,8 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
                      "paper or computed-torque");
     for (double v : {o.translation_scale, o.rotation_scale})
       if (!std::isnan(v) && v != 1)
-        return problem({"motion.scale", "robots.mounting"}, "on the deck the ship's own motion moves the base: no scale");
+        return problem({"motion.scale", "robots.mounting"},
+                       "on the deck the ship's own motion moves the base: no scale");
   }
   if (o.goal.empty() && deck) {
     // Plate 2's goal over the mount, set once the robot is known.

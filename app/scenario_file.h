@@ -36,9 +36,9 @@ struct SimulateLimits {
   static constexpr double kMaxNoiseRate = 100;             // deg/s
   static constexpr double kMaxDelay = 1;                   // s
   static constexpr double kMaxCondition = 1e8;             // cond(J_d)
-  static constexpr double kMaxGoalOffset = 10;             // m, plate 2's goal from the world origin (deck: + lever arm)
-  static constexpr double kMaxScale = 10;                  // of the motion in plate 1's reference
-  static constexpr double kMaxLeverArm = 500;              // m from the ship's motion reference point
+  static constexpr double kMaxGoalOffset = 10;  // m, plate 2's goal from the world origin (deck: + lever arm)
+  static constexpr double kMaxScale = 10;       // of the motion in plate 1's reference
+  static constexpr double kMaxLeverArm = 500;   // m from the ship's motion reference point
 };
 
 // Whether a robot given as `name_or_path` is a robot file (it holds a '/'

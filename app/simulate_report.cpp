@@ -59,8 +59,8 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
         plan.plate2_goal[1], plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
   } else {
     fmt::print(
-      "{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
-      "RK4 {:.3g} ms\n",
+        "{} below, {} above; plate 2 held at ({:.3f}, {:.3f}, {:.3f}) m in the world; control {:.0f} Hz, "
+        "RK4 {:.3g} ms\n",
         printable(m.lower.robot.name), printable(m.upper.robot.name), plan.plate2_goal[0], plan.plate2_goal[1],
         plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
   }
@@ -74,9 +74,10 @@ std::string describeReference(const SimulateOptions& o, const PlateReference& re
       "{:.2f} deg\n",
       peak[0], peak[1], peak[2], peak[3] * kRadToDeg, peak[4] * kRadToDeg, peak[5] * kRadToDeg);
   if (o.mounting == "deck")
-    return text + fmt::format("the deck moves with the ship's motion at full scale; each stroke kept {:.0f} % clear "
-                              "at both ends in the check of that motion",
-                              100 * o.margin);
+    return text + fmt::format(
+                      "the deck moves with the ship's motion at full scale; each stroke kept {:.0f} % clear "
+                      "at both ends in the check of that motion",
+                      100 * o.margin);
   const double ts = reference.translation_scale, rs = reference.rotation_scale;
   text += ts == 1 && rs == 1 ? std::string("plate 1's reference: the motion at full scale")
                              : fmt::format("plate 1's reference: translations x {:.4f}, rotations x {:.4f}", ts, rs);
@@ -106,8 +107,7 @@ void reportRunProblems(const SimulateRun& r) {
 bool isPapersScenario(const SimulateOptions& o) {
   const SimulateOptions paper;
   return o.mounting == paper.mounting && o.lower == paper.lower && o.upper == paper.upper && o.motion_file.empty() &&
-         o.sea_state == paper.sea_state &&
-         std::isnan(o.hs) && std::isnan(o.tp) && o.heading_deg == paper.heading_deg &&
+         o.sea_state == paper.sea_state && std::isnan(o.hs) && std::isnan(o.tp) && o.heading_deg == paper.heading_deg &&
          o.short_crested == paper.short_crested && o.components == paper.components && o.seed == paper.seed &&
          o.duration == paper.duration && o.goal == paper.goal;
 }

@@ -59,9 +59,9 @@ SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
     s.law = ControlLaw::computed_torque;
     s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd};
   } else {
-    r.label = deck                ? "paper's law, on the deck"
-              : key == "paper"    ? "paper's law, coupled plant"
-                                  : "paper's law, decoupled plant";
+    r.label = deck             ? "paper's law, on the deck"
+              : key == "paper" ? "paper's law, coupled plant"
+                               : "paper's law, decoupled plant";
     s.law = ControlLaw::paper_pd;
     s.gains = {o.kp1, o.kd1, o.kp2, o.kd2};
     s.coupled_plant = key == "paper";

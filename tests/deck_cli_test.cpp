@@ -51,8 +51,8 @@ TEST(DeckCli, TheUpperStageOnTheDeckRunsTheDecksTwoLawsAndHoldsPlateTwoOverTheMo
     EXPECT_FALSE(provenance["robots"].contains("lower"));
   }
   // The scenario written beside the results repeats them byte for byte.
-  const GspOutcome again = runGsp(GSP_EXE, {"simulate", "--scenario", dir + "/a/scenario.toml", "--out", dir + "/b",
-                                            "--no-plots"});
+  const GspOutcome again =
+      runGsp(GSP_EXE, {"simulate", "--scenario", dir + "/a/scenario.toml", "--out", dir + "/b", "--no-plots"});
   ASSERT_EQ(again.exit_code, 0) << again.output;
   for (const char* file : {"paper/time_series.csv", "computed-torque/metrics.json"})
     EXPECT_EQ(read(dir + "/a/" + file), read(dir + "/b/" + file)) << file;

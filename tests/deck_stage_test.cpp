@@ -57,7 +57,8 @@ TEST(DeckStage, ItsPlantIsTheCoupledModelsStageTwoWithPlateOnesAccelerationGiven
 }
 
 // The M600 alone on a still base whose gravity (in base axes) is `g_base`.
-Vector6d stillBaseAcceleration(const Eigen::Vector3d& g_base, const Vector6d& p2, const Vector6d& p2d, const Vector6d& U2) {
+Vector6d stillBaseAcceleration(const Eigen::Vector3d& g_base, const Vector6d& p2, const Vector6d& p2d,
+                               const Vector6d& U2) {
   StageModel still = m600();
   setBaseGravity(still.param, g_base);
   StageData data;

@@ -197,8 +197,8 @@ TEST(OperabilityCli, BadInputNamesTheFlag) {
 // naming stage 2 only; what only the lab has is refused, naming the flag.
 TEST(OperabilityCli, TheUpperStageOnTheDeck) {
   const std::string dir = scratch("deck");
-  const std::vector<std::string> deck{"operability", "--mounting", "deck", "--hs",      "0.25,2",    "--tp",
-                                      "8",           "--headings", "180",  "--duration", "3",  "--no-plots"};
+  const std::vector<std::string> deck{"operability", "--mounting", "deck", "--hs",       "0.25,2", "--tp",
+                                      "8",           "--headings", "180",  "--duration", "3",      "--no-plots"};
   std::vector<std::string> flags = deck;
   flags.insert(flags.end(), {"--lever-arm", "-40,0,6", "--out", dir + "/flags"});
   const GspOutcome run = runGsp(GSP_EXE, flags);

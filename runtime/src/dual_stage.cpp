@@ -5,8 +5,8 @@
 namespace gsp {
 
 core::DualStageParameters<double> DualStageModel::view() const {
-  return {lower.param.data(), upper.param.data(), mount, upper.robot.gravity, lower.leg_damping, upper.leg_damping,
-          mounting};
+  return {lower.param.data(), upper.param.data(), mount,   upper.robot.gravity,
+          lower.leg_damping,  upper.leg_damping,  mounting};
 }
 
 core::ControllerLimits<double> DualStageModel::limits() const {

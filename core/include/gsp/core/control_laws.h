@@ -197,8 +197,8 @@ Status<real> computedTorque(const DualStageParameters<real>& m, const Controller
   if (deck)
     U.template head<6>().setZero();
   else if (Status<real> s =
-          checkedLegForces<real>(c.Jd1, tau.template head<6>(), lim.lower.max_condition, 1, U.template head<6>());
-      !s.ok())
+               checkedLegForces<real>(c.Jd1, tau.template head<6>(), lim.lower.max_condition, 1, U.template head<6>());
+           !s.ok())
     return s;
   return checkedLegForces<real>(c.Jd2, tau.template tail<6>(), lim.upper.max_condition, 2, U.template tail<6>());
 }
@@ -245,8 +245,8 @@ Status<real> initController(const DualStageParameters<real>& m, ControllerData<r
 // reference motion in the world, `goal2` plate 2's world goal. On the deck
 // ref1 is not read and U1 is zero. The measured poses are checked against
 // `lim` first (strokes every tick, both stages, before the law runs; the
-// condition number on the J_d each law computes anyway). On any failure U is the safe output, the last good U, held, and
-// the Status names the stage and the limit.
+// condition number on the J_d each law computes anyway). On any failure U is the safe output, the last good U, held,
+// and the Status names the stage and the limit.
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
                             const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
