@@ -23,6 +23,8 @@ add_library(gsp_runtime STATIC
   src/kinematics.cpp
   src/stage_dynamics.cpp
   src/kkt_check.cpp
+  src/plate_sensing.cpp
+  src/sensing.cpp
   src/simulation.cpp
   src/stage_model.cpp
   src/status.cpp

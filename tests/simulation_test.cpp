@@ -85,7 +85,7 @@ TEST(Simulation, SameSeedSameRunBitForBit) {
   o.law = ControlLaw::computed_torque;
   o.gains = ControllerGains::computedTorque();
   o.noise = {1e-4, 1e-4, 1e-3, 1e-3};
-  o.delay_ticks = 2;
+  o.delay = 0.002;
   o.seed = 7;
   SimulationResult a, b, c;
   ASSERT_TRUE(simulate(dual(), ref, home1(), o, a).ok());

@@ -2,6 +2,8 @@
 
 #include "gsp/scenario.h"
 
+#include "plate_sensing.h"
+
 #include <cmath>
 #include <memory>
 #include <random>
@@ -22,26 +24,42 @@ int whole_ratio(double a, double b, const char* what) {
   return static_cast<int>(n);
 }
 
-class Noise {
+// A second-order Butterworth high-pass per leg (bilinear, prewarped): the
+// part of the leg forces above the sea's band, whose rms is the force noise.
+class ForceNoise {
  public:
-  Noise(const MeasurementNoise& n, std::uint64_t seed) : n_(n), rng_(seed) {}
-  void apply(PlateMeasurement& m) {
-    if (n_.position == 0 && n_.angle == 0 && n_.velocity == 0 && n_.rate == 0) return;
-    for (Vector6d* v : {&m.p1, &m.p2_world})
-      add(*v, n_.position, n_.angle);
-    for (Vector6d* v : {&m.p1d, &m.p2d_world})
-      add(*v, n_.velocity, n_.rate);
+  ForceNoise(double corner_hz, double period, const Vector12d& u0) {
+    const double k = std::tan(M_PI * corner_hz * period), k2 = k * k, n = 1 / (1 + std::sqrt(2.0) * k + k2);
+    b0_ = n;
+    b1_ = -2 * n;
+    a1_ = 2 * (k2 - 1) * n;
+    a2_ = (1 - std::sqrt(2.0) * k + k2) * n;
+    x1_ = x2_ = u0;  // a constant input passes nothing: start there
+    y1_ = y2_ = Vector12d::Zero();
+  }
+  void add(const Vector12d& u) {
+    const Vector12d y = b0_ * u + b1_ * x1_ + b0_ * x2_ - a1_ * y1_ - a2_ * y2_;
+    x2_ = x1_;
+    x1_ = u;
+    y2_ = y1_;
+    y1_ = y;
+    sum_sq_ += y.cwiseProduct(y);
+    ++n_;
+  }
+  // The largest rms over the stage's six legs.
+  double rms(int stage) const {
+    return n_ ? std::sqrt(sum_sq_.segment<6>(6 * stage).maxCoeff() / static_cast<double>(n_)) : 0.0;
   }
 
  private:
-  void add(Vector6d& v, double linear, double angular) {
-    for (int k = 0; k < 6; ++k)
-      v[k] += (k < 3 ? linear : angular) * normal_(rng_);
-  }
-  MeasurementNoise n_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_;
+  double b0_, b1_, a1_, a2_;
+  Vector12d x1_, x2_, y1_, y2_, sum_sq_ = Vector12d::Zero();
+  long n_ = 0;
 };
+
+// Above every sea's band (the Bretschneider spectrum holds no energy worth
+// the name past 1 Hz at the sea states gsp generates).
+constexpr double kForceNoiseCornerHz = 2.0;
 
 struct Accumulator {
   double sum_p = 0, sum_a = 0;
@@ -130,7 +148,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   const int steps_per_tick = whole_ratio(o.control_period, o.dt, "control_period / dt");
   const int ticks = whole_ratio(o.duration, o.control_period, "duration / control_period");
   const int ticks_per_output = whole_ratio(o.output_period, o.control_period, "output_period / control_period");
-  if (o.delay_ticks < 0) throw std::invalid_argument("delay_ticks must not be negative");
+  if (!(o.delay >= 0) || !(o.sensors.latency >= 0)) throw std::invalid_argument("a delay must not be negative");
   const bool deck = m.mounting == Mounting::deck;
   if (deck && !o.coupled_plant)
     throw std::invalid_argument("on the deck the plant is stage 2 on the moving ship: coupled_plant must be true");
@@ -168,8 +186,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   }
   if (Status s = initController(m, *ctrl, x.head<12>()); !s.ok()) return result.status = s;
 
-  Noise noise(o.noise, o.seed);
-  std::vector<PlateMeasurement> delay_line(static_cast<size_t>(o.delay_ticks) + 1, measurePlates(m, x));
+  PlateSensing sensing(m, o, x);
+  ForceNoise force_noise(kForceNoiseCornerHz, o.control_period, ctrl->last_output);
   const Transform goal = poseTransform(o.plate2_goal), home = poseTransform(home1);
   Accumulator acc1, acc2;
   double plate1_sq_p = 0, plate1_sq_a = 0, plate2_sq_p = 0, plate2_sq_a = 0;
@@ -186,6 +204,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       const Accumulator& a = stage == 0 ? acc1 : acc2;
       result.stage[stage].mean_position_error = a.sum_p / n;
       result.stage[stage].mean_angle_error = a.sum_a / n;
+      result.stage[stage].leg_force_noise = force_noise.rms(stage);
     }
     result.compensation_position = plate1_sq_p > 0 ? 1 - std::sqrt(plate2_sq_p / plate1_sq_p) : 0;
     result.compensation_angle = plate1_sq_a > 0 ? 1 - std::sqrt(plate2_sq_a / plate1_sq_a) : 0;
@@ -196,8 +215,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * o.control_period;
     ref = next;
-    PlateMeasurement truth = measurePlates(m, x);
-    if (deck) truth.p1dd = ref.pdd;  // the ship's motion sensor's acceleration
+    const PlateMeasurement truth = measurePlates(m, x);
     // The plant's legs must stay inside their strokes (on the deck only
     // stage 2 has legs).
     Status s = Status::success();
@@ -226,12 +244,15 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     plate2_sq_a += e2a * e2a;
     ++ticks_measured;
 
-    // The controller sees the (noisy, delayed) measurement.
-    PlateMeasurement seen = truth;
-    noise.apply(seen);
-    delay_line[static_cast<size_t>(k) % delay_line.size()] = seen;
-    const PlateMeasurement& delayed = delay_line[static_cast<size_t>(k + 1) % delay_line.size()];
-    if (!controllerStep(m, o.law, o.gains, *ctrl, k < o.delay_ticks ? seen : delayed, ref, o.plate2_goal, U).ok())
+    // The controller sees what the sensors give (or the exact state, noisy
+    // and delayed); a measurement that cannot be made is a fault, U held.
+    Vector12d legs, leg_rates;
+    legs << k1.lengths, k2.lengths;
+    leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
+    sensing.record(x, legs, leg_rates, deck ? Vector6d(ref.pdd) : Vector6d::Zero());
+    PlateMeasurement seen;
+    if (!sensing.measure(seen).ok() ||
+        !controllerStep(m, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
     for (int i = 0; i < 12; ++i) {
       const double limit = limits[i / 6];
@@ -243,6 +264,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     for (int stage = 0; stage < 2; ++stage)
       result.stage[stage].max_leg_force =
           std::max(result.stage[stage].max_leg_force, U.segment<6>(6 * stage).cwiseAbs().maxCoeff());
+    force_noise.add(U);
 
     if (k % ticks_per_output == 0) {
       if (Status fs = deck ? deck_dynamics(x, ref.pdd, U, pdd) : dynamics(x, U, pdd); !fs.ok()) {
@@ -254,8 +276,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       row.p1 = truth.p1;
       row.p1_ref = ref.p;
       row.p2_world = truth.p2_world;
-      row.legs << k1.lengths, k2.lengths;
-      row.leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
+      row.legs = legs;
+      row.leg_rates = leg_rates;
       Vector18d q1dd = Vector18d::Zero(), q2dd;
       if (!deck) jointAccelerations(k1, pdd.head<6>(), q1dd);
       jointAccelerations(k2, pdd.tail<6>(), q2dd);
@@ -265,6 +287,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       row.error1_angle = e1a;
       row.error2_position = e2p;
       row.error2_angle = e2a;
+      sensing.compareWithTruth(row);
       note_saturation(result.first_saturated_row, row, limits);
       if (sink) sink(row);
     }

@@ -1,8 +1,10 @@
 // Closed-loop simulation of the dual stage (docs/model.md sections 6-8): the
 // plant integrated in the 12 independent plate coordinates with fixed-step
 // RK4 (no constraint drift: legs follow from inverse kinematics), the
-// controller at a fixed rate with the leg forces held between ticks, fed the
-// plates' measured world poses and rates with optional noise and delay.
+// controller at a fixed rate with the leg forces held between ticks, fed
+// either the plates' exact world poses and rates (with optional noise and
+// delay) or what the leg encoders give through the estimator
+// (gsp/sensing.h), each measurement as old as the delay or latency says.
 //
 // On the deck (DualStageModel::mounting) only stage 2 is integrated: plate
 // 1 is the ship's frame, its motion the reference itself, exact at each
@@ -12,6 +14,7 @@
 #pragma once
 
 #include "gsp/controller.h"
+#include "gsp/sensing.h"
 
 #include <array>
 #include <cstdint>
@@ -39,8 +42,10 @@ struct SimulationOptions {
   ControllerGains gains = ControllerGains::paper();
   bool coupled_plant = true;  // false: the paper's decoupled model is the plant
   Vector6d plate2_goal = Eigen::Map<const Vector6d>(kPlate2Goal.data());  // world pose of plate 2
-  MeasurementNoise noise;
-  int delay_ticks = 0;  // measurement delay, in control periods
+  StateSource state = StateSource::exact;
+  MeasurementNoise noise;  // exact state only
+  double delay = 0;        // s, exact state only: any time (between ticks the state is interpolated)
+  SensorModel sensors;     // estimated state only
   std::uint64_t seed = 1;
   bool limit_forces = false;  // saturate |U_i| at each robot's force_limit
 };
@@ -52,6 +57,12 @@ struct SimulationSample {
   Vector12d legs, leg_rates, leg_accelerations, U;  // stage 1's six, then stage 2's
   double error1_position = 0, error1_angle = 0;     // plate 1 against its reference (m, rad)
   double error2_position = 0, error2_angle = 0;     // plate 2 against its world goal
+  // On estimated state: the estimate the controller used minus the true
+  // plate coordinates (p1 world, p2 relative), the standard deviations the
+  // estimator claims for it, and the mean over the 12 coordinates of the
+  // normalised squared error of (p, p') (2 when the claims are right).
+  Vector12d estimation_error = Vector12d::Zero(), estimation_sigma = Vector12d::Zero();
+  double estimation_nees = 0;
 };
 
 // docs/model.md section 8: position error as the norm of the position error,
@@ -60,6 +71,10 @@ struct StageMetrics {
   double mean_position_error = 0, mean_angle_error = 0;
   double max_position_error = 0, max_angle_error = 0;
   double max_leg_force = 0;
+  // The largest over the stage's legs of the rms of the leg force command
+  // above the sea's band (a 2 Hz second-order Butterworth high-pass: the
+  // sea holds no energy there): the noise the measurements put in the legs.
+  double leg_force_noise = 0;
 };
 
 // A recorded row where a leg force command sat at its limit.

@@ -1,0 +1,152 @@
+#include "plate_sensing.h"
+
+#include <cmath>
+
+namespace gsp {
+
+namespace {
+
+// Cubic Hermite between y0 (rate v0) and y1 (rate v1) a period h apart, at
+// the fraction s of the way.
+template <class V>
+V hermite(const V& y0, const V& v0, const V& y1, const V& v1, double h, double s) {
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * v0 + (3 * s2 - 2 * s3) * y1 + (s3 - s2) * h * v1;
+}
+
+template <class V>
+V linear(const V& a, const V& b, double s) {
+  return (1 - s) * a + s * b;
+}
+
+int first_stage(const DualStageModel& m) { return m.mounting == Mounting::deck ? 1 : 0; }
+
+}  // namespace
+
+PlateSensing::PlateSensing(const DualStageModel& m, const SimulationOptions& o, const State& x0)
+    : m_(m), o_(o), period_(o.control_period), rng_(o.seed) {
+  const double age = o.state == StateSource::exact ? o.delay : o.sensors.latency;
+  ring_.resize(static_cast<size_t>(std::ceil(age / period_ - 1e-9)) + 2);
+  tuning_ = estimatorTuning(m, o.sensors, period_, x0.head<12>());
+}
+
+void PlateSensing::record(const State& x, const Vector12d& legs, const Vector12d& leg_rates,
+                          const Vector6d& deck_acceleration) {
+  Record& r = ring_[static_cast<size_t>(count_) % ring_.size()];
+  r.x = x;
+  r.world = measurePlates(m_, x);
+  r.world.p1dd = deck_acceleration;
+  r.legs = legs;
+  r.leg_rates = leg_rates;
+  r.deck_acceleration = deck_acceleration;
+  // A run starts in motion, as if it had been running before t = 0: older
+  // times see the state at t = 0.
+  if (count_ == 0) first_ = r;
+  ++count_;
+}
+
+PlateSensing::Record PlateSensing::delayed(double age) const {
+  const double steps = age / period_;
+  long whole = static_cast<long>(std::floor(steps + 1e-9));
+  double frac = steps - static_cast<double>(whole);
+  if (frac < 1e-9) frac = 0;
+  const auto at = [&](long back) -> const Record& {
+    const long i = count_ - 1 - back;
+    return i < 0 ? first_ : ring_[static_cast<size_t>(i) % ring_.size()];
+  };
+  const Record& newer = at(whole);
+  if (frac == 0) return newer;
+  const Record& older = at(whole + 1);
+  const double s = 1 - frac;  // from the older record towards the newer one
+  const double h = period_;
+  Record r = newer;
+  r.x.head<12>() = hermite<Vector12d>(older.x.head<12>(), older.x.tail<12>(), newer.x.head<12>(), newer.x.tail<12>(),
+                                      h, s);
+  r.x.tail<12>() = linear<Vector12d>(older.x.tail<12>(), newer.x.tail<12>(), s);
+  r.world.p1 = hermite<Vector6d>(older.world.p1, older.world.p1d, newer.world.p1, newer.world.p1d, h, s);
+  r.world.p1d = linear<Vector6d>(older.world.p1d, newer.world.p1d, s);
+  r.world.p2_world =
+      hermite<Vector6d>(older.world.p2_world, older.world.p2d_world, newer.world.p2_world, newer.world.p2d_world, h, s);
+  r.world.p2d_world = linear<Vector6d>(older.world.p2d_world, newer.world.p2d_world, s);
+  r.legs = hermite<Vector12d>(older.legs, older.leg_rates, newer.legs, newer.leg_rates, h, s);
+  r.leg_rates = linear<Vector12d>(older.leg_rates, newer.leg_rates, s);
+  r.deck_acceleration = linear<Vector6d>(older.deck_acceleration, newer.deck_acceleration, s);
+  r.world.p1dd = r.deck_acceleration;
+  return r;
+}
+
+void PlateSensing::add_noise(PlateMeasurement& meas) {
+  const MeasurementNoise& n = o_.noise;
+  if (n.position == 0 && n.angle == 0 && n.velocity == 0 && n.rate == 0) return;
+  const auto add = [&](Vector6d& v, double linear_sd, double angular_sd) {
+    for (int k = 0; k < 6; ++k)
+      v[k] += (k < 3 ? linear_sd : angular_sd) * normal_(rng_);
+  };
+  add(meas.p1, n.position, n.angle);
+  add(meas.p2_world, n.position, n.angle);
+  add(meas.p1d, n.velocity, n.rate);
+  add(meas.p2d_world, n.velocity, n.rate);
+}
+
+Status PlateSensing::measure(PlateMeasurement& seen) {
+  if (o_.state == StateSource::exact) {
+    seen = delayed(o_.delay).world;
+    add_noise(seen);
+    return Status::success();
+  }
+  const Record r = delayed(o_.sensors.latency);
+  // The encoders: each length rounded to its count, plus noise.
+  Vector12d legs = r.legs;
+  for (int k = first_stage(m_); k < 2; ++k) {
+    const EncoderModel& e = o_.sensors.encoders[k];
+    for (int i = 6 * k; i < 6 * k + 6; ++i) {
+      if (e.resolution > 0) legs[i] = std::round(legs[i] / e.resolution) * e.resolution;
+      legs[i] += e.noise * normal_(rng_);
+    }
+  }
+  // Forward kinematics from the estimate one period on (on the deck plate
+  // 1 is the deck's pose itself).
+  Vector12d seed;
+  for (int i = 0; i < 12; ++i) {
+    const double* x = estimator_.x[i];
+    seed[i] = estimator_.started ? x[0] + period_ * x[1] + 0.5 * period_ * period_ * x[2] : r.x[i];
+  }
+  if (m_.mounting == Mounting::deck) seed.head<6>() = r.x.head<6>();
+  Vector12d z;
+  const Status s = platesFromLegs(m_, legs, seed, o_.sensors.kinematics_iterations, z);
+  if (!s.ok()) {
+    if (estimator_.started) core::estimatorPredict(tuning_, estimator_);
+  } else if (!estimator_.started) {
+    // Converged on the run's start, as if it had been running before it.
+    core::startEstimator(tuning_, estimator_, z, Vector12d(r.x.tail<12>()));
+  } else {
+    core::estimatorStep(tuning_, estimator_, z);
+  }
+  if (!estimator_.started) return s;
+  core::estimateNow(tuning_, estimator_, estimate_p_, estimate_pd_, estimate_pdd_, estimate_P_);
+  State estimate;
+  estimate << estimate_p_, estimate_pd_;
+  seen = measurePlates(m_, estimate);
+  seen.p1dd = estimate_pdd_.head<6>();
+  return s;
+}
+
+void PlateSensing::compareWithTruth(SimulationSample& row) const {
+  if (o_.state != StateSource::estimated || !estimator_.started || count_ == 0) return;
+  const State& x = ring_[static_cast<size_t>(count_ - 1) % ring_.size()].x;
+  double nees = 0;
+  int coordinates = 0;
+  for (int i = 0; i < 12; ++i) {
+    const double* P = estimate_P_[i];
+    const double ep = estimate_p_[i] - x[i], ev = estimate_pd_[i] - x[12 + i];
+    row.estimation_error[i] = ep;
+    row.estimation_sigma[i] = std::sqrt(P[0]);
+    if (i < 6 * first_stage(m_)) continue;  // the deck's pose is taken exact
+    const double det = P[0] * P[3] - P[1] * P[1];
+    nees += (P[3] * ep * ep - 2 * P[1] * ep * ev + P[0] * ev * ev) / det;
+    ++coordinates;
+  }
+  row.estimation_nees = nees / coordinates;
+}
+
+}  // namespace gsp

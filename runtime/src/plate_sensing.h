@@ -1,0 +1,63 @@
+// The simulation's measurement path (internal to simulation.cpp): what the
+// controller sees at each tick, from the truth the plant records.
+//   exact:     the plates' world poses and rates, `delay` s old (between two
+//              ticks by cubic Hermite on the poses with their rates), plus
+//              white noise;
+//   estimated: each leg's length `latency` s old (the same interpolation),
+//              rounded to its encoder's count with white noise, forward
+//              kinematics warm-started from the last estimate, the
+//              estimator, and its prediction over the latency.
+#pragma once
+
+#include "gsp/simulation.h"
+
+#include <random>
+#include <vector>
+
+namespace gsp {
+
+class PlateSensing {
+ public:
+  using State = Eigen::Matrix<double, 24, 1>;
+
+  // `x0` is the plant's state at t = 0.
+  PlateSensing(const DualStageModel& m, const SimulationOptions& o, const State& x0);
+
+  // The truth at the tick: the plant's state, its legs and leg rates (12 each;
+  // zero for stage 1 on the deck) and, on the deck, the deck's acceleration.
+  void record(const State& x, const Vector12d& legs, const Vector12d& leg_rates, const Vector6d& deck_acceleration);
+
+  // What the controller sees now. Fails (naming the stage) when forward
+  // kinematics cannot place a plate from the measured legs; the estimator
+  // then only predicts.
+  Status measure(PlateMeasurement& seen);
+
+  // On estimated state: the estimate against the truth recorded last.
+  void compareWithTruth(SimulationSample& row) const;
+
+ private:
+  struct Record {
+    State x;
+    PlateMeasurement world;
+    Vector12d legs, leg_rates;
+    Vector6d deck_acceleration;
+  };
+  // The record `age` s before the last one (the first one before it).
+  Record delayed(double age) const;
+  void add_noise(PlateMeasurement& m);
+
+  const DualStageModel& m_;
+  const SimulationOptions& o_;
+  double period_;
+  std::vector<Record> ring_;
+  Record first_;  // the machine at rest where it starts, for times before t = 0
+  long count_ = 0;  // records so far
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+  core::EstimatorTuning<double> tuning_;
+  core::PlateEstimator<double> estimator_;
+  Vector12d estimate_p_ = Vector12d::Zero(), estimate_pd_ = Vector12d::Zero(), estimate_pdd_ = Vector12d::Zero();
+  double estimate_P_[12][6] = {};
+};
+
+}  // namespace gsp
