@@ -62,7 +62,8 @@ nlohmann::ordered_json metrics_json(const SimulationResult& r, bool on_deck) {
                    {"mean_orientation_error_rad", m.mean_angle_error},
                    {"max_position_error_m", m.max_position_error},
                    {"max_orientation_error_rad", m.max_angle_error},
-                   {"max_leg_force_N", m.max_leg_force}};
+                   {"max_leg_force_N", m.max_leg_force},
+                   {"leg_force_noise_N", m.leg_force_noise}};
   }
   j["compensation_rate_position"] = r.compensation_position;
   j["compensation_rate_orientation"] = r.compensation_angle;

@@ -34,6 +34,14 @@ std::string non_empty(TomlTableReader& t, const std::string& key, const std::str
   return v;
 }
 
+// One number for both stages, or [stage 1, stage 2].
+std::vector<double> per_stage(TomlTableReader& t, const std::string& key, const std::vector<double>& fallback) {
+  const toml::node* n = t.find(key);
+  if (!n) return fallback;
+  if (n->is_number()) return std::vector<double>(2, t.number(*n, key));
+  return t.numbers(*n, key, {2});
+}
+
 // motion.scale: "auto", a number, or [translations, rotations], each a
 // number or "auto".
 void read_scale(TomlTableReader& t, const toml::node& n, SimulateOptions& o) {
@@ -115,6 +123,11 @@ void read_tables(TomlTableReader& top, const std::string& directory, SimulateOpt
     t->noUnknownKeys();
   }
   if (auto t = top.optionalTable("measurement")) {
+    o.state = non_empty(*t, "state", o.state);
+    o.encoder_resolution = per_stage(*t, "encoder_resolution", o.encoder_resolution);
+    o.encoder_noise = per_stage(*t, "encoder_noise", o.encoder_noise);
+    o.latency = t->numberOr("latency", o.latency);
+    o.estimator_corner = t->numberOr("estimator_corner", o.estimator_corner);
     o.noise_position = t->numberOr("noise_position", o.noise_position);
     o.noise_angle_deg = t->numberOr("noise_angle", o.noise_angle_deg);
     o.noise_velocity = t->numberOr("noise_velocity", o.noise_velocity);
@@ -271,6 +284,8 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
            within("measurement.noise_velocity", o.noise_velocity, 0, L::kMaxNoiseVelocity, "m/s"),
            within("measurement.noise_rate", o.noise_rate_deg, 0, L::kMaxNoiseRate, "deg/s"),
            within("measurement.delay", o.delay, 0, L::kMaxDelay, "s"),
+           within("measurement.latency", o.latency, 0, L::kMaxDelay, "s"),
+           within("measurement.estimator_corner", o.estimator_corner, L::kMinCorner, L::kMaxCorner, "Hz"),
            within("sea.heading", o.heading_deg, -360, 360, "deg"),
        })
     if (check) return check;
@@ -293,6 +308,26 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   if (!(o.margin >= 0 && o.margin < 0.5))
     return problem({"motion.margin"}, "must be in [0, 0.5) (a fraction of each stroke), got " + number_text(o.margin));
   if (auto p = within("limits.max_condition", o.max_condition, 1, L::kMaxCondition, "a condition number")) return p;
+  if (o.state != "estimated" && o.state != "exact")
+    return problem({"measurement.state"}, "expected \"estimated\" or \"exact\", got \"" + o.state + "\"");
+  for (const auto& [key, values] : {std::pair{"measurement.encoder_resolution", &o.encoder_resolution},
+                                    std::pair{"measurement.encoder_noise", &o.encoder_noise}}) {
+    if (values->size() != 2)
+      return problem({key}, "expected one number or [stage 1, stage 2], got " + std::to_string(values->size()));
+    for (double v : *values)
+      if (auto p = within(key, v, 0, L::kMaxEncoder, "m")) return p;
+  }
+  // What only the other state source reads: said, not silently ignored.
+  if (o.state == "estimated")
+    for (const auto& [key, v] : {std::pair{"measurement.noise_position", o.noise_position},
+                                 std::pair{"measurement.noise_angle", o.noise_angle_deg},
+                                 std::pair{"measurement.noise_velocity", o.noise_velocity},
+                                 std::pair{"measurement.noise_rate", o.noise_rate_deg},
+                                 std::pair{"measurement.delay", o.delay}})
+      if (v != 0)
+        return problem({key, "measurement.state"},
+                       "applies to the exact state (measurement.state = \"exact\", --state exact); on estimated "
+                       "state the encoders and the latency say what is measured");
   if (o.mounting != "lab" && o.mounting != "deck")
     return problem({"robots.mounting"}, "expected \"lab\" or \"deck\", got \"" + o.mounting + "\"");
   if (o.lever_arm.size() != 3)
@@ -356,10 +391,6 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
                    fmt::format("{:g} s at dt = {:g} s is {:.3g} RK4 steps per run, more than the limit of {:.0e} "
                                "(about an hour of computing per run)",
                                o.duration, o.dt, plant_steps, L::kMaxPlantSteps));
-  if (o.delay > 0 && !whole_ratio(o.delay, period))
-    return problem({"measurement.delay", "control.rate"}, "the delay " + number_text(o.delay) +
-                                                              " s is not a whole number of control periods (" +
-                                                              number_text(period) + " s)");
   return std::nullopt;
 }
 

@@ -34,7 +34,9 @@ struct SimulateLimits {
   static constexpr double kMaxNoiseAngle = 10;             // deg
   static constexpr double kMaxNoiseVelocity = 1;           // m/s
   static constexpr double kMaxNoiseRate = 100;             // deg/s
-  static constexpr double kMaxDelay = 1;                   // s
+  static constexpr double kMaxDelay = 1;                   // s, also the largest latency
+  static constexpr double kMaxEncoder = 1e-3;              // m, an encoder's count or noise
+  static constexpr double kMinCorner = 0.1, kMaxCorner = 1e4;  // Hz, the estimator's
   static constexpr double kMaxCondition = 1e8;             // cond(J_d)
   static constexpr double kMaxGoalOffset = 10;  // m, plate 2's goal from the world origin (deck: + lever arm)
   static constexpr double kMaxScale = 10;       // of the motion in plate 1's reference
@@ -91,7 +93,15 @@ struct SimulateOptions {
   double kp1 = ControllerGains::paper().kp1, kd1 = ControllerGains::paper().kd1;
   double kp2 = ControllerGains::paper().kp2, kd2 = ControllerGains::paper().kd2;
   double ct_kp = ControllerGains::computedTorque().kp1, ct_kd = ControllerGains::computedTorque().kd1;  // both stages
-  double noise_position = 0, noise_angle_deg = 0, noise_velocity = 0, noise_rate_deg = 0, delay = 0;
+  // What the controller is fed: "estimated" (the leg encoders through the
+  // estimator, gsp/sensing.h) or "exact" (the simulator's state, with the
+  // optional noise and delay below).
+  std::string state = "estimated";
+  std::vector<double> encoder_resolution{SensorModel{}.encoders[0].resolution, SensorModel{}.encoders[1].resolution};
+  std::vector<double> encoder_noise{SensorModel{}.encoders[0].noise, SensorModel{}.encoders[1].noise};
+  double latency = SensorModel{}.latency;                      // s, estimated state
+  double estimator_corner = SensorModel{}.estimator_corner_hz;  // Hz
+  double noise_position = 0, noise_angle_deg = 0, noise_velocity = 0, noise_rate_deg = 0, delay = 0;  // exact state
   bool force_limits = false, no_plots = false;
   // Plate 1's reference: the motion's translations and rotations times
   // these; NaN: fitted (1 where feasible, else the largest feasible).

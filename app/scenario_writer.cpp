@@ -72,7 +72,12 @@ toml::table scenario_table(const SimulateOptions& o) {
                          {"rate", o.control_rate},
                          {"paper", toml::table{{"kp1", o.kp1}, {"kd1", o.kd1}, {"kp2", o.kp2}, {"kd2", o.kd2}}},
                          {"computed_torque", toml::table{{"kp", o.ct_kp}, {"kd", o.ct_kd}}}});
-  top.insert("measurement", toml::table{{"noise_position", o.noise_position},
+  top.insert("measurement", toml::table{{"state", o.state},
+                                        {"encoder_resolution", numbers(o.encoder_resolution)},
+                                        {"encoder_noise", numbers(o.encoder_noise)},
+                                        {"latency", o.latency},
+                                        {"estimator_corner", o.estimator_corner},
+                                        {"noise_position", o.noise_position},
                                         {"noise_angle", o.noise_angle_deg},
                                         {"noise_velocity", o.noise_velocity},
                                         {"noise_rate", o.noise_rate_deg},

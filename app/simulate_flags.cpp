@@ -126,6 +126,38 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
   overriding(t, command.add_option("--ct-kd", o.ct_kd, "computed-torque K_D (1/s)"), "control.computed_torque.kd",
              &Options::ct_kd)
       ->capture_default_str();
+  overriding(t,
+             command.add_option("--state", o.state,
+                                "what the controllers are fed: estimated (the leg encoders through the estimator) or "
+                                "exact (the simulator's state, with --noise-* and --delay)"),
+             "measurement.state", &Options::state)
+      ->check(CLI::IsMember({"estimated", "exact"}))
+      ->capture_default_str();
+  overriding(t,
+             command.add_option("--encoder-resolution", o.encoder_resolution,
+                                "leg encoders' count (m): one for both stages, or STAGE1,STAGE2")
+                 ->delimiter(',')
+                 ->expected(1, 2),
+             "measurement.encoder_resolution", &Options::encoder_resolution)
+      ->capture_default_str();
+  overriding(t,
+             command.add_option("--encoder-noise", o.encoder_noise,
+                                "leg encoders' white noise, standard deviation (m): one, or STAGE1,STAGE2")
+                 ->delimiter(',')
+                 ->expected(1, 2),
+             "measurement.encoder_noise", &Options::encoder_noise)
+      ->capture_default_str();
+  overriding(t,
+             command.add_option("--latency", o.latency,
+                                "age of the measurements when the controller reads them (s, any time); the estimate "
+                                "is predicted over it"),
+             "measurement.latency", &Options::latency)
+      ->capture_default_str();
+  overriding(t,
+             command.add_option("--estimator-corner", o.estimator_corner,
+                                "the estimator's corner (Hz): faster follows better, slower passes less noise"),
+             "measurement.estimator_corner", &Options::estimator_corner)
+      ->capture_default_str();
   overriding(t, command.add_option("--noise-position", o.noise_position, "measurement noise std, positions (m)"),
              "measurement.noise_position", &Options::noise_position);
   overriding(t, command.add_option("--noise-angle", o.noise_angle_deg, "measurement noise std, angles (deg)"),
@@ -134,7 +166,7 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
              "measurement.noise_velocity", &Options::noise_velocity);
   overriding(t, command.add_option("--noise-rate", o.noise_rate_deg, "measurement noise std, angle rates (deg/s)"),
              "measurement.noise_rate", &Options::noise_rate_deg);
-  overriding(t, command.add_option("--delay", o.delay, "measurement delay (s), whole control periods"),
+  overriding(t, command.add_option("--delay", o.delay, "exact state: measurement delay (s), any time"),
              "measurement.delay", &Options::delay);
   overriding(t,
              command.add_flag("--force-limits", o.force_limits,
@@ -191,6 +223,9 @@ SimulateOptions mergedOptions(const SimulateFlags& flags) {
   o.out = flags.given.out;
   o.no_plots = flags.given.no_plots;
   applyMountingDefaults(o, where);
+  // One encoder value given stands for both stages.
+  for (std::vector<double>* v : {&o.encoder_resolution, &o.encoder_noise})
+    if (v->size() == 1) v->push_back(v->front());
   if (const std::optional<OptionProblem> p = findOptionProblem(o)) {
     std::string key = p->keys.front();
     for (const std::string& k : p->keys)

@@ -65,6 +65,21 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
         plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
   }
   fmt::print("{}\n", describeReference(o, reference));
+  fmt::print("{}\n", describeMeasurement(o));
+}
+
+std::string describeMeasurement(const SimulateOptions& o) {
+  if (o.state == "exact") {
+    const bool noisy = o.noise_position > 0 || o.noise_angle_deg > 0 || o.noise_velocity > 0 || o.noise_rate_deg > 0;
+    return fmt::format("the controllers see the exact state{}{}", noisy ? ", with white noise" : "",
+                       o.delay > 0 ? fmt::format(", {:g} ms late", o.delay * 1e3) : "");
+  }
+  const auto um = [](double m) { return fmt::format("{:g}", m * 1e6); };
+  return fmt::format(
+      "the controllers see the leg encoders (count {} / {} um, noise {} / {} um) through forward kinematics and the "
+      "estimator ({:g} Hz corner), {:g} ms late and predicted",
+      um(o.encoder_resolution[0]), um(o.encoder_resolution[1]), um(o.encoder_noise[0]), um(o.encoder_noise[1]),
+      o.estimator_corner, o.latency * 1e3);
 }
 
 std::string describeReference(const SimulateOptions& o, const PlateReference& reference) {
@@ -113,9 +128,10 @@ bool isPapersScenario(const SimulateOptions& o) {
 }
 
 void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario) {
-  fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "stage", "", "mean |e_p|", "mean e_R", "max |e_p|",
-             "max e_R", "max |U|");
-  fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)");
+  fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n", "stage", "", "mean |e_p|", "mean e_R",
+             "max |e_p|", "max e_R", "max |U|", "U noise");
+  fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)",
+             "(N rms)");
   for (int s = m.mounting == Mounting::deck ? 1 : 0; s < 2; ++s) {
     const std::string name = printable(s == 0 ? m.lower.robot.name : m.upper.robot.name);
     const Published& p = kPaper[s];
@@ -128,9 +144,10 @@ void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m,
         continue;
       }
       const StageMetrics& sm = r.result.stage[s];
-      fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11.4f}\n", name, r.label,
+      fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11.4f} {:>9.3f}\n", name, r.label,
                  figure(sm.mean_position_error * 100), figure(sm.mean_angle_error / kDegToRad),
-                 figure(sm.max_position_error * 100), figure(sm.max_angle_error / kDegToRad), sm.max_leg_force);
+                 figure(sm.max_position_error * 100), figure(sm.max_angle_error / kDegToRad), sm.max_leg_force,
+                 sm.leg_force_noise);
     }
   }
   fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of {}):\n",

@@ -19,6 +19,9 @@ void warnMissingForceLimits(const SimulateOptions& o, const DualStageModel& m);
 void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::string& motion_description,
                const ReferencePlan& plan, const PlateReference& reference);
 
+// What the controllers are fed: the exact state or the sensors and the estimator.
+std::string describeMeasurement(const SimulateOptions& o);
+
 // The motion's peaks and plate 1's reference scale, and why it is not 1:1.
 std::string describeReference(const SimulateOptions& o, const PlateReference& reference);
 

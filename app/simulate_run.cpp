@@ -50,7 +50,14 @@ SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   s.output_period = o.output_period;
   s.plate2_goal = goal_pose(o);
   s.noise = {o.noise_position, o.noise_angle_deg * kDegToRad, o.noise_velocity, o.noise_rate_deg * kDegToRad};
-  s.delay_ticks = static_cast<int>(std::lround(o.delay * o.control_rate));
+  s.delay = o.delay;
+  s.state = o.state == "exact" ? StateSource::exact : StateSource::estimated;
+  for (int k = 0; k < 2; ++k) {
+    s.sensors.encoders[k].resolution = o.encoder_resolution[k];
+    s.sensors.encoders[k].noise = o.encoder_noise[k];
+  }
+  s.sensors.latency = o.latency;
+  s.sensors.estimator_corner_hz = o.estimator_corner;
   s.seed = o.seed;
   s.limit_forces = o.force_limits;
   const bool deck = o.mounting == "deck";

@@ -133,7 +133,7 @@ TEST(OutputFilesCli, ARunThatReachesALimitWritesItIntoItsMetrics) {
   // Computed torque fed 50 ms old measurements oscillates the M600 out of
   // its strokes within a fifth of a second.
   const GspOutcome o = gsp({"simulate", "--out", dir + "/out", "--runs", "computed-torque", "--no-plots", "--duration",
-                            "2", "--delay", "0.05"});
+                            "2", "--state", "exact", "--delay", "0.05"});
   EXPECT_EQ(o.exit_code, 0) << o.output;
   EXPECT_OUTPUT_HAS(o, "computed torque, coupled plant: not workable: stage 2 leg ");
   const auto metrics = nlohmann::json::parse(read(dir + "/out/computed-torque/metrics.json"));

@@ -61,6 +61,11 @@ void expect_same_options(const SimulateOptions& a, const SimulateOptions& b) {
   EXPECT_EQ(a.noise_velocity, b.noise_velocity);
   EXPECT_EQ(a.noise_rate_deg, b.noise_rate_deg);
   EXPECT_EQ(a.delay, b.delay);
+  EXPECT_EQ(a.state, b.state);
+  EXPECT_EQ(a.encoder_resolution, b.encoder_resolution);
+  EXPECT_EQ(a.encoder_noise, b.encoder_noise);
+  EXPECT_EQ(a.latency, b.latency);
+  EXPECT_EQ(a.estimator_corner, b.estimator_corner);
   EXPECT_EQ(a.force_limits, b.force_limits);
   EXPECT_EQ(std::isnan(a.translation_scale), std::isnan(b.translation_scale));
   if (!std::isnan(a.translation_scale)) {
@@ -113,6 +118,11 @@ kd2 = 4
 kp = 5
 kd = 6
 [measurement]
+state = "exact"
+encoder_resolution = [2e-8, 3e-8]
+encoder_noise = 4e-8
+latency = 0.002
+estimator_corner = 80
 noise_position = 1e-4
 noise_angle = 0.01
 noise_velocity = 1e-3
@@ -148,6 +158,11 @@ output_period = 0.02
   expected.kd2 = 4;
   expected.ct_kp = 5;
   expected.ct_kd = 6;
+  expected.state = "exact";
+  expected.encoder_resolution = {2e-8, 3e-8};
+  expected.encoder_noise = {4e-8, 4e-8};
+  expected.latency = 0.002;
+  expected.estimator_corner = 80;
   expected.noise_position = 1e-4;
   expected.noise_angle_deg = 0.01;
   expected.noise_velocity = 1e-3;
@@ -182,6 +197,7 @@ TEST(ScenarioFile, AWrittenScenarioReadsBackIntoTheSameOptions) {
   o.kp1 = 1.0 / 3;
   o.kd2 = 0.1;
   o.ct_kp = 1e4;
+  o.state = "exact";
   o.noise_position = 1e-4;
   o.noise_rate_deg = 0.07;
   o.delay = 0.004;
@@ -294,8 +310,14 @@ const BadCase kBadCases[] = {
      "run.toml:2:", "time.duration: the duration 1.0005 s is not a whole number of control periods"},
     {"output period below the control period", "[time]\noutput_period = 0.0005\n", "run.toml:2:",
      "time.output_period: the output period 0.0005 s is not a whole multiple of the control period 0.001 s"},
-    {"delay between control periods", "[measurement]\ndelay = 0.0015\n",
-     "run.toml:2:", "measurement.delay: the delay 0.0015 s is not a whole number of control periods"},
+    {"exact-state noise on estimated state", "[measurement]\nnoise_angle = 0.1\n", "run.toml:2:",
+     "measurement.noise_angle: applies to the exact state"},
+    {"an unknown state source", "[measurement]\nstate = \"perfect\"\n", "run.toml:2:",
+     "measurement.state: expected \"estimated\" or \"exact\", got \"perfect\""},
+    {"three encoder counts", "[measurement]\nencoder_resolution = [1e-8, 1e-8, 1e-8]\n", "run.toml:2:",
+     "measurement.encoder_resolution: expected 2 numbers"},
+    {"a negative latency", "[measurement]\nlatency = -0.001\n", "run.toml:2:",
+     "measurement.latency: must be in [0, 1] (s), got -0.001"},
     {"missing motion file", "[motion]\nfile = \"no/such.csv\"\n",
      "run.toml:2:", "motion.file: no such file: no/such.csv"},
     {"empty robot name", "[robots]\nupper = \"\"\n", "run.toml:2:", "robots.upper: must not be empty"},
