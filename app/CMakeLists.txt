@@ -24,6 +24,7 @@ add_library(gsp_app STATIC
   run_plots.cpp
   scenario_file.cpp
   scenario_writer.cpp
+  sensitivity_command.cpp
   ship_motion_command.cpp
   ship_motion_flags.cpp
   simulate_command.cpp

@@ -4,6 +4,7 @@
 #include "flag_checks.h"
 #include "kinematics_commands.h"
 #include "operability_command.h"
+#include "sensitivity_command.h"
 #include "ship_motion_command.h"
 #include "simulate_command.h"
 #include "terminal_safe_output.h"
@@ -48,6 +49,7 @@ int run(int argc, char** argv) {
   gsp::app::addKinematicsCommands(app);
   gsp::app::addDynamicsCommand(app);
   gsp::app::addOperabilityCommand(app);
+  gsp::app::addSensitivityCommand(app);
   gsp::app::checkNumericFlags(app);
   if (argc > 1 && argv[1][0] != '-' && !isSubcommand(app, argv[1])) {
     std::cerr << "gsp: unknown subcommand \"" << argv[1] << "\"; the subcommands are " << subcommandList(app)

@@ -7,6 +7,7 @@
 
 #include "gsp/controller.h"
 #include "gsp/kkt_check.h"
+#include "gsp/simulation.h"
 #include "gsp/stage_dynamics.h"
 
 #include <memory>
@@ -131,6 +132,85 @@ void controller_bench(benchmark::State& state, ControlLaw law) {
 BENCHMARK_CAPTURE(controller_bench, paper, ControlLaw::paper_pd)->Name("controller_step/paper_pd/both_stages");
 BENCHMARK_CAPTURE(controller_bench, ct, ControlLaw::computed_torque)
     ->Name("controller_step/computed_torque/both_stages");
+
+// The measurement path of one tick on estimated state (gsp/sensing.h): the
+// estimator's step and its prediction over the latency (12 coordinates),
+// forward kinematics of both stages from the encoders warm-started a tick
+// away, and the estimator with either law's step, its input made from the
+// estimate as the simulation makes it.
+struct EstimatedTick {
+  SensorModel sensors;
+  core::EstimatorTuning<double> tuning;
+  core::PlateEstimator<double> estimator;
+  Vector12d z, legs;
+  EstimatedTick() {
+    const Vector12d p = bench::dualState();
+    tuning = estimatorTuning(bench::dual(), sensors, 1e-3, p);
+    core::startEstimator(tuning, estimator, p);
+    z = p + Vector12d::Constant(1e-7);
+    StageKinematics k;
+    inverseKinematics(bench::e1500(), p.head<6>(), Vector6d::Zero(), k);
+    legs.head<6>() = k.lengths;
+    inverseKinematics(bench::dual().upper, p.tail<6>(), Vector6d::Zero(), k);
+    legs.tail<6>() = k.lengths;
+  }
+  // The estimator's step and the measurement the controller is given.
+  void estimate(PlateMeasurement& meas) {
+    core::estimatorStep(tuning, estimator, z);
+    Vector12d p, pd, pdd;
+    core::estimateNow(tuning, estimator, p, pd, pdd);
+    Eigen::Matrix<double, 24, 1> x;
+    x << p, pd;
+    meas = measurePlates(bench::dual(), x);
+  }
+};
+
+void BM_EstimatorStep(benchmark::State& state) {
+  EstimatedTick tick;
+  PlateMeasurement meas;
+  Allocations a;
+  for (auto _ : state)
+    call([&] {
+      tick.estimate(meas);
+      benchmark::DoNotOptimize(meas);
+    });
+  bench::reportAllocations(state, a);
+}
+BENCHMARK(BM_EstimatorStep)->Name("estimator_step/12_coordinates_and_prediction");
+
+void BM_PlatesFromEncoders(benchmark::State& state) {
+  EstimatedTick tick;
+  const Vector12d seed = bench::dualState() + Vector12d::Constant(5e-4);  // half a millimetre: a tick's travel
+  Vector12d p;
+  Allocations a;
+  for (auto _ : state)
+    call([&] { benchmark::DoNotOptimize(platesFromLegs(bench::dual(), tick.legs, seed, 6, p)); });
+  bench::reportAllocations(state, a);
+}
+BENCHMARK(BM_PlatesFromEncoders)->Name("forward_kinematics/both_stages_warm_started");
+
+void estimated_controller_bench(benchmark::State& state, ControlLaw law) {
+  EstimatedTick tick;
+  auto c = std::make_unique<ControllerData>();
+  initController(bench::dual(), *c, bench::dualState());
+  const Vector12d p = bench::dualState(), pd = bench::dualRates();
+  const PoseMotion ref1 = poseWithRate(Vector6d(p.head<6>() + Vector6d::Constant(1e-3)), Vector6d(pd.head<6>()));
+  const Vector6d goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();
+  const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+  PlateMeasurement meas;
+  Vector12d U;
+  Allocations a;
+  for (auto _ : state)
+    call([&] {
+      tick.estimate(meas);
+      benchmark::DoNotOptimize(controllerStep(bench::dual(), law, g, *c, meas, ref1, goal, U));
+    });
+  bench::reportAllocations(state, a);
+}
+BENCHMARK_CAPTURE(estimated_controller_bench, paper, ControlLaw::paper_pd)
+    ->Name("estimator_and_controller_step/paper_pd");
+BENCHMARK_CAPTURE(estimated_controller_bench, ct, ControlLaw::computed_torque)
+    ->Name("estimator_and_controller_step/computed_torque");
 
 }  // namespace
 
