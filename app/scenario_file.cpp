@@ -319,11 +319,11 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   }
   // What only the other state source reads: said, not silently ignored.
   if (o.state == "estimated")
-    for (const auto& [key, v] : {std::pair{"measurement.noise_position", o.noise_position},
-                                 std::pair{"measurement.noise_angle", o.noise_angle_deg},
-                                 std::pair{"measurement.noise_velocity", o.noise_velocity},
-                                 std::pair{"measurement.noise_rate", o.noise_rate_deg},
-                                 std::pair{"measurement.delay", o.delay}})
+    for (const auto& [key, v] :
+         {std::pair{"measurement.noise_position", o.noise_position},
+          std::pair{"measurement.noise_angle", o.noise_angle_deg},
+          std::pair{"measurement.noise_velocity", o.noise_velocity},
+          std::pair{"measurement.noise_rate", o.noise_rate_deg}, std::pair{"measurement.delay", o.delay}})
       if (v != 0)
         return problem({key, "measurement.state"},
                        "applies to the exact state (measurement.state = \"exact\", --state exact); on estimated "

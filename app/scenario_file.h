@@ -24,20 +24,20 @@ namespace gsp::app {
 // them overflows the model or plans a run of days. The sea's own ranges are
 // ShipOptionRanges.
 struct SimulateLimits {
-  static constexpr double kMaxDuration = 864000;           // s (10 days)
-  static constexpr double kMinDt = 1e-6, kMaxDt = 0.01;    // s
-  static constexpr double kMinRate = 1, kMaxRate = 1e5;    // Hz
-  static constexpr double kMaxPlantSteps = 3e8;            // RK4 steps per run: about an hour of computing
-  static constexpr double kMaxKp = 1e8, kMaxKd = 1e7;      // N/m, N s/m (and per rad)
-  static constexpr double kMaxCtKp = 1e6, kMaxCtKd = 2e3;  // 1/s^2, 1/s: up to 1 kHz bandwidth
-  static constexpr double kMaxNoisePosition = 0.1;         // m
-  static constexpr double kMaxNoiseAngle = 10;             // deg
-  static constexpr double kMaxNoiseVelocity = 1;           // m/s
-  static constexpr double kMaxNoiseRate = 100;             // deg/s
-  static constexpr double kMaxDelay = 1;                   // s, also the largest latency
-  static constexpr double kMaxEncoder = 1e-3;              // m, an encoder's count or noise
+  static constexpr double kMaxDuration = 864000;               // s (10 days)
+  static constexpr double kMinDt = 1e-6, kMaxDt = 0.01;        // s
+  static constexpr double kMinRate = 1, kMaxRate = 1e5;        // Hz
+  static constexpr double kMaxPlantSteps = 3e8;                // RK4 steps per run: about an hour of computing
+  static constexpr double kMaxKp = 1e8, kMaxKd = 1e7;          // N/m, N s/m (and per rad)
+  static constexpr double kMaxCtKp = 1e6, kMaxCtKd = 2e3;      // 1/s^2, 1/s: up to 1 kHz bandwidth
+  static constexpr double kMaxNoisePosition = 0.1;             // m
+  static constexpr double kMaxNoiseAngle = 10;                 // deg
+  static constexpr double kMaxNoiseVelocity = 1;               // m/s
+  static constexpr double kMaxNoiseRate = 100;                 // deg/s
+  static constexpr double kMaxDelay = 1;                       // s, also the largest latency
+  static constexpr double kMaxEncoder = 1e-3;                  // m, an encoder's count or noise
   static constexpr double kMinCorner = 0.1, kMaxCorner = 1e4;  // Hz, the estimator's
-  static constexpr double kMaxCondition = 1e8;             // cond(J_d)
+  static constexpr double kMaxCondition = 1e8;                 // cond(J_d)
   static constexpr double kMaxGoalOffset = 10;  // m, plate 2's goal from the world origin (deck: + lever arm)
   static constexpr double kMaxScale = 10;       // of the motion in plate 1's reference
   static constexpr double kMaxLeverArm = 500;   // m from the ship's motion reference point
@@ -99,7 +99,7 @@ struct SimulateOptions {
   std::string state = "estimated";
   std::vector<double> encoder_resolution{SensorModel{}.encoders[0].resolution, SensorModel{}.encoders[1].resolution};
   std::vector<double> encoder_noise{SensorModel{}.encoders[0].noise, SensorModel{}.encoders[1].noise};
-  double latency = SensorModel{}.latency;                      // s, estimated state
+  double latency = SensorModel{}.latency;                       // s, estimated state
   double estimator_corner = SensorModel{}.estimator_corner_hz;  // Hz
   double noise_position = 0, noise_angle_deg = 0, noise_velocity = 0, noise_rate_deg = 0, delay = 0;  // exact state
   bool force_limits = false, no_plots = false;

@@ -104,12 +104,12 @@ std::vector<std::string> plot(const Options& o, const std::vector<Case>& cases, 
     blocks += fmt::format("${} << EOD\n", law == ControlLaw::paper_pd ? "paper" : "ct");
     for (const Case& c : cases)
       if (c.law == law && c.result.status.ok())
-        blocks += fmt::format("{} {} {}\n", c.value, c.result.stage[1].max_position_error,
-                              c.result.stage[1].leg_force_noise);
+        blocks +=
+            fmt::format("{} {} {}\n", c.value, c.result.stage[1].max_position_error, c.result.stage[1].leg_force_noise);
     blocks += "EOD\n";
   }
-  GnuplotScript gp("set terminal pngcairo size 1000,800\nset grid\nset key top left\nset logscale y\nset format y '%g'\n" +
-                   blocks);
+  GnuplotScript gp(
+      "set terminal pngcairo size 1000,800\nset grid\nset key top left\nset logscale y\nset format y '%g'\n" + blocks);
   std::string body = "set multiplot layout 2,1 title " +
                      gnuplotString(fmt::format("both laws on estimated state, {} varied; a law without a point "
                                                "there is unstable",
@@ -133,8 +133,8 @@ void run(const Options& o) {
   const Parameter p = parameter(o.vary);
   for (double v : o.values)
     if (!(v >= p.lo && v <= p.hi))
-      throw CLI::ValidationError("--values", fmt::format("{} is outside {:g}..{:g} {} for the {}", v, p.lo, p.hi,
-                                                         p.unit, p.name));
+      throw CLI::ValidationError("--values",
+                                 fmt::format("{} is outside {:g}..{:g} {} for the {}", v, p.lo, p.hi, p.unit, p.name));
   prepareOutputDirectory(o.out);
   const DualStageModel m = makeDualStageModel(makeStageModel(loadRobot("E1500")), makeStageModel(loadRobot("M600")));
   // The main job's sea at a scale both laws hold on the coupled plant.
@@ -149,8 +149,8 @@ void run(const Options& o) {
   PlateReference reference;
   double failure = 0;
   if (Status s = planPlateReference(m, ship, plan, reference, failure); !s.ok())
-    throw CLI::ValidationError("--scale", fmt::format("the reference leaves the workspace at t = {:.3f} s: {}",
-                                                      failure, describe(s)));
+    throw CLI::ValidationError(
+        "--scale", fmt::format("the reference leaves the workspace at t = {:.3f} s: {}", failure, describe(s)));
   std::vector<Case> cases;
   for (double v : o.values)
     for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque})

@@ -134,15 +134,17 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
       ->check(CLI::IsMember({"estimated", "exact"}))
       ->capture_default_str();
   overriding(t,
-             command.add_option("--encoder-resolution", o.encoder_resolution,
-                                "leg encoders' count (m): one for both stages, or STAGE1,STAGE2")
+             command
+                 .add_option("--encoder-resolution", o.encoder_resolution,
+                             "leg encoders' count (m): one for both stages, or STAGE1,STAGE2")
                  ->delimiter(',')
                  ->expected(1, 2),
              "measurement.encoder_resolution", &Options::encoder_resolution)
       ->capture_default_str();
   overriding(t,
-             command.add_option("--encoder-noise", o.encoder_noise,
-                                "leg encoders' white noise, standard deviation (m): one, or STAGE1,STAGE2")
+             command
+                 .add_option("--encoder-noise", o.encoder_noise,
+                             "leg encoders' white noise, standard deviation (m): one, or STAGE1,STAGE2")
                  ->delimiter(',')
                  ->expected(1, 2),
              "measurement.encoder_noise", &Options::encoder_noise)

@@ -145,9 +145,9 @@ TEST(ReferenceProvenanceCli, ARecordedMotionIsNamedByItsContent) {
 
 TEST(ReferenceProvenanceCli, TheScenarioWrittenWithTheResultsRepeatsThem) {
   const std::string dir = scratch("repeat");
-  const GspOutcome first = simulate(dir + "/first", {"--duration", "2", "--kp", "20000", "--scale", "0.1,auto",
-                                                     "--encoder-noise", "1e-7,2e-7", "--latency", "0.0007", "--seed",
-                                                     "3"});
+  const GspOutcome first =
+      simulate(dir + "/first", {"--duration", "2", "--kp", "20000", "--scale", "0.1,auto", "--encoder-noise",
+                                "1e-7,2e-7", "--latency", "0.0007", "--seed", "3"});
   ASSERT_EQ(first.exit_code, 0) << first.output;
   const GspOutcome again = simulate(dir + "/again", {"--scenario", dir + "/first/scenario.toml"});
   ASSERT_EQ(again.exit_code, 0) << again.output;

@@ -151,8 +151,8 @@ TEST(Sensing, TheEstimateIsBiasFreeAndItsErrorsAreWhatItsCovarianceSays) {
 Eigen::Vector2d staticLegForce() {
   auto d = std::make_unique<DualStageData>();
   Vector12d U;
-  EXPECT_TRUE(coupledInverseDynamics(dual(), *d, dualHome(dual(), kGoal), Vector12d::Zero(), Vector12d::Zero(), U)
-                  .ok());
+  EXPECT_TRUE(
+      coupledInverseDynamics(dual(), *d, dualHome(dual(), kGoal), Vector12d::Zero(), Vector12d::Zero(), U).ok());
   return {U.head<6>().cwiseAbs().minCoeff(), U.tail<6>().cwiseAbs().minCoeff()};
 }
 

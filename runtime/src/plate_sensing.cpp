@@ -60,8 +60,8 @@ PlateSensing::Record PlateSensing::delayed(double age) const {
   const double s = 1 - frac;  // from the older record towards the newer one
   const double h = period_;
   Record r = newer;
-  r.x.head<12>() = hermite<Vector12d>(older.x.head<12>(), older.x.tail<12>(), newer.x.head<12>(), newer.x.tail<12>(),
-                                      h, s);
+  r.x.head<12>() =
+      hermite<Vector12d>(older.x.head<12>(), older.x.tail<12>(), newer.x.head<12>(), newer.x.tail<12>(), h, s);
   r.x.tail<12>() = linear<Vector12d>(older.x.tail<12>(), newer.x.tail<12>(), s);
   r.world.p1 = hermite<Vector6d>(older.world.p1, older.world.p1d, newer.world.p1, newer.world.p1d, h, s);
   r.world.p1d = linear<Vector6d>(older.world.p1d, newer.world.p1d, s);

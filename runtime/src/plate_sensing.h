@@ -50,7 +50,7 @@ class PlateSensing {
   const SimulationOptions& o_;
   double period_;
   std::vector<Record> ring_;
-  Record first_;  // the machine at rest where it starts, for times before t = 0
+  Record first_;    // the machine at rest where it starts, for times before t = 0
   long count_ = 0;  // records so far
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_;

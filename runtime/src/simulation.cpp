@@ -251,8 +251,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
     sensing.record(x, legs, leg_rates, deck ? Vector6d(ref.pdd) : Vector6d::Zero());
     PlateMeasurement seen;
-    if (!sensing.measure(seen).ok() ||
-        !controllerStep(m, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
+    if (!sensing.measure(seen).ok() || !controllerStep(m, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
     for (int i = 0; i < 12; ++i) {
       const double limit = limits[i / 6];

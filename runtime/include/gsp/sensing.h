@@ -33,8 +33,8 @@ struct SensorModel {
   // The estimator's steady-state corner (gsp/core/plate_estimator.h): the
   // paper's law needs 100 Hz (docs/model.md section 7).
   double estimator_corner_hz = 100;
-  int kinematics_iterations = 6;    // Newton steps of forward kinematics per stage and tick, at most
-  bool predict_latency = true;      // false: the estimate is used as old as the measurements
+  int kinematics_iterations = 6;  // Newton steps of forward kinematics per stage and tick, at most
+  bool predict_latency = true;    // false: the estimate is used as old as the measurements
 };
 
 // What the controller is fed: the simulator's exact state (with optional

@@ -33,9 +33,9 @@ namespace gsp::core {
 
 template <typename real>
 struct EstimatorTuning {
-  real period = real(1e-3);           // s between measurements
-  real latency = 0;                   // s, the measurements' age
-  real corner = real(314.15926535897932);  // rad/s, w_c of the steady-state filter (50 Hz)
+  real period = real(1e-3);                                   // s between measurements
+  real latency = 0;                                           // s, the measurements' age
+  real corner = real(314.15926535897932);                     // rad/s, w_c of the steady-state filter (50 Hz)
   Vec12<real> variance = Vec12<real>::Constant(real(1e-12));  // r per coordinate (m^2, rad^2)
 };
 
