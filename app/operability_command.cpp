@@ -27,7 +27,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <thread>
 #include <tuple>
 
@@ -36,11 +35,6 @@ namespace gsp::app {
 namespace {
 
 using Options = OperabilityOptions;
-
-// How far from the motion reference point a deck-mounted stage may stand
-// (m): farther than any ship's half-length, the ship's linearised motion
-// means little.
-constexpr double kMaxLeverArm = 500;
 
 // A flag and how it overrides the grid file's value.
 struct Override {
@@ -74,7 +68,7 @@ void checkOptions(const Options& o) {
     throw CLI::ValidationError("--mounting (case.mounting)", "expected lab or deck, got " + o.mounting);
   if (o.lever_arm.size() != 3) throw CLI::ValidationError("--lever-arm (case.lever_arm)", "give x,y,z in metres");
   for (double v : o.lever_arm)
-    within(v, -kMaxLeverArm, kMaxLeverArm, "--lever-arm (case.lever_arm)");
+    within(v, -SimulateLimits::kMaxLeverArm, SimulateLimits::kMaxLeverArm, "--lever-arm (case.lever_arm)");
   if (o.mounting != "deck") return;
   // What only the lab has: said, not silently ignored.
   if (o.law == "paper-decoupled")
@@ -148,27 +142,6 @@ std::vector<SweepCase> make_cases(const Options& o) {
           cases.push_back(c);
         }
   return cases;
-}
-
-// "x,y,z" in metres, exactly three numbers.
-std::vector<double> leverArmOf(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) {
-    size_t used = 0;
-    double x = NAN;
-    try {
-      x = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size())
-      throw CLI::ValidationError("--lever-arm", "expected X,Y,Z in metres, got \"" + text + "\"");
-    v.push_back(x);
-  }
-  if (v.size() != 3 || text.back() == ',')
-    throw CLI::ValidationError("--lever-arm", "expected X,Y,Z in metres, got \"" + text + "\"");
-  return v;
 }
 
 // "lab", or "deck at x, y, z m".
@@ -381,7 +354,14 @@ void addOperabilityCommand(CLI::App& app) {
       ->check(CLI::IsMember({"lab", "deck"}))
       ->capture_default_str();
   cmd->add_option_function<std::string>(
-         "--lever-arm", [o](const std::string& text) { o->lever_arm = leverArmOf(text); },
+         "--lever-arm",
+         [o](const std::string& text) {
+           try {
+             o->lever_arm = parseLeverArm(text);
+           } catch (const std::invalid_argument& e) {
+             throw CLI::ValidationError("--lever-arm", e.what());
+           }
+         },
          "deck: the upper stage's base in the ship frame, X,Y,Z (m; x forward, y to port, z up, from midships at "
          "the waterline)")
       ->default_str("0,0,0");
