@@ -158,6 +158,7 @@ void run(const Options& o) {
   std::atomic<size_t> next{0};
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<std::thread> threads;
+  threads.reserve(static_cast<size_t>(jobs));
   for (int j = 0; j < jobs; ++j)
     threads.emplace_back([&] {
       for (size_t k; (k = next++) < cases.size();) {

@@ -38,7 +38,7 @@ TEST(DeckStage, ItsPlantIsTheCoupledModelsStageTwoWithPlateOnesAccelerationGiven
   // in dual_stage_test) with its own mount: its p1'' put into the deck's
   // plant gives back its p2''.
   Rng rng(7);
-  const DualStageModel lab = dual();
+  const DualStageModel& lab = dual();
   const DualStageModel on_deck = makeDeckModel(m600(), lab.mount);
   auto d = std::make_unique<DualStageData>();
   for (int n = 0; n < 5; ++n) {

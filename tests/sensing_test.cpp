@@ -51,7 +51,7 @@ SimulationResult run(ControlLaw law, StateSource state, double duration, const S
 
 TEST(Sensing, ForwardKinematicsFromTheEncodersIsInverseKinematicsToTheResolution) {
   Rng rng(23);
-  const DualStageModel m = dual();
+  const DualStageModel& m = dual();
   SensorModel sensors;
   const double res = sensors.encoders[0].resolution;
   for (int n = 0; n < 20; ++n) {
@@ -81,7 +81,7 @@ TEST(Sensing, ForwardKinematicsFromTheEncodersIsInverseKinematicsToTheResolution
 }
 
 TEST(Sensing, ForwardKinematicsThatCannotConvergeInItsStepsIsAFaultNamingTheStage) {
-  const DualStageModel m = dual();
+  const DualStageModel& m = dual();
   const Vector12d p = dualHome(m, kGoal);
   Vector12d legs;
   for (int k = 0; k < 2; ++k) {
