@@ -1,6 +1,8 @@
 // The hot paths allocate nothing: kinematics, the task-space model, forward
 // and inverse dynamics of one stage (reduced and full-coordinate), of the
-// coupled and the decoupled dual stage, and one controller step of each law.
+// coupled and the decoupled dual stage, one controller step of each law, the
+// deck's plant, and the measurement path (forward kinematics from the
+// encoders, the estimator).
 // Every heap allocation of the process is counted while a scope is open
 // (allocation_counter.cpp).
 #include "allocation_counter.h"
@@ -8,6 +10,7 @@
 
 #include "gsp/controller.h"
 #include "gsp/kkt_check.h"
+#include "gsp/sensing.h"
 #include "gsp/stage_dynamics.h"
 
 #include <memory>
@@ -78,6 +81,37 @@ TEST(HotPaths, DualStageAndControllerAllocateNothing) {
     EXPECT_TRUE(controllerStep(m, law, g, *controller, meas, ref1, goal, out).ok());
   }
   EXPECT_EQ(scope.count(), 0) << "heap allocations in the dual-stage and controller hot paths";
+}
+
+TEST(HotPaths, TheDeckAndTheMeasurementPathAllocateNothing) {
+  const DualStageModel& lab = dual();
+  Transform upper_deck;
+  upper_deck.t << 0, 0, 10.5;
+  const DualStageModel deck = makeDeckModel(m600(), upper_deck);
+  const Vector12d home = dualHome(lab, (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished());
+  Vector12d deck_p;
+  deck_p << Vector6d::Zero(), deck.upper.home;
+  Vector12d legs;
+  for (int k = 0; k < 2; ++k) {
+    StageKinematics kin;
+    ASSERT_TRUE(inverseKinematics(k ? lab.upper : lab.lower, home.segment<6>(6 * k), Vector6d::Zero(), kin).ok());
+    legs.segment<6>(6 * k) = kin.lengths;
+  }
+  const SensorModel sensors;
+  const core::EstimatorTuning<double> tuning = estimatorTuning(lab, sensors, 1e-3, home);
+  core::PlateEstimator<double> estimator;
+  auto d = std::make_unique<DualStageData>();
+  Vector12d U = Vector12d::Constant(105.0), out, p, pd, pdd;
+  const Vector12d seed = home + Vector12d::Constant(1e-4);
+
+  AllocationScope scope;
+  EXPECT_TRUE(deckForwardDynamics(deck, *d, deck_p, Vector12d::Zero(), Vector6d::Zero(), U, out).ok());
+  EXPECT_TRUE(deckInverseDynamics(deck, *d, deck_p, Vector12d::Zero(), Vector12d::Zero(), out).ok());
+  EXPECT_TRUE(platesFromLegs(lab, legs, seed, sensors.kinematics_iterations, p).ok());
+  core::startEstimator(tuning, estimator, p);
+  core::estimatorStep(tuning, estimator, p);
+  core::estimateNow(tuning, estimator, p, pd, pdd);
+  EXPECT_EQ(scope.count(), 0) << "heap allocations on the deck's plant or the measurement path";
 }
 
 }  // namespace
