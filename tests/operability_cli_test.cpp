@@ -232,8 +232,7 @@ TEST(OperabilityCli, TheUpperStageOnTheDeck) {
   std::ofstream(dir + "/far.toml") << "[case]\nmounting = \"deck\"\nlever_arm = [0, 0, 900]\n";
   const GspOutcome far = runGsp(GSP_EXE, {"operability", "--grid", dir + "/far.toml", "--out", dir + "/far"});
   EXPECT_EQ(far.exit_code, 2) << far.output;
-  EXPECT_NE(far.output.find("--lever-arm (case.lever_arm): 900 is outside -500..500"), std::string::npos)
-      << far.output;
+  EXPECT_NE(far.output.find("--lever-arm (case.lever_arm): 900 is outside -500..500"), std::string::npos) << far.output;
 }
 
 }  // namespace
