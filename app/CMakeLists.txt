@@ -17,6 +17,7 @@ add_library(gsp_app STATIC
   operability_mpi.cpp
   operability_report.cpp
   operability_sweep.cpp
+  parallel_cases.cpp
   printable_text.cpp
   progress_bar.cpp
   provenance.cpp

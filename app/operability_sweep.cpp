@@ -1,13 +1,12 @@
 #include "operability_sweep.h"
 
+#include "parallel_cases.h"
+
 #include <fmt/format.h>
 
-#include <atomic>
-#include <exception>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 namespace gsp::app {
 
@@ -104,32 +103,15 @@ void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
 
 void runSweep(const DualStageModel& m, const OperabilitySetup& setup, std::vector<SweepCase>& cases, int jobs,
               const std::function<void(size_t)>& finished) {
-  std::atomic<size_t> next{0};
   std::mutex lock;
-  std::exception_ptr error;
-  const auto work = [&] {
-    for (size_t k; (k = next++) < cases.size();) {
-      if (cases[k].done) continue;
-      try {
-        CaseOutcome outcome = evaluateCase(m, setup, cases[k].sea);
-        const std::lock_guard<std::mutex> guard(lock);
-        cases[k].outcome = std::move(outcome);
-        cases[k].done = true;
-        finished(k);
-      } catch (...) {
-        const std::lock_guard<std::mutex> guard(lock);
-        if (!error) error = std::current_exception();
-        next = cases.size();
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < jobs; ++t)
-    threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads)
-    t.join();
-  if (error) std::rethrow_exception(error);
+  forEachInParallel(cases.size(), jobs, [&](size_t k) {
+    if (cases[k].done) return;
+    CaseOutcome outcome = evaluateCase(m, setup, cases[k].sea);
+    const std::lock_guard<std::mutex> guard(lock);
+    cases[k].outcome = std::move(outcome);
+    cases[k].done = true;
+    finished(k);
+  });
 }
 
 }  // namespace gsp::app

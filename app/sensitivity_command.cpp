@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "gnuplot_figures.h"
+#include "parallel_cases.h"
 #include "printable_text.h"
 #include "scenario_file.h"
 #include "simulate_flags.h"
@@ -15,7 +16,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -155,23 +155,12 @@ void run(const Options& o) {
   for (double v : o.values)
     for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque})
       cases.push_back({v, law, {}});
-  std::atomic<size_t> next{0};
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::vector<std::thread> threads;
-  threads.reserve(static_cast<size_t>(jobs));
-  for (int j = 0; j < jobs; ++j)
-    threads.emplace_back([&] {
-      for (size_t k; (k = next++) < cases.size();) {
-        const SimulationOptions s = case_options(o, cases[k]);
-        SimulationResult res;
-        simulate(
-            m, [&](long i, PoseMotion& pose) { pose = reference.samples[static_cast<size_t>(i)]; }, reference.home1, s,
-            res, [](const SimulationSample&) {});
-        cases[k].result = std::move(res);
-      }
-    });
-  for (std::thread& th : threads)
-    th.join();
+  forEachInParallel(cases.size(), jobs, [&](size_t k) {
+    simulate(
+        m, [&](long i, PoseMotion& pose) { pose = reference.samples[static_cast<size_t>(i)]; }, reference.home1,
+        case_options(o, cases[k]), cases[k].result, [](const SimulationSample&) {});
+  });
 
   fmt::print("both laws on estimated state, {} s of sea state 6 at scale {}, {} varied:\n\n", o.duration, o.scale,
              p.name);

@@ -30,15 +30,13 @@ PlateSensing::PlateSensing(const DualStageModel& m, const SimulationOptions& o, 
   tuning_ = estimatorTuning(m, o.sensors, period_, x0.head<12>());
 }
 
-void PlateSensing::record(const State& x, const Vector12d& legs, const Vector12d& leg_rates,
-                          const Vector6d& deck_acceleration) {
+void PlateSensing::record(const State& x, const PlateMeasurement& world, const Vector12d& legs,
+                          const Vector12d& leg_rates) {
   Record& r = ring_[static_cast<size_t>(count_) % ring_.size()];
   r.x = x;
-  r.world = measurePlates(m_, x);
-  r.world.p1dd = deck_acceleration;
+  r.world = world;
   r.legs = legs;
   r.leg_rates = leg_rates;
-  r.deck_acceleration = deck_acceleration;
   // A run starts in motion, as if it had been running before t = 0: older
   // times see the state at t = 0.
   if (count_ == 0) first_ = r;
@@ -70,8 +68,7 @@ PlateSensing::Record PlateSensing::delayed(double age) const {
   r.world.p2d_world = linear<Vector6d>(older.world.p2d_world, newer.world.p2d_world, s);
   r.legs = hermite<Vector12d>(older.legs, older.leg_rates, newer.legs, newer.leg_rates, h, s);
   r.leg_rates = linear<Vector12d>(older.leg_rates, newer.leg_rates, s);
-  r.deck_acceleration = linear<Vector6d>(older.deck_acceleration, newer.deck_acceleration, s);
-  r.world.p1dd = r.deck_acceleration;
+  r.world.p1dd = linear<Vector6d>(older.world.p1dd, newer.world.p1dd, s);
   return r;
 }
 

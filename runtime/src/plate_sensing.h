@@ -23,9 +23,10 @@ class PlateSensing {
   // `x0` is the plant's state at t = 0.
   PlateSensing(const DualStageModel& m, const SimulationOptions& o, const State& x0);
 
-  // The truth at the tick: the plant's state, its legs and leg rates (12 each;
-  // zero for stage 1 on the deck) and, on the deck, the deck's acceleration.
-  void record(const State& x, const Vector12d& legs, const Vector12d& leg_rates, const Vector6d& deck_acceleration);
+  // The truth at the tick: the plant's state, what it measures exactly
+  // (measurePlates, and on the deck the deck's acceleration in p1dd), and
+  // its legs and leg rates (12 each; zero for stage 1 on the deck).
+  void record(const State& x, const PlateMeasurement& world, const Vector12d& legs, const Vector12d& leg_rates);
 
   // What the controller sees now. Fails (naming the stage) when forward
   // kinematics cannot place a plate from the measured legs; the estimator
@@ -40,7 +41,6 @@ class PlateSensing {
     State x;
     PlateMeasurement world;
     Vector12d legs, leg_rates;
-    Vector6d deck_acceleration;
   };
   // The record `age` s before the last one (the first one before it).
   Record delayed(double age) const;

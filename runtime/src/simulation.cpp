@@ -215,7 +215,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * o.control_period;
     ref = next;
-    const PlateMeasurement truth = measurePlates(m, x);
+    PlateMeasurement truth = measurePlates(m, x);
+    if (deck) truth.p1dd = ref.pdd;  // what the deck's motion sensor gives
     // The plant's legs must stay inside their strokes (on the deck only
     // stage 2 has legs).
     Status s = Status::success();
@@ -249,7 +250,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     Vector12d legs, leg_rates;
     legs << k1.lengths, k2.lengths;
     leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
-    sensing.record(x, legs, leg_rates, deck ? Vector6d(ref.pdd) : Vector6d::Zero());
+    sensing.record(x, truth, legs, leg_rates);
     PlateMeasurement seen;
     if (!sensing.measure(seen).ok() || !controllerStep(m, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
