@@ -83,21 +83,32 @@ void note_saturation(SaturatedRow& first, const SimulationSample& row, const dou
 
 }  // namespace
 
+namespace {
+
+// One classical RK4 step of y' = f(t, y) from t0 over dt, with
+// derivative(t, y, dy) returning its Status; y is left as it was on failure.
+template <class Y, class Derivative>
+Status rk4Step(const Derivative& derivative, double t0, double dt, Y& y) {
+  Y k1, k2, k3, k4;
+  Status s = derivative(t0, y, k1);
+  if (s.ok()) s = derivative(t0 + 0.5 * dt, Y(y + 0.5 * dt * k1), k2);
+  if (s.ok()) s = derivative(t0 + 0.5 * dt, Y(y + 0.5 * dt * k2), k3);
+  if (s.ok()) s = derivative(t0 + dt, Y(y + dt * k3), k4);
+  if (s.ok()) y += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  return s;
+}
+
+}  // namespace
+
 Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt, State& x) {
-  const auto derivative = [&](const State& y, State& dy) {
+  const auto derivative = [&](double, const State& y, State& dy) {
     Vector12d a;
     const Status s = coupled ? coupledForwardDynamics(m, d, y.head<12>(), y.tail<12>(), U, a)
                              : decoupledForwardDynamics(m, d, y.head<12>(), y.tail<12>(), U, a);
     dy << y.tail<12>(), a;
     return s;
   };
-  State k1, k2, k3, k4;
-  Status s = derivative(x, k1);
-  if (s.ok()) s = derivative(x + 0.5 * dt * k1, k2);
-  if (s.ok()) s = derivative(x + 0.5 * dt * k2, k3);
-  if (s.ok()) s = derivative(x + dt * k3, k4);
-  if (s.ok()) x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  return s;
+  return rk4Step(derivative, 0.0, dt, x);
 }
 
 PoseMotion interpolateMotion(const PoseMotion& a, const PoseMotion& b, double h, double t) {
@@ -130,16 +141,10 @@ Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d&
   };
   Half y;
   y << x.segment<6>(6), x.tail<6>();
-  Half k1, k2, k3, k4;
-  Status s = derivative(t0, y, k1);
-  if (s.ok()) s = derivative(t0 + 0.5 * dt, y + 0.5 * dt * k1, k2);
-  if (s.ok()) s = derivative(t0 + 0.5 * dt, y + 0.5 * dt * k2, k3);
-  if (s.ok()) s = derivative(t0 + dt, y + dt * k3, k4);
-  if (!s.ok()) return s;
-  y += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  if (Status s = rk4Step(derivative, t0, dt, y); !s.ok()) return s;
   const PoseMotion base = interpolateMotion(from, to, h, t0 + dt);
   x << base.p, y.head<6>(), base.pd, y.tail<6>();
-  return s;
+  return Status::success();
 }
 
 Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Vector6d& home1,
