@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 namespace gsp::app {
@@ -128,6 +129,14 @@ void read_tables(TomlTableReader& top, const std::string& directory, SimulateOpt
     o.encoder_noise = per_stage(*t, "encoder_noise", o.encoder_noise);
     o.latency = t->numberOr("latency", o.latency);
     o.estimator_corner = t->numberOr("estimator_corner", o.estimator_corner);
+    o.mru_angle_noise_deg = t->numberOr("mru_angle_noise", o.mru_angle_noise_deg);
+    o.mru_angle_noise_time = t->numberOr("mru_angle_noise_time", o.mru_angle_noise_time);
+    o.mru_rate_noise_deg = t->numberOr("mru_rate_noise", o.mru_rate_noise_deg);
+    o.mru_rate_bias_deg = t->numberOr("mru_rate_bias", o.mru_rate_bias_deg);
+    o.mru_acceleration_noise = t->numberOr("mru_acceleration_noise", o.mru_acceleration_noise);
+    o.mru_heave_period = t->numberOr("mru_heave_period", o.mru_heave_period);
+    o.mru_latency = t->numberOr("mru_latency", o.mru_latency);
+    o.deck_estimator_corner = t->numberOr("deck_estimator_corner", o.deck_estimator_corner);
     o.noise_position = t->numberOr("noise_position", o.noise_position);
     o.noise_angle_deg = t->numberOr("noise_angle", o.noise_angle_deg);
     o.noise_velocity = t->numberOr("noise_velocity", o.noise_velocity);
@@ -286,6 +295,16 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
            within("measurement.delay", o.delay, 0, L::kMaxDelay, "s"),
            within("measurement.latency", o.latency, 0, L::kMaxDelay, "s"),
            within("measurement.estimator_corner", o.estimator_corner, L::kMinCorner, L::kMaxCorner, "Hz"),
+           within("measurement.mru_angle_noise", o.mru_angle_noise_deg, 0, L::kMaxNoiseAngle, "deg"),
+           within("measurement.mru_angle_noise_time", o.mru_angle_noise_time, 0, L::kMaxCorrelationTime, "s"),
+           within("measurement.mru_rate_noise", o.mru_rate_noise_deg, 0, L::kMaxNoiseRate, "deg/s"),
+           within("measurement.mru_rate_bias", o.mru_rate_bias_deg, -L::kMaxNoiseRate, L::kMaxNoiseRate, "deg/s"),
+           within("measurement.mru_acceleration_noise", o.mru_acceleration_noise, 0, L::kMaxAccelerationNoise,
+                  "m/s^2"),
+           within("measurement.mru_heave_period", o.mru_heave_period, L::kMinHeavePeriod, L::kMaxHeavePeriod, "s"),
+           within("measurement.mru_latency", o.mru_latency, 0, L::kMaxDelay, "s"),
+           within("measurement.deck_estimator_corner", o.deck_estimator_corner, L::kMinDeckCorner, L::kMaxCorner,
+                  "Hz"),
            within("sea.heading", o.heading_deg, -360, 360, "deg"),
        })
     if (check) return check;
@@ -330,6 +349,30 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
                        "state the encoders and the latency say what is measured");
   if (o.mounting != "lab" && o.mounting != "deck")
     return problem({"robots.mounting"}, "expected \"lab\" or \"deck\", got \"" + o.mounting + "\"");
+  // The motion reference unit is read on the deck, on estimated state only.
+  if (o.mounting != "deck" || o.state != "estimated") {
+    const SimulateOptions d;
+    for (const auto& [key, v, v0] : {std::tuple{"measurement.mru_angle_noise", o.mru_angle_noise_deg,
+                                                d.mru_angle_noise_deg},
+                                     {"measurement.mru_angle_noise_time", o.mru_angle_noise_time,
+                                      d.mru_angle_noise_time},
+                                     {"measurement.mru_rate_noise", o.mru_rate_noise_deg, d.mru_rate_noise_deg},
+                                     {"measurement.mru_rate_bias", o.mru_rate_bias_deg, d.mru_rate_bias_deg},
+                                     {"measurement.mru_acceleration_noise", o.mru_acceleration_noise,
+                                      d.mru_acceleration_noise},
+                                     {"measurement.mru_heave_period", o.mru_heave_period, d.mru_heave_period},
+                                     {"measurement.mru_latency", o.mru_latency, d.mru_latency},
+                                     {"measurement.deck_estimator_corner", o.deck_estimator_corner,
+                                      d.deck_estimator_corner}})
+      if (v != v0)
+        return o.mounting != "deck"
+                   ? problem({key, "robots.mounting"},
+                             "is the deck's motion reference unit: it applies on the deck (robots.mounting = "
+                             "\"deck\", --mounting deck)")
+                   : problem({key, "measurement.state"},
+                             "applies on estimated state: on exact state the controllers see the deck's motion as "
+                             "it is");
+  }
   if (o.lever_arm.size() != 3)
     return problem({"robots.lever_arm"}, "expected 3 numbers, got " + std::to_string(o.lever_arm.size()));
   for (double v : o.lever_arm)

@@ -160,6 +160,27 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
                                 "the estimator's corner (Hz): faster follows better, slower passes less noise"),
              "measurement.estimator_corner", &Options::estimator_corner)
       ->capture_default_str();
+  // The deck's motion reference unit (gsp/sensing.h, MruModel).
+  const auto mru = [&](const char* flag, double& value, const char* what, const char* key, double Options::*field) {
+    overriding(t, command.add_option(flag, value, what), key, field)->capture_default_str();
+  };
+  mru("--mru-angle-noise", o.mru_angle_noise_deg, "deck: the motion reference unit's angle error, rms (deg)",
+      "measurement.mru_angle_noise", &Options::mru_angle_noise_deg);
+  mru("--mru-angle-time", o.mru_angle_noise_time, "deck: that error's correlation time (s; 0: white)",
+      "measurement.mru_angle_noise_time", &Options::mru_angle_noise_time);
+  mru("--mru-rate-noise", o.mru_rate_noise_deg, "deck: its gyros' white noise, standard deviation (deg/s)",
+      "measurement.mru_rate_noise", &Options::mru_rate_noise_deg);
+  mru("--mru-rate-bias", o.mru_rate_bias_deg, "deck: its gyros' bias (deg/s)", "measurement.mru_rate_bias",
+      &Options::mru_rate_bias_deg);
+  mru("--mru-acceleration-noise", o.mru_acceleration_noise,
+      "deck: its accelerometers' white noise, standard deviation (m/s^2)", "measurement.mru_acceleration_noise",
+      &Options::mru_acceleration_noise);
+  mru("--mru-heave-period", o.mru_heave_period, "deck: the corner period of its heave integration's high-pass (s)",
+      "measurement.mru_heave_period", &Options::mru_heave_period);
+  mru("--mru-latency", o.mru_latency, "deck: the age of its outputs when the controller reads them (s)",
+      "measurement.mru_latency", &Options::mru_latency);
+  mru("--deck-estimator-corner", o.deck_estimator_corner, "deck: the estimator's corner for the deck's motion (Hz)",
+      "measurement.deck_estimator_corner", &Options::deck_estimator_corner);
   overriding(t, command.add_option("--noise-position", o.noise_position, "measurement noise std, positions (m)"),
              "measurement.noise_position", &Options::noise_position);
   overriding(t, command.add_option("--noise-angle", o.noise_angle_deg, "measurement noise std, angles (deg)"),

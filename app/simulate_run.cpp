@@ -58,6 +58,15 @@ SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   }
   s.sensors.latency = o.latency;
   s.sensors.estimator_corner_hz = o.estimator_corner;
+  MruModel& mru = s.sensors.mru;
+  mru.angle_noise = o.mru_angle_noise_deg * kDegToRad;
+  mru.angle_noise_time = o.mru_angle_noise_time;
+  mru.rate_noise = o.mru_rate_noise_deg * kDegToRad;
+  mru.rate_bias = o.mru_rate_bias_deg * kDegToRad;
+  mru.acceleration_noise = o.mru_acceleration_noise;
+  mru.heave_period = o.mru_heave_period;
+  mru.latency = o.mru_latency;
+  s.sensors.deck_corner_hz = o.deck_estimator_corner;
   s.seed = o.seed;
   s.limit_forces = o.force_limits;
   const bool deck = o.mounting == "deck";

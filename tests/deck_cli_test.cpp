@@ -44,7 +44,9 @@ TEST(DeckCli, TheUpperStageOnTheDeckRunsTheDecksTwoLawsAndHoldsPlateTwoOverTheMo
     const nlohmann::json metrics = json_file(dir + "/a/" + key + "/metrics.json");
     EXPECT_EQ(metrics["status"], "workable") << key;
     EXPECT_FALSE(metrics.contains("stage1")) << key;
-    EXPECT_LT(metrics["stage2"]["max_position_error_m"].get<double>(), 1e-4) << key;
+    // On estimated state plate 2 is wrong by what the motion reference unit
+    // gets wrong of the deck (mm here; tests/mru_test.cpp).
+    EXPECT_LT(metrics["stage2"]["max_position_error_m"].get<double>(), 0.02) << key;
     const nlohmann::json provenance = json_file(dir + "/a/" + key + "/provenance.json");
     EXPECT_EQ(provenance["robots"]["mounting"], "deck");
     EXPECT_EQ(provenance["robots"]["lever_arm_m"], nlohmann::json::array({0.0, 0.0, 10.5}));
@@ -98,6 +100,38 @@ TEST(DeckCli, WhatOnlyTheLabHasIsRefused) {
   EXPECT_NE(where.output.find("where.toml:2:1: robots.mounting: expected \"lab\" or \"deck\", got \"ship\""),
             std::string::npos)
       << where.output;
+}
+
+TEST(DeckCli, TheMotionReferenceUnitsFlagsSetWhatTheControllerSeesOfTheDeck) {
+  // A unit without noise or bias and with its heave filter's corner far
+  // below the sea leaves plate 2 within 0.08 mm in 3 s of sea state 3 (the
+  // encoders' share); the default unit, 6 mm (1.8 mm of it the heave
+  // filter's start-up). Its flags apply on the deck, on estimated state.
+  const std::string dir = scratch("unit");
+  const std::vector<std::string> deck{"--mounting", "deck", "--lever-arm", "0,0,10.5", "--sea-state", "3",
+                                      "--runs",     "computed-torque"};
+  std::vector<std::string> ideal = deck;
+  for (const char* flag : {"--mru-angle-noise", "--mru-rate-noise", "--mru-rate-bias", "--mru-acceleration-noise"})
+    ideal.insert(ideal.end(), {flag, "0"});
+  ideal.insert(ideal.end(), {"--mru-heave-period", "100000"});
+  ASSERT_EQ(simulate(dir + "/ideal", ideal).exit_code, 0);
+  ASSERT_EQ(simulate(dir + "/default", deck).exit_code, 0);
+  const auto error = [&](const std::string& run) {
+    return json_file(dir + "/" + run + "/computed-torque/metrics.json")["stage2"]["max_position_error_m"].get<double>();
+  };
+  EXPECT_LT(error("ideal"), 1e-4);
+  EXPECT_GT(error("default"), 10 * error("ideal"));
+  const GspOutcome lab = simulate(dir + "/lab", {"--mru-latency", "0.01"});
+  EXPECT_EQ(lab.exit_code, 2);
+  EXPECT_NE(lab.output.find("--mru-latency: is the deck's motion reference unit: it applies on the deck"),
+            std::string::npos)
+      << lab.output;
+  std::vector<std::string> exact = deck;
+  exact.insert(exact.end(), {"--state", "exact", "--mru-heave-period", "100"});
+  const GspOutcome on_exact = simulate(dir + "/exact", exact);
+  EXPECT_EQ(on_exact.exit_code, 2);
+  EXPECT_NE(on_exact.output.find("--mru-heave-period: applies on estimated state"), std::string::npos)
+      << on_exact.output;
 }
 
 }  // namespace

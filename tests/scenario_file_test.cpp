@@ -66,6 +66,14 @@ void expect_same_options(const SimulateOptions& a, const SimulateOptions& b) {
   EXPECT_EQ(a.encoder_noise, b.encoder_noise);
   EXPECT_EQ(a.latency, b.latency);
   EXPECT_EQ(a.estimator_corner, b.estimator_corner);
+  EXPECT_EQ(a.mru_angle_noise_deg, b.mru_angle_noise_deg);
+  EXPECT_EQ(a.mru_angle_noise_time, b.mru_angle_noise_time);
+  EXPECT_EQ(a.mru_rate_noise_deg, b.mru_rate_noise_deg);
+  EXPECT_EQ(a.mru_rate_bias_deg, b.mru_rate_bias_deg);
+  EXPECT_EQ(a.mru_acceleration_noise, b.mru_acceleration_noise);
+  EXPECT_EQ(a.mru_heave_period, b.mru_heave_period);
+  EXPECT_EQ(a.mru_latency, b.mru_latency);
+  EXPECT_EQ(a.deck_estimator_corner, b.deck_estimator_corner);
   EXPECT_EQ(a.force_limits, b.force_limits);
   EXPECT_EQ(std::isnan(a.translation_scale), std::isnan(b.translation_scale));
   if (!std::isnan(a.translation_scale)) {
@@ -227,6 +235,14 @@ TEST(ScenarioFile, AWrittenScenarioReadsBackIntoTheSameOptions) {
   deck.lever_arm = {-40, 2.5, 6};
   deck.runs = {"computed-torque"};
   deck.goal = {-40, 2.5, 6.62, 0, 0, 0};
+  deck.mru_angle_noise_deg = 0.05;
+  deck.mru_angle_noise_time = 3;
+  deck.mru_rate_noise_deg = 0.02;
+  deck.mru_rate_bias_deg = -0.01;
+  deck.mru_acceleration_noise = 0.02;
+  deck.mru_heave_period = 200;
+  deck.mru_latency = 0.005;
+  deck.deck_estimator_corner = 1;
   EXPECT_NO_FATAL_FAILURE(expect_same_options(parseScenarioText(scenarioText(deck), "w.toml").options, deck));
 }
 

@@ -103,7 +103,8 @@ TEST(Sensing, TheSteadyStateEstimatorHasItsCornerWhereItsTuningSetsIt) {
   // gain is 1 at a tenth of the corner, sqrt(5/2) at it, 0.2 at ten times it.
   core::EstimatorTuning<double> t;
   t.period = 1e-4;  // well above the corner: the discrete filter near its continuous limit
-  t.corner = 2 * M_PI * 20;
+  const double corner = 2 * M_PI * 20;
+  t.corner.setConstant(corner);
   const auto gain = [&](double w) {
     core::PlateEstimator<double> e;
     core::startEstimator(t, e, Vector12d(Vector12d::Zero()));
@@ -116,9 +117,9 @@ TEST(Sensing, TheSteadyStateEstimatorHasItsCornerWhereItsTuningSetsIt) {
     }
     return peak;
   };
-  EXPECT_NEAR(gain(t.corner / 10), 1, 1e-3);
-  EXPECT_NEAR(gain(t.corner), std::sqrt(2.5), 0.02);
-  EXPECT_NEAR(gain(10 * t.corner), 0.2, 0.01);
+  EXPECT_NEAR(gain(corner / 10), 1, 1e-3);
+  EXPECT_NEAR(gain(corner), std::sqrt(2.5), 0.02);
+  EXPECT_NEAR(gain(10 * corner), 0.2, 0.01);
 }
 
 TEST(Sensing, TheEstimateIsBiasFreeAndItsErrorsAreWhatItsCovarianceSays) {

@@ -1,5 +1,6 @@
 #include "plate_sensing.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gsp {
@@ -25,7 +26,8 @@ int first_stage(const DualStageModel& m) { return m.mounting == Mounting::deck ?
 
 PlateSensing::PlateSensing(const DualStageModel& m, const SimulationOptions& o, const State& x0)
     : m_(m), o_(o), period_(o.control_period), rng_(o.seed) {
-  const double age = o.state == StateSource::exact ? o.delay : o.sensors.latency;
+  double age = o.state == StateSource::exact ? o.delay : o.sensors.latency;
+  if (o.state == StateSource::estimated && m.mounting == Mounting::deck) age = std::max(age, o.sensors.mru.latency);
   ring_.resize(static_cast<size_t>(std::ceil(age / period_ - 1e-9)) + 2);
   tuning_ = estimatorTuning(m, o.sensors, period_, x0.head<12>());
 }
@@ -37,10 +39,40 @@ void PlateSensing::record(const State& x, const PlateMeasurement& world, const V
   r.world = world;
   r.legs = legs;
   r.leg_rates = leg_rates;
+  if (m_.mounting == Mounting::deck) integrate_heave(r);
   // A run starts in motion, as if it had been running before t = 0: older
   // times see the state at t = 0.
   if (count_ == 0) first_ = r;
   ++count_;
+}
+
+void PlateSensing::integrate_heave(Record& r) {
+  const MruModel& u = o_.sensors.mru;
+  Eigen::Vector3d a = r.world.p1dd.head<3>();
+  for (int i = 0; i < 3; ++i)
+    a[i] += u.acceleration_noise * normal_(rng_);
+  if (count_ == 0) {
+    // Settled before t = 0: the unit gives the motion as it is.
+    heave_ = r.x.head<3>();
+    heave_rate_ = r.x.segment<3>(12);
+  } else {
+    // Heun's step of y'' = a - sqrt(2) w y' - w^2 y, the accelerometers
+    // linear between the ticks; w T ~ 1e-5, so its error is far below the
+    // noise's.
+    const double w = 2 * M_PI / u.heave_period, c = std::sqrt(2.0) * w, T = period_;
+    const auto f = [&](const Eigen::Vector3d& accel, const Eigen::Vector3d& y, const Eigen::Vector3d& v) {
+      return Eigen::Vector3d(accel - c * v - w * w * y);
+    };
+    const Eigen::Vector3d f0 = f(heave_accel_, heave_, heave_rate_);
+    const Eigen::Vector3d y1 = heave_ + T * heave_rate_, v1 = heave_rate_ + T * f0;
+    const Eigen::Vector3d f1 = f(a, y1, v1);
+    heave_ += T / 2 * (heave_rate_ + v1);
+    heave_rate_ += T / 2 * (f0 + f1);
+  }
+  heave_accel_ = a;
+  r.mru_pose << heave_, r.x.segment<3>(3);
+  r.mru_rate << heave_rate_, r.x.segment<3>(15);
+  r.mru_accel << a, r.world.p1dd.tail<3>();
 }
 
 PlateSensing::Record PlateSensing::delayed(double age) const {
@@ -69,6 +101,9 @@ PlateSensing::Record PlateSensing::delayed(double age) const {
   r.legs = hermite<Vector12d>(older.legs, older.leg_rates, newer.legs, newer.leg_rates, h, s);
   r.leg_rates = linear<Vector12d>(older.leg_rates, newer.leg_rates, s);
   r.world.p1dd = linear<Vector6d>(older.world.p1dd, newer.world.p1dd, s);
+  r.mru_pose = hermite<Vector6d>(older.mru_pose, older.mru_rate, newer.mru_pose, newer.mru_rate, h, s);
+  r.mru_rate = linear<Vector6d>(older.mru_rate, newer.mru_rate, s);
+  r.mru_accel = linear<Vector6d>(older.mru_accel, newer.mru_accel, s);
   return r;
 }
 
@@ -109,15 +144,33 @@ Status PlateSensing::measure(PlateMeasurement& seen) {
     seed[i] = estimator_.started ? x[0] + period_ * x[1] + 0.5 * period_ * period_ * x[2] : r.x[i];
   }
   if (m_.mounting == Mounting::deck) seed.head<6>() = r.x.head<6>();
-  Vector12d z;
+  Vector12d z, zd = Vector12d::Zero(), zdd = Vector12d::Zero();
   const Status s = platesFromLegs(m_, legs, seed, o_.sensors.kinematics_iterations, z);
+  if (m_.mounting == Mounting::deck) {
+    // The motion reference unit: its angles' and gyros' white noise, the
+    // gyros' bias.
+    const MruModel& u = o_.sensors.mru;
+    const Record unit = delayed(u.latency);
+    z.head<6>() = unit.mru_pose;
+    zd.head<6>() = unit.mru_rate;
+    zdd.head<6>() = unit.mru_accel;
+    const double keep = u.angle_noise_time > 0 ? std::exp(-period_ / u.angle_noise_time) : 0;
+    for (int i = 0; i < 3; ++i) {
+      // Aligned at t = 0 (the controller holds plate 2 where the unit then
+      // says), the error wanders from there.
+      const double fresh = u.angle_noise * normal_(rng_);
+      angle_error_[i] = keep * angle_error_[i] + std::sqrt(1 - keep * keep) * fresh;
+      z[3 + i] += angle_error_[i];
+      zd[3 + i] += u.rate_bias + u.rate_noise * normal_(rng_);
+    }
+  }
   if (!s.ok()) {
     if (estimator_.started) core::estimatorPredict(tuning_, estimator_);
   } else if (!estimator_.started) {
     // Converged on the run's start, as if it had been running before it.
-    core::startEstimator(tuning_, estimator_, z, Vector12d(r.x.tail<12>()));
+    core::startEstimator(tuning_, estimator_, z, Vector12d(r.x.tail<12>()), zdd);
   } else {
-    core::estimatorStep(tuning_, estimator_, z);
+    core::estimatorStep(tuning_, estimator_, z, zd, zdd);
   }
   if (!estimator_.started) return s;
   core::estimateNow(tuning_, estimator_, estimate_p_, estimate_pd_, estimate_pdd_, estimate_P_);

@@ -5,8 +5,10 @@
 //              white noise;
 //   estimated: each leg's length `latency` s old (the same interpolation),
 //              rounded to its encoder's count with white noise, forward
-//              kinematics warm-started from the last estimate, the
-//              estimator, and its prediction over the latency.
+//              kinematics warm-started from the last estimate; on the deck
+//              the motion reference unit's outputs (SensorModel::mru) its
+//              own latency old; the estimator, and its prediction over the
+//              latencies.
 #pragma once
 
 #include "gsp/simulation.h"
@@ -41,7 +43,13 @@ class PlateSensing {
     State x;
     PlateMeasurement world;
     Vector12d legs, leg_rates;
+    // On the deck, the unit's outputs before their white noise: its
+    // integrated surge, sway, heave and true angles, their rates, and its
+    // accelerometers (noise included: the integration carries it).
+    Vector6d mru_pose, mru_rate, mru_accel;
   };
+  // The unit's integration of its accelerometers up to this tick.
+  void integrate_heave(Record& r);
   // The record `age` s before the last one (the first one before it).
   Record delayed(double age) const;
   void add_noise(PlateMeasurement& m);
@@ -56,6 +64,9 @@ class PlateSensing {
   std::normal_distribution<double> normal_;
   core::EstimatorTuning<double> tuning_;
   core::PlateEstimator<double> estimator_;
+  Eigen::Vector3d heave_ = Eigen::Vector3d::Zero(), heave_rate_ = Eigen::Vector3d::Zero(),
+                  heave_accel_ = Eigen::Vector3d::Zero();  // the unit's state, at the last record
+  Eigen::Vector3d angle_error_ = Eigen::Vector3d::Zero();    // its angles' error, at the last measurement
   Vector12d estimate_p_ = Vector12d::Zero(), estimate_pd_ = Vector12d::Zero(), estimate_pdd_ = Vector12d::Zero();
   double estimate_P_[12][6] = {};
 };

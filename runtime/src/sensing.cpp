@@ -4,6 +4,9 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+#include <cmath>
+
 namespace gsp {
 
 const char* toString(StateSource s) { return s == StateSource::exact ? "exact" : "estimated"; }
@@ -28,8 +31,25 @@ Status platesFromLegs(const DualStageModel& m, const Vector12d& legs, const Vect
   return Status::success();
 }
 
-Vector12d plateVariance(const DualStageModel& m, const SensorModel& s, const Vector12d& p, double deck_variance) {
-  Vector12d r = Vector12d::Constant(deck_variance);
+namespace {
+
+// The stationary variances of the unit's heave (and surge, sway) and of its
+// rate: its high-pass driven by white acceleration noise of density
+// sigma_a^2 T, var y' = S / (4 zeta w_h), var y = var y' / w_h^2.
+double integratedVariance(const MruModel& u, double period, bool of_rate) {
+  const double w = 2 * M_PI / u.heave_period, zeta = std::sqrt(0.5);
+  const double v = u.acceleration_noise * u.acceleration_noise * period / (4 * zeta * w);
+  return std::max(of_rate ? v : v / (w * w), 1e-14);
+}
+
+}  // namespace
+
+Vector12d plateVariance(const DualStageModel& m, const SensorModel& s, const Vector12d& p, double period) {
+  Vector12d r = Vector12d::Zero();
+  if (m.mounting == Mounting::deck) {
+    r.head<3>().setConstant(integratedVariance(s.mru, period, false));
+    r.segment<3>(3).setConstant(std::max(s.mru.angle_noise * s.mru.angle_noise, 1e-14));
+  }
   const StageModel* stages[2] = {&m.lower, &m.upper};
   for (int k = m.mounting == Mounting::deck ? 1 : 0; k < 2; ++k) {
     StageKinematics kin;
@@ -44,9 +64,15 @@ core::EstimatorTuning<double> estimatorTuning(const DualStageModel& m, const Sen
                                               const Vector12d& p) {
   core::EstimatorTuning<double> t;
   t.period = period;
-  t.latency = s.predict_latency ? s.latency : 0;
-  t.corner = 2 * M_PI * s.estimator_corner_hz;
-  t.variance = plateVariance(m, s, p);
+  t.latency.setConstant(s.predict_latency ? s.latency : 0);
+  t.corner.setConstant(2 * M_PI * s.estimator_corner_hz);
+  t.variance = plateVariance(m, s, p, period);
+  if (m.mounting == Mounting::deck) {
+    t.latency.head<6>().setConstant(s.predict_latency ? s.mru.latency : 0);
+    t.corner.head<6>().setConstant(2 * M_PI * s.deck_corner_hz);
+    t.rate_variance.head<3>().setConstant(integratedVariance(s.mru, period, true));
+    t.rate_variance.segment<3>(3).setConstant(std::max(s.mru.rate_noise * s.mru.rate_noise, 1e-14));
+  }
   return t;
 }
 

@@ -8,6 +8,7 @@
 #include "gsp/core/plate_estimator.h"
 #include "gsp/dual_stage.h"
 #include "gsp/status.h"
+#include "gsp/units.h"
 
 namespace gsp {
 
@@ -24,8 +25,40 @@ struct EncoderModel {
   double variance() const { return noise * noise + resolution * resolution / 12; }
 };
 
+// The ship's motion as a motion reference unit at the deck's reference
+// point (plate 1) gives it, of the class of Kongsberg Seatex's MRU 5 (its
+// data sheet: roll and pitch 0.02 deg rms, heave 5 cm or 5 % for wave
+// periods up to 25 s, accelerations 0.01 m/s^2, 200 Hz output).
+//  - The angles (the heading the unit's or the ship's gyrocompass) with an
+//    error of the data sheet's rms that wanders as a first-order Gauss-
+//    Markov process of correlation time angle_noise_time (0: white): the
+//    unit's own filter makes it slow, not sample-to-sample jitter. Their
+//    rates from the gyros, with white noise and a bias (+b on every axis).
+//  - Surge, sway and heave from the unit's own integration of its
+//    accelerometers (white noise) through a second-order high-pass of
+//    corner period heave_period (w_h = 2 pi / heave_period):
+//        y'' + sqrt(2) w_h y' + w_h^2 y = a_measured,
+//    that is H(s) = s^2 / (s^2 + sqrt(2) w_h s + w_h^2) on the true motion.
+//    At a wave period T its error is |H - 1| ~ sqrt(2) T / heave_period,
+//    mostly phase (4.7 % of the heave at 10 s), and the accelerometers'
+//    noise integrates to sigma_a (T_s / (2 sqrt(2) w_h^3))^(1/2) of slow
+//    drift at a control period T_s (6 cm at the defaults): the data sheet's
+//    "5 cm or 5 %".
+//  - Read at the control rate (the unit gives 200 Hz), `latency` s old.
+// The defaults marked (assumed) are of that class, not from a data sheet.
+struct MruModel {
+  double angle_noise = 0.02 * kDegToRad;   // rad, standard deviation
+  double angle_noise_time = 1;             // s, its correlation time (assumed)
+  double rate_noise = 0.01 * kDegToRad;    // rad/s, standard deviation (assumed)
+  double rate_bias = 0.005 * kDegToRad;   // rad/s (assumed)
+  double acceleration_noise = 0.01;         // m/s^2, standard deviation
+  double heave_period = 300;                // s, the corner of its integration's high-pass (assumed)
+  double latency = 2e-3;                    // s (assumed: a datagram on a serial line)
+};
+
 struct SensorModel {
   EncoderModel encoders[2];  // stage 1's legs, stage 2's
+  MruModel mru;              // the ship's motion, when stage 2 is on the deck
   // s: how old every measurement is when the controller reads it (sampling,
   // transport, computation); any time, not only whole control periods.
   // The default: sampled at the start of a 1 kHz tick and used within it.
@@ -33,6 +66,10 @@ struct SensorModel {
   // The estimator's steady-state corner (gsp/core/plate_estimator.h): the
   // paper's law needs 100 Hz (docs/model.md section 7).
   double estimator_corner_hz = 100;
+  // The corner for the deck's coordinates: slow, since the unit's rates and
+  // accelerations carry the motion, and each hertz more passes more of its
+  // gyros' noise through the lever arm into the laws (tests/mru_test.cpp).
+  double deck_corner_hz = 0.5;
   int kinematics_iterations = 6;  // Newton steps of forward kinematics per stage and tick, at most
   bool predict_latency = true;    // false: the estimate is used as old as the measurements
 };
@@ -54,13 +91,13 @@ Status platesFromLegs(const DualStageModel& m, const Vector12d& legs, const Vect
                       Vector12d& p);
 
 // The variance each plate coordinate inherits from its stage's encoders at
-// `p`: sigma^2 diag((J_d^T J_d)^-1), sigma^2 the encoders' variance.
-// `deck_variance` stands for plate 1's on the deck (its motion is not yet
-// measured through a sensor model: it is taken exact).
-Vector12d plateVariance(const DualStageModel& m, const SensorModel& s, const Vector12d& p,
-                        double deck_variance = 1e-14);
+// `p`: sigma^2 diag((J_d^T J_d)^-1), sigma^2 the encoders' variance. On the
+// deck plate 1's are the motion reference unit's.
+Vector12d plateVariance(const DualStageModel& m, const SensorModel& s, const Vector12d& p, double period);
 
-// The estimator's tuning for these sensors at the control period.
+// The estimator's tuning for these sensors at the control period: on the
+// deck plate 1's coordinates are measured in pose, rate and (translations)
+// acceleration, with the unit's latency and the deck's corner.
 core::EstimatorTuning<double> estimatorTuning(const DualStageModel& m, const SensorModel& s, double period,
                                               const Vector12d& p);
 
