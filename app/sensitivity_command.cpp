@@ -45,10 +45,23 @@ struct Parameter {
 };
 
 Parameter parameter(const std::string& vary) {
-  if (vary == "latency") return {"latency", "s", 0, SimulateLimits::kMaxDelay};
-  if (vary == "encoder-noise") return {"encoder noise", "m", 0, SimulateLimits::kMaxEncoder};
-  return {"estimator corner", "Hz", SimulateLimits::kMinCorner, SimulateLimits::kMaxCorner};
+  using L = SimulateLimits;
+  if (vary == "latency") return {"latency", "s", 0, L::kMaxDelay};
+  if (vary == "encoder-noise") return {"encoder noise", "m", 0, L::kMaxEncoder};
+  if (vary == "mru-angle-noise") return {"the unit's angle error", "deg", 0, L::kMaxNoiseAngle};
+  if (vary == "mru-rate-noise") return {"the unit's gyro noise", "deg/s", 0, L::kMaxNoiseRate};
+  if (vary == "mru-acceleration-noise")
+    return {"the unit's accelerometer noise", "m/s^2", 0, L::kMaxAccelerationNoise};
+  if (vary == "mru-latency") return {"the unit's latency", "s", 0, L::kMaxDelay};
+  return {"estimator corner", "Hz", L::kMinCorner, L::kMaxCorner};
 }
+
+// The motion reference unit's parameters are the deck's: those cases run
+// the M600 midships on the upper deck, as the README's deck runs.
+bool on_deck(const std::string& vary) { return vary.rfind("mru-", 0) == 0; }
+
+constexpr double kDeckLeverArm[3] = {0, 0, 10.5};  // m, in the ship frame
+constexpr int kDeckSeaState = 3;
 
 struct Case {
   double value = 0;
@@ -71,6 +84,11 @@ SimulationOptions case_options(const Options& o, const Case& c) {
     for (EncoderModel& e : s.sensors.encoders)
       e.noise = c.value;
   if (o.vary == "corner") s.sensors.estimator_corner_hz = c.value;
+  MruModel& unit = s.sensors.mru;
+  if (o.vary == "mru-angle-noise") unit.angle_noise = c.value * kDegToRad;
+  if (o.vary == "mru-rate-noise") unit.rate_noise = c.value * kDegToRad;
+  if (o.vary == "mru-acceleration-noise") unit.acceleration_noise = c.value;
+  if (o.vary == "mru-latency") unit.latency = c.value;
   return s;
 }
 
@@ -135,17 +153,28 @@ void run(const Options& o) {
     if (!(v >= p.lo && v <= p.hi))
       throw CLI::ValidationError("--values",
                                  fmt::format("{} is outside {:g}..{:g} {} for the {}", v, p.lo, p.hi, p.unit, p.name));
+  const bool deck = on_deck(o.vary);
+  if (deck && o.scale != Options{}.scale)
+    throw CLI::ValidationError("--scale", "the deck moves with the ship's motion at full scale: no scale");
   prepareOutputDirectory(o.out);
-  const DualStageModel m = makeDualStageModel(makeStageModel(loadRobot("E1500")), makeStageModel(loadRobot("M600")));
-  // The main job's sea at a scale both laws hold on the coupled plant.
-  ShipMotion ship;
+  Transform lever;
+  lever.t << kDeckLeverArm[0], kDeckLeverArm[1], kDeckLeverArm[2];
+  const DualStageModel m =
+      deck ? makeDeckModel(makeStageModel(loadRobot("M600")), lever)
+           : makeDualStageModel(makeStageModel(loadRobot("E1500")), makeStageModel(loadRobot("M600")));
+  // In the lab the main job's sea at a scale both laws hold on the coupled
+  // plant; on the deck sea state 3, which the M600 there holds.
+  ShipMotionOptions sea;
+  if (deck) sea.sea_state = kDeckSeaState;
+  ShipMotion ship(sea);
   ReferencePlan plan;
   plan.duration = o.duration;
   double t = NAN, r = NAN;
   parseReferenceScale(o.scale, t, r);
   if (std::isnan(t) || std::isnan(r)) throw CLI::ValidationError("--scale", "give a number or two, not auto");
-  plan.translation_scale = t;
-  plan.rotation_scale = r;
+  plan.translation_scale = deck ? 1 : t;
+  plan.rotation_scale = deck ? 1 : r;
+  if (deck) plan.plate2_goal = deckGoal(m);
   PlateReference reference;
   double failure = 0;
   if (Status s = planPlateReference(m, ship, plan, reference, failure); !s.ok())
@@ -157,13 +186,18 @@ void run(const Options& o) {
       cases.push_back({v, law, {}});
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   forEachInParallel(cases.size(), jobs, [&](size_t k) {
+    SimulationOptions s = case_options(o, cases[k]);
+    s.plate2_goal = plan.plate2_goal;
     simulate(
-        m, [&](long i, PoseMotion& pose) { pose = reference.samples[static_cast<size_t>(i)]; }, reference.home1,
-        case_options(o, cases[k]), cases[k].result, [](const SimulationSample&) {});
+        m, [&](long i, PoseMotion& pose) { pose = reference.samples[static_cast<size_t>(i)]; }, reference.home1, s,
+        cases[k].result, [](const SimulationSample&) {});
   });
 
-  fmt::print("both laws on estimated state, {} s of sea state 6 at scale {}, {} varied:\n\n", o.duration, o.scale,
-             p.name);
+  const std::string where =
+      deck ? fmt::format("sea state {} with the M600 on the deck at ({:g}, {:g}, {:g}) m", kDeckSeaState,
+                         kDeckLeverArm[0], kDeckLeverArm[1], kDeckLeverArm[2])
+           : fmt::format("sea state 6 at scale {}", o.scale);
+  fmt::print("both laws on estimated state, {} s of {}, {} varied:\n\n", o.duration, where, p.name);
   fmt::print("{:>12} {:<16} {:>14} {:>14} {:>12} {:>12}  {}\n", fmt::format("{} ({})", o.vary, p.unit), "law",
              "max e_p2 (m)", "max e_R2 (rad)", "noise 1 (N)", "noise 2 (N)", "status");
   for (const Case& c : cases) {
@@ -192,12 +226,17 @@ void addSensitivityCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "sensitivity",
-      "Both laws on estimated state (the E1500 under the M600, the main job's sea) while one measurement\n"
-      "parameter takes each value of --values: plate 2's largest error, each stage's leg-force noise and\n"
-      "whether the law stays stable. Writes sensitivity.csv and a figure under --out. Exit codes: 0 done\n"
+      "Both laws on estimated state (the E1500 under the M600, the main job's sea; for the motion\n"
+      "reference unit's parameters the M600 on the deck) while one measurement parameter takes each\n"
+      "value of --values: plate 2's largest error, each stage's leg-force noise and whether the law\n"
+      "stays stable. Writes sensitivity.csv and a figure under --out. Exit codes: 0 done\n"
       "(whatever the outcomes), 2 bad input, 3 an output cannot be written.");
-  cmd->add_option("--vary", o->vary, "latency (s), encoder-noise (m, both stages) or corner (the estimator's, Hz)")
-      ->check(CLI::IsMember({"latency", "encoder-noise", "corner"}))
+  cmd->add_option("--vary", o->vary,
+                  "latency (s), encoder-noise (m, both stages), corner (the estimator's, Hz); on the deck (the M600 "
+                  "midships, 10.5 m up, sea state 3) the motion reference unit's mru-angle-noise (deg), "
+                  "mru-rate-noise (deg/s), mru-acceleration-noise (m/s^2) or mru-latency (s)")
+      ->check(CLI::IsMember({"latency", "encoder-noise", "corner", "mru-angle-noise", "mru-rate-noise",
+                             "mru-acceleration-noise", "mru-latency"}))
       ->capture_default_str();
   cmd->add_option("--values", o->values, "the values, comma-separated")->delimiter(',')->capture_default_str();
   cmd->add_option("--duration", o->duration, "simulated time per case (s)")

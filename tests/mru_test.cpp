@@ -112,7 +112,7 @@ TEST(Mru, ItsAnglesAreWrongByWhatItsDataSheetSays) {
       ++n;
     }
     const double rms = std::sqrt(sq / n);
-    EXPECT_GT(rms, 0.3 * s.mru.angle_noise) << "axis " << axis;  // 0.73 and 0.96 here
+    EXPECT_GT(rms, 0.3 * s.mru.angle_noise) << "axis " << axis;  // 0.92 and 0.69 here
     EXPECT_LT(rms, 2.0 * s.mru.angle_noise) << "axis " << axis;
   }
 }
@@ -121,7 +121,7 @@ TEST(Mru, PlateTwoIsWrongInTheWorldByWhatTheUnitGetsWrong) {
   // The controller holds plate 2 at the goal as seen from where the unit
   // says the deck is: in the world it sits at T1 T1_est^-1 goal, T1 the
   // deck's true pose and T1_est the estimate the controller used. Against
-  // that prediction plate 2 is within a twentieth of its world error (2.4
+  // that prediction plate 2 is within a twentieth of its world error (2.5
   // cm here, the unit's drifting heave and its angles times the 10.5 m
   // lever arm).
   const SensorModel s;

@@ -26,6 +26,35 @@ TEST(SensitivityCli, ARowPerValueAndLawAndWhereEachGoesUnstable) {
   EXPECT_NE(run.output.find("unstable: stage 2 leg"), std::string::npos) << run.output;
 }
 
+TEST(SensitivityCli, TheMotionReferenceUnitsParametersRunOnTheDeck) {
+  // The accelerometers' noise is what the unit's heave integrates: more of
+  // it, more of plate 2's error in the world.
+  const std::string dir = gsp::test::scratchDirectory("gsp_sensitivity_cli", "deck");
+  const GspOutcome run = runGsp(GSP_EXE, {"sensitivity", "--vary", "mru-acceleration-noise", "--values", "0,0.1",
+                                          "--duration", "5", "--no-plots", "--out", dir});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("sea state 3 with the M600 on the deck at (0, 0, 10.5) m"), std::string::npos)
+      << run.output;
+  const std::string csv = gsp::test::readFile(dir + "/sensitivity.csv");
+  const auto error = [&](const std::string& row) {
+    const size_t at = csv.find(row);
+    EXPECT_NE(at, std::string::npos) << row << "\n" << csv;
+    if (at == std::string::npos) return 0.0;
+    // parameter,value,law,status,failure_time_s,max_position_error_m,...
+    size_t field = at;
+    for (int k = 0; k < 5; ++k)
+      field = csv.find(',', field) + 1;
+    return std::stod(csv.substr(field));
+  };
+  EXPECT_GT(error("mru-acceleration-noise,0.1,computed-torque,stable,"),
+            3 * error("mru-acceleration-noise,0,computed-torque,stable,"));
+  const GspOutcome scale =
+      runGsp(GSP_EXE, {"sensitivity", "--vary", "mru-latency", "--scale", "0.5", "--out", dir + "/s"});
+  EXPECT_EQ(scale.exit_code, 2);
+  EXPECT_NE(scale.output.find("--scale: the deck moves with the ship's motion at full scale"), std::string::npos)
+      << scale.output;
+}
+
 TEST(SensitivityCli, AValueOutsideTheParametersRangeIsRefused) {
   const std::string dir = gsp::test::scratchDirectory("gsp_sensitivity_cli", "bad");
   const GspOutcome corner = runGsp(GSP_EXE, {"sensitivity", "--vary", "corner", "--values", "100,0", "--out", dir});

@@ -71,7 +71,10 @@ core::EstimatorTuning<double> estimatorTuning(const DualStageModel& m, const Sen
     t.latency.head<6>().setConstant(s.predict_latency ? s.mru.latency : 0);
     t.corner.head<6>().setConstant(2 * M_PI * s.deck_corner_hz);
     t.rate_variance.head<3>().setConstant(integratedVariance(s.mru, period, true));
-    t.rate_variance.segment<3>(3).setConstant(std::max(s.mru.rate_noise * s.mru.rate_noise, 1e-14));
+    // The gyros' bias is not estimated: counted as noise, so that a quiet
+    // but biased gyro is not trusted to integrate its bias.
+    t.rate_variance.segment<3>(3).setConstant(
+        std::max(s.mru.rate_noise * s.mru.rate_noise + s.mru.rate_bias * s.mru.rate_bias, 1e-14));
   }
   return t;
 }
