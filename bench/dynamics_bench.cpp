@@ -136,8 +136,8 @@ BENCHMARK_CAPTURE(controller_bench, ct, ControlLaw::computed_torque)
 // The measurement path of one tick on estimated state (gsp/sensing.h): the
 // estimator's step and its prediction over the latency (12 coordinates),
 // forward kinematics of both stages from the encoders warm-started a tick
-// away, and the estimator with either law's step, its input made from the
-// estimate as the simulation makes it.
+// away, and the estimator with either law's step on the estimate in plate
+// coordinates, as the simulation and the firmware's encoder step give it.
 struct EstimatedTick {
   SensorModel sensors;
   core::EstimatorTuning<double> tuning;
@@ -154,20 +154,18 @@ struct EstimatedTick {
     inverseKinematics(bench::dual().upper, p.tail<6>(), Vector6d::Zero(), k);
     legs.tail<6>() = k.lengths;
   }
-  // The estimator's step and the measurement the controller is given.
-  void estimate(PlateMeasurement& meas) {
+  // The estimator's step and the state the controller is given.
+  void estimate(PlateState& state) {
     core::estimatorStep(tuning, estimator, z);
-    Vector12d p, pd, pdd;
-    core::estimateNow(tuning, estimator, p, pd, pdd);
-    Eigen::Matrix<double, 24, 1> x;
-    x << p, pd;
-    meas = measurePlates(bench::dual(), x);
+    Vector12d pdd;
+    core::estimateNow(tuning, estimator, state.p, state.pd, pdd);
+    state.p1dd = pdd.head<6>();
   }
 };
 
 void BM_EstimatorStep(benchmark::State& state) {
   EstimatedTick tick;
-  PlateMeasurement meas;
+  PlateState meas;
   Allocations a;
   for (auto _ : state)
     call([&] {
@@ -197,7 +195,7 @@ void estimated_controller_bench(benchmark::State& state, ControlLaw law) {
   const PoseMotion ref1 = poseWithRate(Vector6d(p.head<6>() + Vector6d::Constant(1e-3)), Vector6d(pd.head<6>()));
   const Vector6d goal = (Vector6d() << 0, 0, 2.403, 0, 0, 0).finished();
   const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
-  PlateMeasurement meas;
+  PlateState meas;
   Vector12d U;
   Allocations a;
   for (auto _ : state)

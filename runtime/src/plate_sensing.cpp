@@ -120,10 +120,12 @@ void PlateSensing::add_noise(PlateMeasurement& meas) {
   add(meas.p2d_world, n.velocity, n.rate);
 }
 
-Status PlateSensing::measure(PlateMeasurement& seen) {
+Status PlateSensing::measure(PlateState& seen) {
   if (o_.state == StateSource::exact) {
-    seen = delayed(o_.delay).world;
-    add_noise(seen);
+    PlateMeasurement world = delayed(o_.delay).world;
+    add_noise(world);
+    measuredPlateState(m_, world, seen.p, seen.pd);
+    seen.p1dd = world.p1dd;
     return Status::success();
   }
   const Record r = delayed(o_.sensors.latency);
@@ -174,9 +176,8 @@ Status PlateSensing::measure(PlateMeasurement& seen) {
   }
   if (!estimator_.started) return s;
   core::estimateNow(tuning_, estimator_, estimate_p_, estimate_pd_, estimate_pdd_, estimate_P_);
-  State estimate;
-  estimate << estimate_p_, estimate_pd_;
-  seen = measurePlates(m_, estimate);
+  seen.p = estimate_p_;
+  seen.pd = estimate_pd_;
   seen.p1dd = estimate_pdd_.head<6>();
   return s;
 }

@@ -30,10 +30,10 @@ class PlateSensing {
   // its legs and leg rates (12 each; zero for stage 1 on the deck).
   void record(const State& x, const PlateMeasurement& world, const Vector12d& legs, const Vector12d& leg_rates);
 
-  // What the controller sees now. Fails (naming the stage) when forward
-  // kinematics cannot place a plate from the measured legs; the estimator
-  // then only predicts.
-  Status measure(PlateMeasurement& seen);
+  // What the controller sees now, in plate coordinates. Fails (naming the
+  // stage) when forward kinematics cannot place a plate from the measured
+  // legs; the estimator then only predicts.
+  Status measure(PlateState& seen);
 
   // On estimated state: the estimate against the truth recorded last.
   void compareWithTruth(SimulationSample& row) const;

@@ -256,7 +256,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     legs << k1.lengths, k2.lengths;
     leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
     sensing.record(x, truth, legs, leg_rates);
-    PlateMeasurement seen;
+    PlateState seen;
     if (!sensing.measure(seen).ok() || !controllerStep(m, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
     for (int i = 0; i < 12; ++i) {

@@ -22,6 +22,9 @@ namespace gsp {
 using ControlLaw = core::ControlLaw;
 using ControllerGains = core::ControllerGains<double>;  // ::paper(), ::computedTorque()
 using PlateMeasurement = core::PlateMeasurement<double>;
+// The measured state in plate coordinates (p2 relative), as the estimator
+// gives it, and on the deck plate 1's acceleration.
+using PlateState = core::PlateState<double>;
 // The step's workspace (4.8 kB): the measured state, stage 2's goal, the
 // coupled model the computed-torque law builds, and the safe output, the
 // only member carried from one step to the next.
@@ -54,5 +57,10 @@ void measuredPlateState(const DualStageModel& m, const PlateMeasurement& meas, V
 // of it is refused.
 Status controllerStep(const DualStageModel& m, ControlLaw law, const ControllerGains& g, ControllerData& data,
                       const PlateMeasurement& meas, const PoseMotion& ref1, const Vector6d& goal2, Vector12d& U);
+
+// The same step on the state in plate coordinates: what the estimator
+// gives, without the round trip through the world poses.
+Status controllerStep(const DualStageModel& m, ControlLaw law, const ControllerGains& g, ControllerData& data,
+                      const PlateState& state, const PoseMotion& ref1, const Vector6d& goal2, Vector12d& U);
 
 }  // namespace gsp

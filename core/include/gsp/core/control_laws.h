@@ -241,12 +241,46 @@ Status<real> initController(const DualStageParameters<real>& m, ControllerData<r
                                       : coupledInverseDynamics<real>(m, d.dyn, p_hold, zero, zero, d.last_output);
 }
 
+// The measured state in plate coordinates, as an estimator gives it: p and
+// p' (plate 1 in the world, plate 2 relative to stage 2's base) and, on the
+// deck, plate 1's acceleration.
+template <typename real>
+struct PlateState {
+  Vec12<real> p = Vec12<real>::Zero(), pd = Vec12<real>::Zero();
+  Vec6<real> p1dd = Vec6<real>::Zero();
+};
+
+namespace detail {
+
+// The limits and the law on the state in d.p, d.pd; `plate1` and `base` are
+// plate 1's and stage 2's base's frames, `plate2` plate 2's relative to it.
+template <typename real>
+Status<real> checkedStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
+                         const ControllerGains<real>& g, ControllerData<real>& d, const Transform<real>& plate1,
+                         const FrameMotion<real>& base, const Transform<real>& plate2, const PoseMotion<real>& ref1,
+                         const Vec6<real>& p1dd, const Vec6<real>& goal2) {
+  // On the deck plate 1 is the ship: no stage 1 legs to check.
+  Status<real> s =
+      m.mounting == Mounting::deck ? Status<real>::success() : checkStrokes(m.lower_param, lim.lower, 1, plate1);
+  if (s.ok()) s = checkStrokes(m.upper_param, lim.upper, 2, plate2);
+  if (!s.ok()) return s;
+  Vec12<real> out;
+  s = law == ControlLaw::paper_pd ? paperPd(m, lim, g, d, base, ref1, goal2, out)
+                                  : computedTorque(m, lim, g, d, ref1, p1dd, goal2, out);
+  if (s.ok() && !out.allFinite()) s = Status<real>::failure(StatusCode::not_finite);
+  if (s.ok()) d.last_output = out;
+  return s;
+}
+
+}  // namespace detail
+
 // One controller step: the leg forces U = (U1, U2). `ref1` is plate 1's
 // reference motion in the world, `goal2` plate 2's world goal. On the deck
 // ref1 is not read and U1 is zero. The measured poses are checked against
 // `lim` first (strokes every tick, both stages, before the law runs; the
-// condition number on the J_d each law computes anyway). On any failure U is the safe output, the last good U, held,
-// and the Status names the stage and the limit.
+// condition number on the J_d each law computes anyway). On any failure U
+// is the safe output, the last good U, held, and the Status names the stage
+// and the limit.
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
                             const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
@@ -260,22 +294,32 @@ Status<real> controllerStep(const DualStageParameters<real>& m, const Controller
     const FrameMotion<real> plate1 = frameMotion(PoseMotion<real>{meas.p1, meas.p1d, Vec6<real>::Zero()});
     const FrameMotion<real> base = mountedMotion(plate1, m.mount);
     const FrameMotion<real> plate2 = detail::plateState(base, meas, d.p, d.pd);
-    // On the deck plate 1 is the ship: no stage 1 legs to check.
-    s = m.mounting == Mounting::deck ? Status<real>::success() : checkStrokes(m.lower_param, lim.lower, 1, plate1.T);
-    if (s.ok()) s = checkStrokes(m.upper_param, lim.upper, 2, plate2.T);
-    if (s.ok()) {
-      Vec12<real> out;
-      s = law == ControlLaw::paper_pd ? detail::paperPd(m, lim, g, d, base, ref1, goal2, out)
-                                      : detail::computedTorque(m, lim, g, d, ref1, meas.p1dd, goal2, out);
-      if (s.ok() && !out.allFinite()) s = Status<real>::failure(StatusCode::not_finite);
-      if (s.ok()) d.last_output = out;
-    }
+    s = detail::checkedStep(m, lim, law, g, d, plate1.T, base, plate2.T, ref1, meas.p1dd, goal2);
   }
   U = d.last_output;
   return s;
 }
 
-// The same without limits: only NaN, Inf and singular J_d are refused.
+// The same step on the state in plate coordinates (an estimator's, or the
+// leg encoders' through forward kinematics): no world poses to convert.
+template <typename real>
+Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
+                            const ControllerGains<real>& g, ControllerData<real>& d, const PlateState<real>& state,
+                            const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
+  Status<real> s = Status<real>::failure(StatusCode::bad_measurement);
+  if (state.p.allFinite() && state.pd.allFinite() && (m.mounting == Mounting::lab || state.p1dd.allFinite())) {
+    d.p = state.p;
+    d.pd = state.pd;
+    const FrameMotion<real> plate1 =
+        frameMotion(PoseMotion<real>{state.p.template head<6>(), state.pd.template head<6>(), Vec6<real>::Zero()});
+    const FrameMotion<real> base = mountedMotion(plate1, m.mount);
+    s = detail::checkedStep(m, lim, law, g, d, plate1.T, base, poseTransform<real>(state.p.template tail<6>()), ref1,
+                            state.p1dd, goal2);
+  }
+  U = d.last_output;
+  return s;
+}
+
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, ControlLaw law, const ControllerGains<real>& g,
                             ControllerData<real>& d, const PlateMeasurement<real>& meas, const PoseMotion<real>& ref1,
