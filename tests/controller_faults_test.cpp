@@ -80,6 +80,47 @@ void expect_refused_and_held(const DualStageModel& m, const Law& law, const Plat
   EXPECT_TRUE(again.allFinite());
 }
 
+// The step on the state in plate coordinates (an estimator's) is the step
+// on world measurements of the same state: the same forces to round-off,
+// the same faults, the same hold.
+TEST(ControllerFaults, ThePlateStateStepIsTheWorldStepOnTheSameState) {
+  const DualStageModel m = dual_model();
+  Rng rng(31);
+  for (const Law& law : kLaws) {
+    SCOPED_TRACE(law.name);
+    for (int n = 0; n < 10; ++n) {
+      PlateMeasurement meas = home_measurement(m);
+      meas.p1 += randomVector6(rng, 0.02);
+      meas.p1d = randomVector6(rng, 0.1);
+      meas.p2_world += randomVector6(rng, 0.01);
+      meas.p2d_world = randomVector6(rng, 0.05);
+      PlateState state;
+      measuredPlateState(m, meas, state.p, state.pd);
+      Served world = serve_one_good(m, law), plates = serve_one_good(m, law);
+      Vector12d Uw, Up;
+      ASSERT_TRUE(controllerStep(m, law.law, law.gains, *world.data, meas, world.ref1, kGoal, Uw).ok());
+      ASSERT_TRUE(controllerStep(m, law.law, law.gains, *plates.data, state, plates.ref1, kGoal, Up).ok());
+      EXPECT_LT((Uw - Up).norm(), 1e-9 * Uw.norm()) << Uw.transpose() << "\n" << Up.transpose();
+    }
+    // A NaN and a stroke past its end: refused as on world measurements,
+    // the last good output held.
+    Served s = serve_one_good(m, law);
+    PlateState bad;
+    measuredPlateState(m, home_measurement(m), bad.p, bad.pd);
+    bad.pd[7] = std::numeric_limits<double>::quiet_NaN();
+    Vector12d U;
+    EXPECT_EQ(controllerStep(m, law.law, law.gains, *s.data, bad, s.ref1, kGoal, U).code,
+              StatusCode::bad_measurement);
+    EXPECT_TRUE(U == s.good_U);
+    measuredPlateState(m, home_measurement(m), bad.p, bad.pd);
+    bad.p[8] += 0.3;  // plate 2 raised 0.3 m on its base
+    const Status past = controllerStep(m, law.law, law.gains, *s.data, bad, s.ref1, kGoal, U);
+    EXPECT_EQ(past.code, StatusCode::leg_too_long);
+    EXPECT_EQ(past.stage, 2);
+    EXPECT_TRUE(U == s.good_U);
+  }
+}
+
 TEST(ControllerFaults, NanOrInfInAnyMeasuredComponentIsRefusedAndTheLastOutputHeld) {
   const DualStageModel m = dual_model();
   const double bad_values[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
