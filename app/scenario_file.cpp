@@ -258,16 +258,6 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   const auto problem = [](std::vector<std::string> keys, std::string text) {
     return std::optional<OptionProblem>(OptionProblem{std::move(keys), std::move(text)});
   };
-  const auto positive = [&](const char* key, double v, const char* unit) -> std::optional<OptionProblem> {
-    if (!(v > 0) || !std::isfinite(v))
-      return problem({key}, std::string("must be a finite number > 0 (") + unit + "), got " + number_text(v));
-    return std::nullopt;
-  };
-  const auto non_negative = [&](const char* key, double v, const char* unit) -> std::optional<OptionProblem> {
-    if (!(v >= 0) || !std::isfinite(v))
-      return problem({key}, std::string("must be a finite number >= 0 (") + unit + "), got " + number_text(v));
-    return std::nullopt;
-  };
   // lo <= v <= hi (lo excluded with `open_low`); NaN is refused.
   const auto within = [&](const char* key, double v, double lo, double hi, const char* unit,
                           bool open_low = false) -> std::optional<OptionProblem> {

@@ -5,6 +5,7 @@
 #include "test_robots.h"
 
 #include "firmware_reference/c_abi_inputs.h"
+#include "firmware_reference/limit_cases.h"
 #include "firmware_reference/main_job_recording.h"
 #include "firmware_reference/write_cases.h"
 
@@ -205,6 +206,71 @@ TEST(CAbi, RefusedInputsHoldTheSafeOutput) {
   EXPECT_STREQ(gsp_status_name(GSP_BAD_REFERENCE), "bad_reference");
 }
 
+// The configuration's limits, tripped one by one: the C ABI refuses each
+// step as the host's core does with the same limits (the robot files'
+// strokes and force limits, a condition limit), with the same stage, leg,
+// value and limit in the state's fault, and holds the last good forces.
+TEST(CAbi, EachLimitTripsAsOnTheHost) {
+  const auto c_status = [](StatusCode c) -> gsp_status {
+    switch (c) {
+      case StatusCode::ok: return GSP_OK;
+      case StatusCode::leg_too_short: return GSP_LEG_TOO_SHORT;
+      case StatusCode::leg_too_long: return GSP_LEG_TOO_LONG;
+      case StatusCode::near_singularity: return GSP_NEAR_SINGULAR;
+      case StatusCode::force_limit: return GSP_FORCE_LIMIT;
+      default: return -1;
+    }
+  };
+  for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
+    SCOPED_TRACE(law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque");
+    const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+    const LimitSequence seq = limitSequence(dual(), law, g, kGoal);
+    const DualStageModel& m = seq.model;
+    gsp_controller_config config = cAbiConfig<gsp_controller_config>(m, law, g);
+    config.lower_limits = cAbiLimits<gsp_stage_limits>(m.lower);
+    config.upper_limits = cAbiLimits<gsp_stage_limits>(m.upper);
+    core::ControllerLimits<double> limits = m.limits();
+    limits.lower.force_limit = m.lower.force_limit;
+    limits.upper.force_limit = m.upper.force_limit;
+
+    const Vector12d home = dualHome(m, kGoal);
+    auto host = std::make_unique<ControllerData>();
+    ASSERT_TRUE(initController(m, *host, home).ok());
+    const gsp_measurement hold = cAbiMeasurement<gsp_measurement>(stillPlates(home.head<6>(), kGoal));
+    gsp_controller_state state;
+    ASSERT_EQ(gsp_controller_init(&config, &hold, &state), GSP_OK);
+    for (const LimitStep& step : seq.steps) {
+      SCOPED_TRACE(step.what);
+      Vector12d Uh;
+      const Status s =
+          core::controllerStep(m.view(), limits, law, g, *host, step.measurement, step.reference1, step.goal2, Uh);
+      EXPECT_EQ(s.code, step.expected) << describe(s);
+      const gsp_measurement meas = cAbiMeasurement<gsp_measurement>(step.measurement);
+      const gsp_reference ref = cAbiReference<gsp_reference>(step.reference1, step.goal2);
+      double U[GSP_LEG_FORCES];
+      EXPECT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), c_status(s.code));
+      EXPECT_EQ(state.fault.status, c_status(s.code));
+      EXPECT_EQ(state.fault.stage, s.stage);
+      EXPECT_EQ(state.fault.leg, s.leg + 1);
+      EXPECT_NEAR(state.fault.value, s.value, 1e-12 * std::max(1.0, std::abs(s.value)));
+      EXPECT_EQ(state.fault.limit, s.limit);
+      EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(U), Uh, 1e-12, "leg forces"));
+      if (!s.ok()) {
+        EXPECT_TRUE(Eigen::Map<const Vector12d>(U) == host->last_output) << "the last good forces held";
+      }
+    }
+  }
+  gsp_controller_config bad = cAbiConfig<gsp_controller_config>(dual(), ControlLaw::paper_pd, ControllerGains::paper());
+  bad.upper_limits.leg_min = 0.9;
+  bad.upper_limits.leg_max = 0.8;
+  gsp_controller_state state;
+  const gsp_measurement hold = cAbiMeasurement<gsp_measurement>(stillPlates(dualHome(dual(), kGoal).head<6>(), kGoal));
+  EXPECT_EQ(gsp_controller_init(&bad, &hold, &state), GSP_BAD_ARGUMENT) << "a stroke with leg_min >= leg_max";
+  bad.upper_limits = {};
+  bad.lower_limits.max_condition = 0.5;
+  EXPECT_EQ(gsp_controller_init(&bad, &hold, &state), GSP_BAD_ARGUMENT) << "a condition limit below 1";
+}
+
 // The emulated firmware test replays tests/firmware_reference/controller_cases.h;
 // its outputs must still be the host's. With GSP_WRITE_FIRMWARE_CASES=<path>
 // this test writes the file instead (a fresh recording of the main job).
@@ -236,8 +302,10 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
   }
   for (const Sequence& seq : kSequences) {
     const ControllerGains g{seq.gains[0], seq.gains[1], seq.gains[2], seq.gains[3]};
-    const gsp_controller_config config = cAbiConfig<gsp_controller_config>(
+    gsp_controller_config config = cAbiConfig<gsp_controller_config>(
         dual(), seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
+    config.lower_limits = {seq.limits[0], seq.limits[1], seq.limits[2], seq.limits[3]};
+    config.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
     const gsp_measurement hold = measurementFromArray(seq.hold);
     gsp_controller_state state;
     ASSERT_EQ(gsp_controller_init(&config, &hold, &state), seq.init_status);
@@ -249,6 +317,8 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
       const gsp_reference ref = referenceFromArray(kSteps[i].reference);
       double U[GSP_LEG_FORCES];
       EXPECT_EQ(gsp_controller_step(&config, &state, &m, &ref, U), kSteps[i].status) << "step " << i;
+      EXPECT_EQ(state.fault.stage, kSteps[i].fault_stage) << "step " << i;
+      EXPECT_EQ(state.fault.leg, kSteps[i].fault_leg) << "step " << i;
       EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(U), Eigen::Map<const Vector12d>(kSteps[i].leg_forces),
                                   1e-12, "step " + std::to_string(i)));
     }

@@ -29,6 +29,16 @@ Eigen::Map<const core::Vec6<real>> vec6(const real (&v)[6]) {
   return Eigen::Map<const core::Vec6<real>>(v);
 }
 
+// A stage's limits as gsp_controller.h defines them: finite, none negative,
+// a stroke with leg_min < leg_max, a condition limit of 1 or more.
+template <typename Limits>
+bool limitsValid(const Limits& l) {
+  const bool stroke = l.leg_max == 0 || (l.leg_min >= 0 && l.leg_min < l.leg_max);
+  const bool condition = l.max_condition == 0 || l.max_condition >= 1;
+  return finite(l.leg_min) && finite(l.leg_max) && finite(l.force_limit) && finite(l.max_condition) &&
+         l.leg_max >= 0 && l.force_limit >= 0 && stroke && condition;
+}
+
 // What every step checks: cheap, so a configuration changed after init (new
 // gains) is still refused when it is bad. The parameter arrays are checked
 // by init only (512 numbers).
@@ -36,7 +46,20 @@ template <typename Config>
 bool stepConfigurationValid(const Config& c) {
   return (c.law == GSP_LAW_PAPER_PD || c.law == GSP_LAW_COMPUTED_TORQUE) && finite(c.gravity) &&
          finite(c.lower_leg_damping) && finite(c.upper_leg_damping) && finite(c.kp1) && finite(c.kd1) &&
-         finite(c.kp2) && finite(c.kd2);
+         finite(c.kp2) && finite(c.kd2) && limitsValid(c.lower_limits) && limitsValid(c.upper_limits);
+}
+
+// The core's limits from the configuration's: a zero is no limit.
+template <typename real, typename Limits>
+core::StageLimits<real> stageLimits(const Limits& l) {
+  core::StageLimits<real> s;
+  if (l.leg_max > 0) {
+    s.leg_min = l.leg_min;
+    s.leg_max = l.leg_max;
+  }
+  if (l.force_limit > 0) s.force_limit = l.force_limit;
+  if (l.max_condition > 0) s.max_condition = l.max_condition;
+  return s;
 }
 
 template <typename real, typename Config>
@@ -57,9 +80,7 @@ core::PlateMeasurement<real> plateMeasurement(const Measurement& m) {
 }
 
 // The core's Status as the C interface reports it: the one place where the
-// codes meet. The C interface has no stroke or condition limits of its own
-// (its config carries none), so those codes arrive only from a caller's own
-// limits; they are reported as the coarse kinds they are.
+// codes meet.
 template <typename real>
 gsp_status statusOf(const core::Status<real>& s) {
   switch (s.code) {
@@ -67,13 +88,26 @@ gsp_status statusOf(const core::Status<real>& s) {
     case core::StatusCode::bad_measurement: return GSP_BAD_MEASUREMENT;
     case core::StatusCode::not_finite:
     case core::StatusCode::no_convergence: return GSP_NOT_FINITE;
-    case core::StatusCode::singular_matrix:
-    case core::StatusCode::near_singularity: return GSP_SINGULAR;
-    case core::StatusCode::unreachable:
-    case core::StatusCode::leg_too_short:
-    case core::StatusCode::leg_too_long: return GSP_UNREACHABLE;
+    case core::StatusCode::singular_matrix: return GSP_SINGULAR;
+    case core::StatusCode::near_singularity: return GSP_NEAR_SINGULAR;
+    case core::StatusCode::unreachable: return GSP_UNREACHABLE;
+    case core::StatusCode::leg_too_short: return GSP_LEG_TOO_SHORT;
+    case core::StatusCode::leg_too_long: return GSP_LEG_TOO_LONG;
+    case core::StatusCode::force_limit: return GSP_FORCE_LIMIT;
   }
   return GSP_NOT_FINITE;
+}
+
+// The state's account of the step: its status, and for a limit the stage,
+// the leg (1-based), the value and the limit.
+template <typename State, typename real>
+gsp_status recordFault(State& state, gsp_status status, const core::Status<real>& s) {
+  state.fault.status = status;
+  state.fault.stage = s.stage;
+  state.fault.leg = s.leg >= 0 ? s.leg + 1 : 0;
+  state.fault.value = s.value;
+  state.fault.limit = s.limit;
+  return status;
 }
 
 template <typename real, typename State>
@@ -102,7 +136,7 @@ gsp_status init(const Config* config, const Measurement* hold, State* state) {
   for (int k = 0; k < GSP_LEG_FORCES; ++k)
     state->safe_output[k] = data.last_output[k];
   state->ready = GSP_STATE_READY;
-  return GSP_OK;
+  return recordFault(*state, GSP_OK, core::Status<real>{});
 }
 
 template <typename real, typename Config, typename Measurement, typename Reference, typename State>
@@ -111,12 +145,12 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
   if (!state || !leg_forces || state->ready != GSP_STATE_READY) return GSP_BAD_ARGUMENT;
   if (!config || !measurement || !reference || !stepConfigurationValid(*config)) {
     writeSafeOutput(*state, leg_forces);
-    return GSP_BAD_ARGUMENT;
+    return recordFault(*state, GSP_BAD_ARGUMENT, core::Status<real>{});
   }
   if (!finite(reference->p1) || !finite(reference->p1_rate) || !finite(reference->p1_accel) ||
       !finite(reference->p2_goal)) {
     writeSafeOutput(*state, leg_forces);
-    return GSP_BAD_REFERENCE;
+    return recordFault(*state, GSP_BAD_REFERENCE, core::Status<real>{});
   }
 
   core::ControllerData<real> data;  // the step's scratch, on the caller's stack
@@ -125,15 +159,17 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
       config->law == GSP_LAW_PAPER_PD ? core::ControlLaw::paper_pd : core::ControlLaw::computed_torque;
   const core::ControllerGains<real> gains{config->kp1, config->kd1, config->kp2, config->kd2};
   const core::PoseMotion<real> ref1{vec6(reference->p1), vec6(reference->p1_rate), vec6(reference->p1_accel)};
+  const core::ControllerLimits<real> limits{stageLimits<real>(config->lower_limits),
+                                            stageLimits<real>(config->upper_limits)};
   core::Vec12<real> U;
   const core::Status<real> s =
-      core::controllerStep(parameters<real>(*config), law, gains, data, plateMeasurement<real>(*measurement), ref1,
-                           core::Vec6<real>(vec6(reference->p2_goal)), U);
+      core::controllerStep(parameters<real>(*config), limits, law, gains, data, plateMeasurement<real>(*measurement),
+                           ref1, core::Vec6<real>(vec6(reference->p2_goal)), U);
   for (int k = 0; k < GSP_LEG_FORCES; ++k) {
     state->safe_output[k] = data.last_output[k];
     leg_forces[k] = U[k];
   }
-  return statusOf(s);
+  return recordFault(*state, statusOf(s), s);
 }
 
 }  // namespace gsp::firmware

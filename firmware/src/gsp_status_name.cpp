@@ -10,6 +10,10 @@ extern "C" const char* gsp_status_name(gsp_status status) {
     case GSP_SINGULAR: return "singular";
     case GSP_NOT_FINITE: return "not_finite";
     case GSP_BAD_ARGUMENT: return "bad_argument";
+    case GSP_LEG_TOO_SHORT: return "leg_too_short";
+    case GSP_LEG_TOO_LONG: return "leg_too_long";
+    case GSP_NEAR_SINGULAR: return "near_singular";
+    case GSP_FORCE_LIMIT: return "force_limit";
   }
   return "unknown";
 }

@@ -1,5 +1,6 @@
 // The host's reference cases (tests/firmware_reference/controller_cases.h:
-// steps along the main job for both laws, and refused steps) replayed
+// steps along the main job for both laws, refused steps, and each of the
+// configuration's limits tripped, with the state's fault) replayed
 // through gsp_controller.h on the emulated Cortex-M, in the image's
 // precision. Statuses must match exactly; leg forces within a tolerance
 // relative to max(|U_host|, 1 N):
@@ -57,6 +58,15 @@ void put(real (&to)[N], const double* from) {
     to[k] = static_cast<real>(from[k]);
 }
 
+// leg_min, leg_max, force_limit, max_condition.
+template <class Limits>
+void setLimits(Limits& l, const double* from) {
+  l.leg_min = static_cast<real>(from[0]);
+  l.leg_max = static_cast<real>(from[1]);
+  l.force_limit = static_cast<real>(from[2]);
+  l.max_condition = static_cast<real>(from[3]);
+}
+
 Measurement measurementOf(const double* v) {
   Measurement m;
   put(m.p1, v);
@@ -103,7 +113,11 @@ struct Tally {
   long stack = 0;    // deepest step, bytes
 };
 
-const char* lawName(int law) { return law == GSP_LAW_PAPER_PD ? "paper_pd" : "computed_torque"; }
+const char* lawName(const firmware_cases::Sequence& s) {
+  const bool limited = s.limits[1] > 0 || s.limits[5] > 0;
+  if (s.law == GSP_LAW_PAPER_PD) return limited ? "paper_pd, each limit tripped" : "paper_pd";
+  return limited ? "computed_torque, each limit tripped" : "computed_torque";
+}
 
 void report(const char* what, const Tally& t) {
   mps2::write(what);
@@ -135,10 +149,21 @@ const double* expectedForces(int i, double (&nudged)[GSP_LEG_FORCES]) {
   return firmware_cases::kSteps[i].leg_forces;
 }
 
+// The state's fault after step i against the host's: the same stage and
+// leg, the value and the limit within the tolerance.
+bool sameFault(const State& s, int i) {
+  const firmware_cases::Step& host = firmware_cases::kSteps[i];
+  const auto near = [](double a, double b) {
+    return std::fabs(a - b) <= kTolerance * (std::fabs(b) > 1 ? std::fabs(b) : 1);
+  };
+  return s.fault.stage == host.fault_stage && s.fault.leg == host.fault_leg && near(s.fault.value, host.fault_value) &&
+         near(s.fault.limit, host.fault_limit);
+}
+
 void compare(Tally& t, const char* what, int index, int status, int expected_status, const real* U,
-             const double* expected) {
+             const double* expected, bool fault_ok = true) {
   ++t.checked;
-  bool ok = status == expected_status;
+  bool ok = status == expected_status && fault_ok;
   double worst = 0;
   for (int k = 0; k < GSP_LEG_FORCES; ++k) {
     const double scale = std::fabs(expected[k]) > 1 ? std::fabs(expected[k]) : 1;
@@ -180,6 +205,8 @@ int main() {
     config.kd1 = static_cast<real>(seq.gains[1]);
     config.kp2 = static_cast<real>(seq.gains[2]);
     config.kd2 = static_cast<real>(seq.gains[3]);
+    setLimits(config.lower_limits, seq.limits);
+    setLimits(config.upper_limits, seq.limits + 4);
     const Measurement hold = measurementOf(seq.hold);
     const gsp_status s = init(&config, &hold, &state);
     compare(t, "init of law", seq.law, s, seq.init_status, state.safe_output, seq.init_forces);
@@ -194,9 +221,9 @@ int main() {
       const long used = stackUsedBelow(top);
       if (used > t.stack) t.stack = used;
       double nudged[GSP_LEG_FORCES];
-      compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged));
+      compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged), sameFault(state, i));
     }
-    report(lawName(seq.law), t);
+    report(lawName(seq), t);
     all.checked += t.checked;
     all.failed += t.failed;
     if (t.worst > all.worst) all.worst = t.worst;

@@ -15,6 +15,7 @@ const char* toString(StatusCode c) {
     case StatusCode::no_convergence: return "no_convergence";
     case StatusCode::singular_matrix: return "singular_matrix";
     case StatusCode::unreachable: return "unreachable";
+    case StatusCode::force_limit: return "force_limit";
   }
   return "unknown";
 }
@@ -46,6 +47,9 @@ std::string describe(const Status& s) {
         std::snprintf(buf, sizeof buf, "leg %d cannot reach the pose (its axis would be horizontal)", leg + 1);
       else
         std::snprintf(buf, sizeof buf, "the pose is out of reach: no real leg configuration takes it");
+      break;
+    case StatusCode::force_limit:
+      std::snprintf(buf, sizeof buf, "leg %d's force %.6g N is beyond its limit of %.6g N", leg + 1, value, limit);
       break;
   }
   return where + buf;

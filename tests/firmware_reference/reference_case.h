@@ -1,7 +1,8 @@
 // The layout of the firmware reference cases (controller_cases.h, written on
 // the host by tests/controller_core_test.cpp from the host runtime): both
 // stages' parameters, then per law a sequence of controller steps from
-// gsp_controller_init, each with the status and leg forces the host computed.
+// gsp_controller_init, each with the status, leg forces and fault the host
+// computed.
 // Plain constexpr data, so a bare-metal test image can embed it.
 #pragma once
 
@@ -17,11 +18,14 @@ struct Step {
   double reference[24];    // gsp_reference's order: p1, p1_rate, p1_accel, p2_goal (world)
   int status;              // gsp_status the host returned
   double leg_forces[12];   // N, what the host wrote (the safe output on a refused step)
+  int fault_stage, fault_leg;        // the state's fault after the step (gsp_fault)
+  double fault_value, fault_limit;
 };
 
 struct Sequence {
-  int law;          // gsp_law
-  double gains[4];  // kp1, kd1, kp2, kd2
+  int law;           // gsp_law
+  double gains[4];   // kp1, kd1, kp2, kd2
+  double limits[8];  // gsp_stage_limits of stage 1, then stage 2: leg_min, leg_max, force_limit, max_condition
   double hold[24];  // the measurement gsp_controller_init was given
   int init_status;
   double init_forces[12];      // the safe output init left

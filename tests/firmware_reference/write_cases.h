@@ -1,11 +1,14 @@
 // Writes controller_cases.h (layout in reference_case.h): per law, steps
 // every 4 s along the main job, then a NaN and an infinite measurement, a NaN
-// reference, and a good step again, replayed from gsp_controller_init
-// through the host's C ABI (double), whose statuses and leg forces become the
-// reference. The emulated firmware test replays the same sequence.
+// reference, and a good step again; then per law the limit sequence of
+// limit_cases.h under its limits. Each is replayed from gsp_controller_init
+// through the host's C ABI (double), whose statuses, leg forces and faults
+// become the reference. The emulated firmware test replays the same
+// sequences.
 #pragma once
 
 #include "c_abi_inputs.h"
+#include "limit_cases.h"
 #include "main_job_recording.h"
 #include "reference_case.h"
 
@@ -71,17 +74,39 @@ inline std::string list(const double* v, int n) {
 inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJobRecording>& recordings) {
   std::string seq_text, step_text;
   int first = 0;
-  for (const MainJobRecording& r : recordings) {
-    gsp_controller_config config = cAbiConfig<gsp_controller_config>(m, r.law, r.gains);
+  // One sequence: init on `hold`, then each step, the C ABI's outcomes written.
+  using Steps = std::vector<std::pair<std::vector<double>, std::vector<double>>>;
+  const auto add_sequence = [&](gsp_controller_config config, const ControllerGains& g, const std::vector<double>& hold,
+                                const Steps& steps) {
     gsp_controller_state state;
-    const std::vector<double> hold = arrayOf(r.start);
     const gsp_measurement hold_c = measurementFromArray(hold.data());
     const gsp_status init_status = gsp_controller_init(&config, &hold_c, &state);
     double init_forces[GSP_LEG_FORCES];
     for (int k = 0; k < GSP_LEG_FORCES; ++k)
       init_forces[k] = state.safe_output[k];
-
-    std::vector<std::pair<std::vector<double>, std::vector<double>>> steps;
+    for (const auto& [meas, ref] : steps) {
+      const gsp_measurement mc = measurementFromArray(meas.data());
+      const gsp_reference rc = referenceFromArray(ref.data());
+      double U[GSP_LEG_FORCES];
+      const gsp_status s = gsp_controller_step(&config, &state, &mc, &rc, U);
+      const gsp_fault& f = state.fault;
+      step_text += "    {" + list(meas.data(), 24) + ",\n     " + list(ref.data(), 24) + ",\n     " +
+                   std::to_string(s) + ", " + list(U, GSP_LEG_FORCES) + ",\n     " + std::to_string(f.stage) + ", " +
+                   std::to_string(f.leg) + ", " + number(f.value) + ", " + number(f.limit) + "},\n";
+    }
+    const double gains[4] = {g.kp1, g.kd1, g.kp2, g.kd2};
+    const gsp_stage_limits& l1 = config.lower_limits;
+    const gsp_stage_limits& l2 = config.upper_limits;
+    const double limits[8] = {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
+                              l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
+    seq_text += "    {" + std::to_string(config.law) + ", " + list(gains, 4) + ", " + list(limits, 8) + ",\n     " +
+                list(hold.data(), 24) + ",\n     " + std::to_string(init_status) + ", " +
+                list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " +
+                std::to_string(steps.size()) + "},\n";
+    first += static_cast<int>(steps.size());
+  };
+  for (const MainJobRecording& r : recordings) {
+    Steps steps;
     for (size_t k = 0; k < r.ticks.size(); k += 4000)
       steps.emplace_back(arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2));
     const auto good = steps.back();
@@ -90,24 +115,22 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     inf_measurement.first[3] = firmware_cases::kInf;      // plate 1's alpha
     nan_reference.second[12 + 2] = firmware_cases::kNaN;  // plate 1's commanded z''
     steps.insert(steps.end(), {nan_measurement, inf_measurement, nan_reference, good});
-
-    for (const auto& [meas, ref] : steps) {
-      const gsp_measurement mc = measurementFromArray(meas.data());
-      const gsp_reference rc = referenceFromArray(ref.data());
-      double U[GSP_LEG_FORCES];
-      const gsp_status s = gsp_controller_step(&config, &state, &mc, &rc, U);
-      step_text += "    {" + list(meas.data(), 24) + ",\n     " + list(ref.data(), 24) + ",\n     " +
-                   std::to_string(s) + ", " + list(U, GSP_LEG_FORCES) + "},\n";
-    }
-    const double gains[4] = {r.gains.kp1, r.gains.kd1, r.gains.kp2, r.gains.kd2};
-    seq_text += "    {" + std::to_string(config.law) + ", " + list(gains, 4) + ",\n     " + list(hold.data(), 24) +
-                ",\n     " + std::to_string(init_status) + ", " + list(init_forces, GSP_LEG_FORCES) + ", " +
-                std::to_string(first) + ", " + std::to_string(steps.size()) + "},\n";
-    first += static_cast<int>(steps.size());
+    add_sequence(cAbiConfig<gsp_controller_config>(m, r.law, r.gains), r.gains, arrayOf(r.start), steps);
+  }
+  for (const MainJobRecording& r : recordings) {
+    const LimitSequence seq = limitSequence(m, r.law, r.gains, r.goal2);
+    gsp_controller_config config = cAbiConfig<gsp_controller_config>(seq.model, r.law, r.gains);
+    config.lower_limits = cAbiLimits<gsp_stage_limits>(seq.model.lower);
+    config.upper_limits = cAbiLimits<gsp_stage_limits>(seq.model.upper);
+    Steps steps;
+    for (const LimitStep& step : seq.steps)
+      steps.emplace_back(arrayOf(step.measurement), arrayOf(step.reference1, step.goal2));
+    const Vector12d home = dualHome(seq.model, r.goal2);
+    add_sequence(config, r.gains, arrayOf(stillPlates(home.head<6>(), r.goal2)), steps);
   }
   std::string text =
       "// Generated by tests/controller_core_test.cpp (FirmwareReference) from the host runtime's C ABI;\n"
-      "// do not edit. Steps along the main job for both laws, then refused inputs.\n"
+      "// do not edit. Steps along the main job for both laws, then refused inputs, then each limit tripped.\n"
       "// Refresh: GSP_WRITE_FIRMWARE_CASES=<this file> <build>/tests/controller_core_test "
       "--gtest_filter=FirmwareReference.*\n"
       "#pragma once\n\n#include \"reference_case.h\"\n\nnamespace firmware_cases {\n\n";

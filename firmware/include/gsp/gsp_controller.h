@@ -71,8 +71,16 @@ enum {
   GSP_SINGULAR = 4,        /* a stage's J_d is singular at the measured pose */
   GSP_NOT_FINITE = 5,      /* a result came out NaN or infinite (e.g. plate 2 at beta = +-pi/2, where
                               angle rates are undefined, or an overflow) */
-  GSP_BAD_ARGUMENT = 6     /* a null pointer, an unknown law, a non-finite configuration value, or a
-                              state gsp_controller_init did not prepare */
+  GSP_BAD_ARGUMENT = 6,    /* a null pointer, an unknown law, a non-finite or out-of-range configuration
+                              value, or a state gsp_controller_init did not prepare */
+  /* The configuration's limits (gsp_stage_limits), checked every step before
+     the law runs (strokes) or on its result (condition, forces); the state's
+     fault says which stage and leg, the value and the limit. */
+  GSP_LEG_TOO_SHORT = 7,   /* a measured pose puts a leg below its stroke (value: the length, m) */
+  GSP_LEG_TOO_LONG = 8,    /* ... above its stroke */
+  GSP_NEAR_SINGULAR = 9,   /* cond_2(J_d) at a measured pose may exceed max_condition (value: the bound
+                              that decided, within 0.7 % of the exact condition number) */
+  GSP_FORCE_LIMIT = 10     /* a commanded leg force beyond force_limit (value: the force, N) */
 };
 
 typedef int32_t gsp_law;
@@ -97,6 +105,24 @@ enum {
 
 /* ---- double precision ---------------------------------------------------- */
 
+/* One stage's limits, checked every step as the host controller checks them
+   (gsp::controllerStep); a zero leaves that limit unchecked, so a
+   zero-initialised configuration checks none. */
+typedef struct gsp_stage_limits {
+  double leg_min, leg_max; /* m: each leg's stroke, checked when leg_max > 0 (then 0 <= leg_min < leg_max) */
+  double force_limit;      /* N: the largest |leg force| commanded, checked when > 0 */
+  double max_condition;    /* cond_2(J_d) at the measured pose at most, checked when > 0 (then >= 1) */
+} gsp_stage_limits;
+
+/* What the last step refused, readable through the state. */
+typedef struct gsp_fault {
+  gsp_status status; /* the last step's status: GSP_OK after a good step */
+  int32_t stage;     /* 1 (lower), 2 (upper), 0 when not a stage's */
+  int32_t leg;       /* 1..6 when a leg's, else 0 */
+  double value;      /* the offending number: a length (m), a condition number, a force (N) */
+  double limit;      /* the limit it broke */
+} gsp_fault;
+
 typedef struct gsp_controller_config {
   double lower_param[GSP_PARAM_SIZE]; /* stage 1 (E1500) on the world */
   double upper_param[GSP_PARAM_SIZE]; /* stage 2 (M600), including its mount on plate 1 */
@@ -106,6 +132,7 @@ typedef struct gsp_controller_config {
   gsp_law law;     /* GSP_LAW_PAPER_PD or GSP_LAW_COMPUTED_TORQUE */
   double kp1, kd1; /* stage 1's gains (units: see the law) */
   double kp2, kd2; /* stage 2's gains */
+  gsp_stage_limits lower_limits, upper_limits;
 } gsp_controller_config;
 
 typedef struct gsp_measurement {
@@ -122,6 +149,7 @@ typedef struct gsp_reference {
 typedef struct gsp_controller_state {
   double safe_output[GSP_LEG_FORCES]; /* the last good leg forces, N */
   uint32_t ready;                     /* GSP_STATE_READY once prepared */
+  gsp_fault fault;                    /* what the last step refused */
 } gsp_controller_state;
 
 /* Checks the configuration and prepares `state`: its safe output becomes the
@@ -139,6 +167,20 @@ gsp_status gsp_controller_step(const gsp_controller_config* config, gsp_controll
 
 /* ---- single precision: the same, in float -------------------------------- */
 
+typedef struct gsp_stage_limits_f {
+  float leg_min, leg_max;
+  float force_limit;
+  float max_condition;
+} gsp_stage_limits_f;
+
+typedef struct gsp_fault_f {
+  gsp_status status;
+  int32_t stage;
+  int32_t leg;
+  float value;
+  float limit;
+} gsp_fault_f;
+
 typedef struct gsp_controller_config_f {
   float lower_param[GSP_PARAM_SIZE];
   float upper_param[GSP_PARAM_SIZE];
@@ -148,6 +190,7 @@ typedef struct gsp_controller_config_f {
   gsp_law law;
   float kp1, kd1;
   float kp2, kd2;
+  gsp_stage_limits_f lower_limits, upper_limits;
 } gsp_controller_config_f;
 
 typedef struct gsp_measurement_f {
@@ -163,6 +206,7 @@ typedef struct gsp_reference_f {
 typedef struct gsp_controller_state_f {
   float safe_output[GSP_LEG_FORCES];
   uint32_t ready;
+  gsp_fault_f fault;
 } gsp_controller_state_f;
 
 gsp_status gsp_controller_init_f(const gsp_controller_config_f* config, const gsp_measurement_f* hold,

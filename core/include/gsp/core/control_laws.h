@@ -268,6 +268,9 @@ Status<real> checkedStep(const DualStageParameters<real>& m, const ControllerLim
   s = law == ControlLaw::paper_pd ? paperPd(m, lim, g, d, base, ref1, goal2, out)
                                   : computedTorque(m, lim, g, d, ref1, p1dd, goal2, out);
   if (s.ok() && !out.allFinite()) s = Status<real>::failure(StatusCode::not_finite);
+  // On the deck stage 1 has no legs: its forces are zero.
+  if (s.ok() && m.mounting == Mounting::lab) s = checkLegForces(out.data(), lim.lower, 1);
+  if (s.ok()) s = checkLegForces(out.data() + 6, lim.upper, 2);
   if (s.ok()) d.last_output = out;
   return s;
 }

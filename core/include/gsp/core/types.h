@@ -38,6 +38,7 @@ enum class StatusCode {
   no_convergence,    // forward kinematics did not converge (value = residual)
   singular_matrix,   // a linear solve met a singular matrix
   unreachable,       // no real leg configuration reaches the pose (leg when known)
+  force_limit,       // a leg's commanded force beyond its limit (leg, value, limit)
 };
 
 template <typename real>

@@ -22,12 +22,24 @@ struct StageLimits {
   real leg_min = -std::numeric_limits<real>::infinity();       // m
   real leg_max = std::numeric_limits<real>::infinity();        // m
   real max_condition = std::numeric_limits<real>::infinity();  // cond_2(J_d) above this is refused
+  real force_limit = std::numeric_limits<real>::infinity();    // N, |U| per leg above this is refused
 };
 
 template <typename real>
 struct ControllerLimits {
   StageLimits<real> lower, upper;
 };
+
+// A stage's commanded leg forces against its force limit: the first leg
+// beyond it, by magnitude (NaN counts as beyond).
+template <typename real>
+Status<real> checkLegForces(const real* U, const StageLimits<real>& lim, int stage) {
+  if (lim.force_limit == std::numeric_limits<real>::infinity()) return Status<real>::success();
+  for (int i = 0; i < 6; ++i)
+    if (!(std::abs(U[i]) <= lim.force_limit))
+      return Status<real>::failure(StatusCode::force_limit, i, U[i], lim.force_limit).atStage(stage);
+  return Status<real>::success();
+}
 
 // Leg lengths |t + R a_i - b_i| of a stage with its plate at T (in its base
 // frame): 6 norms, far cheaper than a kinematics kernel.
