@@ -9,8 +9,24 @@
 #include "gsp/core/control_laws.h"
 
 #include <cmath>
+#include <cstdint>
+#include <new>
 
 namespace gsp::firmware {
+
+// The step's workspace, made fresh in the state's scratch at the alignment
+// the core's types ask for (64 bytes on a host with AVX-512, 8 on the
+// targets); only last_output matters across calls, and it lives in the
+// state's safe output.
+template <typename real, typename State>
+core::ControllerData<real>& freshWorkspace(State& state) {
+  using Data = core::ControllerData<real>;
+  static_assert(sizeof(Data) + alignof(Data) - 1 <= sizeof(state.scratch),
+                "gsp_controller.h's GSP_SCRATCH_SIZE is too small for the core's workspace");
+  const std::uintptr_t align = alignof(Data);
+  const std::uintptr_t at = (reinterpret_cast<std::uintptr_t>(state.scratch) + align - 1) & ~(align - 1);
+  return *new (reinterpret_cast<void*>(at)) Data;
+}
 
 template <typename real, int N>
 bool finite(const real (&v)[N]) {
@@ -128,7 +144,7 @@ gsp_status init(const Config* config, const Measurement* hold, State* state) {
   meas.p2d_world.setZero();
 
   const core::DualStageParameters<real> m = parameters<real>(*config);
-  core::ControllerData<real> data;
+  core::ControllerData<real>& data = freshWorkspace<real>(*state);
   core::Vec12<real> p, pd;
   core::measuredPlateState(m, meas, p, pd);
   if (const gsp_status s = statusOf(core::initController(m, data, p)); s != GSP_OK) return s;
@@ -153,7 +169,7 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
     return recordFault(*state, GSP_BAD_REFERENCE, core::Status<real>{});
   }
 
-  core::ControllerData<real> data;  // the step's scratch, on the caller's stack
+  core::ControllerData<real>& data = freshWorkspace<real>(*state);
   data.last_output = Eigen::Map<const core::Vec12<real>>(state->safe_output);
   const core::ControlLaw law =
       config->law == GSP_LAW_PAPER_PD ? core::ControlLaw::paper_pd : core::ControlLaw::computed_torque;

@@ -10,8 +10,6 @@ MEMORY
 
 ENTRY(Reset_Handler)
 
-/* Far more than the controller step needs: the test measures what it uses. */
-__stack_size = 64K;
 
 SECTIONS
 {
@@ -52,7 +50,11 @@ SECTIONS
   .stack (NOLOAD) : ALIGN(8)
   {
     __stack_limit = .;
-    . += __stack_size;
+    /* Far more than the controller step needs: the test measures what it
+       uses. A constant, not a symbol: an absolute symbol at 0x10000 would
+       name addresses in .text once it grows past 64 KiB, and the stack
+       depth's disassembly would read them as calls. */
+    . += 64K;
     __stack_top = .;
   } > RAM
 }

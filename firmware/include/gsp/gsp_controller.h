@@ -103,6 +103,13 @@ enum {
 /* The state's ready mark, written by gsp_controller_init. */
 #define GSP_STATE_READY 0x67737031u
 
+/* Entries of the state's scratch: the step's workspace (the coupled model
+   and the law's intermediates) lives there rather than on the caller's
+   stack. Its size is checked at compile time against what the core needs
+   (4.9 kB in double, 2.5 kB in float on a Cortex-M, 5.0 kB on an x86-64 host
+   with its 64-byte alignment). */
+#define GSP_SCRATCH_SIZE 704
+
 /* ---- double precision ---------------------------------------------------- */
 
 /* One stage's limits, checked every step as the host controller checks them
@@ -150,6 +157,7 @@ typedef struct gsp_controller_state {
   double safe_output[GSP_LEG_FORCES]; /* the last good leg forces, N */
   uint32_t ready;                     /* GSP_STATE_READY once prepared */
   gsp_fault fault;                    /* what the last step refused */
+  double scratch[GSP_SCRATCH_SIZE];   /* the step's workspace: nothing in it outlives a call */
 } gsp_controller_state;
 
 /* Checks the configuration and prepares `state`: its safe output becomes the
@@ -207,6 +215,7 @@ typedef struct gsp_controller_state_f {
   float safe_output[GSP_LEG_FORCES];
   uint32_t ready;
   gsp_fault_f fault;
+  float scratch[GSP_SCRATCH_SIZE];
 } gsp_controller_state_f;
 
 gsp_status gsp_controller_init_f(const gsp_controller_config_f* config, const gsp_measurement_f* hold,
