@@ -18,6 +18,8 @@ for target in m7:arm-cortex-m7 m4:arm-cortex-m4f; do
   cmake -S firmware -B "$dir" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/${target#*:}.cmake"
   cmake --build "$dir" -j "$jobs"
   cmake --build "$dir" --target gsp_firmware_figures
+  # Instructions per step under QEMU, and the time at a named part's clock against the 1 ms tick.
+  cmake --build "$dir" --target gsp_firmware_instruction_count
   # -V: the emulated test prints its worst difference and painted stack depth.
   ctest --test-dir "$dir" -V --timeout 120
 done

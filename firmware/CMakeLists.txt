@@ -149,3 +149,4 @@ endif()
 add_test(NAME footprint_has_no_heap_or_cxx_runtime
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --nm ${GSP_ARM_NM}
                  --elf $<TARGET_FILE:controller_footprint> ${image_checks})
+include(instruction_count.cmake)

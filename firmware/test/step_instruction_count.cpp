@@ -1,0 +1,200 @@
+// The image count_instructions.py traces under QEMU (-singlestep -d
+// exec,nochain: one trace line per executed instruction) to count what one
+// controller step executes. It makes every counted call from a harness of its
+// own with a single call site, so the script knows where each call returns
+// to, and it names each call on the semihosting console, in order, so the
+// script can tell the counts apart:
+//   "count calibration <iterations>": the calibration loop below, whose
+//     instruction count is known exactly (a wrong count fails the run);
+//   "count <law> <case> <status>": one step of a host reference case
+//     (tests/firmware_reference/controller_cases.h), filled the way
+//     emulated_controller_test.cpp does. The status must be the host's, so
+//     the counted paths are the ones the host took; the forces are that
+//     test's concern. Sequences that set the configuration's limits (where
+//     the cases carry them) are left out, as this image leaves the fields it
+//     does not fill zero, "none".
+#include "controller_cases.h"
+#include "gsp/gsp_controller.h"
+#include "semihosting.h"
+
+#include <type_traits>
+
+namespace {
+
+#if GSP_FIRMWARE_FLOAT
+using real = float;
+using Config = gsp_controller_config_f;
+using Measurement = gsp_measurement_f;
+using Reference = gsp_reference_f;
+using State = gsp_controller_state_f;
+constexpr auto init = gsp_controller_init_f;
+constexpr auto step = gsp_controller_step_f;
+#else
+using real = double;
+using Config = gsp_controller_config;
+using Measurement = gsp_measurement;
+using Reference = gsp_reference;
+using State = gsp_controller_state;
+constexpr auto init = gsp_controller_init;
+constexpr auto step = gsp_controller_step;
+#endif
+
+// Static, so every field this image does not set is zero ("none").
+Config config;
+State state;
+
+template <int N>
+void put(real (&to)[N], const double* from) {
+  for (int k = 0; k < N; ++k)
+    to[k] = static_cast<real>(from[k]);
+}
+
+Measurement measurementOf(const double* v) {
+  Measurement m;
+  put(m.p1, v);
+  put(m.p1_rate, v + 6);
+  put(m.p2, v + 12);
+  put(m.p2_rate, v + 18);
+  return m;
+}
+
+Reference referenceOf(const double* v) {
+  Reference r;
+  put(r.p1, v);
+  put(r.p1_rate, v + 6);
+  put(r.p1_accel, v + 12);
+  put(r.p2_goal, v + 18);
+  return r;
+}
+
+// Whether a sequence sets limits; only newer layouts of the cases have the field.
+template <class S, class = void>
+struct HasLimits : std::false_type {};
+template <class S>
+struct HasLimits<S, std::void_t<decltype(S::limits)>> : std::true_type {};
+
+template <class S>
+bool setsLimits(const S& s) {
+  if constexpr (HasLimits<S>::value) {
+    for (double v : s.limits)
+      if (v != 0) return true;
+  }
+  (void)s;
+  return false;
+}
+
+const char* lawName(int law) { return law == GSP_LAW_PAPER_PD ? "paper_pd" : "computed_torque"; }
+
+// Keeps each harness's call a call (not a tail call), so it returns into the harness.
+volatile int last_result;
+
+}  // namespace
+
+// The calibration: 2 + 8 * r0 instructions for r0 >= 1 iterations, from the
+// entry to the return (push, pop, and per iteration bl, bx, cmp, ite, moveq,
+// movne, subs, bne; the IT block's skipped instruction still counts, as it
+// still issues on the core). It covers the kinds of control flow the step
+// uses: direct and conditional branches, call and return, a pop into pc.
+// count_instructions.py checks the listing is exactly this.
+extern "C" void gsp_count_calibration(int iterations);
+asm(R"(
+  .syntax unified
+  .thumb
+  .pushsection .text.gsp_count_calibration,"ax",%progbits
+  .global gsp_count_calibration
+  .type gsp_count_calibration, %function
+  .thumb_func
+gsp_count_calibration:
+  push {r4, lr}
+1:
+  bl gsp_count_calibration_leaf
+  cmp r0, #1
+  ite eq
+  moveq r4, #1
+  movne r4, #0
+  subs r0, r0, #1
+  bne 1b
+  pop {r4, pc}
+  .size gsp_count_calibration, .-gsp_count_calibration
+
+  .type gsp_count_calibration_leaf, %function
+  .thumb_func
+gsp_count_calibration_leaf:
+  bx lr
+  .size gsp_count_calibration_leaf, .-gsp_count_calibration_leaf
+  .popsection
+)");
+
+// The harnesses: one call site each (count_instructions.py finds it).
+extern "C" __attribute__((noinline)) void gsp_count_calibration_call(int iterations) {
+  gsp_count_calibration(iterations);
+  last_result = iterations;
+}
+
+extern "C" __attribute__((noinline)) gsp_status gsp_count_step_call(const Config* c, State* s, const Measurement* m,
+                                                                    const Reference* r, real* U) {
+  const gsp_status status = step(c, s, m, r, U);
+  last_result = status;
+  return status;
+}
+
+namespace {
+
+void calibrate(int iterations) {
+  mps2::write("count calibration ");
+  mps2::writeInt(iterations);
+  mps2::write("\n");
+  gsp_count_calibration_call(iterations);
+}
+
+}  // namespace
+
+int main() {
+  using namespace firmware_cases;
+  calibrate(1);
+  calibrate(1000);
+
+  put(config.lower_param, kLowerParam);
+  put(config.upper_param, kUpperParam);
+  put(config.gravity, kGravity);
+  config.lower_leg_damping = static_cast<real>(kLowerLegDamping);
+  config.upper_leg_damping = static_cast<real>(kUpperLegDamping);
+
+  bool ok = true;
+  for (const Sequence& seq : kSequences) {
+    if (setsLimits(seq)) continue;
+    config.law = seq.law;
+    config.kp1 = static_cast<real>(seq.gains[0]);
+    config.kd1 = static_cast<real>(seq.gains[1]);
+    config.kp2 = static_cast<real>(seq.gains[2]);
+    config.kd2 = static_cast<real>(seq.gains[3]);
+    const Measurement hold = measurementOf(seq.hold);
+    if (init(&config, &hold, &state) != seq.init_status) {
+      mps2::write("FAIL: init of ");
+      mps2::write(lawName(seq.law));
+      mps2::write(" differs from the host's\n");
+      ok = false;
+      continue;
+    }
+    for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
+      const Measurement meas = measurementOf(kSteps[i].measurement);
+      const Reference ref = referenceOf(kSteps[i].reference);
+      real U[GSP_LEG_FORCES];
+      mps2::write("count ");
+      mps2::write(lawName(seq.law));
+      mps2::write(" ");
+      mps2::writeInt(i);
+      mps2::write(" ");
+      mps2::writeInt(kSteps[i].status);
+      mps2::write("\n");
+      if (gsp_count_step_call(&config, &state, &meas, &ref, U) != kSteps[i].status) {
+        mps2::write("FAIL: the status of step ");
+        mps2::writeInt(i);
+        mps2::write(" differs from the host's\n");
+        ok = false;
+      }
+    }
+  }
+  mps2::write(ok ? "PASS\n" : "FAIL\n");
+  return ok ? 0 : 1;
+}
