@@ -20,10 +20,10 @@ TEST(WorkspaceSizes, HotPathDataIsAFewKilobytes) {
             << "; check paths: StageKktData " << sizeof(StageKktData) << ", DualStageKktData "
             << sizeof(DualStageKktData) << "\n";
   EXPECT_LE(sizeof(StageData), 1536u);
-  EXPECT_LE(sizeof(core::ModelData<double>), 4608u);
-  EXPECT_LE(sizeof(DualStageData), 5888u);
-  EXPECT_LE(sizeof(ControllerData), 5120u);
-  EXPECT_LE(sizeof(core::ControllerData<float>), 2688u);
+  EXPECT_LE(sizeof(core::ModelData<double>), 5248u);
+  EXPECT_LE(sizeof(DualStageData), 6528u);
+  EXPECT_LE(sizeof(ControllerData), 5696u);
+  EXPECT_LE(sizeof(core::ControllerData<float>), 3008u);
   // The controller's data is the model's and its own state, not a plant's workspace.
   EXPECT_LT(sizeof(ControllerData), sizeof(DualStageData));
 }

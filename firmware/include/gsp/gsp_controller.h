@@ -106,9 +106,9 @@ enum {
 /* Entries of the state's scratch: the step's workspace (the coupled model
    and the law's intermediates) lives there rather than on the caller's
    stack. Its size is checked at compile time against what the core needs
-   (4.9 kB in double, 2.5 kB in float on a Cortex-M, 5.0 kB on an x86-64 host
+   (5.5 kB in double, 2.8 kB in float on a Cortex-M, 5.6 kB on an x86-64 host
    with its 64-byte alignment). */
-#define GSP_SCRATCH_SIZE 704
+#define GSP_SCRATCH_SIZE 768
 
 /* ---- double precision ---------------------------------------------------- */
 

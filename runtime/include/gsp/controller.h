@@ -25,7 +25,7 @@ using PlateMeasurement = core::PlateMeasurement<double>;
 // The measured state in plate coordinates (p2 relative), as the estimator
 // gives it, and on the deck plate 1's acceleration.
 using PlateState = core::PlateState<double>;
-// The step's workspace (4.8 kB): the measured state, stage 2's goal, the
+// The step's workspace (5.6 kB): the measured state, stage 2's goal, the
 // coupled model the computed-torque law builds, and the safe output, the
 // only member carried from one step to the next.
 using ControllerData = core::ControllerData<double>;

@@ -54,7 +54,7 @@ Vector6d deckGoal(const DualStageModel& m);
 Vector12d dualHome(const DualStageModel& m, const Vector6d& plate2_world);
 
 using CoupledModel = core::CoupledModel<double>;
-// The reduced model's workspace (5.6 kB): the model, stage 2's base motion
+// The reduced model's workspace (6.5 kB): the model, stage 2's base motion
 // and parameters, and Mbar's Cholesky factor. Fixed-size: no heap.
 using DualStageData = core::DualStageData<double>;
 

@@ -55,7 +55,7 @@ struct CoupledModel {
 
 // The model and what it is built from: stage 2's base motion and its
 // parameters with the base gravity updated (the controller's computed-torque
-// step reads and writes nothing else). 4.4 kB in double.
+// step reads and writes nothing else). 5.0 kB in double.
 template <typename real>
 struct ModelData {
   CoupledModel<real> model;
@@ -63,21 +63,32 @@ struct ModelData {
   Vec6<real> twist, twist_bias;      // stage 2's base twist and its bias (base_twist kernel)
   RowMat6<real> A;                   // twist = A p1'
   Vec3<real> gravity_base;           // world gravity in stage 2's base axes
+  // The moving task-space kernel's mass matrix over (twist, p2), lower
+  // triangle: scratch, here rather than on the stack (the firmware's step
+  // keeps its stack small; docs/model.md section 9).
+  real mq[78];
 };
 
 // The plant's forward dynamics: the model and the Cholesky factor of Mbar.
-// 5.6 kB in double.
+// 6.5 kB in double.
 template <typename real>
 struct DualStageData : ModelData<real> {
   SmallCholesky<12, real> mbar_factor;
 };
 
-template <int N, typename real>
-Eigen::Matrix<real, N, N> symmetricFromLower(const real* lower) {
-  Eigen::Matrix<real, N, N> M;
+// The symmetric N x N matrix whose lower triangle (row by row) is `lower`,
+// into M.
+template <int N, typename real, typename Matrix>
+void fillSymmetricFromLower(const real* lower, Matrix& M) {
   for (int r = 0, k = 0; r < N; ++r)
     for (int c = 0; c <= r; ++c, ++k)
       M(r, c) = M(c, r) = lower[k];
+}
+
+template <int N, typename real>
+Eigen::Matrix<real, N, N> symmetricFromLower(const real* lower) {
+  Eigen::Matrix<real, N, N> M;
+  fillSymmetricFromLower<N>(lower, M);
   return M;
 }
 
@@ -164,16 +175,17 @@ void setUpperStage(const DualStageParameters<real>& m, ModelData<real>& d, const
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
                    p2d = pd.template tail<6>();
   upperBase(m, d, p1, p1d);
-  real mq[78];
   Vec12<real> cq, pq;
-  movingTaskSpace(p2.data(), p2d.data(), d.twist.data(), d.upper_param, c.Jd2.data(), mq, cq.data(), pq.data());
-  const Mat12<real> Mq = symmetricFromLower<12>(mq);
-  const Mat6<real> MBB = Mq.template topLeftCorner<6, 6>(), MBp = Mq.template topRightCorner<6, 6>();
-  c.Mbar.template topLeftCorner<6, 6>().noalias() = d.A.transpose() * MBB * d.A;
-  c.Mbar.template topRightCorner<6, 6>().noalias() = d.A.transpose() * MBp;
-  c.Mbar.template bottomLeftCorner<6, 6>() = c.Mbar.template topRightCorner<6, 6>().transpose();
-  c.Mbar.template bottomRightCorner<6, 6>() = Mq.template bottomRightCorner<6, 6>();
-  cq.noalias() += Mq.template leftCols<6>() * d.twist_bias;
+  movingTaskSpace(p2.data(), p2d.data(), d.twist.data(), d.upper_param, c.Jd2.data(), d.mq, cq.data(), pq.data());
+  // Mbar holds M_q first, then is mapped block by block in place: one 6 x 6
+  // temporary, not a copy of M_q.
+  fillSymmetricFromLower<12>(d.mq, c.Mbar);
+  cq.noalias() += c.Mbar.template leftCols<6>() * d.twist_bias;
+  Mat6<real> t = d.A.transpose() * c.Mbar.template topLeftCorner<6, 6>();
+  c.Mbar.template topLeftCorner<6, 6>().noalias() = t * d.A;
+  t.noalias() = d.A.transpose() * c.Mbar.template topRightCorner<6, 6>();
+  c.Mbar.template topRightCorner<6, 6>() = t;
+  c.Mbar.template bottomLeftCorner<6, 6>() = t.transpose();
   c.Cbar_pd.template head<6>().noalias() = d.A.transpose() * cq.template head<6>();
   c.Cbar_pd.template tail<6>() = cq.template tail<6>();
   c.Pbar.template head<6>().noalias() = d.A.transpose() * pq.template head<6>();
