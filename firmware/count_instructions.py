@@ -33,6 +33,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import threading
 
 FUNCTION = re.compile(r"^([0-9a-f]+) <([^>]+)>:$")
 INSTRUCTION = re.compile(r"^\s*([0-9a-f]+):\s+([0-9a-f]{4}(?: [0-9a-f]{4})?)\s+(\S+)\s*(.*)$")
@@ -107,6 +108,20 @@ def check_calibration_listing(functions):
             sys.exit(f"FAIL: {name} is {found}, not the {expected} the calibration's count assumes")
 
 
+TIMEOUT_S = 300  # the whole trace takes ~10 s; a hung image must not hang CI
+
+
+def stop_hung_run(run, fifo, stopped):
+    """Kills a QEMU that outlived TIMEOUT_S and, should it never have opened the
+    trace, opens the FIFO for writing once so the reader's open() returns."""
+    stopped.set()
+    run.kill()
+    try:
+        os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
+    except OSError:
+        pass
+
+
 def trace(qemu, elf, calls):
     """Runs the image; returns its console lines and, per counted call in order, the
     callee and a Counter of (pc, next pc) over its instructions (one pair each).
@@ -120,6 +135,9 @@ def trace(qemu, elf, calls):
         with open(console, "w+") as out:
             run = subprocess.Popen(qemu + ["-singlestep", "-d", "exec,nochain", "-D", fifo, "-kernel", elf],
                                    stdout=out, stderr=subprocess.STDOUT)
+            stopped = threading.Event()
+            timer = threading.Timer(TIMEOUT_S, stop_hung_run, (run, fifo, stopped))
+            timer.start()
             with open(fifo) as log:
                 inside = None
                 for line in log:
@@ -138,8 +156,11 @@ def trace(qemu, elf, calls):
                         counted.append((inside, pairs))
                         inside = None
             status = run.wait()
+            timer.cancel()
             out.seek(0)
             lines = out.read().splitlines()
+    if stopped.is_set():
+        sys.exit(f"FAIL: QEMU did not finish within {TIMEOUT_S} s")
     if status != 0 or "PASS" not in lines:
         sys.exit("FAIL: the image failed under QEMU (status %d):\n%s" % (status, "\n".join(lines)))
     return [l for l in lines if l.startswith("count ")], counted
