@@ -33,14 +33,20 @@
  *
  * Memory, errors, threads. No heap, no exceptions, no RTTI, no global or
  * static state, no locks: the only state is the caller-owned
- * gsp_controller_state, and the step's scratch is on the caller's stack:
- * its worst depth, which the firmware build's gsp_firmware_figures target
- * prints (README.md, Firmware), is about 12.5 kB in double on a Cortex-M7
- * and 6.5 kB in float on a Cortex-M4F (GCC 12, -O2); give the calling task
- * that much stack beyond its own. Calls on different states may run
+ * gsp_controller_state, which also holds the step's workspace (scratch,
+ * 6 kB in double, 3 kB in float). The step's worst stack depth, which the
+ * firmware build's gsp_firmware_figures target prints (README.md,
+ * Firmware), is about 5.5 kB in double on a Cortex-M7 and 3.2 kB in float on
+ * a Cortex-M4F (GCC 12, -O2); give the calling task that much stack beyond
+ * its own. Calls on different states may run
  * concurrently (other threads, interrupts); one state must not be used by
  * two calls at once. The configuration is only read and may be shared. Math
  * comes from libm only (sin, cos, atan2, asin, sqrt).
+ *
+ * Limits. Each stage's gsp_stage_limits in the configuration (stroke,
+ * force limit, condition-number limit) are checked every step, as the host
+ * controller checks them; a step that breaks one returns its kind and
+ * leaves the stage, leg, value and limit in the state's fault.
  *
  * Safe output. Whenever a step returns anything but GSP_OK, leg_forces
  * receives the state's safe output instead: the last good leg forces, held

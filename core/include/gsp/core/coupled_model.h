@@ -64,8 +64,8 @@ struct ModelData {
   RowMat6<real> A;                   // twist = A p1'
   Vec3<real> gravity_base;           // world gravity in stage 2's base axes
   // The moving task-space kernel's mass matrix over (twist, p2), lower
-  // triangle: scratch, here rather than on the stack (the firmware's step
-  // keeps its stack small; docs/model.md section 9).
+  // triangle: scratch, here rather than on the stack, which a firmware's
+  // control task has little of.
   real mq[78];
 };
 
