@@ -289,12 +289,10 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
            within("measurement.mru_angle_noise_time", o.mru_angle_noise_time, 0, L::kMaxCorrelationTime, "s"),
            within("measurement.mru_rate_noise", o.mru_rate_noise_deg, 0, L::kMaxNoiseRate, "deg/s"),
            within("measurement.mru_rate_bias", o.mru_rate_bias_deg, -L::kMaxNoiseRate, L::kMaxNoiseRate, "deg/s"),
-           within("measurement.mru_acceleration_noise", o.mru_acceleration_noise, 0, L::kMaxAccelerationNoise,
-                  "m/s^2"),
+           within("measurement.mru_acceleration_noise", o.mru_acceleration_noise, 0, L::kMaxAccelerationNoise, "m/s^2"),
            within("measurement.mru_heave_period", o.mru_heave_period, L::kMinHeavePeriod, L::kMaxHeavePeriod, "s"),
            within("measurement.mru_latency", o.mru_latency, 0, L::kMaxDelay, "s"),
-           within("measurement.deck_estimator_corner", o.deck_estimator_corner, L::kMinDeckCorner, L::kMaxCorner,
-                  "Hz"),
+           within("measurement.deck_estimator_corner", o.deck_estimator_corner, L::kMinDeckCorner, L::kMaxCorner, "Hz"),
            within("sea.heading", o.heading_deg, -360, 360, "deg"),
        })
     if (check) return check;
@@ -342,18 +340,15 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   // The motion reference unit is read on the deck, on estimated state only.
   if (o.mounting != "deck" || o.state != "estimated") {
     const SimulateOptions d;
-    for (const auto& [key, v, v0] : {std::tuple{"measurement.mru_angle_noise", o.mru_angle_noise_deg,
-                                                d.mru_angle_noise_deg},
-                                     {"measurement.mru_angle_noise_time", o.mru_angle_noise_time,
-                                      d.mru_angle_noise_time},
-                                     {"measurement.mru_rate_noise", o.mru_rate_noise_deg, d.mru_rate_noise_deg},
-                                     {"measurement.mru_rate_bias", o.mru_rate_bias_deg, d.mru_rate_bias_deg},
-                                     {"measurement.mru_acceleration_noise", o.mru_acceleration_noise,
-                                      d.mru_acceleration_noise},
-                                     {"measurement.mru_heave_period", o.mru_heave_period, d.mru_heave_period},
-                                     {"measurement.mru_latency", o.mru_latency, d.mru_latency},
-                                     {"measurement.deck_estimator_corner", o.deck_estimator_corner,
-                                      d.deck_estimator_corner}})
+    for (const auto& [key, v, v0] :
+         {std::tuple{"measurement.mru_angle_noise", o.mru_angle_noise_deg, d.mru_angle_noise_deg},
+          {"measurement.mru_angle_noise_time", o.mru_angle_noise_time, d.mru_angle_noise_time},
+          {"measurement.mru_rate_noise", o.mru_rate_noise_deg, d.mru_rate_noise_deg},
+          {"measurement.mru_rate_bias", o.mru_rate_bias_deg, d.mru_rate_bias_deg},
+          {"measurement.mru_acceleration_noise", o.mru_acceleration_noise, d.mru_acceleration_noise},
+          {"measurement.mru_heave_period", o.mru_heave_period, d.mru_heave_period},
+          {"measurement.mru_latency", o.mru_latency, d.mru_latency},
+          {"measurement.deck_estimator_corner", o.deck_estimator_corner, d.deck_estimator_corner}})
       if (v != v0)
         return o.mounting != "deck"
                    ? problem({key, "robots.mounting"},

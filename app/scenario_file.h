@@ -24,24 +24,24 @@ namespace gsp::app {
 // them overflows the model or plans a run of days. The sea's own ranges are
 // ShipOptionRanges.
 struct SimulateLimits {
-  static constexpr double kMaxDuration = 864000;               // s (10 days)
-  static constexpr double kMinDt = 1e-6, kMaxDt = 0.01;        // s
-  static constexpr double kMinRate = 1, kMaxRate = 1e5;        // Hz
-  static constexpr double kMaxPlantSteps = 3e8;                // RK4 steps per run: about an hour of computing
-  static constexpr double kMaxKp = 1e8, kMaxKd = 1e7;          // N/m, N s/m (and per rad)
-  static constexpr double kMaxCtKp = 1e6, kMaxCtKd = 2e3;      // 1/s^2, 1/s: up to 1 kHz bandwidth
-  static constexpr double kMaxNoisePosition = 0.1;             // m
-  static constexpr double kMaxNoiseAngle = 10;                 // deg
-  static constexpr double kMaxNoiseVelocity = 1;               // m/s
-  static constexpr double kMaxNoiseRate = 100;                 // deg/s
-  static constexpr double kMaxDelay = 1;                       // s, also the largest latency
-  static constexpr double kMaxEncoder = 1e-3;                  // m, an encoder's count or noise
-  static constexpr double kMinCorner = 0.1, kMaxCorner = 1e4;  // Hz, the estimator's
-  static constexpr double kMinDeckCorner = 0.01;               // Hz, the estimator's on the deck
-  static constexpr double kMaxAccelerationNoise = 10;          // m/s^2, the motion reference unit's
+  static constexpr double kMaxDuration = 864000;                       // s (10 days)
+  static constexpr double kMinDt = 1e-6, kMaxDt = 0.01;                // s
+  static constexpr double kMinRate = 1, kMaxRate = 1e5;                // Hz
+  static constexpr double kMaxPlantSteps = 3e8;                        // RK4 steps per run: about an hour of computing
+  static constexpr double kMaxKp = 1e8, kMaxKd = 1e7;                  // N/m, N s/m (and per rad)
+  static constexpr double kMaxCtKp = 1e6, kMaxCtKd = 2e3;              // 1/s^2, 1/s: up to 1 kHz bandwidth
+  static constexpr double kMaxNoisePosition = 0.1;                     // m
+  static constexpr double kMaxNoiseAngle = 10;                         // deg
+  static constexpr double kMaxNoiseVelocity = 1;                       // m/s
+  static constexpr double kMaxNoiseRate = 100;                         // deg/s
+  static constexpr double kMaxDelay = 1;                               // s, also the largest latency
+  static constexpr double kMaxEncoder = 1e-3;                          // m, an encoder's count or noise
+  static constexpr double kMinCorner = 0.1, kMaxCorner = 1e4;          // Hz, the estimator's
+  static constexpr double kMinDeckCorner = 0.01;                       // Hz, the estimator's on the deck
+  static constexpr double kMaxAccelerationNoise = 10;                  // m/s^2, the motion reference unit's
   static constexpr double kMinHeavePeriod = 1, kMaxHeavePeriod = 1e5;  // s, its heave filter's corner
-  static constexpr double kMaxCorrelationTime = 1e4;          // s, of its angles' error
-  static constexpr double kMaxCondition = 1e8;                 // cond(J_d)
+  static constexpr double kMaxCorrelationTime = 1e4;                   // s, of its angles' error
+  static constexpr double kMaxCondition = 1e8;                         // cond(J_d)
   static constexpr double kMaxGoalOffset = 10;  // m, plate 2's goal from the world origin (deck: + lever arm)
   static constexpr double kMaxScale = 10;       // of the motion in plate 1's reference
   static constexpr double kMaxLeverArm = 500;   // m from the ship's motion reference point
@@ -111,10 +111,10 @@ struct SimulateOptions {
   double mru_angle_noise_deg = MruModel{}.angle_noise * kRadToDeg;
   double mru_angle_noise_time = MruModel{}.angle_noise_time;  // s
   double mru_rate_noise_deg = MruModel{}.rate_noise * kRadToDeg, mru_rate_bias_deg = MruModel{}.rate_bias * kRadToDeg;
-  double mru_acceleration_noise = MruModel{}.acceleration_noise;  // m/s^2
-  double mru_heave_period = MruModel{}.heave_period;              // s
-  double mru_latency = MruModel{}.latency;                        // s
-  double deck_estimator_corner = SensorModel{}.deck_corner_hz;    // Hz
+  double mru_acceleration_noise = MruModel{}.acceleration_noise;                                      // m/s^2
+  double mru_heave_period = MruModel{}.heave_period;                                                  // s
+  double mru_latency = MruModel{}.latency;                                                            // s
+  double deck_estimator_corner = SensorModel{}.deck_corner_hz;                                        // Hz
   double noise_position = 0, noise_angle_deg = 0, noise_velocity = 0, noise_rate_deg = 0, delay = 0;  // exact state
   bool force_limits = false, no_plots = false;
   // Plate 1's reference: the motion's translations and rotations times

@@ -50,8 +50,7 @@ Parameter parameter(const std::string& vary) {
   if (vary == "encoder-noise") return {"encoder noise", "m", 0, L::kMaxEncoder};
   if (vary == "mru-angle-noise") return {"the unit's angle error", "deg", 0, L::kMaxNoiseAngle};
   if (vary == "mru-rate-noise") return {"the unit's gyro noise", "deg/s", 0, L::kMaxNoiseRate};
-  if (vary == "mru-acceleration-noise")
-    return {"the unit's accelerometer noise", "m/s^2", 0, L::kMaxAccelerationNoise};
+  if (vary == "mru-acceleration-noise") return {"the unit's accelerometer noise", "m/s^2", 0, L::kMaxAccelerationNoise};
   if (vary == "mru-latency") return {"the unit's latency", "s", 0, L::kMaxDelay};
   return {"estimator corner", "Hz", L::kMinCorner, L::kMaxCorner};
 }
@@ -193,10 +192,9 @@ void run(const Options& o) {
         cases[k].result, [](const SimulationSample&) {});
   });
 
-  const std::string where =
-      deck ? fmt::format("sea state {} with the M600 on the deck at ({:g}, {:g}, {:g}) m", kDeckSeaState,
-                         kDeckLeverArm[0], kDeckLeverArm[1], kDeckLeverArm[2])
-           : fmt::format("sea state 6 at scale {}", o.scale);
+  const std::string where = deck ? fmt::format("sea state {} with the M600 on the deck at ({:g}, {:g}, {:g}) m",
+                                               kDeckSeaState, kDeckLeverArm[0], kDeckLeverArm[1], kDeckLeverArm[2])
+                                 : fmt::format("sea state 6 at scale {}", o.scale);
   fmt::print("both laws on estimated state, {} s of {}, {} varied:\n\n", o.duration, where, p.name);
   fmt::print("{:>12} {:<16} {:>14} {:>14} {:>12} {:>12}  {}\n", fmt::format("{} ({})", o.vary, p.unit), "law",
              "max e_p2 (m)", "max e_R2 (rad)", "noise 1 (N)", "noise 2 (N)", "status");

@@ -81,9 +81,9 @@ std::string describeMeasurement(const SimulateOptions& o) {
         "estimator ({:g} Hz corner), {:g} ms late and predicted;\nthe deck's motion from its motion reference unit "
         "(angles {:g} deg rms wandering over {:g} s, gyros {:g} deg/s noise and {:g} deg/s bias, heave from "
         "accelerometers of {:g} m/s^2 noise through a {:g} s high-pass), {:g} ms late, estimated at {:g} Hz",
-        um(o.encoder_resolution[1]), um(o.encoder_noise[1]), o.estimator_corner, o.latency * 1e3,
-        o.mru_angle_noise_deg, o.mru_angle_noise_time, o.mru_rate_noise_deg, o.mru_rate_bias_deg,
-        o.mru_acceleration_noise, o.mru_heave_period, o.mru_latency * 1e3, o.deck_estimator_corner);
+        um(o.encoder_resolution[1]), um(o.encoder_noise[1]), o.estimator_corner, o.latency * 1e3, o.mru_angle_noise_deg,
+        o.mru_angle_noise_time, o.mru_rate_noise_deg, o.mru_rate_bias_deg, o.mru_acceleration_noise, o.mru_heave_period,
+        o.mru_latency * 1e3, o.deck_estimator_corner);
   return fmt::format(
       "the controllers see the leg encoders (count {} / {} um, noise {} / {} um) through forward kinematics and the "
       "estimator ({:g} Hz corner), {:g} ms late and predicted",

@@ -223,7 +223,8 @@ TEST(CAbi, EachLimitTripsAsOnTheHost) {
   };
   for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
     SCOPED_TRACE(law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque");
-    const ControllerGains g = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+    const ControllerGains g =
+        law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
     const LimitSequence seq = limitSequence(dual(), law, g, kGoal);
     const DualStageModel& m = seq.model;
     gsp_controller_config config = cAbiConfig<gsp_controller_config>(m, law, g);

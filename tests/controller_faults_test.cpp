@@ -109,8 +109,7 @@ TEST(ControllerFaults, ThePlateStateStepIsTheWorldStepOnTheSameState) {
     measuredPlateState(m, home_measurement(m), bad.p, bad.pd);
     bad.pd[7] = std::numeric_limits<double>::quiet_NaN();
     Vector12d U;
-    EXPECT_EQ(controllerStep(m, law.law, law.gains, *s.data, bad, s.ref1, kGoal, U).code,
-              StatusCode::bad_measurement);
+    EXPECT_EQ(controllerStep(m, law.law, law.gains, *s.data, bad, s.ref1, kGoal, U).code, StatusCode::bad_measurement);
     EXPECT_TRUE(U == s.good_U);
     measuredPlateState(m, home_measurement(m), bad.p, bad.pd);
     bad.p[8] += 0.3;  // plate 2 raised 0.3 m on its base

@@ -108,8 +108,8 @@ TEST(DeckCli, TheMotionReferenceUnitsFlagsSetWhatTheControllerSeesOfTheDeck) {
   // encoders' share); the default unit, 6 mm (1.8 mm of it the heave
   // filter's start-up). Its flags apply on the deck, on estimated state.
   const std::string dir = scratch("unit");
-  const std::vector<std::string> deck{"--mounting", "deck", "--lever-arm", "0,0,10.5", "--sea-state", "3",
-                                      "--runs",     "computed-torque"};
+  const std::vector<std::string> deck{"--mounting",  "deck", "--lever-arm", "0,0,10.5",
+                                      "--sea-state", "3",    "--runs",      "computed-torque"};
   std::vector<std::string> ideal = deck;
   for (const char* flag : {"--mru-angle-noise", "--mru-rate-noise", "--mru-rate-bias", "--mru-acceleration-noise"})
     ideal.insert(ideal.end(), {flag, "0"});

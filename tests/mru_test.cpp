@@ -46,8 +46,7 @@ struct Swell {
 const Swell kSwell{0.1, 0.3 * M_PI / 180, 2 * M_PI / 8};
 
 SimulationResult runOnDeck(const Swell& swell, ControlLaw law, double duration, const SensorModel& sensors,
-                           std::vector<SimulationSample>* rows = nullptr,
-                           StateSource state = StateSource::estimated) {
+                           std::vector<SimulationSample>* rows = nullptr, StateSource state = StateSource::estimated) {
   const DualStageModel m = midships();
   SimulationOptions o;
   o.duration = duration;
@@ -156,8 +155,7 @@ TEST(Mru, OnTheDeckBothLawsRunAtTheDefaultSensors) {
     EXPECT_LT(r.stage[1].leg_force_noise, 0.03 * hold);
   }
   const SimulationResult perfect = runOnDeck(kSwell, ControlLaw::computed_torque, 20, noiselessUnit(1e9));
-  const SimulationResult exact =
-      runOnDeck(kSwell, ControlLaw::computed_torque, 20, s, nullptr, StateSource::exact);
+  const SimulationResult exact = runOnDeck(kSwell, ControlLaw::computed_torque, 20, s, nullptr, StateSource::exact);
   const SimulationResult unit = runOnDeck(kSwell, ControlLaw::computed_torque, 20, s);
   EXPECT_LT(exact.stage[1].leg_force_noise, perfect.stage[1].leg_force_noise);
   EXPECT_LT(perfect.stage[1].leg_force_noise, unit.stage[1].leg_force_noise);

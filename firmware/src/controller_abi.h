@@ -51,8 +51,8 @@ template <typename Limits>
 bool limitsValid(const Limits& l) {
   const bool stroke = l.leg_max == 0 || (l.leg_min >= 0 && l.leg_min < l.leg_max);
   const bool condition = l.max_condition == 0 || l.max_condition >= 1;
-  return finite(l.leg_min) && finite(l.leg_max) && finite(l.force_limit) && finite(l.max_condition) &&
-         l.leg_max >= 0 && l.force_limit >= 0 && stroke && condition;
+  return finite(l.leg_min) && finite(l.leg_max) && finite(l.force_limit) && finite(l.max_condition) && l.leg_max >= 0 &&
+         l.force_limit >= 0 && stroke && condition;
 }
 
 // What every step checks: cheap, so a configuration changed after init (new

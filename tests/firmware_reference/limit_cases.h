@@ -78,10 +78,10 @@ inline LimitSequence limitSequence(const DualStageModel& dual, ControlLaw law, c
   m.upper.force_limit = 1.5 * good.tail<6>().cwiseAbs().maxCoeff();
 
   Vector6d raised1 = p1, raised2 = goal, lowered2 = goal, far_goal = goal;
-  raised1[2] += 0.6;     // the E1500's legs ~1.9 m at home, at most 2.256 m
-  raised2[2] += 0.3;     // the M600's 0.64 m at home, at most 0.814 m
-  lowered2[2] -= 0.2;    // at least 0.4636 m
-  far_goal[1] += 0.05;   // plate 2's goal 5 cm away: the law asks for more force
+  raised1[2] += 0.6;    // the E1500's legs ~1.9 m at home, at most 2.256 m
+  raised2[2] += 0.3;    // the M600's 0.64 m at home, at most 0.814 m
+  lowered2[2] -= 0.2;   // at least 0.4636 m
+  far_goal[1] += 0.05;  // plate 2's goal 5 cm away: the law asks for more force
   Vector6d raised1_p2 = goal;
   raised1_p2[2] += 0.6;  // plate 2 rides along, stage 2 at home
   using S = StatusCode;

@@ -14,11 +14,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Step {
-  double measurement[24];  // gsp_measurement's order: p1, p1_rate, p2, p2_rate (world)
-  double reference[24];    // gsp_reference's order: p1, p1_rate, p1_accel, p2_goal (world)
-  int status;              // gsp_status the host returned
-  double leg_forces[12];   // N, what the host wrote (the safe output on a refused step)
-  int fault_stage, fault_leg;        // the state's fault after the step (gsp_fault)
+  double measurement[24];      // gsp_measurement's order: p1, p1_rate, p2, p2_rate (world)
+  double reference[24];        // gsp_reference's order: p1, p1_rate, p1_accel, p2_goal (world)
+  int status;                  // gsp_status the host returned
+  double leg_forces[12];       // N, what the host wrote (the safe output on a refused step)
+  int fault_stage, fault_leg;  // the state's fault after the step (gsp_fault)
   double fault_value, fault_limit;
 };
 
@@ -26,7 +26,7 @@ struct Sequence {
   int law;           // gsp_law
   double gains[4];   // kp1, kd1, kp2, kd2
   double limits[8];  // gsp_stage_limits of stage 1, then stage 2: leg_min, leg_max, force_limit, max_condition
-  double hold[24];  // the measurement gsp_controller_init was given
+  double hold[24];   // the measurement gsp_controller_init was given
   int init_status;
   double init_forces[12];      // the safe output init left
   int first_step, step_count;  // the sequence's steps in kSteps

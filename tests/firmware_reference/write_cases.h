@@ -101,8 +101,8 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
                               l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
     seq_text += "    {" + std::to_string(config.law) + ", " + list(gains, 4) + ", " + list(limits, 8) + ",\n     " +
                 list(hold.data(), 24) + ",\n     " + std::to_string(init_status) + ", " +
-                list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " +
-                std::to_string(steps.size()) + "},\n";
+                list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " + std::to_string(steps.size()) +
+                "},\n";
     first += static_cast<int>(steps.size());
   };
   for (const MainJobRecording& r : recordings) {

@@ -36,7 +36,7 @@
  * gsp_controller_state, which also holds the step's workspace (scratch,
  * 6 kB in double, 3 kB in float). The step's worst stack depth, which the
  * firmware build's gsp_firmware_figures target prints (README.md,
- * Firmware), is about 5.5 kB in double on a Cortex-M7 and 3.2 kB in float on
+ * Firmware), is about 4.5 kB in double on a Cortex-M7 and 2.6 kB in float on
  * a Cortex-M4F (GCC 12, -O2); give the calling task that much stack beyond
  * its own. Calls on different states may run
  * concurrently (other threads, interrupts); one state must not be used by
@@ -82,11 +82,11 @@ enum {
   /* The configuration's limits (gsp_stage_limits), checked every step before
      the law runs (strokes) or on its result (condition, forces); the state's
      fault says which stage and leg, the value and the limit. */
-  GSP_LEG_TOO_SHORT = 7,   /* a measured pose puts a leg below its stroke (value: the length, m) */
-  GSP_LEG_TOO_LONG = 8,    /* ... above its stroke */
-  GSP_NEAR_SINGULAR = 9,   /* cond_2(J_d) at a measured pose may exceed max_condition (value: the bound
-                              that decided, within 0.7 % of the exact condition number) */
-  GSP_FORCE_LIMIT = 10     /* a commanded leg force beyond force_limit (value: the force, N) */
+  GSP_LEG_TOO_SHORT = 7, /* a measured pose puts a leg below its stroke (value: the length, m) */
+  GSP_LEG_TOO_LONG = 8,  /* ... above its stroke */
+  GSP_NEAR_SINGULAR = 9, /* cond_2(J_d) at a measured pose may exceed max_condition (value: the bound
+                            that decided, within 0.7 % of the exact condition number) */
+  GSP_FORCE_LIMIT = 10   /* a commanded leg force beyond force_limit (value: the force, N) */
 };
 
 typedef int32_t gsp_law;

@@ -47,13 +47,13 @@ struct EncoderModel {
 //  - Read at the control rate (the unit gives 200 Hz), `latency` s old.
 // The defaults marked (assumed) are of that class, not from a data sheet.
 struct MruModel {
-  double angle_noise = 0.02 * kDegToRad;   // rad, standard deviation
-  double angle_noise_time = 1;             // s, its correlation time (assumed)
-  double rate_noise = 0.01 * kDegToRad;    // rad/s, standard deviation (assumed)
+  double angle_noise = 0.02 * kDegToRad;  // rad, standard deviation
+  double angle_noise_time = 1;            // s, its correlation time (assumed)
+  double rate_noise = 0.01 * kDegToRad;   // rad/s, standard deviation (assumed)
   double rate_bias = 0.005 * kDegToRad;   // rad/s (assumed)
-  double acceleration_noise = 0.01;         // m/s^2, standard deviation
-  double heave_period = 300;                // s, the corner of its integration's high-pass (assumed)
-  double latency = 2e-3;                    // s (assumed: a datagram on a serial line)
+  double acceleration_noise = 0.01;       // m/s^2, standard deviation
+  double heave_period = 300;              // s, the corner of its integration's high-pass (assumed)
+  double latency = 2e-3;                  // s (assumed: a datagram on a serial line)
 };
 
 struct SensorModel {

@@ -53,36 +53,45 @@ struct ControllerData {
 
 namespace detail {
 
+// Column j of (L U)^-1 into x, by forward and back substitution on the LU
+// of J_d^T (unit lower L, upper U; `pivot_inv` the inverses of U's
+// diagonal).
+template <typename real>
+void inverseColumn(const Mat6<real>& LU, const real (&pivot_inv)[6], int j, real (&x)[6]) {
+  for (int i = 0; i < 6; ++i)
+    x[i] = i == j ? real(1) : real(0);
+  for (int i = j + 1; i < 6; ++i) {
+    real s = 0;
+    for (int k = j; k < i; ++k)
+      s -= LU(i, k) * x[k];
+    x[i] = s;
+  }
+  for (int i = 5; i >= 0; --i) {
+    real s = x[i];
+    for (int k = i + 1; k < 6; ++k)
+      s -= LU(i, k) * x[k];
+    x[i] = s * pivot_inv[i];
+  }
+}
+
 // J_d^-1 up to a row permutation, from the LU of J_d^T (P J_d^T = L U, so
-// J_d^-1 = P^T (U^-1 L^-1)^T): all conditionWithin's refinement needs, since a
+// ((L U)^-1)^T = P J_d^-1): all conditionWithin's refinement needs, since a
 // permutation changes neither the Frobenius norm nor the eigenvalues of
-// J_d^-1 J_d^-T. Plain loops over the two triangles (~150 multiply-adds);
-// Eigen's inverse() takes its blocked matrix-solve path, several times slower
-// at 6 x 6.
+// J_d^-1 J_d^-T. Column by column into Jinv's rows, no 6 x 6 temporaries (a
+// firmware's stack is small); Eigen's inverse() takes its blocked
+// matrix-solve path, several times slower at 6 x 6.
 template <typename real>
 void inverseUpToPermutation(const Eigen::PartialPivLU<Mat6<real>>& lu, Mat6<real>& Jinv) {
   const Mat6<real>& LU = lu.matrixLU();
-  Mat6<real> Li = Mat6<real>::Zero(), Ui = Mat6<real>::Zero();  // L^-1 (unit lower), U^-1 (upper)
   real pivot_inv[6];
   for (int j = 0; j < 6; ++j)
     pivot_inv[j] = 1 / LU(j, j);
   for (int j = 0; j < 6; ++j) {
-    Li(j, j) = 1;
-    for (int i = j + 1; i < 6; ++i) {
-      real sum = 0;
-      for (int k = j; k < i; ++k)
-        sum += LU(i, k) * Li(k, j);
-      Li(i, j) = -sum;
-    }
-    Ui(j, j) = pivot_inv[j];
-    for (int i = j - 1; i >= 0; --i) {
-      real sum = 0;
-      for (int k = i + 1; k <= j; ++k)
-        sum += LU(i, k) * Ui(k, j);
-      Ui(i, j) = -sum * pivot_inv[i];
-    }
+    real x[6];
+    inverseColumn(LU, pivot_inv, j, x);
+    for (int i = 0; i < 6; ++i)
+      Jinv(j, i) = x[i];
   }
-  Jinv.noalias() = Li.transpose() * Ui.transpose();
 }
 
 // ||J_d^-1||_F from the same LU without forming the inverse: the columns of
@@ -96,20 +105,8 @@ real inverseFrobenius(const Eigen::PartialPivLU<Mat6<real>>& lu) {
     pivot_inv[j] = 1 / LU(j, j);
   real sum = 0;
   for (int j = 0; j < 6; ++j) {
-    real x[6] = {0, 0, 0, 0, 0, 0};
-    x[j] = 1;
-    for (int i = j + 1; i < 6; ++i) {
-      real s = 0;
-      for (int k = j; k < i; ++k)
-        s -= LU(i, k) * x[k];
-      x[i] = s;
-    }
-    for (int i = 5; i >= 0; --i) {
-      real s = x[i];
-      for (int k = i + 1; k < 6; ++k)
-        s -= LU(i, k) * x[k];
-      x[i] = s * pivot_inv[i];
-    }
+    real x[6];
+    inverseColumn(LU, pivot_inv, j, x);
     for (int i = 0; i < 6; ++i)
       sum += x[i] * x[i];
   }
@@ -140,6 +137,13 @@ FrameMotion<real> upperBaseMotion(const DualStageParameters<real>& m, const Vec6
   return mountedMotion(frameMotion(PoseMotion<real>{p1, p1d, a1}), m.mount);
 }
 
+// Plate 2's still world goal as seen from stage 2's moving base. Not
+// inlined: its frame motions leave the stack before the laws' kernels run.
+template <typename real>
+GSP_NOINLINE PoseMotion<real> relativeGoal(const FrameMotion<real>& base, const Vec6<real>& goal2) {
+  return poseMotion(relativeMotion(base, frameMotion(stillPose(goal2))));
+}
+
 template <typename real>
 Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
                      const ControllerGains<real>& g, ControllerData<real>& d, const FrameMotion<real>& base,
@@ -160,7 +164,7 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   // Stage 2 on its own, gravity in its base frame from plate 1's measured
   // orientation (`base`, plate 1's measured motion composed with the
   // mount); the base's motion is not compensated.
-  d.goal2 = poseMotion(relativeMotion(base, frameMotion(stillPose(goal2))));
+  d.goal2 = relativeGoal(base, goal2);
   for (int k = 0; k < layout::kParam; ++k)
     d.dyn.upper_param[k] = m.upper_param[k];
   setBaseGravity<real>(d.dyn.upper_param, base.T.R.transpose() * m.gravity);
@@ -169,25 +173,36 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   return checkedLegForces<real>(Jd, T, lim.upper.max_condition, 2, U.template tail<6>());
 }
 
+// Computed torque's commanded accelerations a = p_d'' + K_D e' + K_P e: plate
+// 1 follows its reference in the lab (on the deck it moves with the ship,
+// and its measured acceleration `p1dd` is fed forward); stage 2 follows the
+// goal as seen from its base, which moves with plate 1's commanded (on the
+// deck: measured) acceleration, into d.goal2. Not inlined: its frame
+// motions are gone from the stack before the model's kernels run (the
+// firmware's step keeps within a small stack).
+template <typename real>
+GSP_NOINLINE void commandedAccelerations(const DualStageParameters<real>& m, const ControllerGains<real>& g,
+                                         ControllerData<real>& d, const PoseMotion<real>& ref1, const Vec6<real>& p1dd,
+                                         const Vec6<real>& goal2, Vec12<real>& a) {
+  const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
+                   p2d = d.pd.template tail<6>();
+  if (m.mounting == Mounting::deck)
+    a.template head<6>() = p1dd;
+  else
+    a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1);
+  d.goal2 = relativeGoal(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())), goal2);
+  a.template tail<6>() = d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2);
+}
+
 // In the lab plate 1 follows its reference under stage 1's law; on the deck
 // it moves with the ship, and its measured acceleration `p1dd` is fed forward.
 template <typename real>
 Status<real> computedTorque(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
                             const ControllerGains<real>& g, ControllerData<real>& d, const PoseMotion<real>& ref1,
                             const Vec6<real>& p1dd, const Vec6<real>& goal2, Vec12<real>& U) {
-  const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
-                   p2d = d.pd.template tail<6>();
   const bool deck = m.mounting == Mounting::deck;
   Vec12<real> a;
-  if (deck)
-    a.template head<6>() = p1dd;
-  else
-    a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1);
-  // Stage 2 follows the goal as seen from its base, which moves with plate 1's
-  // commanded (on the deck: measured) acceleration.
-  d.goal2 = poseMotion(relativeMotion(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())),
-                                      frameMotion(stillPose(goal2))));
-  a.template tail<6>() = d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2);
+  commandedAccelerations(m, g, d, ref1, p1dd, goal2, a);
   if (Status<real> s = deck ? computeMountedModel(m, d.dyn, d.p, d.pd) : computeCoupledModel(m, d.dyn, d.p, d.pd);
       !s.ok())
     return s;

@@ -37,12 +37,12 @@ namespace gsp::core {
 // Per coordinate (plate 1's pose, then plate 2's relative pose).
 template <typename real>
 struct EstimatorTuning {
-  real period = real(1e-3);                                   // s between measurements
-  Vec12<real> latency = Vec12<real>::Zero();                  // s, the measurements' age
+  real period = real(1e-3);                                              // s between measurements
+  Vec12<real> latency = Vec12<real>::Zero();                             // s, the measurements' age
   Vec12<real> corner = Vec12<real>::Constant(real(314.15926535897932));  // rad/s, w_c (50 Hz)
-  Vec12<real> variance = Vec12<real>::Constant(real(1e-12));  // r of p (m^2, rad^2)
-  Vec12<real> rate_variance = Vec12<real>::Zero();            // of p' (0: not measured)
-  Vec12<real> acceleration_variance = Vec12<real>::Zero();    // of p'' (0: not measured)
+  Vec12<real> variance = Vec12<real>::Constant(real(1e-12));             // r of p (m^2, rad^2)
+  Vec12<real> rate_variance = Vec12<real>::Zero();                       // of p' (0: not measured)
+  Vec12<real> acceleration_variance = Vec12<real>::Zero();               // of p'' (0: not measured)
 };
 
 // Per coordinate: the state (p, p', p'') at the last measurement's time and

@@ -7,6 +7,10 @@
 
 #include <Eigen/Core>
 
+// Keeps a function out of its callers, so its locals leave the stack before
+// theirs go deeper (the firmware's step runs in a small stack).
+#define GSP_NOINLINE __attribute__((noinline))
+
 namespace gsp::core {
 
 template <typename real>

@@ -91,11 +91,18 @@ struct EigenBound {
   real t[8];
   int k = 0;
 
-  void start(const Mat6<real>& B) {
-    C = B / B.trace();
+  // B = X^T X (`transpose_first`) or X X^T, formed in C: no temporary.
+  template <typename Matrix>
+  void start(const Matrix& X, bool transpose_first) {
+    if (transpose_first)
+      C.noalias() = X.transpose() * X;
+    else
+      C.noalias() = X * X.transpose();
+    C /= C.trace();
     k = 0;
   }
-  void square() {
+  // Not inlined: one squaring's temporary on the stack at a time.
+  GSP_NOINLINE void square() {
     const Mat6<real> D = C * C;
     t[k] = D.trace();
     C = D / t[k];
@@ -138,8 +145,8 @@ bool conditionWithin(const RowMat6<real>& J, real inverse_frobenius, const Write
   Mat6<real> Jinv;
   write_inverse(Jinv);
   detail::EigenBound<real> big, small;  // lambda_max(J^T J) = sigma_max^2, lambda_max(J^-1 J^-T) = sigma_min^-2
-  big.start(J.transpose() * J);
-  small.start(Jinv * Jinv.transpose());
+  big.start(J, true);
+  small.start(Jinv, false);
   const real scale = frobenius * frobenius;  // tr(J^T J) tr(J^-1 J^-T)
   const real limit2 = limit * limit;
   for (int k = 0; k < 8; ++k) {
