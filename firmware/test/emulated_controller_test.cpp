@@ -16,8 +16,7 @@
 // Also measures each law's deepest step stack by painting the stack first.
 // With GSP_PERTURBED_STEP=<i> the host's forces of step i are nudged by ten
 // tolerances, so that step, and only it, must fail (CTest checks that).
-#include "controller_cases.h"
-#include "gsp/gsp_controller.h"
+#include "case_inputs.h"
 #include "semihosting.h"
 
 #include <cmath>
@@ -27,63 +26,18 @@ extern "C" std::uint32_t __stack_limit[];
 
 namespace {
 
+using namespace firmware_test;
+
 #if GSP_FIRMWARE_FLOAT
-using real = float;
-using Config = gsp_controller_config_f;
-using Measurement = gsp_measurement_f;
-using Reference = gsp_reference_f;
-using State = gsp_controller_state_f;
-constexpr auto init = gsp_controller_init_f;
-constexpr auto step = gsp_controller_step_f;
 constexpr double kTolerance = 2e-4;
 constexpr const char* kName = "float on Cortex-M4F";
 #else
-using real = double;
-using Config = gsp_controller_config;
-using Measurement = gsp_measurement;
-using Reference = gsp_reference;
-using State = gsp_controller_state;
-constexpr auto init = gsp_controller_init;
-constexpr auto step = gsp_controller_step;
 constexpr double kTolerance = 1e-12;
 constexpr const char* kName = "double on Cortex-M7";
 #endif
 
 Config config;  // 4 kB (double): static rather than on the measured stack
 State state;
-
-template <int N>
-void put(real (&to)[N], const double* from) {
-  for (int k = 0; k < N; ++k)
-    to[k] = static_cast<real>(from[k]);
-}
-
-// leg_min, leg_max, force_limit, max_condition.
-template <class Limits>
-void setLimits(Limits& l, const double* from) {
-  l.leg_min = static_cast<real>(from[0]);
-  l.leg_max = static_cast<real>(from[1]);
-  l.force_limit = static_cast<real>(from[2]);
-  l.max_condition = static_cast<real>(from[3]);
-}
-
-Measurement measurementOf(const double* v) {
-  Measurement m;
-  put(m.p1, v);
-  put(m.p1_rate, v + 6);
-  put(m.p2, v + 12);
-  put(m.p2_rate, v + 18);
-  return m;
-}
-
-Reference referenceOf(const double* v) {
-  Reference r;
-  put(r.p1, v);
-  put(r.p1_rate, v + 6);
-  put(r.p1_accel, v + 12);
-  put(r.p2_goal, v + 18);
-  return r;
-}
 
 std::uint32_t* stackPointer() {
   std::uint32_t* sp;
@@ -114,7 +68,7 @@ struct Tally {
 };
 
 const char* lawName(const firmware_cases::Sequence& s) {
-  const bool limited = s.limits[1] > 0 || s.limits[5] > 0;
+  const bool limited = setsLimits(s);
   if (s.law == GSP_LAW_PAPER_PD) return limited ? "paper_pd, each limit tripped" : "paper_pd";
   return limited ? "computed_torque, each limit tripped" : "computed_torque";
 }
@@ -191,11 +145,7 @@ void compare(Tally& t, const char* what, int index, int status, int expected_sta
 
 int main() {
   using namespace firmware_cases;
-  put(config.lower_param, kLowerParam);
-  put(config.upper_param, kUpperParam);
-  put(config.gravity, kGravity);
-  config.lower_leg_damping = static_cast<real>(kLowerLegDamping);
-  config.upper_leg_damping = static_cast<real>(kUpperLegDamping);
+  setModel(config);
 
   Tally all;
   for (const Sequence& seq : kSequences) {

@@ -10,78 +10,18 @@
 //     (tests/firmware_reference/controller_cases.h), filled the way
 //     emulated_controller_test.cpp does. The status must be the host's, so
 //     the counted paths are the ones the host took; the forces are that
-//     test's concern. Sequences that set the configuration's limits (where
-//     the cases carry them) are left out, as this image leaves the fields it
-//     does not fill zero, "none".
-#include "controller_cases.h"
-#include "gsp/gsp_controller.h"
+//     test's concern. Sequences that set the configuration's limits are
+//     left out: this counts the steps of the main job.
+#include "case_inputs.h"
 #include "semihosting.h"
-
-#include <type_traits>
 
 namespace {
 
-#if GSP_FIRMWARE_FLOAT
-using real = float;
-using Config = gsp_controller_config_f;
-using Measurement = gsp_measurement_f;
-using Reference = gsp_reference_f;
-using State = gsp_controller_state_f;
-constexpr auto init = gsp_controller_init_f;
-constexpr auto step = gsp_controller_step_f;
-#else
-using real = double;
-using Config = gsp_controller_config;
-using Measurement = gsp_measurement;
-using Reference = gsp_reference;
-using State = gsp_controller_state;
-constexpr auto init = gsp_controller_init;
-constexpr auto step = gsp_controller_step;
-#endif
+using namespace firmware_test;
 
 // Static, so every field this image does not set is zero ("none").
 Config config;
 State state;
-
-template <int N>
-void put(real (&to)[N], const double* from) {
-  for (int k = 0; k < N; ++k)
-    to[k] = static_cast<real>(from[k]);
-}
-
-Measurement measurementOf(const double* v) {
-  Measurement m;
-  put(m.p1, v);
-  put(m.p1_rate, v + 6);
-  put(m.p2, v + 12);
-  put(m.p2_rate, v + 18);
-  return m;
-}
-
-Reference referenceOf(const double* v) {
-  Reference r;
-  put(r.p1, v);
-  put(r.p1_rate, v + 6);
-  put(r.p1_accel, v + 12);
-  put(r.p2_goal, v + 18);
-  return r;
-}
-
-// Whether a sequence sets limits; only newer layouts of the cases have the field.
-template <class S, class = void>
-struct HasLimits : std::false_type {};
-template <class S>
-struct HasLimits<S, std::void_t<decltype(S::limits)>> : std::true_type {};
-
-template <class S>
-bool setsLimits(const S& s) {
-  if constexpr (HasLimits<S>::value) {
-    for (double v : s.limits)
-      if (v != 0) return true;
-  }
-  (void)s;
-  return false;
-}
 
 const char* lawName(int law) { return law == GSP_LAW_PAPER_PD ? "paper_pd" : "computed_torque"; }
 
@@ -154,11 +94,7 @@ int main() {
   calibrate(1);
   calibrate(1000);
 
-  put(config.lower_param, kLowerParam);
-  put(config.upper_param, kUpperParam);
-  put(config.gravity, kGravity);
-  config.lower_leg_damping = static_cast<real>(kLowerLegDamping);
-  config.upper_leg_damping = static_cast<real>(kUpperLegDamping);
+  setModel(config);
 
   bool ok = true;
   for (const Sequence& seq : kSequences) {
