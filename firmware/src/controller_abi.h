@@ -23,9 +23,10 @@ core::ControllerData<real>& freshWorkspace(State& state) {
   using Data = core::ControllerData<real>;
   static_assert(sizeof(Data) + alignof(Data) - 1 <= sizeof(state.scratch),
                 "gsp_controller.h's GSP_SCRATCH_SIZE is too small for the core's workspace");
-  const std::uintptr_t align = alignof(Data);
-  const std::uintptr_t at = (reinterpret_cast<std::uintptr_t>(state.scratch) + align - 1) & ~(align - 1);
-  return *new (reinterpret_cast<void*>(at)) Data;
+  constexpr std::uintptr_t align = alignof(Data);
+  unsigned char* base = reinterpret_cast<unsigned char*>(state.scratch);
+  const std::uintptr_t misalignment = reinterpret_cast<std::uintptr_t>(base) % align;
+  return *new (base + (misalignment ? align - misalignment : 0)) Data;
 }
 
 template <typename real, int N>

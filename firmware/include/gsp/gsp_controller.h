@@ -36,7 +36,7 @@
  * gsp_controller_state, which also holds the step's workspace (scratch,
  * 6 kB in double, 3 kB in float). The step's worst stack depth, which the
  * firmware build's gsp_firmware_figures target prints (README.md,
- * Firmware), is about 4.5 kB in double on a Cortex-M7 and 2.6 kB in float on
+ * Firmware), is about 4.7 kB in double on a Cortex-M7 and 2.7 kB in float on
  * a Cortex-M4F (GCC 12, -O2); give the calling task that much stack beyond
  * its own. Calls on different states may run
  * concurrently (other threads, interrupts); one state must not be used by
