@@ -149,8 +149,9 @@ Status PlateSensing::measure(PlateState& seen) {
   Vector12d z, zd = Vector12d::Zero(), zdd = Vector12d::Zero();
   const Status s = platesFromLegs(m_, legs, seed, o_.sensors.kinematics_iterations, z);
   if (m_.mounting == Mounting::deck) {
-    // The motion reference unit: its angles' and gyros' white noise, the
-    // gyros' bias.
+    // The motion reference unit: its angles' wandering error, its gyros'
+    // white noise and bias. Its accelerometers only start the estimate's
+    // acceleration.
     const MruModel& u = o_.sensors.mru;
     const Record unit = delayed(u.latency);
     z.head<6>() = unit.mru_pose;
@@ -172,7 +173,7 @@ Status PlateSensing::measure(PlateState& seen) {
     // Converged on the run's start, as if it had been running before it.
     core::startEstimator(tuning_, estimator_, z, Vector12d(r.x.tail<12>()), zdd);
   } else {
-    core::estimatorStep(tuning_, estimator_, z, zd, zdd);
+    core::estimatorStep(tuning_, estimator_, z, zd);
   }
   if (!estimator_.started) return s;
   core::estimateNow(tuning_, estimator_, estimate_p_, estimate_pd_, estimate_pdd_, estimate_P_);

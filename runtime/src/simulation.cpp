@@ -81,10 +81,6 @@ void note_saturation(SaturatedRow& first, const SimulationSample& row, const dou
     }
 }
 
-}  // namespace
-
-namespace {
-
 // One classical RK4 step of y' = f(t, y) from t0 over dt, with
 // derivative(t, y, dy) returning its Status; y is left as it was on failure.
 template <class Y, class Derivative>

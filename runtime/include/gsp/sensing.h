@@ -96,8 +96,8 @@ Status platesFromLegs(const DualStageModel& m, const Vector12d& legs, const Vect
 Vector12d plateVariance(const DualStageModel& m, const SensorModel& s, const Vector12d& p, double period);
 
 // The estimator's tuning for these sensors at the control period: on the
-// deck plate 1's coordinates are measured in pose, rate and (translations)
-// acceleration, with the unit's latency and the deck's corner.
+// deck plate 1's coordinates are measured in pose and rate, with the unit's
+// latency and the deck's corner.
 core::EstimatorTuning<double> estimatorTuning(const DualStageModel& m, const SensorModel& s, double period,
                                               const Vector12d& p);
 

@@ -338,6 +338,7 @@ Status<real> controllerStep(const DualStageParameters<real>& m, const Controller
   return s;
 }
 
+// The same without limits: only NaN, Inf and singular J_d are refused.
 template <typename real>
 Status<real> controllerStep(const DualStageParameters<real>& m, ControlLaw law, const ControllerGains<real>& g,
                             ControllerData<real>& d, const PlateMeasurement<real>& meas, const PoseMotion<real>& ref1,

@@ -3,12 +3,12 @@
 // and the firmware run. Each of the 12 plate coordinates (plate 1's pose,
 // plate 2's relative pose) has its own Kalman filter on a constant-
 // acceleration model, x = (p, p', p''), driven by white jerk of spectral
-// density q, measured in p with variance r and, where a sensor gives them
-// (a motion reference unit's gyros and accelerometers), in p' and p'':
+// density q, measured in p with variance r and, where a sensor gives it (a
+// motion reference unit's gyros, its heave rate), in p':
 //
 //   x_k+1 = F x_k + w,  F = [1 T T^2/2; 0 1 T; 0 0 1],
 //   Q = q [T^5/20 T^4/8 T^3/6; T^4/8 T^3/3 T^2/2; T^3/6 T^2/2 T],
-//   z_k = p_k + v,      var v = r    (and p'_k, p''_k with their own).
+//   z_k = p_k + v,      var v = r    (and p'_k with its own).
 //
 // A sample's variance r is a measurement noise of density r T, so in
 // steady state (the continuous limit) the filter measuring p alone has the
@@ -16,9 +16,8 @@
 // tuning sets q = r T w_c^6 from the measurement's variance and a chosen
 // corner. The estimate follows the measurement's polynomials up to degree 2
 // without error, so from the measurement to the estimate the gain is 1 well
-// below w_c, sqrt(5/2) at it and falls as w_c 2 / w above it. Measured
-// rates and accelerations only add information: the same q, sequential
-// scalar updates.
+// below w_c, sqrt(5/2) at it and falls as w_c 2 / w above it. A measured
+// rate only adds information: the same q, sequential scalar updates.
 // A measurement `latency` s old is filtered at its own time and the
 // estimate's position predicted to now with its rate, p + p' d; the rate
 // and the acceleration are left as estimated. The acceleration estimate of
@@ -42,7 +41,6 @@ struct EstimatorTuning {
   Vec12<real> corner = Vec12<real>::Constant(real(314.15926535897932));  // rad/s, w_c (50 Hz)
   Vec12<real> variance = Vec12<real>::Constant(real(1e-12));             // r of p (m^2, rad^2)
   Vec12<real> rate_variance = Vec12<real>::Zero();                       // of p' (0: not measured)
-  Vec12<real> acceleration_variance = Vec12<real>::Zero();               // of p'' (0: not measured)
 };
 
 // Per coordinate: the state (p, p', p'') at the last measurement's time and
@@ -101,12 +99,11 @@ void updateComponent(int j, real z, real r, real* x, real* P) {
   P[5] -= k2 * c2;
 }
 
-// Every measurement coordinate i has: p, and p' and p'' where measured.
+// Coordinate i's measurements: p, and p' where measured.
 template <typename real>
-void updateCoordinate(const EstimatorTuning<real>& t, int i, real z, real zd, real zdd, real* x, real* P) {
+void updateCoordinate(const EstimatorTuning<real>& t, int i, real z, real zd, real* x, real* P) {
   updateComponent(0, z, t.variance[i], x, P);
   if (t.rate_variance[i] > 0) updateComponent(1, zd, t.rate_variance[i], x, P);
-  if (t.acceleration_variance[i] > 0) updateComponent(2, zdd, t.acceleration_variance[i], x, P);
 }
 
 }  // namespace detail
@@ -140,21 +137,20 @@ void startEstimator(const EstimatorTuning<real>& t, PlateEstimator<real>& e, con
     for (int n = 0; n < 400; ++n) {
       real dummy[3] = {0, 0, 0};
       detail::predictCoordinate(t.period, q, dummy, P);
-      detail::updateCoordinate(t, i, real(0), real(0), real(0), dummy, P);
+      detail::updateCoordinate(t, i, real(0), real(0), dummy, P);
     }
   }
   e.started = true;
 }
 
 // One period on, then the measurement: the poses z and, for the
-// coordinates whose tuning says they are measured, the rates zd and the
-// accelerations zdd.
+// coordinates whose tuning says they are measured, the rates zd.
 template <typename real>
 void estimatorStep(const EstimatorTuning<real>& t, PlateEstimator<real>& e, const Vec12<real>& z,
-                   const Vec12<real>& zd = Vec12<real>::Zero(), const Vec12<real>& zdd = Vec12<real>::Zero()) {
+                   const Vec12<real>& zd = Vec12<real>::Zero()) {
   for (int i = 0; i < 12; ++i) {
     detail::predictCoordinate(t.period, jerkDensity(t, i), e.x[i], e.P[i]);
-    detail::updateCoordinate(t, i, z[i], zd[i], zdd[i], e.x[i], e.P[i]);
+    detail::updateCoordinate(t, i, z[i], zd[i], e.x[i], e.P[i]);
   }
 }
 
