@@ -1,6 +1,7 @@
 #include "gsp/kinematics.h"
 
 #include "gsp/core/fast_kernels.h"
+#include "gsp/core/forward_kinematics.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -38,12 +39,7 @@ void fullCoordinates(const StageKinematics& k, const Vector6d& p, const Vector6d
 }
 
 Status checkLegStrokes(const StageModel& m, const Vector6d& lengths) {
-  for (int i = 0; i < kLegs; ++i) {
-    if (!std::isfinite(lengths[i])) return Status::failure(StatusCode::not_finite, i);
-    if (lengths[i] < m.leg_min) return Status::failure(StatusCode::leg_too_short, i, lengths[i], m.leg_min);
-    if (lengths[i] > m.leg_max) return Status::failure(StatusCode::leg_too_long, i, lengths[i], m.leg_max);
-  }
-  return Status::success();
+  return core::checkLegLengths(lengths.data(), core::StageLimits<double>{m.leg_min, m.leg_max}, 0);
 }
 
 double conditionNumber(const RowMatrix6d& Jd) {
@@ -83,19 +79,12 @@ Status forwardKinematics(const StageModel& m, const Vector6d& lengths, const Vec
   if (!seed.allFinite()) return Status::failure(StatusCode::not_finite);
   if (Status s = checkLegStrokes(m, lengths); !s.ok()) return s;
   result.p = seed;
-  Vector6d d;
-  RowMatrix6d Jd;
-  for (result.iterations = 0; result.iterations <= options.max_iterations; ++result.iterations) {
-    if (Status s = lengths_and_jacobian(m, result.p, d, Jd); !s.ok()) return s;
-    const Vector6d r = d - lengths;
-    result.residual = r.cwiseAbs().maxCoeff();
-    if (result.residual <= options.tolerance) return Status::success();
-    if (result.iterations == options.max_iterations) break;
-    const Eigen::PartialPivLU<Matrix6d> lu(Jd);
-    if (!(std::abs(lu.determinant()) > 0)) return Status::failure(StatusCode::singular_matrix);
-    result.p -= lu.solve(r);
-  }
-  return Status::failure(StatusCode::no_convergence, -1, result.residual, options.tolerance);
+  core::KinematicsResult<double> r;
+  const Status s =
+      core::forwardKinematics(m.param.data(), lengths, options.max_iterations, options.tolerance, result.p, r);
+  result.iterations = r.iterations;
+  result.residual = r.residual;
+  return s;
 }
 
 }  // namespace gsp

@@ -1,5 +1,7 @@
 #include "plate_sensing.h"
 
+#include "gsp/core/leg_encoders.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -138,48 +140,51 @@ Status PlateSensing::measure(PlateState& seen) {
       legs[i] += e.noise * normal_(rng_);
     }
   }
-  // Forward kinematics from the estimate one period on (on the deck plate
-  // 1 is the deck's pose itself).
-  Vector12d seed;
-  for (int i = 0; i < 12; ++i) {
-    const double* x = estimator_.x[i];
-    seed[i] = estimator_.started ? x[0] + period_ * x[1] + 0.5 * period_ * period_ * x[2] : r.x[i];
-  }
-  if (m_.mounting == Mounting::deck) seed.head<6>() = r.x.head<6>();
-  Vector12d z, zd = Vector12d::Zero(), zdd = Vector12d::Zero();
-  const Status s = platesFromLegs(m_, legs, seed, o_.sensors.kinematics_iterations, z);
+  // On the deck plate 1 is the ship, measured by its motion reference unit:
+  // its angles' wandering error, its gyros' white noise and bias. Its
+  // accelerometers only start the estimate's acceleration.
+  Vector6d deck_p = Vector6d::Zero(), deck_pd = Vector6d::Zero(), deck_pdd = Vector6d::Zero();
   if (m_.mounting == Mounting::deck) {
-    // The motion reference unit: its angles' wandering error, its gyros'
-    // white noise and bias. Its accelerometers only start the estimate's
-    // acceleration.
     const MruModel& u = o_.sensors.mru;
     const Record unit = delayed(u.latency);
-    z.head<6>() = unit.mru_pose;
-    zd.head<6>() = unit.mru_rate;
-    zdd.head<6>() = unit.mru_accel;
+    deck_p = unit.mru_pose;
+    deck_pd = unit.mru_rate;
+    deck_pdd = unit.mru_accel;
     const double keep = u.angle_noise_time > 0 ? std::exp(-period_ / u.angle_noise_time) : 0;
     for (int i = 0; i < 3; ++i) {
       // Aligned at t = 0 (the controller holds plate 2 where the unit then
       // says), the error wanders from there.
       const double fresh = u.angle_noise * normal_(rng_);
       angle_error_[i] = keep * angle_error_[i] + std::sqrt(1 - keep * keep) * fresh;
-      z[3 + i] += angle_error_[i];
-      zd[3 + i] += u.rate_bias + u.rate_noise * normal_(rng_);
+      deck_p[3 + i] += angle_error_[i];
+      deck_pd[3 + i] += u.rate_bias + u.rate_noise * normal_(rng_);
     }
   }
-  if (!s.ok()) {
-    if (estimator_.started) core::estimatorPredict(tuning_, estimator_);
-  } else if (!estimator_.started) {
-    // Converged on the run's start, as if it had been running before it.
-    core::startEstimator(tuning_, estimator_, z, Vector12d(r.x.tail<12>()), zdd);
-  } else {
-    core::estimatorStep(tuning_, estimator_, z, zd);
+  const int iterations = o_.sensors.kinematics_iterations;
+  if (estimator_.started) {
+    // Forward kinematics from the estimate one period on, then the estimator.
+    PlateState estimate;
+    const Status s = core::plateStateFromLegs(m_.view(), m_.limits(), tuning_, iterations, kKinematicsTolerance,
+                                              estimator_, legs, deck_p, deck_pd, estimate, estimate_P_);
+    estimate_p_ = seen.p = estimate.p;
+    estimate_pd_ = seen.pd = estimate.pd;
+    seen.p1dd = estimate.p1dd;
+    return s;
   }
-  if (!estimator_.started) return s;
-  core::estimateNow(tuning_, estimator_, estimate_p_, estimate_pd_, estimate_pdd_, estimate_P_);
+  // The first tick: converged on the run's start, as if it had been running
+  // before it.
+  Vector12d z = r.x.head<12>();
+  if (m_.mounting == Mounting::deck) z.head<6>() = deck_p;
+  const Status s = core::platesFromLegs(m_.view(), m_.limits(), legs, iterations, kKinematicsTolerance, z);
+  if (!s.ok()) return s;
+  Vector12d zdd = Vector12d::Zero();
+  zdd.head<6>() = deck_pdd;
+  core::startEstimator(tuning_, estimator_, z, Vector12d(r.x.tail<12>()), zdd);
+  Vector12d pdd;
+  core::estimateNow(tuning_, estimator_, estimate_p_, estimate_pd_, pdd, estimate_P_);
   seen.p = estimate_p_;
   seen.pd = estimate_pd_;
-  seen.p1dd = estimate_pdd_.head<6>();
+  seen.p1dd = pdd.head<6>();
   return s;
 }
 

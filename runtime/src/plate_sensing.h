@@ -67,7 +67,7 @@ class PlateSensing {
   Eigen::Vector3d heave_ = Eigen::Vector3d::Zero(), heave_rate_ = Eigen::Vector3d::Zero(),
                   heave_accel_ = Eigen::Vector3d::Zero();  // the unit's state, at the last record
   Eigen::Vector3d angle_error_ = Eigen::Vector3d::Zero();  // its angles' error, at the last measurement
-  Vector12d estimate_p_ = Vector12d::Zero(), estimate_pd_ = Vector12d::Zero(), estimate_pdd_ = Vector12d::Zero();
+  Vector12d estimate_p_ = Vector12d::Zero(), estimate_pd_ = Vector12d::Zero();
   double estimate_P_[12][6] = {};
 };
 

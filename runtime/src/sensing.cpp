@@ -1,8 +1,6 @@
 #include "gsp/sensing.h"
 
-#include "gsp/kinematics.h"
-
-#include <Eigen/LU>
+#include "gsp/core/leg_encoders.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,22 +11,10 @@ const char* toString(StateSource s) { return s == StateSource::exact ? "exact" :
 
 Status platesFromLegs(const DualStageModel& m, const Vector12d& legs, const Vector12d& seed, int iterations,
                       Vector12d& p) {
-  ForwardKinematicsOptions fk;
-  fk.max_iterations = iterations;
-  fk.tolerance = 1e-10;
-  const StageModel* stages[2] = {&m.lower, &m.upper};
-  Vector12d out = seed;
-  for (int k = m.mounting == Mounting::deck ? 1 : 0; k < 2; ++k) {
-    ForwardKinematicsResult r;
-    Status s = forwardKinematics(*stages[k], legs.segment<6>(6 * k), seed.segment<6>(6 * k), r, fk);
-    if (!s.ok()) {
-      s.stage = k + 1;
-      return s;
-    }
-    out.segment<6>(6 * k) = r.p;
-  }
-  p = out;
-  return Status::success();
+  Vector12d solved = seed;
+  const Status s = core::platesFromLegs(m.view(), m.limits(), legs, iterations, kKinematicsTolerance, solved);
+  if (s.ok()) p = solved;
+  return s;
 }
 
 namespace {
@@ -52,10 +38,10 @@ Vector12d plateVariance(const DualStageModel& m, const SensorModel& s, const Vec
   }
   const StageModel* stages[2] = {&m.lower, &m.upper};
   for (int k = m.mounting == Mounting::deck ? 1 : 0; k < 2; ++k) {
-    StageKinematics kin;
-    if (!inverseKinematics(*stages[k], p.segment<6>(6 * k), Vector6d::Zero(), kin).ok()) continue;
-    const Matrix6d JtJ = kin.Jd.transpose() * kin.Jd;
-    r.segment<6>(6 * k) = s.encoders[k].variance() * JtJ.inverse().diagonal();
+    Vector6d v;
+    // A pose the encoders cannot resolve (singular J_d) keeps a zero variance.
+    if (core::encoderPoseVariance(stages[k]->param.data(), Vector6d(p.segment<6>(6 * k)), s.encoders[k].variance(), v))
+      r.segment<6>(6 * k) = v;
   }
   return r;
 }

@@ -81,10 +81,15 @@ enum class StateSource { exact, estimated };
 
 const char* toString(StateSource s);  // "exact", "estimated"
 
+// Forward kinematics' tolerance on the largest leg-length residual (m): far
+// below the encoders' 0.05 um noise, and a warm start reaches it in two
+// Newton steps at a 1 kHz tick.
+constexpr double kKinematicsTolerance = 1e-10;
+
 // Both plates' plate coordinates (p1 in the world, p2 relative to stage 2's
 // base) from the 12 measured leg lengths: forward kinematics of each stage
-// warm-started from `seed`, at most `iterations` Newton steps each, to 1e-10
-// m. On the deck stage 1 has no legs and p1 is taken from the seed. Fails
+// warm-started from `seed`, at most `iterations` Newton steps each, to
+// kKinematicsTolerance (gsp/core/leg_encoders.h). On the deck stage 1 has no legs and p1 is taken from the seed. Fails
 // naming the stage: a length past a stroke, no convergence in the steps
 // allowed, a singular J_d.
 Status platesFromLegs(const DualStageModel& m, const Vector12d& legs, const Vector12d& seed, int iterations,

@@ -1,0 +1,75 @@
+// The plates' state from the leg encoders (docs/model.md section 7,
+// "Measurements and estimation") on the scalar type: both plates' poses by
+// forward kinematics of the twelve measured lengths, warm-started from the
+// estimator's prediction, then the estimator. The runtime's simulation and
+// the firmware's encoder-input step share it.
+#pragma once
+
+#include "gsp/core/control_laws.h"
+#include "gsp/core/forward_kinematics.h"
+#include "gsp/core/plate_estimator.h"
+
+namespace gsp::core {
+
+// Both plates' plate coordinates (p1 in the world, p2 relative to stage 2's
+// base) from the 12 measured leg lengths: each stage's lengths against its
+// stroke in `lim`, then forward kinematics from the seed in `p`, at most
+// `iterations` Newton steps to `tolerance` (m). On the deck stage 1 has no
+// legs and p1 is left as seeded. A failure names the stage; `p` then holds
+// what was solved so far.
+template <typename real>
+Status<real> platesFromLegs(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+                            const Vec12<real>& legs, int iterations, real tolerance, Vec12<real>& p) {
+  const real* params[2] = {m.lower_param, m.upper_param};
+  const StageLimits<real>* limits[2] = {&lim.lower, &lim.upper};
+  for (int k = m.mounting == Mounting::deck ? 1 : 0; k < 2; ++k) {
+    const Vec6<real> lengths = legs.template segment<6>(6 * k);
+    if (Status<real> s = checkLegLengths(lengths.data(), *limits[k], k + 1); !s.ok()) return s;
+    Vec6<real> pk = p.template segment<6>(6 * k);
+    KinematicsResult<real> r;
+    const Status<real> s = forwardKinematics(params[k], lengths, iterations, tolerance, pk, r);
+    if (!s.ok()) return s.atStage(k + 1);
+    p.template segment<6>(6 * k) = pk;
+  }
+  return Status<real>::success();
+}
+
+// Where the estimator expects the plates one period on: forward
+// kinematics' warm start.
+template <typename real>
+void predictedPlates(const EstimatorTuning<real>& t, const PlateEstimator<real>& e, Vec12<real>& p) {
+  const real T = t.period;
+  for (int i = 0; i < 12; ++i)
+    p[i] = e.x[i][0] + T * e.x[i][1] + T * T / 2 * e.x[i][2];
+}
+
+// One tick of the encoders: the plates from the lengths (seeded with the
+// estimator's prediction), the estimator stepped on them (or, when they
+// cannot be solved, only predicted), and the estimate now into `state`.
+// `deck_p`, `deck_pd` are plate 1's measured pose and rate on the deck
+// (the ship's motion reference unit; not read in the lab). The estimator
+// must have been started. `P_now`, when given, receives the estimate's
+// covariance (estimateNow).
+template <typename real>
+Status<real> plateStateFromLegs(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+                                const EstimatorTuning<real>& t, int iterations, real tolerance,
+                                PlateEstimator<real>& e, const Vec12<real>& legs, const Vec6<real>& deck_p,
+                                const Vec6<real>& deck_pd, PlateState<real>& state, real (*P_now)[6] = nullptr) {
+  Vec12<real> z, zd = Vec12<real>::Zero();
+  predictedPlates(t, e, z);
+  if (m.mounting == Mounting::deck) {
+    z.template head<6>() = deck_p;
+    zd.template head<6>() = deck_pd;
+  }
+  const Status<real> s = platesFromLegs(m, lim, legs, iterations, tolerance, z);
+  if (s.ok())
+    estimatorStep(t, e, z, zd);
+  else
+    estimatorPredict(t, e);
+  Vec12<real> pdd;
+  estimateNow(t, e, state.p, state.pd, pdd, P_now);
+  state.p1dd = pdd.template head<6>();
+  return s;
+}
+
+}  // namespace gsp::core
