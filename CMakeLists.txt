@@ -62,4 +62,9 @@ if(GSP_BUILD_BENCHMARKS AND GSP_BUILD_RUNTIME)
   add_subdirectory(bench)
 endif()
 
+# The Python module gsp (python/), when pybind11 and python3 with NumPy are found (GSP_BUILD_PYTHON).
+if(GSP_BUILD_RUNTIME)
+  add_subdirectory(python)
+endif()
+
 include(cmake/install.cmake)

@@ -1,0 +1,21 @@
+// The parts of the Python module gsp, each binding one area of the runtime
+// into the module (module.cpp calls them in this order).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace gsp::python {
+
+namespace py = pybind11;
+
+void bindErrors(py::module_& m);         // gsp.WorkspaceError, the C++ exceptions as Python's
+void bindRobots(py::module_& m);         // gsp.Robot, gsp.Body, gsp.robot_names
+void bindModels(py::module_& m);         // gsp.Stage, gsp.DualStage
+void bindKinematics(py::module_& m);     // inverse and forward kinematics, the workspace check
+void bindDynamics(py::module_& m);       // task-space model, forward and inverse dynamics (one stage, dual stage)
+void bindShipMotion(py::module_& m);     // gsp.ship_motion
+void bindSimulate(py::module_& m);       // gsp.simulate
+void bindOperability(py::module_& m);    // gsp.operability
+void bindSpeedBaseline(py::module_& m);  // gsp._bench: the C++ loop the Python batch is timed against
+
+}  // namespace gsp::python

@@ -1,0 +1,292 @@
+// gsp.operability: the operability sweep of `gsp operability` (the cases of
+// a grid of sea states, headings and seeds on local threads, each case's
+// outcome and metrics), its options as keywords, its checks in its words,
+// the outcomes as NumPy arrays and the workability under a scatter diagram.
+#include "arrays.h"
+#include "bindings.h"
+#include "errors.h"
+#include "warnings.h"
+
+#include "operability_sweep.h"
+#include "scenario_file.h"
+
+#include "gsp/robot_file.h"
+#include "gsp/scatter_diagram.h"
+#include "gsp/units.h"
+
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <tuple>
+
+namespace gsp::python {
+
+namespace {
+
+struct SweepOptions {
+  std::vector<double> hs, tp, headings;
+  int seeds = 1;
+  double duration = 60;
+  std::string mounting, law, lower, upper, scatter;
+  std::vector<double> lever_arm;
+  double translation_scale = 1, rotation_scale = 1;
+  OperabilityLimits limits;
+  double angle_error_deg = 0.5;
+  bool short_crested = false;
+  int components = 200;
+  int jobs = 0;
+};
+
+void within(double v, double lo, double hi, const char* flag) {
+  if (!(v >= lo && v <= hi)) throw InputError(fmt::format("{}: {} is outside {:g}..{:g}", flag, v, lo, hi));
+}
+
+// `gsp operability`'s checks (app/operability_command.cpp), naming its flags.
+void checkOptions(const SweepOptions& o) {
+  for (const auto& [values, flag, lo, hi] :
+       {std::tuple{&o.hs, "--hs (grid.hs)", 0.0, ShipOptionRanges::kMaxHs},
+        std::tuple{&o.tp, "--tp (grid.tp)", ShipOptionRanges::kMinTp, ShipOptionRanges::kMaxTp},
+        std::tuple{&o.headings, "--headings (grid.headings)", -360.0, 360.0}}) {
+    if (values->empty()) throw InputError(std::string(flag) + ": give at least one value");
+    for (double v : *values)
+      if (!(v >= lo && v <= hi) || (values == &o.hs && v == 0))
+        throw InputError(fmt::format("{}: {} is outside {:g}..{:g}", flag, v, lo, hi));
+  }
+  within(o.seeds, 1, 1000, "--seeds");
+  within(o.duration, 0.01, 3600, "--duration (grid.duration)");
+  within(o.limits.stroke_margin, 0, 0.49, "--stroke-margin (limits.stroke_margin)");
+  within(o.limits.leg_speed, 1e-9, 1e3, "--max-leg-speed (limits.leg_speed)");
+  within(o.limits.leg_force, 1e-9, 1e8, "--max-leg-force (limits.leg_force)");
+  within(o.limits.condition, 1, 1e8, "--max-condition (limits.condition)");
+  within(o.limits.position_error, 1e-12, 100, "--max-position-error (limits.position_error)");
+  within(o.angle_error_deg, 1e-12, 180, "--max-angle-error (limits.angle_error)");
+  within(o.components, 1, 100000, "--components");
+  within(o.jobs, 0, 4096, "--jobs");
+  if (o.law != "computed-torque" && o.law != "paper" && o.law != "paper-decoupled")
+    throw InputError("--law (case.law): expected computed-torque, paper or paper-decoupled, got " + o.law);
+  if (o.mounting != "lab" && o.mounting != "deck")
+    throw InputError("--mounting (case.mounting): expected lab or deck, got " + o.mounting);
+  if (o.lever_arm.size() != 3) throw InputError("--lever-arm (case.lever_arm): give x,y,z in metres");
+  for (double v : o.lever_arm)
+    within(v, -app::SimulateLimits::kMaxLeverArm, app::SimulateLimits::kMaxLeverArm, "--lever-arm (case.lever_arm)");
+  if (o.mounting != "deck") return;
+  if (o.law == "paper-decoupled")
+    throw InputError(
+        "--law (case.law): paper-decoupled puts stage 2 on a still base: on the deck the plant is the moving ship; "
+        "use paper or computed-torque");
+  if (o.translation_scale != 1 || o.rotation_scale != 1)
+    throw InputError("--scale (case.scale): on the deck the ship's own motion moves the base: no scale");
+  if (o.lower != "E1500") throw InputError("--lower (case.lower): on the deck there is no lower stage");
+}
+
+// A number, or (translations, rotations); never "auto".
+void readScale(py::handle scale, SweepOptions& o) {
+  std::string text;
+  if (py::isinstance<py::sequence>(scale) && !py::isinstance<py::str>(scale)) {
+    for (py::handle v : scale)
+      text += (text.empty() ? "" : ",") + py::str(v).cast<std::string>();
+  } else {
+    text = py::str(scale).cast<std::string>();
+  }
+  double t = NAN, r = NAN;
+  try {
+    app::parseReferenceScale(text, t, r);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--scale: ") + e.what());
+  }
+  if (std::isnan(t) || std::isnan(r))
+    throw InputError("--scale: an operability case runs at a set scale (a number, or two), not auto");
+  o.translation_scale = t;
+  o.rotation_scale = r;
+}
+
+OperabilitySetup makeSetup(const SweepOptions& o, const DualStageModel& m) {
+  OperabilitySetup s;
+  s.duration = o.duration;
+  s.limits = o.limits;
+  s.limits.angle_error = o.angle_error_deg * kDegToRad;
+  if (o.law == "computed-torque") {
+    s.law = ControlLaw::computed_torque;
+    s.gains = ControllerGains::computedTorque();
+  } else {
+    s.law = ControlLaw::paper_pd;
+    s.gains = ControllerGains::paper();
+    s.coupled_plant = o.law == "paper";
+  }
+  s.translation_scale = o.translation_scale;
+  s.rotation_scale = o.rotation_scale;
+  s.crests = o.short_crested ? Crests::short_crested : Crests::long_crested;
+  s.components = o.components;
+  if (m.mounting == Mounting::deck) s.plate2_goal = deckGoal(m);
+  return s;
+}
+
+DualStageModel makeModel(const SweepOptions& o, std::vector<std::string>& warnings) {
+  const auto stage = [&](const std::string& name) {
+    const RobotDescription r = loadRobot(name);
+    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+    return makeStageModel(r);
+  };
+  if (o.mounting != "deck") return makeDualStageModel(stage(o.lower), stage(o.upper));
+  Transform lever;
+  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
+  return makeDeckModel(stage(o.upper), lever);
+}
+
+// Heading, then Tp, then Hs, then seed: the CLI's order.
+std::vector<app::SweepCase> makeCases(const SweepOptions& o) {
+  std::vector<app::SweepCase> cases;
+  for (double heading : o.headings)
+    for (double tp : o.tp)
+      for (double hs : o.hs)
+        for (int seed = 1; seed <= o.seeds; ++seed) {
+          app::SweepCase c;
+          c.sea = {hs, tp, heading, static_cast<std::uint64_t>(seed)};
+          cases.push_back(c);
+        }
+  return cases;
+}
+
+// A sea state at a heading works when every seed does (operability_report.cpp).
+py::list workabilityByHeading(const SweepOptions& o, const ScatterDiagram& scatter,
+                              const std::vector<app::SweepCase>& cases) {
+  py::list out;
+  size_t k = 0;
+  for (double heading : o.headings) {
+    std::vector<GridPoint> points;
+    for (double tp : o.tp)
+      for (double hs : o.hs) {
+        bool works = true;
+        for (int s = 0; s < o.seeds; ++s)
+          works = works && cases[k++].outcome.workable();
+        points.push_back({hs, tp, works});
+      }
+    const Workability w = workability(scatter, points);
+    py::dict d;
+    d["heading"] = heading;
+    d["percent"] = w.percent;
+    d["beyond_grid_percent"] = w.beyond_grid_percent;
+    out.append(d);
+  }
+  return out;
+}
+
+template <class Field>
+py::array_t<double> caseColumn(const std::vector<app::SweepCase>& cases, Field field) {
+  py::array_t<double> a(static_cast<py::ssize_t>(cases.size()));
+  std::transform(cases.begin(), cases.end(), a.mutable_data(), field);
+  return a;
+}
+
+py::dict outcomes(const std::vector<app::SweepCase>& cases) {
+  using C = app::SweepCase;
+  py::dict d;
+  d["hs"] = caseColumn(cases, [](const C& c) { return c.sea.hs; });
+  d["tp"] = caseColumn(cases, [](const C& c) { return c.sea.tp; });
+  d["heading"] = caseColumn(cases, [](const C& c) { return c.sea.heading_deg; });
+  d["seed"] = caseColumn(cases, [](const C& c) { return static_cast<double>(c.sea.seed); });
+  py::array_t<bool> workable(static_cast<py::ssize_t>(cases.size()));
+  std::transform(cases.begin(), cases.end(), workable.mutable_data(), [](const C& c) { return c.outcome.workable(); });
+  d["workable"] = workable;
+  std::vector<std::string> limit, cause;
+  for (const C& c : cases) {
+    limit.emplace_back(toString(c.outcome.limit));
+    cause.push_back(c.outcome.cause);
+  }
+  d["limit"] = limit;
+  d["cause"] = cause;
+  d["time"] = caseColumn(cases, [](const C& c) { return c.outcome.time; });
+  d["stage"] = caseColumn(cases, [](const C& c) { return static_cast<double>(c.outcome.stage); });
+  d["leg"] = caseColumn(cases, [](const C& c) { return static_cast<double>(c.outcome.leg); });
+  d["value"] = caseColumn(cases, [](const C& c) { return c.outcome.value; });
+  d["bound"] = caseColumn(cases, [](const C& c) { return c.outcome.bound; });
+  d["max_position_error"] = caseColumn(cases, [](const C& c) { return c.outcome.max_position_error; });
+  d["max_angle_error"] = caseColumn(cases, [](const C& c) { return c.outcome.max_angle_error; });
+  d["rms_position_error"] = caseColumn(cases, [](const C& c) { return c.outcome.rms_position_error; });
+  d["rms_angle_error"] = caseColumn(cases, [](const C& c) { return c.outcome.rms_angle_error; });
+  d["max_leg_speed"] = caseColumn(cases, [](const C& c) { return c.outcome.max_leg_speed; });
+  d["max_leg_force"] = caseColumn(cases, [](const C& c) { return c.outcome.max_leg_force; });
+  d["max_stroke_use"] = caseColumn(cases, [](const C& c) { return c.outcome.max_stroke_use; });
+  d["simulated"] = caseColumn(cases, [](const C& c) { return c.outcome.simulated; });
+  return d;
+}
+
+py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector<double> headings, int seeds,
+                     double duration, std::string mounting, std::vector<double> lever_arm, std::string law,
+                     py::handle scale, double stroke_margin, double max_leg_speed, double max_leg_force,
+                     double max_condition, double max_position_error, double max_angle_error, std::string lower,
+                     std::string upper, bool short_crested, int components, py::handle scatter, int jobs) {
+  SweepOptions o;
+  o.hs = std::move(hs);
+  o.tp = std::move(tp);
+  o.headings = std::move(headings);
+  o.seeds = seeds;
+  o.duration = duration;
+  o.mounting = std::move(mounting);
+  o.lever_arm = std::move(lever_arm);
+  o.law = std::move(law);
+  readScale(scale, o);
+  o.limits = {stroke_margin, max_leg_speed, max_leg_force, max_condition, max_position_error, 0};
+  o.angle_error_deg = max_angle_error;
+  o.lower = std::move(lower);
+  o.upper = std::move(upper);
+  o.short_crested = short_crested;
+  o.components = components;
+  o.scatter = scatter.is_none() ? "" : py::str(scatter).cast<std::string>();
+  o.jobs = jobs;
+  checkOptions(o);
+  std::vector<std::string> warnings;
+  std::vector<app::SweepCase> cases = makeCases(o);
+  std::optional<ScatterDiagram> diagram;
+  {
+    py::gil_scoped_release release;
+    const DualStageModel m = makeModel(o, warnings);
+    if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
+    const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    app::runSweep(m, makeSetup(o, m), cases, threads, [](size_t) {});
+  }
+  warnAboutRobot(warnings);
+  py::dict out = outcomes(cases);
+  if (diagram) out["workability"] = workabilityByHeading(o, *diagram, cases);
+  return out;
+}
+
+}  // namespace
+
+void bindOperability(py::module_& m) {
+  m.def("operability", &operability, py::kw_only(), py::arg("hs") = std::vector<double>{1, 2, 3, 4, 5},
+        py::arg("tp") = std::vector<double>{6, 8, 10, 12}, py::arg("headings") = std::vector<double>{180, 150, 120, 90},
+        py::arg("seeds") = 1, py::arg("duration") = 60.0, py::arg("mounting") = "lab",
+        py::arg("lever_arm") = std::vector<double>{0, 0, 0}, py::arg("law") = "computed-torque", py::arg("scale") = 1.0,
+        py::arg("stroke_margin") = 0.05, py::arg("max_leg_speed") = 0.5, py::arg("max_leg_force") = 1e4,
+        py::arg("max_condition") = 1e3, py::arg("max_position_error") = 0.01, py::arg("max_angle_error") = 0.5,
+        py::arg("lower") = "E1500", py::arg("upper") = "M600", py::arg("short_crested") = false,
+        py::arg("components") = 200, py::arg("scatter") = py::none(), py::arg("jobs") = 0,
+        R"(Operability of the dual stage at sea (gsp/operability.h): `gsp operability` without its files.
+
+Each case of the grid (hs x tp x headings x seeds) runs `duration` s: the E1500 reproduces the ship's
+motion at the set `scale` (a number, or (translations, rotations)), the M600 holds plate 2 at its world
+goal under `law` ("computed-torque", "paper" or "paper-decoupled"), and every control tick is checked
+against the limits. A case is workable when it reaches none; otherwise its outcome is the first reached.
+mounting="deck" puts the upper stage alone on the ship at lever_arm (m, ship frame).
+
+hs (m), tp (s), headings (deg, 180 = head seas): the grid; seeds: seeds 1..seeds per sea state.
+Limits: stroke_margin (fraction of each stroke kept free at both ends), max_leg_speed (m/s),
+max_leg_force (N), max_condition (cond(J_d)), max_position_error (m) and max_angle_error (deg) of plate 2.
+lower, upper: robot names or files; short_crested, components: the sea; scatter: a wave scatter diagram
+(CSV, e.g. scatter/north_atlantic_iacs34.csv); jobs: threads (0: every core).
+
+Returns a dict of arrays, one entry per case in the CLI's order (heading, then tp, then hs, then seed):
+hs, tp, heading, seed, workable (bool), limit and cause (lists of str: "workable", "reference", "stroke",
+"leg_speed", "leg_force", "condition", "plate2_position", "plate2_angle", "fault"; the limit in words),
+time (s), stage and leg (1-based, 0: none), value and bound, max_position_error and rms_position_error (m),
+max_angle_error and rms_angle_error (rad), max_leg_speed (m/s), max_leg_force (N), max_stroke_use
+(fraction of half a stroke), simulated (s); with a scatter diagram, workability: per heading a dict of
+heading, percent (of the time it works) and beyond_grid_percent. Bad options are ValueError in the CLI's
+words (naming its flag). Runs on `jobs` threads without the GIL.)");
+}
+
+}  // namespace gsp::python

@@ -1,0 +1,182 @@
+// gsp.simulate: `gsp simulate`'s options as keywords, its runs' time series
+// as NumPy arrays and their metrics as the CLI's metrics.json holds them.
+#include "arrays.h"
+#include "bindings.h"
+#include "cli_options.h"
+#include "simulate_runs.h"
+#include "warnings.h"
+
+#include "flag_checks.h"
+#include "simulate_flags.h"
+#include "simulate_report.h"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace gsp::python {
+
+namespace {
+
+const std::vector<std::string> kRefused{"out", "no_plots"};  // the CLI's files: the arrays are returned
+
+void command(CLI::App& cmd, app::SimulateFlags& flags) {
+  cmd.set_help_flag();
+  app::addSimulateFlags(cmd, flags);
+  app::checkNumericFlags(cmd);
+}
+
+// One column of the time series: (N,) or (N, width) from each row.
+py::array_t<double> column(const std::vector<SimulationSample>& rows, int width,
+                           const std::function<const double*(const SimulationSample&)>& field) {
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::array_t<double> a = width == 1 ? py::array_t<double>(n) : py::array_t<double>({n, py::ssize_t{width}});
+  double* o = a.mutable_data();
+  for (const SimulationSample& r : rows) {
+    const double* v = field(r);
+    o = std::copy(v, v + width, o);
+  }
+  return a;
+}
+
+py::dict series(const std::vector<SimulationSample>& rows) {
+  using S = SimulationSample;
+  py::dict d;
+  d["t"] = column(rows, 1, [](const S& r) { return &r.t; });
+  d["p1"] = column(rows, 6, [](const S& r) { return r.p1.data(); });
+  d["p1_ref"] = column(rows, 6, [](const S& r) { return r.p1_ref.data(); });
+  d["p2_world"] = column(rows, 6, [](const S& r) { return r.p2_world.data(); });
+  d["error1_position"] = column(rows, 1, [](const S& r) { return &r.error1_position; });
+  d["error1_angle"] = column(rows, 1, [](const S& r) { return &r.error1_angle; });
+  d["error2_position"] = column(rows, 1, [](const S& r) { return &r.error2_position; });
+  d["error2_angle"] = column(rows, 1, [](const S& r) { return &r.error2_angle; });
+  d["legs"] = column(rows, 12, [](const S& r) { return r.legs.data(); });
+  d["leg_rates"] = column(rows, 12, [](const S& r) { return r.leg_rates.data(); });
+  d["leg_accelerations"] = column(rows, 12, [](const S& r) { return r.leg_accelerations.data(); });
+  d["U"] = column(rows, 12, [](const S& r) { return r.U.data(); });
+  d["estimation_error"] = column(rows, 12, [](const S& r) { return r.estimation_error.data(); });
+  d["estimation_sigma"] = column(rows, 12, [](const S& r) { return r.estimation_sigma.data(); });
+  d["estimation_nees"] = column(rows, 1, [](const S& r) { return &r.estimation_nees; });
+  return d;
+}
+
+// As run_files.cpp writes metrics.json: the same keys, the same values.
+py::dict metrics(const SimulationResult& r, bool on_deck) {
+  py::dict j;
+  j["status"] = r.status.ok() ? "workable" : "not workable";
+  if (!r.status.ok()) {
+    const Status& s = r.status;
+    py::dict limit;
+    limit["time_s"] = r.failure_time;
+    limit["cause"] = describe(s);
+    limit["code"] = toString(s.code);
+    if (s.stage > 0) limit["stage"] = s.stage;
+    if (s.leg >= 0) limit["leg"] = s.leg + 1;
+    if (s.value != 0 || s.limit != 0) {
+      limit["value"] = s.value;
+      limit["limit"] = s.limit;
+    }
+    j["limit"] = limit;
+  }
+  const char* const names[2] = {"stage1", "stage2"};
+  for (int k = on_deck ? 1 : 0; k < 2; ++k) {
+    const StageMetrics& m = r.stage[k];
+    py::dict stage;
+    stage["mean_position_error_m"] = m.mean_position_error;
+    stage["mean_orientation_error_rad"] = m.mean_angle_error;
+    stage["max_position_error_m"] = m.max_position_error;
+    stage["max_orientation_error_rad"] = m.max_angle_error;
+    stage["max_leg_force_N"] = m.max_leg_force;
+    stage["leg_force_noise_N"] = m.leg_force_noise;
+    j[names[k]] = stage;
+  }
+  j["compensation_rate_position"] = r.compensation_position;
+  j["compensation_rate_orientation"] = r.compensation_angle;
+  j["saturated_commands"] = r.saturated_commands;
+  j["controller_faults"] = r.controller_faults;
+  return j;
+}
+
+py::dict reference(const KeptSimulation& k) {
+  const PlateReference& r = k.reference;
+  py::dict d;
+  d["translation_scale"] = r.translation_scale;
+  d["rotation_scale"] = r.rotation_scale;
+  d["home1"] = vectorArray(r.home1.data(), 6);
+  d["motion_peak"] = vectorArray(r.motion_peak.data(), 6);
+  d["full_scale_limit"] = r.full_scale_limit.ok() ? py::object(py::none()) : py::str(describe(r.full_scale_limit));
+  d["full_scale_limit_time"] = r.full_scale_limit_time;
+  d["description"] = k.reference_description;
+  return d;
+}
+
+py::dict simulateRuns(const py::kwargs& kwargs) {
+  CLI::App cmd{"gsp simulate"};
+  app::SimulateFlags flags;
+  command(cmd, flags);
+  parseKeywordsAsFlags(cmd, kwargs, "simulate", kRefused);
+  const app::SimulateOptions options = app::mergedOptions(flags);
+  KeptSimulation k;
+  {
+    py::gil_scoped_release release;
+    k = runSimulation(options);
+  }
+  warnAboutRobot(k.robot_warnings);
+  warnAll(k.warnings);
+  py::dict runs;
+  for (const KeptRun& r : k.runs) {
+    py::dict run;
+    run["label"] = r.label;
+    run["outcome"] = app::runOutcome(r.result);
+    run["metrics"] = metrics(r.result, k.on_deck);
+    run["series"] = series(r.rows);
+    runs[py::str(r.key)] = run;
+  }
+  py::dict out;
+  out["motion"] = k.motion;
+  out["goal"] = vectorArray(k.options.goal.data(), 6);
+  out["reference"] = reference(k);
+  out["runs"] = runs;
+  return out;
+}
+
+}  // namespace
+
+void bindSimulate(py::module_& m) {
+  CLI::App cmd{"gsp simulate"};
+  app::SimulateFlags flags;
+  command(cmd, flags);
+  const std::string doc = R"(The closed-loop dual stage at sea: `gsp simulate` without its files.
+
+The paper's scenario by default (docs/model.md sections 6-8): 60 s of sea state 6 in head seas, plate 1
+(the E1500) reproducing the ship's motion about its home at the largest feasible scale, plate 2 (the M600)
+held at (0, 0, 2.403 m, 0, 0, 0) in the world; three runs (paper-decoupled, paper, computed-torque), RK4 at
+1 ms, control at 1 kHz, the controllers fed the leg encoders through the estimator. Every option of the
+CLI is a keyword of the same name (--control-rate: control_rate=1000); the same options give the same
+runs, bit for bit. A run that reaches a limit is a result ("not workable", its limit in its metrics).
+
+    >>> r = gsp.simulate(duration=10, runs=["computed-torque"])
+    >>> run = r["runs"]["computed-torque"]
+    >>> run["metrics"]["stage2"]["max_position_error_m"], run["series"]["p2_world"].shape
+
+Returns a dict:
+  motion       the sea (or the recorded motion) in words
+  goal         (6,) plate 2's world goal, x y z (m), alpha beta gamma (deg) as the options give it
+  reference    plate 1's reference: translation_scale, rotation_scale, home1 (6,), motion_peak (6,)
+               (m, rad), full_scale_limit (what stops full scale, or None) and its time (s), description
+  runs         per run key a dict: label, outcome ("workable" or "not workable: ..."), metrics (the keys
+               and values of the CLI's metrics.json: status, limit, stage1, stage2, compensation rates,
+               saturated_commands, controller_faults) and series, the time series as arrays of N rows
+               (one per output period): t (s); p1, p1_ref, p2_world (N, 6) (world poses, m and rad);
+               error1_position, error2_position (m), error1_angle, error2_angle (rad) (N,); legs (m),
+               leg_rates (m/s), leg_accelerations (m/s^2), U (N) (N, 12), stage 1's six first;
+               estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state).
+Bad options are ValueError with the CLI's message (naming its flag); a reference at a set scale that leaves
+the workspace is gsp.WorkspaceError. Robot and force-limit warnings are UserWarning. Runs without the GIL.
+
+Keywords (the CLI's flags; a value of None keeps the default):
+)" + keywordDocumentation(cmd, kRefused);
+  m.def("simulate", &simulateRuns, doc.c_str());
+}
+
+}  // namespace gsp::python
