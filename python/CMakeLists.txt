@@ -67,7 +67,8 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   simulate_runs.cpp
   speed_baseline.cpp
   stage_dynamics.cpp
-  warnings.cpp)
+  warnings.cpp
+  workspace_check.cpp)
 set_target_properties(gsp_python PROPERTIES OUTPUT_NAME gsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                             CXX_VISIBILITY_PRESET hidden)
 # embedded_robots.h: the shipped robots' names.

@@ -22,7 +22,7 @@ std::string shapeText(const py::array& a) {
 }
 
 std::string expectedShapes(const char* name, int width) {
-  return fmt::format("\"{}\" must be one state, shape ({},), or a batch, shape (N, {})", name, width);
+  return fmt::format("\"{}\" must be one state, shape ({},), or a batch, shape (N, {})", name, width, width);
 }
 
 // Every entry finite and within +-max_abs, named as the CLI names them

@@ -32,10 +32,14 @@ bool isRefused(const CLI::Option* option, const std::vector<std::string>& refuse
 
 // One value as the command line writes it: str() of a number is the
 // shortest text that reads back as the same double.
-std::string token(py::handle value, const std::string& flag) {
+std::string token(py::handle value) { return py::str(value).cast<std::string>(); }
+
+// One of several values, each its own argument: -inf would read as a flag
+// there, so a value that is not finite is refused here in the CLI's words.
+std::string listedToken(py::handle value, const std::string& flag) {
   if (py::isinstance<py::float_>(value) && !std::isfinite(value.cast<double>()))
-    throw InputError(flag + ": must be a finite number, got " + py::str(value).cast<std::string>());
-  return py::str(value).cast<std::string>();
+    throw InputError(flag + ": must be a finite number, got " + token(value));
+  return token(value);
 }
 
 bool isSequence(py::handle value) {
@@ -51,20 +55,20 @@ void appendArguments(const CLI::Option* option, const std::string& flag, py::han
     return;
   }
   if (!isSequence(value)) {
-    args.push_back(flag + "=" + token(value, flag));  // "=": a value such as -1 is not read as a flag
+    args.push_back(flag + "=" + token(value));  // "=": a value such as -1 is not read as a flag
     return;
   }
   const py::sequence items = py::reinterpret_borrow<py::sequence>(value);
   if (option->get_items_expected_max() == 1) {  // one value, such as --scale 0.5,auto
     std::string joined;
     for (py::handle item : items)
-      joined += (joined.empty() ? "" : ",") + token(item, flag);
+      joined += (joined.empty() ? "" : ",") + token(item);
     args.push_back(flag + "=" + joined);
     return;
   }
   args.push_back(flag);
   for (py::handle item : items)
-    args.push_back(token(item, flag));
+    args.push_back(listedToken(item, flag));
 }
 
 }  // namespace

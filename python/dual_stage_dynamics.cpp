@@ -4,6 +4,7 @@
 #include "arrays.h"
 #include "dynamics.h"
 #include "errors.h"
+#include "workspace_check.h"
 
 #include "gsp/kinematics.h"
 
@@ -14,9 +15,9 @@ namespace gsp::python {
 namespace {
 
 void checkPoses(const DualStageModel& m, const Vector12d& p, long row) {
-  if (Status s = checkWorkspace(m.lower, p.head<6>()); !s.ok())
+  if (Status s = checkWorkspaceQuickly(m.lower, p.head<6>()); !s.ok())
     fail(s, "p[0..5] (plate 1 in the world) is outside " + m.lower.robot.name + "'s workspace", row, 1);
-  if (Status s = checkWorkspace(m.upper, p.tail<6>()); !s.ok())
+  if (Status s = checkWorkspaceQuickly(m.upper, p.tail<6>()); !s.ok())
     fail(s, "p[6..11] (plate 2 on plate 1) is outside " + m.upper.robot.name + "'s workspace", row, 2);
 }
 

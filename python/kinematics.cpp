@@ -4,6 +4,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "errors.h"
+#include "workspace_check.h"
 #include "models.h"
 #include "text_output.h"
 
@@ -43,7 +44,7 @@ py::dict inverseKinematics(py::handle system, py::handle p, py::handle pd, bool 
       if (Status st = inverseKinematics(m, pose, PD.vec<6>(r), k); !st.ok())
         fail(st, fmt::format("{} inverse kinematics at the pose {}", m.robot.name, app::poseText(pose)), b.row(r));
       if (check_workspace)
-        if (Status st = checkWorkspace(m, pose); !st.ok())
+        if (Status st = checkWorkspaceQuickly(m, pose); !st.ok())
           fail(st, fmt::format("the pose {} is outside {}'s workspace", app::poseText(pose), m.robot.name), b.row(r));
       Eigen::Map<Vector6d>(o_lengths + 6 * r) = k.lengths;
       Eigen::Map<Vector18d>(o_q + 18 * r) = k.q;
@@ -107,11 +108,11 @@ void checkWorkspaceOf(py::handle system, py::handle p) {
   py::gil_scoped_release release;
   for (long r = 0; r < b.rows; ++r) {
     if (const DualStageModel* d = sys.dual()) {
-      if (Status st = checkWorkspace(d->lower, P.vec<12>(r).head<6>()); !st.ok())
+      if (Status st = checkWorkspaceQuickly(d->lower, P.vec<12>(r).head<6>()); !st.ok())
         fail(st, "p[0..5] (plate 1 in the world) is outside " + d->lower.robot.name + "'s workspace", b.row(r), 1);
-      if (Status st = checkWorkspace(d->upper, P.vec<12>(r).tail<6>()); !st.ok())
+      if (Status st = checkWorkspaceQuickly(d->upper, P.vec<12>(r).tail<6>()); !st.ok())
         fail(st, "p[6..11] (plate 2 on plate 1) is outside " + d->upper.robot.name + "'s workspace", b.row(r), 2);
-    } else if (Status st = checkWorkspace(*sys.stage(), P.vec<6>(r)); !st.ok()) {
+    } else if (Status st = checkWorkspaceQuickly(*sys.stage(), P.vec<6>(r)); !st.ok()) {
       fail(st, "the pose p is outside " + sys.stage()->robot.name + "'s workspace", b.row(r));
     }
   }

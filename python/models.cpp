@@ -76,7 +76,11 @@ System::System(py::handle value) {
     own_dual_ = std::make_unique<DualStageModel>(labModel(py::str("E1500"), py::str("M600"), py::none(), 1e3));
     dual_ = own_dual_.get();
   } else if (py::isinstance<py::str>(value) || py::isinstance<RobotDescription>(value)) {
-    own_stage_ = std::make_unique<StageModel>(stageOf(value));
+    try {
+      own_stage_ = std::make_unique<StageModel>(stageOf(value));
+    } catch (const RobotFileError& e) {
+      throw InputError(std::string("\"system\": ") + e.what());  // gsp dynamics' words
+    }
     stage_ = own_stage_.get();
   } else {
     throw py::type_error(

@@ -1,10 +1,11 @@
 // gsp._bench: the C++ loop a batch from Python is timed against
 // (bench/python_forward_dynamics.py): the dual stage's forward dynamics over
 // N states written as a C++ program would write it, straight on the
-// runtime's calls (the workspace check first, as gsp dynamics and the
-// Python call do), timed inside C++ with the GIL released.
+// runtime's calls (the same workspace check first as the Python call, when
+// asked), timed inside C++ with the GIL released.
 #include "bindings.h"
 #include "errors.h"
+#include "workspace_check.h"
 
 #include "gsp/dual_stage.h"
 #include "gsp/kinematics.h"
@@ -42,8 +43,8 @@ py::tuple forwardDynamicsLoop(const DualStageModel& m, const Array& p, const Arr
       Vector12d x;
       Status s;
       if (check_workspace) {
-        s = checkWorkspace(m.lower, pk.head<6>());
-        if (s.ok()) s = checkWorkspace(m.upper, pk.tail<6>());
+        s = checkWorkspaceQuickly(m.lower, pk.head<6>());
+        if (s.ok()) s = checkWorkspaceQuickly(m.upper, pk.tail<6>());
       }
       if (s.ok()) s = forward(m, *d, pk, pdk, Uk, x);
       if (!s.ok()) fail(s, "forward dynamics", static_cast<long>(k));

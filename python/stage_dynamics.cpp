@@ -3,6 +3,7 @@
 #include "arrays.h"
 #include "dynamics.h"
 #include "errors.h"
+#include "workspace_check.h"
 
 #include "gsp/stage_dynamics.h"
 
@@ -28,7 +29,8 @@ StageInputs stageInputs(py::handle p, py::handle pd, py::handle Q_plate) {
 }
 
 void checkPose(const StageModel& m, const Vector6d& p, long row) {
-  if (Status s = checkWorkspace(m, p); !s.ok()) fail(s, "the pose p is outside " + m.robot.name + "'s workspace", row);
+  if (Status s = checkWorkspaceQuickly(m, p); !s.ok())
+    fail(s, "the pose p is outside " + m.robot.name + "'s workspace", row);
 }
 
 }  // namespace

@@ -1,0 +1,198 @@
+"""Bad input is ValueError with the CLI's message, a state outside the
+workspace gsp.WorkspaceError naming the leg; wrong shapes, dtypes, NaN and
+odd layouts are refused or handled, never a crash."""
+import numpy as np
+import pytest
+
+import gsp
+from conftest import cli_dynamics, random_dual_states, run_cli
+
+
+def cli_error(*args, stdin=None):
+    """The CLI's message for bad input: its first stderr line without the command's name."""
+    r = run_cli(*args, stdin=stdin, check=False)
+    assert r.returncode in (2, 3), r
+    line = [l for l in r.stderr.splitlines() if not l.startswith("warning:")][0]
+    for prefix in ("gsp dynamics: ", "gsp simulate: ", "gsp: "):
+        line = line.removeprefix(prefix)
+    return line, r.returncode
+
+
+def dynamics_error(request):
+    import json
+    return cli_error("dynamics", stdin=json.dumps(request))
+
+
+# Shapes, dtypes and values the CLI's JSON cannot express, refused with clear words.
+@pytest.mark.parametrize("p, message", [
+    (np.zeros(5), '"p" has 5 entries, expected 6'),
+    (np.zeros((3, 5)), '"p" must be one state, shape (6,), or a batch, shape (N, 6), got shape (3, 5)'),
+    (np.zeros((2, 3, 6)), 'got shape (2, 3, 6)'),
+    (np.float64(1.0), 'got shape ()'),
+    ([[0.0] * 6, [0.0] * 5], '"p" must be one state'),
+    (np.zeros(6, complex), '"p" must hold real numbers, got dtype complex128'),
+    (np.array(["0"] * 6), '"p" must hold real numbers, got dtype <U1'),
+    (np.zeros(6, bool), 'got dtype bool'),
+    (None, 'got dtype object'),
+    (np.array([0, 0, np.nan, 0, 0, 0]), '"p"[2] is not finite'),
+    (np.array([[0, 0, 1.66, 0, 0, 0], [0, 0, np.inf, 0, 0, 0]]), '"p"[1, 2] is not finite'),
+])
+def test_bad_arrays_are_value_errors(e1500, p, message):
+    with pytest.raises(ValueError) as e:
+        gsp.forward_dynamics(e1500, p, None, np.zeros(6))
+    assert message in str(e.value)
+    assert not isinstance(e.value, gsp.WorkspaceError)
+
+
+def test_odd_layouts_and_dtypes_are_converted(dual):
+    p, pd, U, _ = random_dual_states(dual, 4, np.random.default_rng(12))
+    expected = gsp.forward_dynamics(dual, p, pd, U)
+    wide = np.zeros((4, 24))
+    wide[:, ::2] = p  # every other column: not contiguous
+    np.testing.assert_array_equal(gsp.forward_dynamics(dual, wide[:, ::2], pd, U), expected)
+    np.testing.assert_array_equal(gsp.forward_dynamics(dual, np.asfortranarray(p), pd, U), expected)
+    np.testing.assert_array_equal(gsp.forward_dynamics(dual, p.astype(">f8"), pd, U), expected)  # big-endian
+    np.testing.assert_array_equal(gsp.forward_dynamics(dual, p.tolist(), pd, U), expected)
+    f32 = p.astype(np.float32)
+    np.testing.assert_array_equal(gsp.forward_dynamics(dual, f32, pd, U),
+                                  gsp.forward_dynamics(dual, f32.astype(float), pd, U))
+    at_rest = gsp.forward_dynamics(dual, p, np.zeros(12, dtype=np.int32), U)
+    np.testing.assert_array_equal(at_rest, gsp.forward_dynamics(dual, p, None, U))
+
+
+def test_batches_of_different_lengths_are_refused(dual):
+    p, pd, U, _ = random_dual_states(dual, 4, np.random.default_rng(13))
+    with pytest.raises(ValueError, match="the batches differ in length: 4 and 3 rows"):
+        gsp.forward_dynamics(dual, p, pd, U[:3])
+
+
+def test_bad_values_have_the_clis_message(e1500):
+    p = [0, 0, 300, 0, 0, 0]
+    expected, code = dynamics_error({"system": "E1500", "mode": "forward", "p": p, "pd": [0] * 6, "U": [0] * 6})
+    assert code == 2
+    with pytest.raises(ValueError) as e:
+        gsp.forward_dynamics(e1500, p, None, np.zeros(6))
+    assert str(e.value) == expected == '"p"[2] = 300 is outside +-100 (m, rad)'
+    expected, _ = dynamics_error({"system": "E1500", "mode": "forward", "p": [0] * 5, "pd": [0] * 6, "U": [0] * 6})
+    with pytest.raises(ValueError, match="^" + expected.replace("(", r"\(").replace(")", r"\)") + "$"):
+        gsp.forward_dynamics(e1500, [0] * 5, None, np.zeros(6))
+    expected, _ = dynamics_error({"system": "dual", "model": "loose", "mode": "forward", "p": [0] * 12,
+                                  "pd": [0] * 12, "U": [0] * 12})
+    with pytest.raises(ValueError) as e:
+        gsp.forward_dynamics("dual", np.zeros(12), None, np.zeros(12), model="loose")
+    assert str(e.value) == expected
+    expected, _ = dynamics_error({"system": "no-such-robot", "mode": "forward", "p": [0] * 6, "pd": [0] * 6,
+                                  "U": [0] * 6})
+    with pytest.raises(ValueError) as e:
+        gsp.forward_dynamics("no-such-robot", np.zeros(6), None, np.zeros(6))
+    assert str(e.value) == expected
+
+
+def test_a_pose_outside_the_workspace_names_the_leg(e1500, dual):
+    p = [0, 0, 3, 0, 0, 0]
+    expected, code = dynamics_error({"system": "E1500", "mode": "forward", "p": p, "pd": [0] * 6, "U": [0] * 6})
+    assert code == 3
+    with pytest.raises(gsp.WorkspaceError) as e:
+        gsp.forward_dynamics(e1500, p, None, np.zeros(6))
+    assert str(e.value) == expected
+    assert isinstance(e.value, ValueError)
+    assert (e.value.code, e.value.leg, e.value.stage, e.value.row) == ("leg_too_long", 1, None, None)
+    assert e.value.value > e.value.limit == e1500.leg_max
+
+    home = dual.home()
+    low = home.copy()
+    low[8] -= 0.3  # plate 2 down: the M600's legs below their stroke
+    request = {"system": "dual", "mode": "inverse", "p": low.tolist(), "pd": [0] * 12, "pdd": [0] * 12}
+    expected, code = dynamics_error(request)
+    assert code == 3
+    batch = np.stack([home, home, low])
+    with pytest.raises(gsp.WorkspaceError) as e:
+        gsp.inverse_dynamics(dual, batch, None, np.zeros(12))
+    assert str(e.value) == "row 2: " + expected
+    assert (e.value.code, e.value.stage, e.value.row) == ("leg_too_short", 2, 2)
+    with pytest.raises(gsp.WorkspaceError, match="p\\[6..11\\] \\(plate 2 on plate 1\\) is outside M600"):
+        gsp.check_workspace(dual, low)
+    assert gsp.check_workspace(dual, batch[:2]) is None
+
+
+def test_kinematics_errors_have_the_clis_message(m600):
+    legs = [0.9, 0.64, 0.64, 0.64, 0.64, 0.64]
+    expected, code = cli_error("fk", "--robot", "M600", "--legs", *map(str, legs))
+    assert code == 3
+    with pytest.raises(gsp.WorkspaceError) as e:
+        gsp.forward_kinematics(m600, legs)
+    assert str(e.value) == expected
+    with pytest.raises(ValueError, match="max_iterations must be within 1..1000"):
+        gsp.forward_kinematics(m600, [0.64] * 6, max_iterations=0)
+
+
+def test_wrong_systems_and_options(e1500, dual):
+    with pytest.raises(TypeError, match='"system" must be a gsp.Stage'):
+        gsp.forward_dynamics(42, np.zeros(6), None, np.zeros(6))
+    with pytest.raises(ValueError, match='"model" is the dual stage'):
+        gsp.forward_dynamics(e1500, e1500.home, None, np.zeros(6), model="decoupled")
+    with pytest.raises(ValueError, match='"Q_plate" is one stage'):
+        gsp.forward_dynamics(dual, dual.home(), None, np.zeros(12), Q_plate=np.zeros(6))
+    with pytest.raises(TypeError, match="inverse_kinematics takes one stage"):
+        gsp.inverse_kinematics(dual, dual.home())
+    with pytest.raises(ValueError, match="max_condition must be within 1..1e8"):
+        gsp.Stage("E1500", max_condition=0.5)
+    with pytest.raises(TypeError):
+        gsp.forward_dynamics(dual, dual.home(), None)  # U missing
+
+
+def test_bad_robot_files_name_the_file_and_key(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("name = 'bad'\n[geometry]\nbase_radius = -1\n")
+    expected, code = cli_error("ik", "--robot", str(bad))
+    assert code == 2
+    with pytest.raises(ValueError) as e:
+        gsp.Robot(str(bad))
+    assert str(bad) in str(e.value) and str(e.value) in expected  # the CLI adds "--robot: "
+    with pytest.raises(ValueError, match="cannot read the robot file"):
+        gsp.Stage(str(tmp_path / "missing.toml"))
+
+
+@pytest.mark.parametrize("flags, keywords", [
+    (["--duration", "-1"], {"duration": -1}),
+    (["--runs", "fast"], {"runs": ["fast"]}),
+    (["--control-rate", "nan"], {"control_rate": float("nan")}),
+    (["--dt", "0.0007"], {"dt": 0.0007}),
+    (["--goal", "0", "0", "9", "0", "0", "0"], {"goal": [0, 0, 9, 0, 0, 0]}),
+])
+def test_bad_simulate_options_have_the_clis_message(tmp_path, flags, keywords):
+    expected, code = cli_error("simulate", *flags, "--out", str(tmp_path), "--no-plots")
+    assert code == 2
+    with pytest.raises(ValueError) as e:
+        gsp.simulate(**keywords)
+    assert str(e.value) == expected
+
+
+def test_unknown_and_mistyped_keywords_are_type_errors():
+    with pytest.raises(TypeError, match="simulate\\(\\) got an unexpected keyword argument 'durations'"):
+        gsp.simulate(durations=1)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'out'"):
+        gsp.simulate(out="results")  # the CLI's files: simulate returns arrays
+    with pytest.raises(TypeError, match="--force-limits is a flag"):
+        gsp.simulate(force_limits="yes")
+
+
+def test_bad_ship_motion_options_have_the_clis_message():
+    expected, code = cli_error("ship-motion", "--hs", "-1")
+    assert code == 2
+    with pytest.raises(ValueError) as e:
+        gsp.ship_motion(hs=-1)
+    assert str(e.value) == expected
+    with pytest.raises(ValueError, match="not both"):
+        gsp.ship_motion([0.0, 1.0], duration=2)
+    with pytest.raises(ValueError, match='"t"\\[1\\] is not finite'):
+        gsp.ship_motion([0.0, np.nan])
+
+
+def test_bad_operability_options_name_the_clis_flag():
+    with pytest.raises(ValueError, match=r"--hs \(grid.hs\): 25 is outside 0..20"):
+        gsp.operability(hs=[25])
+    with pytest.raises(ValueError, match="--scale: an operability case runs at a set scale"):
+        gsp.operability(scale="auto")
+    with pytest.raises(ValueError, match="--lower \\(case.lower\\): on the deck there is no lower stage"):
+        gsp.operability(mounting="deck", lower="M600")

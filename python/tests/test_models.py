@@ -1,0 +1,113 @@
+"""Robots (shipped names and robot files) with their parameters readable,
+the stage and dual-stage models, the version, and the documentation."""
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import gsp
+from conftest import SOURCE_DIR
+
+
+def test_version_is_the_projects():
+    cmake = (SOURCE_DIR / "CMakeLists.txt").read_text()
+    assert f"VERSION {gsp.__version__}" in cmake
+    assert gsp.version_text.startswith(f"gsp {gsp.__version__}\nkernels: fnv1a64:")
+
+
+def test_shipped_robots_read_as_their_files():
+    assert gsp.robot_names() == ["E1500", "M600"]
+    m600 = gsp.Robot("M600")
+    assert (m600.name, m600.leg_min, m600.leg_max, m600.leg_damping) == ("M600", 0.4636, 0.8136, 0.0)
+    assert m600.plate.mass == 36.5
+    np.testing.assert_array_equal(m600.plate.com, [0, 0, 0.12])
+    np.testing.assert_array_equal(np.diag(m600.plate.inertia), [1.305, 1.305, 2.566])
+    assert m600.legs[0]["cylinder"].mass == 9.65 and set(m600.legs[5]) == {"base_cross", "cylinder", "piston",
+                                                                          "top_cross"}
+    np.testing.assert_array_equal(m600.gravity, [0, 0, -9.81])
+    # The paper's geometry: base joints on a 0.354 m circle, plate joints on a 0.320 m one.
+    np.testing.assert_allclose(np.linalg.norm(m600.base_joints[:, :2], axis=1), 0.354, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(np.linalg.norm(m600.plate_joints[:, :2], axis=1), 0.320, rtol=0, atol=1e-15)
+    assert m600.base_joints.shape == (6, 3) and m600.joint_frame_angle.shape == (6,)
+    assert math.isinf(m600.force_limit) or m600.force_limit > 0
+    assert m600.text_sha256.startswith("sha256:") and len(m600.text_sha256) == 71 and "built in" in m600.source
+    assert any("triangle inequality" in w for w in m600.warnings)
+
+
+def test_a_robot_file_is_a_robot(tmp_path):
+    text = (SOURCE_DIR / "robots" / "M600.toml").read_text().replace('name = "M600"', 'name = "M600 copy"')
+    path = tmp_path / "copy.toml"
+    path.write_text(text)
+    copy = gsp.Robot(str(path))
+    assert copy.name == "M600 copy" and copy.source == str(path)
+    np.testing.assert_array_equal(gsp.Stage(copy).param, gsp.Stage("M600").param)
+    np.testing.assert_array_equal(gsp.Stage(str(path)).param, gsp.Stage("M600").param)
+    assert gsp.Robot.from_text(text, "text").name == "M600 copy"
+    with pytest.raises(ValueError, match="triangle inequality"):
+        gsp.Robot(str(path), strict_inertia=True)
+
+
+def test_robot_warnings_are_warnings_once(tmp_path):
+    path = tmp_path / "warned.toml"
+    path.write_text((SOURCE_DIR / "robots" / "M600.toml").read_text().replace("M600", "warned"))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        gsp.Robot(str(path))
+        gsp.Robot(str(path))
+    robot = [w for w in caught if issubclass(w.category, gsp.RobotWarning)]
+    assert len(robot) == 2 and issubclass(gsp.RobotWarning, UserWarning)  # the two tensors, once each
+
+
+def test_stage_model_parameters(e1500, m600):
+    assert e1500.param.shape == (256,) and e1500.name == "E1500"
+    assert (e1500.leg_min, e1500.leg_max) == (gsp.Robot("E1500").leg_min, gsp.Robot("E1500").leg_max)
+    assert e1500.max_condition == 1000
+    # Home: level at mid-stroke.
+    legs = gsp.inverse_kinematics(m600, m600.home)["lengths"]
+    np.testing.assert_allclose(legs, (m600.leg_min + m600.leg_max) / 2, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(m600.home[[0, 1, 3, 4, 5]], 0)
+
+
+def test_dual_stage_home_holds_plate_2_at_the_goal(dual):
+    home = dual.home()
+    # docs/model.md section 8: plate 1 at 1.780634 m, the M600 at mid-stroke 0.622366 m above it.
+    np.testing.assert_allclose(home[[2, 8]], [1.780634, 0.622366], rtol=0, atol=5e-7)
+    np.testing.assert_array_equal(home[8], dual.upper.home[2])
+    raised = dual.home([0, 0, 2.5, 0, 0, 0])
+    assert abs(raised[2] + raised[8] - 2.5) < 1e-12
+    assert dual.mounting == "lab" and dual.lower.name == "E1500" and dual.upper.name == "M600"
+    np.testing.assert_array_equal(dual.mount, np.zeros(6))
+
+
+def test_a_mount_moves_stage_2s_base(dual):
+    mounted = gsp.DualStage(mount=[0.05, 0, 0, 0, 0, 0])
+    p = dual.home()
+    U0 = gsp.inverse_dynamics(dual, p, None, np.zeros(12))
+    U1 = gsp.inverse_dynamics(mounted, p, None, np.zeros(12))
+    # The M600's weight 5 cm forward: the E1500's front legs carry more.
+    assert np.max(np.abs(U1[:6] - U0[:6])) > 1 and np.allclose(U1[6:], U0[6:], rtol=1e-12)
+    np.testing.assert_array_equal(mounted.mount, [0.05, 0, 0, 0, 0, 0])
+    np.testing.assert_allclose(mounted.home()[0] + 0.05 + mounted.home()[6], 0, rtol=0, atol=1e-12)
+
+
+def test_deck_model(m600):
+    deck = gsp.DualStage.on_deck("M600", lever_arm=[0, 0, 10.5])
+    assert deck.mounting == "deck"
+    np.testing.assert_allclose(deck.deck_goal()[2], 10.5 + m600.home[2], rtol=0, atol=1e-12)
+    with pytest.raises(ValueError, match="lab's dual stage"):
+        gsp.forward_dynamics(deck, np.zeros(12), None, np.zeros(12))
+
+
+def test_help_is_enough_to_call_them():
+    for function, words in [(gsp.forward_dynamics, ["(N, 12)", "m/s^2", "rad", "world", "N, + extends"]),
+                            (gsp.inverse_dynamics, ["U (N", "(N, 6)"]),
+                            (gsp.task_space_model, ["Mbar", "Cbar_pd", "Pbar", "kg m^2"]),
+                            (gsp.inverse_kinematics, ["(18, 6)", "base frame"]),
+                            (gsp.simulate, ["control_rate", "p2_world", "(N, 12)", "metrics.json"]),
+                            (gsp.ship_motion, ["heave", "sea_state", "port"]),
+                            (gsp.operability, ["max_leg_speed (m/s)", "workability"])]:
+        doc = function.__doc__
+        for word in words:
+            assert word in doc, (function.__name__, word)
+    assert "leg" in gsp.WorkspaceError.__doc__ and "Units are SI" in gsp.__doc__
