@@ -2,11 +2,12 @@
 # CI for the firmware (firmware/CMakeLists.txt): the controller step cross-
 # compiled from the committed generated/ for a Cortex-M7 (double, FPv5-D16)
 # into build-m7 and a Cortex-M4F (float, FPv4-SP-D16) into build-m4; prints
-# each image's .text/.data/.bss, the step's worst stack depth per law and
-# the instructions per step counted under QEMU with the estimated time at a
-# named part's clock, then runs the CTest tests under qemu-system-arm (the
-# host's reference cases on an MPS2 board, each limit tripped, that a
-# mismatch fails, no heap or C++ runtime in the image). Needs the firmware's
+# each image's .text/.data/.bss, both steps' (pose and encoder input) worst
+# stack depth per law and their instructions per step counted under QEMU
+# with the estimated time at a named part's clock, then runs the CTest tests
+# under qemu-system-arm (the host's reference cases on an MPS2 board for
+# both inputs, each limit and each refused length tripped, that a mismatch
+# fails, no heap or C++ runtime in the image). Needs the firmware's
 # packages of tools/debian_packages.txt, not the host build. Under 2 minutes
 # on 2 cores.
 set -euo pipefail

@@ -52,7 +52,7 @@ find_path(GSP_EIGEN_INCLUDE_DIR Eigen/Core PATHS /usr/include/eigen3 /usr/local/
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Only the kernels the controller step calls.
-set(GSP_FIRMWARE_KERNELS task_gravity task_space base_twist moving_task_space)
+set(GSP_FIRMWARE_KERNELS task_gravity task_space base_twist moving_task_space task_jacobian)
 list(TRANSFORM GSP_FIRMWARE_KERNELS PREPEND ${GSP_KERNEL_DIR}/ OUTPUT_VARIABLE kernel_sources)
 list(TRANSFORM kernel_sources APPEND .cpp)
 
@@ -67,7 +67,13 @@ target_compile_definitions(gsp_controller PRIVATE
   EIGEN_NO_DEBUG
   EIGEN_DONT_VECTORIZE     # no SIMD on these cores
   EIGEN_MAX_ALIGN_BYTES=0  # AAPCS gives 8-byte stacks; Eigen's 16-byte alignment would only pad frames
+  # Loops rather than Eigen's unrolling of fixed-size expressions: 6.8 kB
+  # less .text for a few per cent more instructions per step.
+  EIGEN_UNROLLING_LIMIT=0
 )
+# The generated kernels are straight-line arithmetic: -Os schedules it more
+# compactly (2.8 kB less on the M7) for about the same instruction count.
+set_source_files_properties(${kernel_sources} PROPERTIES COMPILE_OPTIONS -Os)
 # Every firmware object: -ffunction-sections/-fdata-sections let the link keep
 # only what the step reaches; -fstack-usage -fcallgraph-info=su give frame
 # sizes and call edges to stack_depth.py. -Wno-psabi: GCC notes that passing
@@ -122,6 +128,7 @@ add_custom_target(gsp_firmware_figures
           --elf $<TARGET_FILE:controller_footprint> --map $<TARGET_FILE_DIR:controller_footprint>/controller_footprint.map
   COMMAND ${Python3_EXECUTABLE} ${stack_script} --objdump ${GSP_ARM_OBJDUMP} --elf $<TARGET_FILE:controller_footprint>
           --ci-dir ${CMAKE_BINARY_DIR} --entry gsp_controller_step${suffix} --entry gsp_controller_init${suffix}
+          --entry gsp_controller_step_legs${suffix} --entry gsp_controller_init_legs${suffix}
           --via paperPd --via computedTorque
   DEPENDS controller_footprint ${stack_script} ${CMAKE_CURRENT_SOURCE_DIR}/footprint_sizes.py
   VERBATIM)

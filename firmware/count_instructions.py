@@ -18,7 +18,8 @@ unless the trace gives exactly that for each n. It also fails if QEMU or the
 image fails, or if the worst step at the pessimistic end of the stated
 cycles per instruction does not fit the control tick.
 
-Per law it prints the mean and maximum over the steps that computed forces
+Per law and input (poses; with --legs-entry also the leg lengths, "_legs")
+it prints the mean and maximum over the steps that computed forces
 (GSP_OK) and the maximum over refused ones; the mix of the GSP_OK steps;
 with --m4-timings, the cycles per instruction that the Cortex-M4's published
 instruction timings give on the traced stream at zero wait states; and the
@@ -208,6 +209,7 @@ def main():
     parser.add_argument("--objdump", required=True)
     parser.add_argument("--elf", required=True, help="step_instruction_count.elf")
     parser.add_argument("--entry", required=True, help="the step's C name, gsp_controller_step or _f")
+    parser.add_argument("--legs-entry", help="the encoder-input step's C name, gsp_controller_step_legs or _f")
     parser.add_argument("--title", required=True, help="what is counted, e.g. 'double on Cortex-M7'")
     parser.add_argument("--part", required=True, help="the part the time is estimated for, e.g. STM32H743")
     parser.add_argument("--clock-mhz", type=float, required=True)
@@ -220,8 +222,10 @@ def main():
     functions, instructions = disassemble(args.objdump, args.elf)
     check_calibration_listing(functions)
     calls = {}
-    for harness, callee in (("gsp_count_calibration_call", "gsp_count_calibration"),
-                            ("gsp_count_step_call", args.entry)):
+    harnesses = [("gsp_count_calibration_call", "gsp_count_calibration"), ("gsp_count_step_call", args.entry)]
+    if args.legs_entry:
+        harnesses.append(("gsp_count_step_legs_call", args.legs_entry))
+    for harness, callee in harnesses:
         calls[functions[callee][0][0]] = (callee, return_address(functions, harness, callee))
     qemu = [args.qemu, "-M", args.machine, "-nographic", "-monitor", "none", "-serial", "none",
             "-semihosting-config", "enable=on,target=native"]

@@ -36,6 +36,7 @@ set(count_script ${CMAKE_CURRENT_SOURCE_DIR}/count_instructions.py)
 add_custom_target(gsp_firmware_instruction_count
   COMMAND ${Python3_EXECUTABLE} ${count_script} --qemu ${GSP_QEMU} --machine ${GSP_QEMU_MACHINE}
           --objdump ${GSP_ARM_OBJDUMP} --elf $<TARGET_FILE:step_instruction_count> --entry gsp_controller_step${suffix}
+          --legs-entry gsp_controller_step_legs${suffix}
           --title "${GSP_FIRMWARE_REAL} on ${count_core}" --part ${count_part} --clock-mhz ${count_clock_mhz}
           --cpi ${count_cpi_low} ${count_cpi_high} ${instruction_count_part} --tick-us 1000
   DEPENDS step_instruction_count ${count_script}

@@ -7,27 +7,43 @@
 #include "gsp/gsp_controller.h"
 
 #include "gsp/core/control_laws.h"
+#include "gsp/core/leg_encoders.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <new>
 
 namespace gsp::firmware {
 
-// The step's workspace, made fresh in the state's scratch at the alignment
-// the core's types ask for (64 bytes on a host with AVX-512, 8 on the
-// targets); only last_output matters across calls, and it lives in the
-// state's safe output.
+// A workspace of type T made fresh in a state's scratch at the alignment it
+// asks for (64 bytes on a host with AVX-512, 8 on the targets): nothing in
+// it outlives a call.
+template <typename T, typename real, std::size_t N>
+T& freshIn(real (&scratch)[N]) {
+  static_assert(sizeof(T) + alignof(T) - 1 <= sizeof(scratch),
+                "gsp_controller.h's scratch size is too small for the core's workspace");
+  constexpr std::uintptr_t align = alignof(T);
+  unsigned char* base = reinterpret_cast<unsigned char*>(scratch);
+  const std::uintptr_t misalignment = reinterpret_cast<std::uintptr_t>(base) % align;
+  return *new (base + (misalignment ? align - misalignment : 0)) T;
+}
+
+// The pose step's workspace; only last_output matters across calls, and it
+// lives in the state's safe output.
 template <typename real, typename State>
 core::ControllerData<real>& freshWorkspace(State& state) {
-  using Data = core::ControllerData<real>;
-  static_assert(sizeof(Data) + alignof(Data) - 1 <= sizeof(state.scratch),
-                "gsp_controller.h's GSP_SCRATCH_SIZE is too small for the core's workspace");
-  constexpr std::uintptr_t align = alignof(Data);
-  unsigned char* base = reinterpret_cast<unsigned char*>(state.scratch);
-  const std::uintptr_t misalignment = reinterpret_cast<std::uintptr_t>(base) % align;
-  return *new (base + (misalignment ? align - misalignment : 0)) Data;
+  return freshIn<core::ControllerData<real>>(state.scratch);
 }
+
+// The encoder step's: the estimator's tuning and state, and the estimate the
+// law runs on. The estimator itself persists in the state's named arrays.
+template <typename real>
+struct EncoderWorkspace {
+  core::EstimatorTuning<real> tuning;
+  core::PlateEstimator<real> estimator;
+  core::PlateState<real> plates;
+};
 
 template <typename real, int N>
 bool finite(const real (&v)[N]) {
@@ -80,6 +96,11 @@ core::StageLimits<real> stageLimits(const Limits& l) {
 }
 
 template <typename real, typename Config>
+core::ControllerLimits<real> controllerLimits(const Config& c) {
+  return {stageLimits<real>(c.lower_limits), stageLimits<real>(c.upper_limits)};
+}
+
+template <typename real, typename Config>
 core::DualStageParameters<real> parameters(const Config& c) {
   core::DualStageParameters<real> m;
   m.lower_param = c.lower_param;
@@ -103,8 +124,8 @@ gsp_status statusOf(const core::Status<real>& s) {
   switch (s.code) {
     case core::StatusCode::ok: return GSP_OK;
     case core::StatusCode::bad_measurement: return GSP_BAD_MEASUREMENT;
-    case core::StatusCode::not_finite:
-    case core::StatusCode::no_convergence: return GSP_NOT_FINITE;
+    case core::StatusCode::not_finite: return GSP_NOT_FINITE;
+    case core::StatusCode::no_convergence: return GSP_NO_CONVERGENCE;
     case core::StatusCode::singular_matrix: return GSP_SINGULAR;
     case core::StatusCode::near_singularity: return GSP_NEAR_SINGULAR;
     case core::StatusCode::unreachable: return GSP_UNREACHABLE;
@@ -133,27 +154,63 @@ void writeSafeOutput(const State& state, real* leg_forces) {
     leg_forces[k] = state.safe_output[k];
 }
 
+// The state prepared on the plates `p` (plate coordinates): its safe
+// output the forces that hold them still on the coupled model.
+template <typename real, typename State>
+gsp_status prepare(const core::DualStageParameters<real>& m, const core::Vec12<real>& p, State& state) {
+  core::ControllerData<real>& data = freshWorkspace<real>(state);
+  if (const gsp_status s = statusOf(core::initController(m, data, p)); s != GSP_OK) return s;
+  if (!data.last_output.allFinite()) return GSP_NOT_FINITE;
+  for (int k = 0; k < GSP_LEG_FORCES; ++k)
+    state.safe_output[k] = data.last_output[k];
+  state.ready = GSP_STATE_READY;
+  return recordFault(state, GSP_OK, core::Status<real>{});
+}
+
+template <typename Config>
+bool initConfigurationValid(const Config& c) {
+  return stepConfigurationValid(c) && finite(c.lower_param) && finite(c.upper_param);
+}
+
 template <typename real, typename Config, typename Measurement, typename State>
 gsp_status init(const Config* config, const Measurement* hold, State* state) {
   if (!config || !hold || !state) return GSP_BAD_ARGUMENT;
   state->ready = 0;
-  if (!stepConfigurationValid(*config) || !finite(config->lower_param) || !finite(config->upper_param))
-    return GSP_BAD_ARGUMENT;
+  if (!initConfigurationValid(*config)) return GSP_BAD_ARGUMENT;
   core::PlateMeasurement<real> meas = plateMeasurement<real>(*hold);
   if (!meas.p1.allFinite() || !meas.p2_world.allFinite()) return GSP_BAD_MEASUREMENT;
   meas.p1d.setZero();
   meas.p2d_world.setZero();
-
   const core::DualStageParameters<real> m = parameters<real>(*config);
-  core::ControllerData<real>& data = freshWorkspace<real>(*state);
   core::Vec12<real> p, pd;
   core::measuredPlateState(m, meas, p, pd);
-  if (const gsp_status s = statusOf(core::initController(m, data, p)); s != GSP_OK) return s;
-  if (!data.last_output.allFinite()) return GSP_NOT_FINITE;
-  for (int k = 0; k < GSP_LEG_FORCES; ++k)
-    state->safe_output[k] = data.last_output[k];
-  state->ready = GSP_STATE_READY;
-  return recordFault(*state, GSP_OK, core::Status<real>{});
+  return prepare(m, p, *state);
+}
+
+template <typename Reference>
+bool referenceFinite(const Reference& r) {
+  return finite(r.p1) && finite(r.p1_rate) && finite(r.p1_accel) && finite(r.p2_goal);
+}
+
+// The law on `input` (the world measurement, or the plate state an
+// estimator gives), both checked and reported as the host checks them.
+template <typename real, typename Config, typename Reference, typename State, typename Input>
+gsp_status runLaw(const Config& config, State& state, const Input& input, const Reference& reference,
+                  real* leg_forces) {
+  core::ControllerData<real>& data = freshWorkspace<real>(state);
+  data.last_output = Eigen::Map<const core::Vec12<real>>(state.safe_output);
+  const core::ControlLaw law =
+      config.law == GSP_LAW_PAPER_PD ? core::ControlLaw::paper_pd : core::ControlLaw::computed_torque;
+  const core::ControllerGains<real> gains{config.kp1, config.kd1, config.kp2, config.kd2};
+  const core::PoseMotion<real> ref1{vec6(reference.p1), vec6(reference.p1_rate), vec6(reference.p1_accel)};
+  core::Vec12<real> U;
+  const core::Status<real> s = core::controllerStep(parameters<real>(config), controllerLimits<real>(config), law, gains, data, input, ref1,
+                                                    core::Vec6<real>(vec6(reference.p2_goal)), U);
+  for (int k = 0; k < GSP_LEG_FORCES; ++k) {
+    state.safe_output[k] = data.last_output[k];
+    leg_forces[k] = U[k];
+  }
+  return recordFault(state, statusOf(s), s);
 }
 
 template <typename real, typename Config, typename Measurement, typename Reference, typename State>
@@ -164,29 +221,137 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
     writeSafeOutput(*state, leg_forces);
     return recordFault(*state, GSP_BAD_ARGUMENT, core::Status<real>{});
   }
-  if (!finite(reference->p1) || !finite(reference->p1_rate) || !finite(reference->p1_accel) ||
-      !finite(reference->p2_goal)) {
+  if (!referenceFinite(*reference)) {
     writeSafeOutput(*state, leg_forces);
     return recordFault(*state, GSP_BAD_REFERENCE, core::Status<real>{});
   }
+  return runLaw<real>(*config, *state, plateMeasurement<real>(*measurement), *reference, leg_forces);
+}
 
-  core::ControllerData<real>& data = freshWorkspace<real>(*state);
-  data.last_output = Eigen::Map<const core::Vec12<real>>(state->safe_output);
-  const core::ControlLaw law =
-      config->law == GSP_LAW_PAPER_PD ? core::ControlLaw::paper_pd : core::ControlLaw::computed_torque;
-  const core::ControllerGains<real> gains{config->kp1, config->kd1, config->kp2, config->kd2};
-  const core::PoseMotion<real> ref1{vec6(reference->p1), vec6(reference->p1_rate), vec6(reference->p1_accel)};
-  const core::ControllerLimits<real> limits{stageLimits<real>(config->lower_limits),
-                                            stageLimits<real>(config->upper_limits)};
-  core::Vec12<real> U;
-  const core::Status<real> s =
-      core::controllerStep(parameters<real>(*config), limits, law, gains, data, plateMeasurement<real>(*measurement),
-                           ref1, core::Vec6<real>(vec6(reference->p2_goal)), U);
-  for (int k = 0; k < GSP_LEG_FORCES; ++k) {
-    state->safe_output[k] = data.last_output[k];
-    leg_forces[k] = U[k];
+// ---- encoder input ----
+
+template <typename Encoders>
+bool encodersValid(const Encoders& e) {
+  return finite(e.period) && e.period > 0 && finite(e.latency) && e.latency >= 0 && finite(e.encoder_noise) &&
+         e.encoder_noise[0] > 0 && e.encoder_noise[1] > 0 && finite(e.corner_hz) && e.corner_hz > 0 &&
+         finite(e.kinematics_tolerance) && e.kinematics_tolerance > 0 && e.kinematics_iterations >= 1 &&
+         e.kinematics_iterations <= 30;
+}
+
+// The estimator's tuning: the configuration's, and the variances init
+// derived from the encoders at its pose.
+template <typename real, typename Encoders, typename EncoderState>
+void setTuning(const Encoders& e, const EncoderState& state, core::EstimatorTuning<real>& t) {
+  t.period = e.period;
+  t.latency.setConstant(e.latency);
+  t.corner.setConstant(real(2 * 3.14159265358979323846) * e.corner_hz);
+  t.variance = Eigen::Map<const core::Vec12<real>>(state.variance);
+  t.rate_variance.setZero();
+}
+
+template <typename real, typename EncoderState>
+void loadEstimator(const EncoderState& state, core::PlateEstimator<real>& e) {
+  for (int i = 0; i < 12; ++i) {
+    for (int k = 0; k < 3; ++k)
+      e.x[i][k] = state.estimate[i][k];
+    for (int k = 0; k < 6; ++k)
+      e.P[i][k] = state.covariance[i][k];
   }
-  return recordFault(*state, statusOf(s), s);
+  e.started = true;
+}
+
+template <typename real, typename EncoderState>
+void storeEstimator(const core::PlateEstimator<real>& e, EncoderState& state) {
+  for (int i = 0; i < 12; ++i) {
+    for (int k = 0; k < 3; ++k)
+      state.estimate[i][k] = e.x[i][k];
+    for (int k = 0; k < 6; ++k)
+      state.covariance[i][k] = e.P[i][k];
+  }
+}
+
+// The lengths' status as the C interface reports it: a NaN or infinite
+// length is a bad measurement (naming its stage and leg).
+template <typename real>
+gsp_status sensingStatusOf(const core::Status<real>& s) {
+  if (s.code == core::StatusCode::not_finite) return GSP_BAD_MEASUREMENT;
+  return statusOf(s);
+}
+
+template <typename real, typename Config, typename Encoders, typename Legs, typename Measurement,
+          typename EncoderState>
+gsp_status initLegs(const Config* config, const Encoders* encoders, const Legs* hold, const Measurement* guess,
+                    EncoderState* state) {
+  if (!config || !encoders || !hold || !guess || !state) return GSP_BAD_ARGUMENT;
+  state->controller.ready = 0;
+  if (!initConfigurationValid(*config) || !encodersValid(*encoders)) return GSP_BAD_ARGUMENT;
+  core::PlateMeasurement<real> near = plateMeasurement<real>(*guess);
+  if (!near.p1.allFinite() || !near.p2_world.allFinite()) return GSP_BAD_ARGUMENT;
+  near.p1d.setZero();
+  near.p2d_world.setZero();
+  const core::DualStageParameters<real> m = parameters<real>(*config);
+  core::Vec12<real> p, pd;
+  core::measuredPlateState(m, near, p, pd);
+  // From the guess to the tolerance, then two steps more: a float
+  // tolerance stops short of what float resolves.
+  const core::Vec12<real> legs = Eigen::Map<const core::Vec12<real>>(hold->legs);
+  const core::ControllerLimits<real> limits = controllerLimits<real>(*config);
+  core::Status<real> solved = core::platesFromLegs(m, limits, legs, 30, encoders->kinematics_tolerance, p);
+  if (solved.ok()) solved = core::platesFromLegs(m, limits, legs, 30, encoders->kinematics_tolerance, p, 2);
+  if (!solved.ok()) return sensingStatusOf(solved);
+  const real* params[2] = {m.lower_param, m.upper_param};
+  for (int k = 0; k < 2; ++k) {
+    core::Vec6<real> v;
+    const real sigma = encoders->encoder_noise[k];
+    if (!core::encoderPoseVariance(params[k], core::Vec6<real>(p.template segment<6>(6 * k)), sigma * sigma, v))
+      return GSP_SINGULAR;
+    for (int i = 0; i < 6; ++i)
+      state->variance[6 * k + i] = v[i];
+  }
+  EncoderWorkspace<real>& w = freshIn<EncoderWorkspace<real>>(state->scratch);
+  setTuning(*encoders, *state, w.tuning);
+  core::startEstimator(w.tuning, w.estimator, p);
+  storeEstimator(w.estimator, *state);
+  return prepare(m, p, state->controller);
+}
+
+// The plates from the lengths, into w.plates, the estimator stepped. Not
+// inlined: its temporaries leave the stack before the law runs.
+template <typename real, typename Config, typename Encoders, typename EncoderState, typename Legs>
+GSP_NOINLINE core::Status<real> sense(const Config& config, const Encoders& encoders, EncoderState& state,
+                                      const Legs& legs, EncoderWorkspace<real>& w) {
+  setTuning(encoders, state, w.tuning);
+  loadEstimator(state, w.estimator);
+  const core::Vec6<real> none = core::Vec6<real>::Zero();
+  const core::Status<real> s = core::plateStateFromLegs(
+      parameters<real>(config), controllerLimits<real>(config), w.tuning, encoders.kinematics_iterations,
+      encoders.kinematics_tolerance, w.estimator, core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(legs.legs)),
+      none, none, w.plates);
+  storeEstimator(w.estimator, state);
+  return s;
+}
+
+template <typename real, typename Config, typename Encoders, typename EncoderState, typename Legs, typename Reference>
+gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState* state, const Legs* legs,
+                    const Reference* reference, real* leg_forces) {
+  if (!state || !leg_forces || state->controller.ready != GSP_STATE_READY) return GSP_BAD_ARGUMENT;
+  auto& controller = state->controller;
+  if (!config || !encoders || !legs || !reference || !stepConfigurationValid(*config) || !encodersValid(*encoders)) {
+    writeSafeOutput(controller, leg_forces);
+    return recordFault(controller, GSP_BAD_ARGUMENT, core::Status<real>{});
+  }
+  // The estimator steps on every tick with lengths, whatever the reference.
+  EncoderWorkspace<real>& w = freshIn<EncoderWorkspace<real>>(state->scratch);
+  const core::Status<real> sensed = sense(*config, *encoders, *state, *legs, w);
+  if (!sensed.ok()) {
+    writeSafeOutput(controller, leg_forces);
+    return recordFault(controller, sensingStatusOf(sensed), sensed);
+  }
+  if (!referenceFinite(*reference)) {
+    writeSafeOutput(controller, leg_forces);
+    return recordFault(controller, GSP_BAD_REFERENCE, core::Status<real>{});
+  }
+  return runLaw<real>(*config, controller, w.plates, *reference, leg_forces);
 }
 
 }  // namespace gsp::firmware

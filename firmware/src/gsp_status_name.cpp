@@ -14,6 +14,7 @@ extern "C" const char* gsp_status_name(gsp_status status) {
     case GSP_LEG_TOO_LONG: return "leg_too_long";
     case GSP_NEAR_SINGULAR: return "near_singular";
     case GSP_FORCE_LIMIT: return "force_limit";
+    case GSP_NO_CONVERGENCE: return "no_convergence";
   }
   return "unknown";
 }

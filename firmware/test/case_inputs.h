@@ -4,6 +4,7 @@
 #pragma once
 
 #include "controller_cases.h"
+#include "encoder_cases.h"
 #include "gsp/gsp_controller.h"
 
 namespace firmware_test {
@@ -14,16 +15,26 @@ using Config = gsp_controller_config_f;
 using Measurement = gsp_measurement_f;
 using Reference = gsp_reference_f;
 using State = gsp_controller_state_f;
+using Encoders = gsp_encoder_config_f;
+using Legs = gsp_leg_lengths_f;
+using EncoderState = gsp_encoder_state_f;
 constexpr auto init = gsp_controller_init_f;
 constexpr auto step = gsp_controller_step_f;
+constexpr auto init_legs = gsp_controller_init_legs_f;
+constexpr auto step_legs = gsp_controller_step_legs_f;
 #else
 using real = double;
 using Config = gsp_controller_config;
 using Measurement = gsp_measurement;
 using Reference = gsp_reference;
 using State = gsp_controller_state;
+using Encoders = gsp_encoder_config;
+using Legs = gsp_leg_lengths;
+using EncoderState = gsp_encoder_state;
 constexpr auto init = gsp_controller_init;
 constexpr auto step = gsp_controller_step;
+constexpr auto init_legs = gsp_controller_init_legs;
+constexpr auto step_legs = gsp_controller_step_legs;
 #endif
 
 template <int N>
@@ -76,6 +87,31 @@ inline bool setsLimits(const firmware_cases::Sequence& s) {
   for (double v : s.limits)
     if (v != 0) return true;
   return false;
+}
+
+inline Legs legsOf(const double* v) {
+  Legs l;
+  put(l.legs, v);
+  return l;
+}
+
+// An encoder sequence's configuration: its law, gains and limits, and its
+// encoders with the tolerance for this image's precision.
+inline void setEncoderSequence(Config& c, Encoders& e, const firmware_cases::EncoderSequence& seq) {
+  c.law = seq.law;
+  c.kp1 = static_cast<real>(seq.gains[0]);
+  c.kd1 = static_cast<real>(seq.gains[1]);
+  c.kp2 = static_cast<real>(seq.gains[2]);
+  c.kd2 = static_cast<real>(seq.gains[3]);
+  setLimits(c.lower_limits, seq.limits);
+  setLimits(c.upper_limits, seq.limits + 4);
+  e.period = static_cast<real>(seq.encoders[0]);
+  e.latency = static_cast<real>(seq.encoders[1]);
+  e.encoder_noise[0] = static_cast<real>(seq.encoders[2]);
+  e.encoder_noise[1] = static_cast<real>(seq.encoders[3]);
+  e.corner_hz = static_cast<real>(seq.encoders[4]);
+  e.kinematics_tolerance = static_cast<real>(seq.encoders[GSP_FIRMWARE_FLOAT ? 6 : 5]);
+  e.kinematics_iterations = seq.kinematics_iterations;
 }
 
 }  // namespace firmware_test

@@ -13,6 +13,15 @@
 //     the whole main job (controller_core_test, MainJob.FloatAgainstDouble:
 //     3e-5 at worst over 60001 ticks; float_main_job_test), which these
 //     steps are drawn from (measured: 5e-6).
+// Then the encoder-input cases (encoder_cases.h): per law 40 consecutive
+// ticks of the main job from the leg lengths, a NaN length, a length past
+// its stroke, a jump forward kinematics cannot follow in its two steps and
+// a NaN reference, each followed by a good tick. Tolerances: double 1e-9,
+// since the estimator differentiates the poses forward kinematics gives and
+// carries libm's last bits through K_D (measured: 4e-11); float 0.1, the host's bound for the float encoder step against
+// double (encoder_step_test, EncoderStep.FloatFollowsDouble, measured 4e-2
+// at worst over 1000 ticks): float's forward kinematics resolves the plates
+// to a few um, which the estimator's rates carry through K_D.
 // Also measures each law's deepest step stack by painting the stack first.
 // With GSP_PERTURBED_STEP=<i> the host's forces of step i are nudged by ten
 // tolerances, so that step, and only it, must fail (CTest checks that).
@@ -30,14 +39,18 @@ using namespace firmware_test;
 
 #if GSP_FIRMWARE_FLOAT
 constexpr double kTolerance = 2e-4;
+constexpr double kEncoderTolerance = 0.1;
 constexpr const char* kName = "float on Cortex-M4F";
 #else
 constexpr double kTolerance = 1e-12;
+constexpr double kEncoderTolerance = 1e-9;
 constexpr const char* kName = "double on Cortex-M7";
 #endif
 
 Config config;  // 4 kB (double): static rather than on the measured stack
 State state;
+Encoders encoders;
+EncoderState encoder_state;
 
 std::uint32_t* stackPointer() {
   std::uint32_t* sp;
@@ -73,7 +86,7 @@ const char* lawName(const firmware_cases::Sequence& s) {
   return limited ? "computed_torque, each limit tripped" : "computed_torque";
 }
 
-void report(const char* what, const Tally& t) {
+void report(const char* what, const Tally& t, double tolerance = kTolerance) {
   mps2::write(what);
   mps2::write(": ");
   mps2::writeInt(t.checked);
@@ -82,7 +95,7 @@ void report(const char* what, const Tally& t) {
   mps2::write(" failed, worst relative leg-force difference ");
   mps2::writeScientific(t.worst);
   mps2::write(" (tolerance ");
-  mps2::writeScientific(kTolerance);
+  mps2::writeScientific(tolerance);
   mps2::write("), deepest step stack ");
   mps2::writeInt(t.stack);
   mps2::write(" bytes (painted)\n");
@@ -105,17 +118,17 @@ const double* expectedForces(int i, double (&nudged)[GSP_LEG_FORCES]) {
 
 // The state's fault after step i against the host's: the same stage and
 // leg, the value and the limit within the tolerance.
-bool sameFault(const State& s, int i) {
-  const firmware_cases::Step& host = firmware_cases::kSteps[i];
-  const auto near = [](double a, double b) {
-    return std::fabs(a - b) <= kTolerance * (std::fabs(b) > 1 ? std::fabs(b) : 1);
+template <class HostStep>
+bool sameFault(const State& s, const HostStep& host, double tolerance = kTolerance) {
+  const auto near = [tolerance](double a, double b) {
+    return std::fabs(a - b) <= tolerance * (std::fabs(b) > 1 ? std::fabs(b) : 1);
   };
   return s.fault.stage == host.fault_stage && s.fault.leg == host.fault_leg && near(s.fault.value, host.fault_value) &&
          near(s.fault.limit, host.fault_limit);
 }
 
 void compare(Tally& t, const char* what, int index, int status, int expected_status, const real* U,
-             const double* expected, bool fault_ok = true) {
+             const double* expected, bool fault_ok = true, double tolerance = kTolerance) {
   ++t.checked;
   bool ok = status == expected_status && fault_ok;
   double worst = 0;
@@ -124,7 +137,7 @@ void compare(Tally& t, const char* what, int index, int status, int expected_sta
     const double error = std::fabs(static_cast<double>(U[k]) - expected[k]) / scale;
     if (!(error <= worst)) worst = error;
   }
-  ok = ok && worst <= kTolerance;
+  ok = ok && worst <= tolerance;
   if (worst > t.worst) t.worst = worst;
   if (ok) return;
   ++t.failed;
@@ -171,12 +184,42 @@ int main() {
       const long used = stackUsedBelow(top);
       if (used > t.stack) t.stack = used;
       double nudged[GSP_LEG_FORCES];
-      compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged), sameFault(state, i));
+      compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged), sameFault(state, kSteps[i]));
     }
     report(lawName(seq), t);
     all.checked += t.checked;
     all.failed += t.failed;
     if (t.worst > all.worst) all.worst = t.worst;
+    if (t.stack > all.stack) all.stack = t.stack;
+  }
+  for (const EncoderSequence& seq : kEncoderSequences) {
+    Tally t;
+    setEncoderSequence(config, encoders, seq);
+    const Legs hold = legsOf(seq.hold);
+    const Measurement guess = measurementOf(seq.guess);
+    const gsp_status s = init_legs(&config, &encoders, &hold, &guess, &encoder_state);
+    compare(t, "init from the lengths of law", seq.law, s, seq.init_status, encoder_state.controller.safe_output,
+            seq.init_forces, true, kEncoderTolerance);
+    for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
+      const EncoderStep& host = kEncoderSteps[i];
+      const Legs legs = legsOf(host.legs);
+      const Reference ref = referenceOf(host.reference);
+      real U[GSP_LEG_FORCES];
+      std::uint32_t* top = stackPointer();
+      paintStack();
+      const gsp_status status = step_legs(&config, &encoders, &encoder_state, &legs, &ref, U);
+      const long used = stackUsedBelow(top);
+      if (used > t.stack) t.stack = used;
+      // A jump's residual is the precision's own: only its stage, leg and kind must match.
+      const bool fault_ok = status == GSP_NO_CONVERGENCE
+                                ? encoder_state.controller.fault.stage == host.fault_stage
+                                : sameFault(encoder_state.controller, host, kEncoderTolerance);
+      compare(t, "encoder step", i, status, host.status, U, host.leg_forces, fault_ok, kEncoderTolerance);
+    }
+    report(seq.law == GSP_LAW_PAPER_PD ? "paper_pd from the leg lengths" : "computed_torque from the leg lengths", t,
+           kEncoderTolerance);
+    all.checked += t.checked;
+    all.failed += t.failed;
     if (t.stack > all.stack) all.stack = t.stack;
   }
   report(kName, all);

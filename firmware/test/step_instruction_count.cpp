@@ -11,7 +11,10 @@
 //     emulated_controller_test.cpp does. The status must be the host's, so
 //     the counted paths are the ones the host took; the forces are that
 //     test's concern. Sequences that set the configuration's limits are
-//     left out: this counts the steps of the main job.
+//     left out: this counts the steps of the main job;
+//   "count <law>_legs <case> <status>": one encoder-input step of the
+//     host's encoder cases (encoder_cases.h), every tick of each sequence
+//     in order, since the estimator carries from tick to tick.
 #include "case_inputs.h"
 #include "semihosting.h"
 
@@ -22,6 +25,8 @@ using namespace firmware_test;
 // Static, so every field this image does not set is zero ("none").
 Config config;
 State state;
+Encoders encoders;
+EncoderState encoder_state;
 
 const char* lawName(int law) { return law == GSP_LAW_PAPER_PD ? "paper_pd" : "computed_torque"; }
 
@@ -78,7 +83,26 @@ extern "C" __attribute__((noinline)) gsp_status gsp_count_step_call(const Config
   return status;
 }
 
+extern "C" __attribute__((noinline)) gsp_status gsp_count_step_legs_call(const Config* c, const Encoders* e,
+                                                                         EncoderState* s, const Legs* l,
+                                                                         const Reference* r, real* U) {
+  const gsp_status status = step_legs(c, e, s, l, r, U);
+  last_result = status;
+  return status;
+}
+
 namespace {
+
+void announce(const char* law, const char* input, int index, int status) {
+  mps2::write("count ");
+  mps2::write(law);
+  mps2::write(input);
+  mps2::write(" ");
+  mps2::writeInt(index);
+  mps2::write(" ");
+  mps2::writeInt(status);
+  mps2::write("\n");
+}
 
 void calibrate(int iterations) {
   mps2::write("count calibration ");
@@ -116,15 +140,31 @@ int main() {
       const Measurement meas = measurementOf(kSteps[i].measurement);
       const Reference ref = referenceOf(kSteps[i].reference);
       real U[GSP_LEG_FORCES];
-      mps2::write("count ");
-      mps2::write(lawName(seq.law));
-      mps2::write(" ");
-      mps2::writeInt(i);
-      mps2::write(" ");
-      mps2::writeInt(kSteps[i].status);
-      mps2::write("\n");
+      announce(lawName(seq.law), "", i, kSteps[i].status);
       if (gsp_count_step_call(&config, &state, &meas, &ref, U) != kSteps[i].status) {
         mps2::write("FAIL: the status of step ");
+        mps2::writeInt(i);
+        mps2::write(" differs from the host's\n");
+        ok = false;
+      }
+    }
+  }
+  for (const EncoderSequence& seq : kEncoderSequences) {
+    setEncoderSequence(config, encoders, seq);
+    const Legs hold = legsOf(seq.hold);
+    const Measurement guess = measurementOf(seq.guess);
+    if (init_legs(&config, &encoders, &hold, &guess, &encoder_state) != seq.init_status) {
+      mps2::write("FAIL: the init from the lengths differs from the host's\n");
+      ok = false;
+      continue;
+    }
+    for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
+      const Legs legs = legsOf(kEncoderSteps[i].legs);
+      const Reference ref = referenceOf(kEncoderSteps[i].reference);
+      real U[GSP_LEG_FORCES];
+      announce(lawName(seq.law), "_legs", i, kEncoderSteps[i].status);
+      if (gsp_count_step_legs_call(&config, &encoders, &encoder_state, &legs, &ref, U) != kEncoderSteps[i].status) {
+        mps2::write("FAIL: the status of encoder step ");
         mps2::writeInt(i);
         mps2::write(" differs from the host's\n");
         ok = false;

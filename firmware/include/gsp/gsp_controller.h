@@ -2,10 +2,12 @@
  * gsp_controller.h: the controller step of the dual-stage Gough-Stewart
  * platform (E1500 below, M600 above) for a platform controller's firmware.
  *
- * Each control tick, give it what the plates' motion reference units measure
- * (the world pose and pose rate of plate 1 and plate 2) and the reference
+ * Each control tick, give it what the machine measures and the reference
  * (plate 1's commanded motion, plate 2's goal in the world); it returns the
- * twelve leg forces to command. The numerical core is the same code the
+ * twelve leg forces to command. Two inputs: the twelve leg lengths as the
+ * legs' encoders measure them (gsp_controller_step_legs: forward kinematics
+ * and a state estimator inside), or the plates' world poses and pose rates
+ * where motion reference units measure them (gsp_controller_step). The numerical core is the same code the
  * host runtime (gsp::controllerStep) runs, compiled in double precision
  * (gsp_controller_step; a Cortex-M7's double-precision FPU) or in single
  * precision (gsp_controller_step_f; a Cortex-M4F). See docs/model.md sections 6-7
@@ -33,12 +35,12 @@
  *
  * Memory, errors, threads. No heap, no exceptions, no RTTI, no global or
  * static state, no locks: the only state is the caller-owned
- * gsp_controller_state, which also holds the step's workspace (scratch,
- * 6 kB in double, 3 kB in float). The step's worst stack depth, which the
- * firmware build's gsp_firmware_figures target prints (README.md,
- * Firmware), is about 4.7 kB in double on a Cortex-M7 and 2.7 kB in float on
- * a Cortex-M4F (GCC 12, -O2); give the calling task that much stack beyond
- * its own. Calls on different states may run
+ * gsp_controller_state (gsp_encoder_state for the encoder input), which
+ * also holds the step's workspace (scratch, 7 kB in double, 3.5 kB in
+ * float). Either step's worst stack depth, which the firmware build's
+ * gsp_firmware_figures target prints (README.md, Firmware), is at most
+ * 3.9 kB in double on a Cortex-M7 and 2.3 kB in float on a Cortex-M4F
+ * (GCC 12, -O2); give the calling task that much stack beyond its own. Calls on different states may run
  * concurrently (other threads, interrupts); one state must not be used by
  * two calls at once. The configuration is only read and may be shared. Math
  * comes from libm only (sin, cos, atan2, asin, sqrt).
@@ -86,7 +88,11 @@ enum {
   GSP_LEG_TOO_LONG = 8,  /* ... above its stroke */
   GSP_NEAR_SINGULAR = 9, /* cond_2(J_d) at a measured pose may exceed max_condition (value: the bound
                             that decided, within 0.7 % of the exact condition number) */
-  GSP_FORCE_LIMIT = 10   /* a commanded leg force beyond force_limit (value: the force, N) */
+  GSP_FORCE_LIMIT = 10,  /* a commanded leg force beyond force_limit (value: the force, N) */
+  /* The encoder-input step only: forward kinematics of a stage's measured
+     lengths did not reach kinematics_tolerance within kinematics_iterations
+     Newton steps (value: the residual, m; limit: the tolerance). */
+  GSP_NO_CONVERGENCE = 11
 };
 
 typedef int32_t gsp_law;
@@ -109,12 +115,14 @@ enum {
 /* The state's ready mark, written by gsp_controller_init. */
 #define GSP_STATE_READY 0x67737031u
 
-/* Entries of the state's scratch: the step's workspace (the coupled model
-   and the law's intermediates) lives there rather than on the caller's
-   stack. Its size is checked at compile time against what the core needs
-   (5.5 kB in double, 2.8 kB in float on a Cortex-M, 5.6 kB on an x86-64 host
-   with its 64-byte alignment). */
-#define GSP_SCRATCH_SIZE 768
+/* Entries of the state's scratch: the step's workspace (the coupled model,
+   the plates' frames and the law's intermediates) lives there rather than
+   on the caller's stack. Its size is checked at compile time against what
+   the core needs (6.5 kB in double, 3.3 kB in float, with an x86-64 host's
+   64-byte alignment). */
+#define GSP_SCRATCH_SIZE 896
+/* The same for the encoder-input step's estimator (its tuning and state). */
+#define GSP_ENCODER_SCRATCH_SIZE 208
 
 /* ---- double precision ---------------------------------------------------- */
 
@@ -179,6 +187,65 @@ gsp_status gsp_controller_step(const gsp_controller_config* config, gsp_controll
                                const gsp_measurement* measurement, const gsp_reference* reference,
                                double leg_forces[GSP_LEG_FORCES]);
 
+/* ---- encoder input (double) ---------------------------------------------- */
+
+/* A hexapod's controller measures its legs, not its plates. The encoder-
+   input step takes the twelve leg lengths and computes both plates' poses by
+   forward kinematics (Newton, warm-started from the estimate one tick on, at
+   most kinematics_iterations steps per stage), then estimates their rates
+   with a Kalman filter per plate coordinate on a constant-acceleration model
+   (docs/model.md section 7), whose estimate, predicted over the lengths'
+   latency, the law runs on. Plate coordinates: plate 1's pose in the world,
+   plate 2's relative to stage 2's base (its mount on plate 1). The lab's
+   dual stage only (both stages have legs). In float, forward kinematics
+   resolves the plates to a few um (the lengths round at 2.4e-7 m), which
+   the estimator's rates carry into the forces: up to 4 % of them against
+   double on the main job (README.md, Firmware). */
+typedef struct gsp_encoder_config {
+  double period;                 /* s between steps: the control tick (> 0), e.g. 1e-3 */
+  double latency;                /* s: how old the lengths are when the step runs (>= 0); the estimate is
+                                    predicted over it */
+  double encoder_noise[2];       /* m rms of stage 1's and stage 2's encoders, their count included (> 0),
+                                    e.g. 5e-8; sets each coordinate's measurement variance at the init pose */
+  double corner_hz;              /* the estimator's corner (Hz, > 0): 100 for the paper's law */
+  double kinematics_tolerance;   /* m: the largest leg-length residual forward kinematics accepts (> 0),
+                                    e.g. 1e-10 in double, 1e-5 in float (whose lengths round at 2.4e-7 m) */
+  int32_t kinematics_iterations; /* Newton steps per stage and step, at most (1 to 30); at least one is taken
+                                    from the prediction, and a warm start at 1 kHz needs no more */
+} gsp_encoder_config;
+
+typedef struct gsp_leg_lengths {
+  double legs[GSP_LEG_FORCES]; /* m: legs 1-6 of stage 1, then of stage 2, as measured */
+} gsp_leg_lengths;
+
+/* Caller-owned; prepare it with gsp_controller_init_legs. */
+typedef struct gsp_encoder_state {
+  gsp_controller_state controller; /* safe output, fault and workspace, as for the pose step */
+  double estimate[12][3];          /* per plate coordinate: p, p', p'' at the last lengths' time */
+  double covariance[12][6];        /* their covariance, upper triangle (00 01 02 11 12 22) */
+  double variance[12];             /* each coordinate's measurement variance (m^2, rad^2) */
+  double scratch[GSP_ENCODER_SCRATCH_SIZE]; /* the estimator's workspace: nothing in it outlives a call */
+} gsp_encoder_state;
+
+/* Checks both configurations and prepares `state` on the lengths `hold`:
+   forward kinematics from `guess` (world poses near the machine's, e.g. its
+   home poses; rates ignored) with up to 30 Newton steps, the estimator
+   started at rest there, and the safe output the forces that hold those
+   poses still. */
+gsp_status gsp_controller_init_legs(const gsp_controller_config* config, const gsp_encoder_config* encoders,
+                                    const gsp_leg_lengths* hold, const gsp_measurement* guess,
+                                    gsp_encoder_state* state);
+
+/* One controller step from the measured lengths: writes leg_forces
+   (N). Besides the pose step's statuses: GSP_BAD_MEASUREMENT for a NaN or
+   infinite length (the fault names the stage and leg), GSP_LEG_TOO_SHORT /
+   GSP_LEG_TOO_LONG for a measured length outside its stroke (value: the
+   length), GSP_NO_CONVERGENCE, GSP_SINGULAR. When the lengths cannot be
+   solved the estimator only predicts, and the safe output is held. */
+gsp_status gsp_controller_step_legs(const gsp_controller_config* config, const gsp_encoder_config* encoders,
+                                    gsp_encoder_state* state, const gsp_leg_lengths* legs,
+                                    const gsp_reference* reference, double leg_forces[GSP_LEG_FORCES]);
+
 /* ---- single precision: the same, in float -------------------------------- */
 
 typedef struct gsp_stage_limits_f {
@@ -230,6 +297,35 @@ gsp_status gsp_controller_init_f(const gsp_controller_config_f* config, const gs
 gsp_status gsp_controller_step_f(const gsp_controller_config_f* config, gsp_controller_state_f* state,
                                  const gsp_measurement_f* measurement, const gsp_reference_f* reference,
                                  float leg_forces[GSP_LEG_FORCES]);
+
+typedef struct gsp_encoder_config_f {
+  float period;
+  float latency;
+  float encoder_noise[2];
+  float corner_hz;
+  float kinematics_tolerance;
+  int32_t kinematics_iterations;
+} gsp_encoder_config_f;
+
+typedef struct gsp_leg_lengths_f {
+  float legs[GSP_LEG_FORCES];
+} gsp_leg_lengths_f;
+
+typedef struct gsp_encoder_state_f {
+  gsp_controller_state_f controller;
+  float estimate[12][3];
+  float covariance[12][6];
+  float variance[12];
+  float scratch[GSP_ENCODER_SCRATCH_SIZE];
+} gsp_encoder_state_f;
+
+gsp_status gsp_controller_init_legs_f(const gsp_controller_config_f* config, const gsp_encoder_config_f* encoders,
+                                      const gsp_leg_lengths_f* hold, const gsp_measurement_f* guess,
+                                      gsp_encoder_state_f* state);
+
+gsp_status gsp_controller_step_legs_f(const gsp_controller_config_f* config, const gsp_encoder_config_f* encoders,
+                                      gsp_encoder_state_f* state, const gsp_leg_lengths_f* legs,
+                                      const gsp_reference_f* reference, float leg_forces[GSP_LEG_FORCES]);
 
 /* A short name for a status ("ok", "bad_measurement", ...), for logs. */
 const char* gsp_status_name(gsp_status status);

@@ -48,6 +48,11 @@ struct ControllerData {
   ModelData<real> dyn;     // the coupled model (computed torque); upper_param is also the paper law's scratch
   Vec12<real> p, pd;       // the measured state in plate coordinates (p2 relative)
   PoseMotion<real> goal2;  // stage 2's desired relative motion
+  // Plate 1's frame and stage 2's base frame as measured, and plate 2's
+  // relative to it: computed once per step for the strokes, the relative
+  // state and the paper law's gravity; here rather than on the stack.
+  FrameMotion<real> plate1, base;
+  Transform<real> plate2;
   Vec12<real> last_output = Vec12<real>::Zero();
 };
 
@@ -144,23 +149,45 @@ GSP_NOINLINE PoseMotion<real> relativeGoal(const FrameMotion<real>& base, const 
   return poseMotion(relativeMotion(base, frameMotion(stillPose(goal2))));
 }
 
+// One stage of the paper's law: T = K_P e + K_D e' + Pbar - Qbar at the
+// stage's pose p (rate pd, in its base frame), U = J_d^-T T. Not inlined:
+// one stage's J_d at a time on the stack.
+template <typename real>
+GSP_NOINLINE Status<real> paperStage(const real* param, real leg_damping, const StageLimits<real>& lim, int stage,
+                                     real kp, real kd, const PoseMotion<real>& goal, const real* p, const real* pd,
+                                     real* U) {
+  RowMat6<real> Jd;
+  Vec6<real> T;
+  taskGravity(p, param, Jd.data(), T.data());  // T = Pbar first
+  // Qbar = J_d^T (-c_d d'), d' = J_d p' (legDamping), by hand: Eigen's
+  // products would put their temporaries on the stack.
+  real legs_rate[6];
+  for (int i = 0; i < 6; ++i) {
+    real v = 0;
+    for (int j = 0; j < 6; ++j)
+      v += Jd(i, j) * pd[j];
+    legs_rate[i] = -leg_damping * v;
+  }
+  for (int j = 0; j < 6; ++j) {
+    real qbar = 0;
+    for (int i = 0; i < 6; ++i)
+      qbar += Jd(i, j) * legs_rate[i];
+    T[j] += kp * (goal.p[j] - p[j]) + kd * (goal.pd[j] - pd[j]) - qbar;
+  }
+  return checkedLegForces<real>(Jd, T, lim.max_condition, stage, Eigen::Map<Vec6<real>>(U));
+}
+
 template <typename real>
 Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
                      const ControllerGains<real>& g, ControllerData<real>& d, const FrameMotion<real>& base,
                      const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
-  const Vec6<real> p1 = d.p.template head<6>(), p1d = d.pd.template head<6>(), p2 = d.p.template tail<6>(),
-                   p2d = d.pd.template tail<6>();
-  RowMat6<real> Jd;
-  Vec6<real> Pbar, T;
   if (m.mounting == Mounting::deck) {
     U.template head<6>().setZero();
-  } else {
-    taskGravity(p1.data(), m.lower_param, Jd.data(), Pbar.data());
-    T = g.kp1 * (ref1.p - p1) + g.kd1 * (ref1.pd - p1d) + Pbar - legDamping(m.lower_leg_damping, Jd, p1d);
-    if (Status<real> s = checkedLegForces<real>(Jd, T, lim.lower.max_condition, 1, U.template head<6>()); !s.ok())
-      return s;
+  } else if (Status<real> s = paperStage<real>(m.lower_param, m.lower_leg_damping, lim.lower, 1, g.kp1, g.kd1, ref1,
+                                               d.p.data(), d.pd.data(), U.data());
+             !s.ok()) {
+    return s;
   }
-
   // Stage 2 on its own, gravity in its base frame from plate 1's measured
   // orientation (`base`, plate 1's measured motion composed with the
   // mount); the base's motion is not compensated.
@@ -168,9 +195,8 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   for (int k = 0; k < layout::kParam; ++k)
     d.dyn.upper_param[k] = m.upper_param[k];
   setBaseGravity<real>(d.dyn.upper_param, base.T.R.transpose() * m.gravity);
-  taskGravity(p2.data(), d.dyn.upper_param, Jd.data(), Pbar.data());
-  T = g.kp2 * (d.goal2.p - p2) + g.kd2 * (d.goal2.pd - p2d) + Pbar - legDamping(m.upper_leg_damping, Jd, p2d);
-  return checkedLegForces<real>(Jd, T, lim.upper.max_condition, 2, U.template tail<6>());
+  return paperStage<real>(d.dyn.upper_param, m.upper_leg_damping, lim.upper, 2, g.kp2, g.kd2, d.goal2, d.p.data() + 6,
+                          d.pd.data() + 6, U.data() + 6);
 }
 
 // Computed torque's commanded accelerations a = p_d'' + K_D e' + K_P e: plate
@@ -208,7 +234,9 @@ Status<real> computedTorque(const DualStageParameters<real>& m, const Controller
     return s;
   const CoupledModel<real>& c = d.dyn.model;
   Vec12<real> tau = c.Cbar_pd + c.Pbar - c.Qbar;
-  tau.noalias() += c.Mbar * a;
+  // A coefficient-wise product: Eigen's matrix-vector kernel is 1 kB of a
+  // firmware's .text for one 12 x 12 product.
+  tau.noalias() += c.Mbar.lazyProduct(a);
   if (deck)
     U.template head<6>().setZero();
   else if (Status<real> s =
@@ -225,9 +253,10 @@ bool finite(const PlateMeasurement<real>& meas, Mounting mounting) {
 }
 
 // measuredPlateState with stage 2's base motion `base` already computed;
-// plate 2's motion relative to it is returned.
+// plate 2's motion relative to it is returned. Not inlined: its frame
+// motions leave the stack before the law runs.
 template <typename real>
-FrameMotion<real> plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas, Vec12<real>& p,
+GSP_NOINLINE FrameMotion<real> plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas, Vec12<real>& p,
                              Vec12<real>& pd) {
   FrameMotion<real> rel = relativeMotion(base, frameMotion(poseWithRate(meas.p2_world, meas.p2d_world)));
   const PoseMotion<real> rel_pose = poseMotion(rel);
@@ -267,6 +296,15 @@ struct PlateState {
 
 namespace detail {
 
+// Plate 1's frame motion and stage 2's base's from plate 1's pose and rate,
+// into d. Not inlined: its temporaries leave the stack before the law runs.
+template <typename real>
+GSP_NOINLINE void measuredFrames(const DualStageParameters<real>& m, ControllerData<real>& d, const Vec6<real>& p1,
+                                 const Vec6<real>& p1d) {
+  d.plate1 = frameMotion(PoseMotion<real>{p1, p1d, Vec6<real>::Zero()});
+  d.base = mountedMotion(d.plate1, m.mount);
+}
+
 // The limits and the law on the state in d.p, d.pd; `plate1` and `base` are
 // plate 1's and stage 2's base's frames, `plate2` plate 2's relative to it.
 template <typename real>
@@ -300,19 +338,19 @@ Status<real> checkedStep(const DualStageParameters<real>& m, const ControllerLim
 // is the safe output, the last good U, held, and the Status names the stage
 // and the limit.
 template <typename real>
-Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
-                            const ControllerGains<real>& g, ControllerData<real>& d, const PlateMeasurement<real>& meas,
-                            const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
+GSP_NOINLINE Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+                                         ControlLaw law, const ControllerGains<real>& g, ControllerData<real>& d,
+                                         const PlateMeasurement<real>& meas, const PoseMotion<real>& ref1,
+                                         const Vec6<real>& goal2, Vec12<real>& U) {
   Status<real> s = Status<real>::failure(StatusCode::bad_measurement);
   if (detail::finite(meas, m.mounting)) {
     // Stage 2's base as measured: the relative state and the paper law's
     // gravity both need it.
     // Each plate's transform serves its stroke check too: no angle's sine
     // is computed twice.
-    const FrameMotion<real> plate1 = frameMotion(PoseMotion<real>{meas.p1, meas.p1d, Vec6<real>::Zero()});
-    const FrameMotion<real> base = mountedMotion(plate1, m.mount);
-    const FrameMotion<real> plate2 = detail::plateState(base, meas, d.p, d.pd);
-    s = detail::checkedStep(m, lim, law, g, d, plate1.T, base, plate2.T, ref1, meas.p1dd, goal2);
+    detail::measuredFrames(m, d, meas.p1, meas.p1d);
+    d.plate2 = detail::plateState(d.base, meas, d.p, d.pd).T;
+    s = detail::checkedStep(m, lim, law, g, d, d.plate1.T, d.base, d.plate2, ref1, meas.p1dd, goal2);
   }
   U = d.last_output;
   return s;
@@ -321,18 +359,17 @@ Status<real> controllerStep(const DualStageParameters<real>& m, const Controller
 // The same step on the state in plate coordinates (an estimator's, or the
 // leg encoders' through forward kinematics): no world poses to convert.
 template <typename real>
-Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim, ControlLaw law,
-                            const ControllerGains<real>& g, ControllerData<real>& d, const PlateState<real>& state,
-                            const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
+GSP_NOINLINE Status<real> controllerStep(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+                                         ControlLaw law, const ControllerGains<real>& g, ControllerData<real>& d,
+                                         const PlateState<real>& state, const PoseMotion<real>& ref1,
+                                         const Vec6<real>& goal2, Vec12<real>& U) {
   Status<real> s = Status<real>::failure(StatusCode::bad_measurement);
   if (state.p.allFinite() && state.pd.allFinite() && (m.mounting == Mounting::lab || state.p1dd.allFinite())) {
     d.p = state.p;
     d.pd = state.pd;
-    const FrameMotion<real> plate1 =
-        frameMotion(PoseMotion<real>{state.p.template head<6>(), state.pd.template head<6>(), Vec6<real>::Zero()});
-    const FrameMotion<real> base = mountedMotion(plate1, m.mount);
-    s = detail::checkedStep(m, lim, law, g, d, plate1.T, base, poseTransform<real>(state.p.template tail<6>()), ref1,
-                            state.p1dd, goal2);
+    detail::measuredFrames<real>(m, d, state.p.template head<6>(), state.pd.template head<6>());
+    d.plate2 = poseTransform<real>(state.p.template tail<6>());
+    s = detail::checkedStep(m, lim, law, g, d, d.plate1.T, d.base, d.plate2, ref1, state.p1dd, goal2);
   }
   U = d.last_output;
   return s;

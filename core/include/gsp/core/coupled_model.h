@@ -63,10 +63,13 @@ struct ModelData {
   Vec6<real> twist, twist_bias;      // stage 2's base twist and its bias (base_twist kernel)
   RowMat6<real> A;                   // twist = A p1'
   Vec3<real> gravity_base;           // world gravity in stage 2's base axes
-  // The moving task-space kernel's mass matrix over (twist, p2), lower
-  // triangle: scratch, here rather than on the stack, which a firmware's
-  // control task has little of.
+  // Scratch of setUpperStage, here rather than on the stack, which a
+  // firmware's control task has little of: the moving task-space kernel's
+  // mass matrix over (twist, p2) (lower triangle), its Coriolis and gravity
+  // terms, and a 6 x 6 block of the mapping.
   real mq[78];
+  Vec12<real> cq, pq;
+  Mat6<real> block;
 };
 
 // The plant's forward dynamics: the model and the Cholesky factor of Mbar.
@@ -141,17 +144,20 @@ void addLowerStage(const DualStageParameters<real>& m, CoupledModel<real>& c, co
 
 // Stage 2's base motion and gravity in its base axes, from plate 1's.
 template <typename real>
-void upperBase(const DualStageParameters<real>& m, ModelData<real>& d, const Vec6<real>& p1, const Vec6<real>& p1d) {
-  gen::base_twist(p1.data(), p1d.data(), m.upper_param, d.twist.data(), d.A.data(), d.twist_bias.data(),
+void upperBase(const DualStageParameters<real>& m, ModelData<real>& d, const real* p1, const real* p1d) {
+  gen::base_twist(p1, p1d, m.upper_param, d.twist.data(), d.A.data(), d.twist_bias.data(),
                   d.gravity_base.data());
   for (int k = 0; k < layout::kParam; ++k)
     d.upper_param[k] = m.upper_param[k];
   setBaseGravity(d.upper_param, d.gravity_base);
 }
 
+// A NaN or Inf anywhere makes its sum NaN or Inf: one pass of additions
+// rather than a test per entry (a model whose finite entries summed to
+// overflow would be refused too, rightly).
 template <typename real>
 Status<real> checkModel(const CoupledModel<real>& c) {
-  if (!c.Mbar.allFinite() || !c.Jd1.allFinite() || !c.Jd2.allFinite() || !c.Cbar_pd.allFinite())
+  if (!std::isfinite(c.Mbar.sum() + c.Jd1.sum() + c.Jd2.sum() + c.Cbar_pd.sum()))
     return Status<real>::failure(StatusCode::unreachable);
   return Status<real>::success();
 }
@@ -165,6 +171,22 @@ bool finite(const Vec12<real>& p, const Vec12<real>& pd) {
 
 namespace detail {
 
+// The first Rows x Cols entries of `out` <- A^T times the block of B at
+// (row, col), by plain loops: the mapping's products are 6 x 6 x 6, and
+// with Eigen's unrolling off (the firmware) Eigen evaluates them
+// coefficient by coefficient through calls, at four times the instructions.
+template <int Rows, int Cols, typename real, typename MatrixB, typename Out>
+void transposeTimes(const RowMat6<real>& A, const MatrixB& B, int row, int col, Out& out) {
+  for (int i = 0; i < Rows; ++i)
+    for (int j = 0; j < Cols; ++j) {
+      real sum = 0;
+#pragma GCC unroll 6
+      for (int k = 0; k < 6; ++k)
+        sum += A(k, i) * B(row + k, col + j);
+      out(i, j) = sum;
+    }
+}
+
 // Stage 2 over (its base twist, p2), mapped to (p1, p2) by twist = A p1'
 // and twist' = A p1'' + bias: every term of the coupled model but stage 1's
 // own.
@@ -172,25 +194,31 @@ template <typename real>
 void setUpperStage(const DualStageParameters<real>& m, ModelData<real>& d, const Vec12<real>& p,
                    const Vec12<real>& pd) {
   CoupledModel<real>& c = d.model;
-  const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
-                   p2d = pd.template tail<6>();
-  upperBase(m, d, p1, p1d);
-  Vec12<real> cq, pq;
-  movingTaskSpace(p2.data(), p2d.data(), d.twist.data(), d.upper_param, c.Jd2.data(), d.mq, cq.data(), pq.data());
+  upperBase(m, d, p.data(), pd.data());
+  movingTaskSpace(p.data() + 6, pd.data() + 6, d.twist.data(), d.upper_param, c.Jd2.data(), d.mq, d.cq.data(),
+                  d.pq.data());
   // Mbar holds M_q first, then is mapped block by block in place: one 6 x 6
   // temporary, not a copy of M_q.
   fillSymmetricFromLower<12>(d.mq, c.Mbar);
-  cq.noalias() += c.Mbar.template leftCols<6>() * d.twist_bias;
-  Mat6<real> t = d.A.transpose() * c.Mbar.template topLeftCorner<6, 6>();
-  c.Mbar.template topLeftCorner<6, 6>().noalias() = t * d.A;
-  t.noalias() = d.A.transpose() * c.Mbar.template topRightCorner<6, 6>();
+  d.cq.noalias() += c.Mbar.template leftCols<6>() * d.twist_bias;
+  Mat6<real>& t = d.block;
+  transposeTimes<6, 6>(d.A, c.Mbar, 0, 0, t);
+  for (int r = 0; r < 6; ++r)  // top-left <- t A
+    for (int col = 0; col < 6; ++col) {
+      real sum = 0;
+#pragma GCC unroll 6
+      for (int k = 0; k < 6; ++k)
+        sum += t(r, k) * d.A(k, col);
+      c.Mbar(r, col) = sum;
+    }
+  transposeTimes<6, 6>(d.A, c.Mbar, 0, 6, t);
   c.Mbar.template topRightCorner<6, 6>() = t;
   c.Mbar.template bottomLeftCorner<6, 6>() = t.transpose();
-  c.Cbar_pd.template head<6>().noalias() = d.A.transpose() * cq.template head<6>();
-  c.Cbar_pd.template tail<6>() = cq.template tail<6>();
-  c.Pbar.template head<6>().noalias() = d.A.transpose() * pq.template head<6>();
-  c.Pbar.template tail<6>() = pq.template tail<6>();
-  c.Qbar.template tail<6>() = legDamping(m.upper_leg_damping, c.Jd2, p2d);
+  transposeTimes<6, 1>(d.A, d.cq, 0, 0, c.Cbar_pd);
+  c.Cbar_pd.template tail<6>() = d.cq.template tail<6>();
+  transposeTimes<6, 1>(d.A, d.pq, 0, 0, c.Pbar);
+  c.Pbar.template tail<6>() = d.pq.template tail<6>();
+  c.Qbar.template tail<6>() = legDamping(m.upper_leg_damping, c.Jd2, Vec6<real>(pd.template tail<6>()));
 }
 
 }  // namespace detail
@@ -228,7 +256,7 @@ Status<real> computeDecoupledModel(const DualStageParameters<real>& m, ModelData
   CoupledModel<real>& c = d.model;
   const Vec6<real> p1 = p.template head<6>(), p1d = pd.template head<6>(), p2 = p.template tail<6>(),
                    p2d = pd.template tail<6>();
-  detail::upperBase(m, d, p1, p1d);
+  detail::upperBase(m, d, p1.data(), p1d.data());
   real mbar[21], cbar[6], pbar[6];
   taskSpace(p2.data(), p2d.data(), d.upper_param, c.Jd2.data(), mbar, cbar, pbar);
   c.Mbar.setZero();
@@ -256,7 +284,7 @@ template <typename real>
 Status<real> inverseDynamics(const CoupledModel<real>& c, const Vec12<real>& pdd, Vec12<real>& U) {
   if (!pdd.allFinite()) return Status<real>::failure(StatusCode::not_finite);
   Vec12<real> tau = c.Cbar_pd + c.Pbar - c.Qbar;
-  tau.noalias() += c.Mbar * pdd;
+  tau.noalias() += c.Mbar.lazyProduct(pdd);  // as computed torque's (control_laws.h)
   return legForces(c.Jd1, c.Jd2, tau, U);
 }
 

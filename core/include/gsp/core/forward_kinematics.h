@@ -1,6 +1,7 @@
 // Forward kinematics on the scalar type (docs/model.md section 3): a plate's
 // pose from its six measured leg lengths, Newton on d(p) = lengths with the
-// task Jacobian J_d = dd/dp from the generated task_jacobian kernel. The one
+// task Jacobian J_d = dd/dp from the generated task_jacobian kernel and the
+// lengths |t + R a_i - b_i| (legLengths). The one
 // implementation behind the runtime's gsp::forwardKinematics (double) and
 // the firmware's encoder-input step (double, float). A warm start from the
 // last tick converges in two or three steps at a 1 kHz tick; the number of
@@ -25,23 +26,36 @@ struct KinematicsResult {
 };
 
 // Newton from the seed in `p` to a residual of at most `tolerance` (m) in at
-// most `max_iterations` steps; `p` is left at the last iterate. Fails with
+// most `max_iterations` steps, and at least `min_iterations`: a tracking
+// caller's seed (a prediction) may already be within a tolerance as loose
+// as float's, and a step that takes it unchanged would hand the prediction
+// back as a measurement. `p` is left at the last iterate. Fails with
 // unreachable (a pose the kernel cannot take: NaN lengths or J_d),
 // singular_matrix (J_d singular on the way) or no_convergence (value: the
 // residual, limit: the tolerance). The strokes are not checked here
 // (checkLegLengths).
 template <typename real>
 GSP_NOINLINE Status<real> forwardKinematics(const real* param, const Vec6<real>& lengths, int max_iterations,
-                                            real tolerance, Vec6<real>& p, KinematicsResult<real>& result) {
+                                            real tolerance, Vec6<real>& p, KinematicsResult<real>& result,
+                                            int min_iterations = 0) {
   RowMat6<real> Jd;
-  Vec6<real> d;
+  Vec6<real> d, unused;
   for (result.iterations = 0; result.iterations <= max_iterations; ++result.iterations) {
-    gen::task_jacobian<real>(p.data(), param, d.data(), Jd.data());
-    if (!d.allFinite() || !Jd.allFinite()) return Status<real>::failure(StatusCode::unreachable);
+    // The residual from the legs' lengths alone (six norms) where it may
+    // end the search; the Jacobian kernel, which gives the lengths too, where
+    // a step is taken anyway.
+    const bool step_due = result.iterations < min_iterations;
+    if (step_due)
+      gen::task_jacobian<real>(p.data(), param, d.data(), Jd.data());
+    else
+      legLengths(param, p, d);
+    if (!d.allFinite()) return Status<real>::failure(StatusCode::unreachable);
     d -= lengths;
     result.residual = d.cwiseAbs().maxCoeff();
-    if (result.residual <= tolerance) return Status<real>::success();
+    if (!step_due && result.residual <= tolerance) return Status<real>::success();
     if (result.iterations == max_iterations) break;
+    if (!step_due) gen::task_jacobian<real>(p.data(), param, unused.data(), Jd.data());
+    if (!Jd.allFinite()) return Status<real>::failure(StatusCode::unreachable);
     const Eigen::PartialPivLU<Mat6<real>> lu(Jd);
     if (!(std::abs(lu.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix);
     p -= lu.solve(d);

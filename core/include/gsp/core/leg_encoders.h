@@ -14,12 +14,14 @@ namespace gsp::core {
 // Both plates' plate coordinates (p1 in the world, p2 relative to stage 2's
 // base) from the 12 measured leg lengths: each stage's lengths against its
 // stroke in `lim`, then forward kinematics from the seed in `p`, at most
-// `iterations` Newton steps to `tolerance` (m). On the deck stage 1 has no
-// legs and p1 is left as seeded. A failure names the stage; `p` then holds
-// what was solved so far.
+// `iterations` Newton steps to `tolerance` (m), and at least
+// `min_iterations` (forwardKinematics). On the deck stage 1 has no legs and
+// p1 is left as seeded. A failure names the stage; `p` then holds what was
+// solved so far.
 template <typename real>
 Status<real> platesFromLegs(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
-                            const Vec12<real>& legs, int iterations, real tolerance, Vec12<real>& p) {
+                            const Vec12<real>& legs, int iterations, real tolerance, Vec12<real>& p,
+                            int min_iterations = 0) {
   const real* params[2] = {m.lower_param, m.upper_param};
   const StageLimits<real>* limits[2] = {&lim.lower, &lim.upper};
   for (int k = m.mounting == Mounting::deck ? 1 : 0; k < 2; ++k) {
@@ -27,7 +29,7 @@ Status<real> platesFromLegs(const DualStageParameters<real>& m, const Controller
     if (Status<real> s = checkLegLengths(lengths.data(), *limits[k], k + 1); !s.ok()) return s;
     Vec6<real> pk = p.template segment<6>(6 * k);
     KinematicsResult<real> r;
-    const Status<real> s = forwardKinematics(params[k], lengths, iterations, tolerance, pk, r);
+    const Status<real> s = forwardKinematics(params[k], lengths, iterations, tolerance, pk, r, min_iterations);
     if (!s.ok()) return s.atStage(k + 1);
     p.template segment<6>(6 * k) = pk;
   }
@@ -44,24 +46,27 @@ void predictedPlates(const EstimatorTuning<real>& t, const PlateEstimator<real>&
 }
 
 // One tick of the encoders: the plates from the lengths (seeded with the
-// estimator's prediction), the estimator stepped on them (or, when they
+// estimator's prediction, at least one Newton step from it), the estimator
+// stepped on them (or, when they
 // cannot be solved, only predicted), and the estimate now into `state`.
 // `deck_p`, `deck_pd` are plate 1's measured pose and rate on the deck
 // (the ship's motion reference unit; not read in the lab). The estimator
 // must have been started. `P_now`, when given, receives the estimate's
 // covariance (estimateNow).
+// Not inlined: its vectors leave the stack before the law runs.
 template <typename real>
-Status<real> plateStateFromLegs(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
-                                const EstimatorTuning<real>& t, int iterations, real tolerance,
-                                PlateEstimator<real>& e, const Vec12<real>& legs, const Vec6<real>& deck_p,
-                                const Vec6<real>& deck_pd, PlateState<real>& state, real (*P_now)[6] = nullptr) {
+GSP_NOINLINE Status<real> plateStateFromLegs(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
+                                             const EstimatorTuning<real>& t, int iterations, real tolerance,
+                                             PlateEstimator<real>& e, const Vec12<real>& legs,
+                                             const Vec6<real>& deck_p, const Vec6<real>& deck_pd,
+                                             PlateState<real>& state, real (*P_now)[6] = nullptr) {
   Vec12<real> z, zd = Vec12<real>::Zero();
   predictedPlates(t, e, z);
   if (m.mounting == Mounting::deck) {
     z.template head<6>() = deck_p;
     zd.template head<6>() = deck_pd;
   }
-  const Status<real> s = platesFromLegs(m, lim, legs, iterations, tolerance, z);
+  const Status<real> s = platesFromLegs(m, lim, legs, iterations, tolerance, z, 1);
   if (s.ok())
     estimatorStep(t, e, z, zd);
   else

@@ -174,6 +174,12 @@ void estimateNow(const EstimatorTuning<real>& t, const PlateEstimator<real>& e, 
     if (t.latency[i] > 0) {
       const real d = t.latency[i];
       x[0] += d * x[1];
+      if (!P_now) {
+        p[i] = x[0];
+        pd[i] = x[1];
+        pdd[i] = x[2];
+        continue;  // the covariance is not asked for: the firmware's tick
+      }
       P[0] += 2 * d * P[1] + d * d * P[3];
       P[1] += d * P[3];
       P[2] += d * P[4];

@@ -117,6 +117,15 @@ struct EigenBound {
   real high() const { return backFrom(real(1)); }
 };
 
+// small started on J^-1 J^-T: J^-1 written and gone from the stack before
+// the squarings.
+template <typename real, typename WriteInverse>
+GSP_NOINLINE void startFromInverse(const WriteInverse& write_inverse, EigenBound<real>& small) {
+  Mat6<real> Jinv;
+  write_inverse(Jinv);
+  small.start(Jinv, false);
+}
+
 }  // namespace detail
 
 // Whether cond_2(J) = sigma_max / sigma_min <= limit, from J and its
@@ -142,11 +151,9 @@ bool conditionWithin(const RowMat6<real>& J, real inverse_frobenius, const Write
     bound = frobenius / real(6);
     return false;
   }
-  Mat6<real> Jinv;
-  write_inverse(Jinv);
   detail::EigenBound<real> big, small;  // lambda_max(J^T J) = sigma_max^2, lambda_max(J^-1 J^-T) = sigma_min^-2
   big.start(J, true);
-  small.start(Jinv, false);
+  detail::startFromInverse<real>(write_inverse, small);
   const real scale = frobenius * frobenius;  // tr(J^T J) tr(J^-1 J^-T)
   const real limit2 = limit * limit;
   for (int k = 0; k < 8; ++k) {

@@ -1,0 +1,324 @@
+// The C interface's encoder-input step (gsp_controller_step_legs): held
+// against the pose-input step on the same motion, its refusals named as the
+// host names them, float against double, and the reference cases the
+// emulated firmware replays (firmware_reference/encoder_cases.h).
+#include "test_robots.h"
+
+#include "firmware_reference/encoder_inputs.h"
+#include "firmware_reference/main_job_recording.h"
+#include "firmware_reference/write_encoder_cases.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+
+#if __has_include("firmware_reference/encoder_cases.h")
+#include "firmware_reference/encoder_cases.h"
+#define GSP_HAVE_ENCODER_CASES 1
+#endif
+
+namespace gsp::test {
+namespace {
+
+constexpr int kGoodTicks = 40;  // consecutive ticks per law in the reference cases
+
+// Both laws' main job over its first 2 s.
+const std::vector<MainJobRecording>& recordings() {
+  static const std::vector<MainJobRecording> r = [] {
+    const double duration = 2.0;
+    const PlateReference reference = mainJobReference(dual(), duration);
+    std::vector<MainJobRecording> out;
+    for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque})
+      out.push_back(recordMainJob(dual(), reference, law, duration));
+    return out;
+  }();
+  return r;
+}
+
+const char* lawName(ControlLaw law) { return law == ControlLaw::paper_pd ? "paper's law" : "computed torque"; }
+
+// Largest |a - b| / max(|b|, 1 N) over the legs.
+template <class A>
+double relativeDifference(const A& a, const Vector12d& b) {
+  double worst = 0;
+  for (int k = 0; k < 12; ++k)
+    worst = std::max(worst, std::abs(static_cast<double>(a[k]) - b[k]) / std::max(std::abs(b[k]), 1.0));
+  return worst;
+}
+
+// Both steps of one precision on one recording.
+template <class real>
+struct Steps;
+
+template <>
+struct Steps<double> {
+  using Config = gsp_controller_config;
+  using Encoders = gsp_encoder_config;
+  using Legs = gsp_leg_lengths;
+  using Measurement = gsp_measurement;
+  using Reference = gsp_reference;
+  using State = gsp_encoder_state;
+  static constexpr auto init = gsp_controller_init_legs;
+  static constexpr auto step = gsp_controller_step_legs;
+};
+
+template <>
+struct Steps<float> {
+  using Config = gsp_controller_config_f;
+  using Encoders = gsp_encoder_config_f;
+  using Legs = gsp_leg_lengths_f;
+  using Measurement = gsp_measurement_f;
+  using Reference = gsp_reference_f;
+  using State = gsp_encoder_state_f;
+  static constexpr auto init = gsp_controller_init_legs_f;
+  static constexpr auto step = gsp_controller_step_legs_f;
+};
+
+// The encoder step over the recording's first `ticks` ticks, from the
+// plates' exact leg lengths; each tick's forces into `forces`.
+template <class real>
+void runOnLengths(const MainJobRecording& r, const EncoderCaseSettings& settings, int ticks,
+                  std::vector<Eigen::Matrix<real, 12, 1>>& forces) {
+  using S = Steps<real>;
+  const auto config = cAbiConfig<typename S::Config>(dual(), r.law, r.gains);
+  const auto encoders = cAbiEncoders<typename S::Encoders>(settings, std::is_same_v<real, float>);
+  const auto hold = cAbiLegs<typename S::Legs>(legLengthsOf(dual(), r.ticks[0].measurement));
+  const auto guess = cAbiMeasurement<typename S::Measurement>(r.ticks[0].measurement);
+  auto state = std::make_unique<typename S::State>();
+  ASSERT_EQ(S::init(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
+  forces.clear();
+  for (int k = 1; k <= ticks; ++k) {
+    const auto legs = cAbiLegs<typename S::Legs>(legLengthsOf(dual(), r.ticks[k].measurement));
+    const auto ref = cAbiReference<typename S::Reference>(r.ticks[k].reference1, r.goal2);
+    Eigen::Matrix<real, 12, 1> U;
+    ASSERT_EQ(S::step(&config, &encoders, state.get(), &legs, &ref, U.data()), GSP_OK) << "tick " << k;
+    forces.push_back(U);
+  }
+}
+
+// The pose step's forces on the same ticks' exact world poses and rates.
+std::vector<Vector12d> poseStepForces(const MainJobRecording& r, int ticks) {
+  const auto config = cAbiConfig<gsp_controller_config>(dual(), r.law, r.gains);
+  const auto hold = cAbiMeasurement<gsp_measurement>(r.ticks[0].measurement);
+  auto state = std::make_unique<gsp_controller_state>();
+  EXPECT_EQ(gsp_controller_init(&config, &hold, state.get()), GSP_OK);
+  std::vector<Vector12d> forces;
+  for (int k = 1; k <= ticks; ++k) {
+    const auto meas = cAbiMeasurement<gsp_measurement>(r.ticks[k].measurement);
+    const auto ref = cAbiReference<gsp_reference>(r.ticks[k].reference1, r.goal2);
+    Vector12d U;
+    EXPECT_EQ(gsp_controller_step(&config, state.get(), &meas, &ref, U.data()), GSP_OK);
+    forces.push_back(U);
+  }
+  return forces;
+}
+
+// On exact lengths, fresh (no latency), the estimator follows the plates'
+// motion (it is exact on polynomials of degree 2; the sea's jerk is what
+// it lags), so once its start has passed, the forces are the pose step's on
+// the exact poses and rates. Measured: 8.6e-8 (paper's law), 3.7e-7
+// (computed torque) of max(|U|, 1 N).
+TEST(EncoderStep, OnExactLengthsGivesThePoseStepsForces) {
+  EncoderCaseSettings fresh;
+  fresh.latency = 0;
+  const int ticks = 1500, settled = 200;
+  for (const MainJobRecording& r : recordings()) {
+    std::vector<Vector12d> from_legs;
+    runOnLengths<double>(r, fresh, ticks, from_legs);
+    const std::vector<Vector12d> from_poses = poseStepForces(r, ticks);
+    double worst = 0;
+    for (int k = settled; k < ticks; ++k)
+      worst = std::max(worst, relativeDifference(from_legs[k], from_poses[k]));
+    EXPECT_LT(worst, r.law == ControlLaw::paper_pd ? 1e-6 : 2e-6) << lawName(r.law);
+    std::cout << "[ info ] " << lawName(r.law) << ": encoder step against the pose step, ticks " << settled << "-"
+              << ticks << ": " << worst << " of max(|U|, 1 N)\n";
+  }
+}
+
+// The same ticks in float: the float step against the double step.
+// Measured: at most 1.4e-2 (paper's law) and 3.8e-2 (computed torque) of
+// max(|U|, 1 N). Float is what bounds it: the lengths round at 2.4e-7 m,
+// so forward kinematics resolves the plates to a few um (cond J_d ~ 14),
+// and the 100 Hz estimator's rates carry that through K_D, some 60 times
+// the encoders' own 0.05 um noise. (Before forward kinematics took at least
+// one Newton step from its prediction, a prediction within float's
+// tolerance came back as the measurement: 0.37 and 1.9.)
+TEST(EncoderStep, FloatFollowsDouble) {
+  const EncoderCaseSettings settings;
+  for (const MainJobRecording& r : recordings()) {
+    std::vector<Vector12d> in_double;
+    std::vector<Eigen::Matrix<float, 12, 1>> in_float;
+    runOnLengths<double>(r, settings, 1000, in_double);
+    runOnLengths<float>(r, settings, 1000, in_float);
+    ASSERT_EQ(in_float.size(), in_double.size());
+    double worst = 0;
+    double sum2 = 0;
+    for (size_t k = 0; k < in_double.size(); ++k) {
+      const double d = relativeDifference(in_float[k], in_double[k]);
+      worst = std::max(worst, d);
+      sum2 += d * d;
+    }
+    EXPECT_LT(worst, 0.1) << lawName(r.law);
+    std::cout << "[ info ] " << lawName(r.law) << ": float against double over 1000 ticks: at most " << worst
+              << ", rms " << std::sqrt(sum2 / static_cast<double>(in_double.size())) << " of max(|U|, 1 N)\n";
+  }
+}
+
+struct EncoderFixture : ::testing::Test {
+  const MainJobRecording& r = recordings()[1];
+  gsp_controller_config config = cAbiConfig<gsp_controller_config>(dual(), r.law, r.gains);
+  gsp_encoder_config encoders = cAbiEncoders<gsp_encoder_config>(EncoderCaseSettings{});
+  gsp_measurement guess = cAbiMeasurement<gsp_measurement>(r.ticks[0].measurement);
+  std::unique_ptr<gsp_encoder_state> state = std::make_unique<gsp_encoder_state>();
+  int tick = 0;
+
+  void SetUp() override {
+    config.lower_limits = cAbiLimits<gsp_stage_limits>(dual().lower);
+    config.upper_limits = cAbiLimits<gsp_stage_limits>(dual().upper);
+    const gsp_leg_lengths hold = cAbiLegs<gsp_leg_lengths>(legLengthsOf(dual(), r.ticks[0].measurement));
+    ASSERT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
+  }
+  Vector12d nextLegs() { return legLengthsOf(dual(), r.ticks[++tick].measurement); }
+  gsp_reference reference() const { return cAbiReference<gsp_reference>(r.ticks[tick].reference1, r.goal2); }
+  gsp_status step(const Vector12d& legs, Vector12d& U) {
+    const gsp_leg_lengths l = cAbiLegs<gsp_leg_lengths>(legs);
+    const gsp_reference ref = reference();
+    return gsp_controller_step_legs(&config, &encoders, state.get(), &l, &ref, U.data());
+  }
+};
+
+// Each refusal names what the host would name, holds the last good forces
+// bit for bit, and the next good tick is served.
+TEST_F(EncoderFixture, RefusalsNameTheLegAndHoldTheForces) {
+  Vector12d good, U;
+  for (int k = 0; k < 20; ++k)
+    ASSERT_EQ(step(nextLegs(), good), GSP_OK);
+  const gsp_fault& f = state->controller.fault;
+
+  Vector12d legs = nextLegs();
+  legs[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(step(legs, U), GSP_BAD_MEASUREMENT);
+  EXPECT_EQ(f.stage, 1);
+  EXPECT_EQ(f.leg, 4);
+  EXPECT_EQ(U, good);
+
+  legs = nextLegs();
+  legs[8] = dual().upper.leg_max + 0.01;
+  EXPECT_EQ(step(legs, U), GSP_LEG_TOO_LONG);
+  EXPECT_EQ(f.stage, 2);
+  EXPECT_EQ(f.leg, 3);
+  EXPECT_EQ(f.value, legs[8]);
+  EXPECT_EQ(f.limit, dual().upper.leg_max);
+  EXPECT_EQ(U, good);
+
+  legs = nextLegs();
+  legs[1] = dual().lower.leg_min - 0.01;
+  EXPECT_EQ(step(legs, U), GSP_LEG_TOO_SHORT);
+  EXPECT_EQ(f.stage, 1);
+  EXPECT_EQ(f.leg, 2);
+  EXPECT_EQ(U, good);
+
+  // A 10 cm jump: two Newton steps leave a residual far above the tolerance.
+  legs = nextLegs();
+  legs[0] += 0.1;
+  EXPECT_EQ(step(legs, U), GSP_NO_CONVERGENCE);
+  EXPECT_EQ(f.stage, 1);
+  EXPECT_GT(f.value, encoders.kinematics_tolerance);
+  EXPECT_EQ(f.limit, encoders.kinematics_tolerance);
+  EXPECT_EQ(U, good);
+
+  // The estimator only predicted over the four refused ticks: the next good
+  // lengths are served.
+  EXPECT_EQ(step(nextLegs(), U), GSP_OK);
+  EXPECT_EQ(f.status, GSP_OK);
+  EXPECT_LT(relativeDifference(U, good), 0.05);
+}
+
+TEST_F(EncoderFixture, BadConfigurationsAreRefused) {
+  Vector12d U;
+  ASSERT_EQ(step(nextLegs(), U), GSP_OK);
+  const Vector12d good = U;
+  const gsp_encoder_config ok = encoders;
+  const auto refused = [&](auto&& spoil) {
+    encoders = ok;
+    spoil(encoders);
+    Vector12d out = Vector12d::Constant(-1);
+    EXPECT_EQ(step(nextLegs(), out), GSP_BAD_ARGUMENT);
+    EXPECT_EQ(out, good);  // the safe output
+    const gsp_leg_lengths hold = cAbiLegs<gsp_leg_lengths>(legLengthsOf(dual(), r.ticks[0].measurement));
+    gsp_encoder_state fresh;
+    EXPECT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, &fresh), GSP_BAD_ARGUMENT);
+  };
+  refused([](gsp_encoder_config& e) { e.period = 0; });
+  refused([](gsp_encoder_config& e) { e.latency = -1e-3; });
+  refused([](gsp_encoder_config& e) { e.encoder_noise[1] = 0; });
+  refused([](gsp_encoder_config& e) { e.corner_hz = std::numeric_limits<double>::infinity(); });
+  refused([](gsp_encoder_config& e) { e.kinematics_tolerance = std::numeric_limits<double>::quiet_NaN(); });
+  refused([](gsp_encoder_config& e) { e.kinematics_iterations = 0; });
+  refused([](gsp_encoder_config& e) { e.kinematics_iterations = 31; });
+  encoders = ok;
+  EXPECT_EQ(gsp_controller_step_legs(&config, nullptr, state.get(), nullptr, nullptr, U.data()), GSP_BAD_ARGUMENT);
+  EXPECT_EQ(gsp_controller_step_legs(&config, &encoders, nullptr, nullptr, nullptr, U.data()), GSP_BAD_ARGUMENT);
+}
+
+// Lengths no pose of the stage takes within the strokes' limits are never
+// solved into a pose: an init from lengths past a stroke is refused.
+TEST_F(EncoderFixture, InitRefusesLengthsPastAStroke) {
+  Vector12d legs = legLengthsOf(dual(), r.ticks[0].measurement);
+  legs[7] = dual().upper.leg_min - 1e-3;
+  const gsp_leg_lengths hold = cAbiLegs<gsp_leg_lengths>(legs);
+  gsp_encoder_state fresh;
+  EXPECT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, &fresh), GSP_LEG_TOO_SHORT);
+  Vector12d U;
+  const gsp_leg_lengths l = cAbiLegs<gsp_leg_lengths>(legs);
+  const gsp_reference ref = reference();
+  EXPECT_EQ(gsp_controller_step_legs(&config, &encoders, &fresh, &l, &ref, U.data()), GSP_BAD_ARGUMENT);
+}
+
+TEST(EncoderReference, CommittedCasesMatchTheHost) {
+  if (const char* path = std::getenv("GSP_WRITE_ENCODER_CASES")) {
+    std::ofstream(path) << encoderCasesHeader(dual(), recordings(), kGoodTicks);
+    std::cout << "[ info ] wrote " << path << "\n";
+    return;
+  }
+#ifndef GSP_HAVE_ENCODER_CASES
+  FAIL() << "tests/firmware_reference/encoder_cases.h is missing; write it with "
+            "GSP_WRITE_ENCODER_CASES=tests/firmware_reference/encoder_cases.h "
+            "<build>/tests/encoder_step_test --gtest_filter=EncoderReference.*";
+#else
+  using namespace firmware_cases;
+  for (const EncoderSequence& seq : kEncoderSequences) {
+    const ControllerGains g{seq.gains[0], seq.gains[1], seq.gains[2], seq.gains[3]};
+    gsp_controller_config c = cAbiConfig<gsp_controller_config>(
+        dual(), seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
+    c.lower_limits = {seq.limits[0], seq.limits[1], seq.limits[2], seq.limits[3]};
+    c.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
+    const gsp_encoder_config e = {seq.encoders[0], seq.encoders[1], {seq.encoders[2], seq.encoders[3]},
+                                  seq.encoders[4], seq.encoders[5], seq.kinematics_iterations};
+    gsp_leg_lengths hold;
+    for (int k = 0; k < 12; ++k)
+      hold.legs[k] = seq.hold[k];
+    const gsp_measurement g0 = measurementFromArray(seq.guess);
+    auto s = std::make_unique<gsp_encoder_state>();
+    ASSERT_EQ(gsp_controller_init_legs(&c, &e, &hold, &g0, s.get()), seq.init_status);
+    EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(s->controller.safe_output),
+                                Eigen::Map<const Vector12d>(seq.init_forces), 1e-12, "init"));
+    for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
+      const EncoderStep& step = kEncoderSteps[i];
+      gsp_leg_lengths legs;
+      for (int k = 0; k < 12; ++k)
+        legs.legs[k] = step.legs[k];
+      const gsp_reference ref = referenceFromArray(step.reference);
+      double U[GSP_LEG_FORCES];
+      EXPECT_EQ(gsp_controller_step_legs(&c, &e, s.get(), &legs, &ref, U), step.status) << "step " << i;
+      EXPECT_EQ(s->controller.fault.stage, step.fault_stage) << "step " << i;
+      EXPECT_EQ(s->controller.fault.leg, step.fault_leg) << "step " << i;
+      EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(U), Eigen::Map<const Vector12d>(step.leg_forces), 1e-12,
+                                  "step " + std::to_string(i)));
+    }
+  }
+#endif
+}
+
+}  // namespace
+}  // namespace gsp::test

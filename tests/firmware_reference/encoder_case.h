@@ -1,0 +1,36 @@
+// The layout of the encoder-input reference cases (encoder_cases.h, written
+// on the host by tests/encoder_step_test.cpp through the host's C ABI): per
+// law a sequence of consecutive control ticks from
+// gsp_controller_init_legs, each with the measured leg lengths, the
+// reference and what the host returned. The parameters are
+// controller_cases.h's. Plain constexpr data, for a bare-metal test image.
+#pragma once
+
+namespace firmware_cases {
+
+struct EncoderStep {
+  double legs[12];             // m, gsp_leg_lengths' order
+  double reference[24];        // gsp_reference's order: p1, p1_rate, p1_accel, p2_goal (world)
+  int status;                  // gsp_status the host returned
+  double leg_forces[12];       // N, what the host wrote
+  int fault_stage, fault_leg;  // the state's fault after the step
+  double fault_value, fault_limit;
+};
+
+struct EncoderSequence {
+  int law;           // gsp_law
+  double gains[4];   // kp1, kd1, kp2, kd2
+  double limits[8];  // gsp_stage_limits of stage 1, then stage 2
+  // gsp_encoder_config: period, latency, encoder_noise[2], corner_hz, then
+  // kinematics_tolerance in double and in float (which a float image takes),
+  // kinematics_iterations.
+  double encoders[7];
+  int kinematics_iterations;
+  double hold[12];   // the lengths gsp_controller_init_legs was given
+  double guess[24];  // its guess, gsp_measurement's order
+  int init_status;
+  double init_forces[12];
+  int first_step, step_count;  // the sequence's steps in kEncoderSteps
+};
+
+}  // namespace firmware_cases
