@@ -73,9 +73,14 @@ std::string doc(const char* head, const char* returns) {
 }  // namespace
 
 void bindDynamics(py::module_& m) {
+  // Each docstring starts with its Python signature: pybind11's would type
+  // every array argument as "handle".
+  py::options options;
+  options.disable_function_signatures();
   m.def("task_space_model", &taskSpaceModel, py::arg("system"), py::arg("p"), py::arg("pd") = py::none(), py::kw_only(),
         py::arg("model") = py::none(), py::arg("Q_plate") = py::none(), py::arg("check_workspace") = true,
-        doc("The task-space model Mbar(p) p'' + Cbar_pd + Pbar = J_d^T U + Qbar (docs/model.md sections 5-6).",
+        doc("task_space_model(system, p, pd=None, *, model=\"coupled\", Q_plate=None, check_workspace=True) -> dict\n\n"
+            "The task-space model Mbar(p) p'' + Cbar_pd + Pbar = J_d^T U + Qbar (docs/model.md sections 5-6).",
             "Returns a dict of arrays (with the batch's N first): Jd (6, 6) or (12, 12) = dd/dp (m/m, m/rad; "
             "block-diagonal for the dual stage), Mbar (kg, kg m, kg m^2), Cbar_pd = Cbar(p, p') p' (N, N m/rad), "
             "Pbar (gravity, N, N m/rad), Qbar (leg damping and Q_plate), the last three (6,) or (12,).")
@@ -88,7 +93,9 @@ void bindDynamics(py::module_& m) {
       },
       py::arg("system"), py::arg("p"), py::arg("pd"), py::arg("U"), py::kw_only(), py::arg("model") = py::none(),
       py::arg("Q_plate") = py::none(), py::arg("check_workspace") = true,
-      doc("Forward dynamics: the plates' accelerations p'' from the leg forces U, through the reduced model.\n\n"
+      doc("forward_dynamics(system, p, pd, U, *, model=\"coupled\", Q_plate=None, check_workspace=True) -> "
+          "numpy.ndarray\n\nForward dynamics: the plates' accelerations p'' from the leg forces U, through the reduced "
+          "model.\n\n"
           "    >>> gsp.forward_dynamics(dual, dual.home(), np.zeros(12), U)          # one state: (12,)\n"
           "    >>> gsp.forward_dynamics(dual, P, PD, U_batch)                        # (N, 12) in, (N, 12) out",
           "U:  leg forces (N, + extends the leg), (6,) or (N, 6); the dual stage's (12,) or (N, 12), the lower "
@@ -102,7 +109,9 @@ void bindDynamics(py::module_& m) {
       },
       py::arg("system"), py::arg("p"), py::arg("pd"), py::arg("pdd"), py::kw_only(), py::arg("model") = py::none(),
       py::arg("Q_plate") = py::none(), py::arg("check_workspace") = true,
-      doc("Inverse dynamics: the leg forces U = J_d^-T (Mbar p'' + Cbar p' + Pbar - Qbar) for a plate motion.",
+      doc("inverse_dynamics(system, p, pd, pdd, *, model=\"coupled\", Q_plate=None, check_workspace=True) -> "
+          "numpy.ndarray\n\nInverse dynamics: the leg forces U = J_d^-T (Mbar p'' + Cbar p' + Pbar - Qbar) for a plate "
+          "motion.",
           "pdd: the plates' accelerations (m/s^2, rad/s^2), the shape of p.\n\nReturns U (N, + extends the leg), "
           "the shape of p; the dual stage's lower six first. With pd = pdd = 0: the forces that hold p still.")
           .c_str());

@@ -121,9 +121,15 @@ void checkWorkspaceOf(py::handle system, py::handle p) {
 }  // namespace
 
 void bindKinematics(py::module_& m) {
+  // Each docstring starts with its Python signature: pybind11's would type
+  // every array argument as "handle".
+  py::options options;
+  options.disable_function_signatures();
   m.def("inverse_kinematics", &inverseKinematics, py::arg("stage"), py::arg("p"), py::arg("pd") = py::none(),
         py::kw_only(), py::arg("check_workspace") = true,
-        R"(Closed-form inverse kinematics of one stage (docs/model.md section 3; paper eq. 9 and 12).
+        R"(inverse_kinematics(stage, p, pd=None, *, check_workspace=True) -> dict
+
+Closed-form inverse kinematics of one stage (docs/model.md section 3; paper eq. 9 and 12).
 
 stage: a gsp.Stage (or a robot's name or file).
 p:  (6,) or (N, 6): the plate pose in the base frame, x y z (m), alpha beta gamma (rad),
@@ -142,9 +148,12 @@ Returns a dict of arrays, each with the batch's leading N when p or pd is a batc
 Raises gsp.WorkspaceError when no leg configuration reaches the pose, naming the leg.
 Computed without the GIL.)");
 
-  m.def("forward_kinematics", &forwardKinematics, py::arg("stage"), py::arg("lengths"), py::arg("seed") = py::none(),
-        py::kw_only(), py::arg("max_iterations") = 30, py::arg("tolerance") = 1e-13, py::arg("full_output") = false,
-        R"(Forward kinematics of one stage: the plate pose from its six leg lengths (Newton on the loop equations).
+  m.def(
+      "forward_kinematics", &forwardKinematics, py::arg("stage"), py::arg("lengths"), py::arg("seed") = py::none(),
+      py::kw_only(), py::arg("max_iterations") = 30, py::arg("tolerance") = 1e-13, py::arg("full_output") = false,
+      R"(forward_kinematics(stage, lengths, seed=None, *, max_iterations=30, tolerance=1e-13, full_output=False) -> numpy.ndarray
+
+Forward kinematics of one stage: the plate pose from its six leg lengths (Newton on the loop equations).
 
 stage:   a gsp.Stage (or a robot's name or file).
 lengths: (6,) or (N, 6): leg lengths d (m), within the strokes [leg_min, leg_max].
@@ -156,7 +165,9 @@ Returns p, (6,) or (N, 6): the plate pose in the base frame (m, rad); with full_
 in `gsp fk`'s words. Computed without the GIL.)");
 
   m.def("check_workspace", &checkWorkspaceOf, py::arg("system"), py::arg("p"),
-        R"(Raises gsp.WorkspaceError when a pose is outside the workspace: a leg outside its stroke, cond(J_d)
+        R"(check_workspace(system, p) -> None
+
+Raises gsp.WorkspaceError when a pose is outside the workspace: a leg outside its stroke, cond(J_d)
 over max_condition, or unreachable; naming the leg as `gsp dynamics` does. Returns None otherwise.
 
 system: a gsp.Stage (p: (6,) or (N, 6)) or a gsp.DualStage (p: (12,) or (N, 12), p1 in the world then p2 on

@@ -35,7 +35,7 @@ py::array_t<double, py::array::c_style | py::array::forcecast> timesFrom(py::han
   return a;
 }
 
-py::dict shipMotion(py::handle t, const py::kwargs& kwargs) {
+py::dict shipMotion(const py::object& t, const py::kwargs& kwargs) {
   CLI::App cmd{"gsp ship-motion"};
   app::ShipMotionFlags flags;
   command(cmd, flags);

@@ -172,7 +172,7 @@ Returns a dict:
                leg_rates (m/s), leg_accelerations (m/s^2), U (N) (N, 12), stage 1's six first;
                estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state).
 Bad options are ValueError with the CLI's message (naming its flag); a reference at a set scale that leaves
-the workspace is gsp.WorkspaceError. Robot and force-limit warnings are UserWarning. Runs without the GIL.
+the workspace is gsp.WorkspaceError. Warnings are UserWarning (the robots' gsp.RobotWarning). Runs without the GIL.
 
 Keywords (the CLI's flags; a value of None keeps the default):
 )" + keywordDocumentation(cmd, kRefused);
