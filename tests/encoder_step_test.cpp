@@ -313,7 +313,11 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
       EXPECT_EQ(gsp_controller_step_legs(&c, &e, s.get(), &legs, &ref, U), step.status) << "step " << i;
       EXPECT_EQ(s->controller.fault.stage, step.fault_stage) << "step " << i;
       EXPECT_EQ(s->controller.fault.leg, step.fault_leg) << "step " << i;
-      EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(U), Eigen::Map<const Vector12d>(step.leg_forces), 1e-12,
+      // 1e-9, not the pose cases' 1e-12: the estimator differentiates the
+      // poses forward kinematics gives, so another compiler's last bits
+      // (clang in the sanitizer build, newlib on the target) reach the
+      // forces through K_D (4.5e-11 on the Cortex-M7).
+      EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(U), Eigen::Map<const Vector12d>(step.leg_forces), 1e-9,
                                   "step " + std::to_string(i)));
     }
   }

@@ -18,10 +18,11 @@
 // its stroke, a jump forward kinematics cannot follow in its two steps and
 // a NaN reference, each followed by a good tick. Tolerances: double 1e-9,
 // since the estimator differentiates the poses forward kinematics gives and
-// carries libm's last bits through K_D (measured: 4e-11); float 0.1, the host's bound for the float encoder step against
-// double (encoder_step_test, EncoderStep.FloatFollowsDouble, measured 4e-2
-// at worst over 1000 ticks): float's forward kinematics resolves the plates
-// to a few um, which the estimator's rates carry through K_D.
+// carries libm's last bits through K_D (measured: 4.5e-11); float 0.1,
+// the host's bound for the float encoder step against double
+// (encoder_step_test, EncoderStep.FloatFollowsDouble, measured 4e-2 at
+// worst over 1000 ticks): float's forward kinematics resolves the plates to
+// a few um, which the estimator's rates carry through K_D.
 // Also measures each law's deepest step stack by painting the stack first.
 // With GSP_PERTURBED_STEP=<i> the host's forces of step i are nudged by ten
 // tolerances, so that step, and only it, must fail (CTest checks that).
