@@ -20,10 +20,12 @@ TEST(WorkspaceSizes, HotPathDataIsAFewKilobytes) {
             << "; check paths: StageKktData " << sizeof(StageKktData) << ", DualStageKktData "
             << sizeof(DualStageKktData) << "\n";
   EXPECT_LE(sizeof(StageData), 1536u);
-  EXPECT_LE(sizeof(core::ModelData<double>), 5248u);
-  EXPECT_LE(sizeof(DualStageData), 6528u);
-  EXPECT_LE(sizeof(ControllerData), 5696u);
-  EXPECT_LE(sizeof(core::ControllerData<float>), 3008u);
+  // The model's and the controller's hold the scratch a firmware's small
+  // stack cannot (the mapping's products, the plates' frames).
+  EXPECT_LE(sizeof(core::ModelData<double>), 5696u);
+  EXPECT_LE(sizeof(DualStageData), 6976u);
+  EXPECT_LE(sizeof(ControllerData), 6656u);
+  EXPECT_LE(sizeof(core::ControllerData<float>), 3456u);
   // The controller's data is the model's and its own state, not a plant's workspace.
   EXPECT_LT(sizeof(ControllerData), sizeof(DualStageData));
 }
