@@ -54,7 +54,7 @@ StateArray stateArray(py::handle value, const char* name, int width, double max_
   if (!(any.ndim() == 1 || (any.ndim() == 2 && any.shape(1) == width)))
     throw InputError(expectedShapes(name, width) + ", got shape " + shapeText(any));
   // float64 in C order: a copy only when the dtype or the layout differs.
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(any);
+  auto a = DoubleArray::ensure(any);
   if (!a) throw InputError(expectedShapes(name, width) + " of numbers");
   const bool batch = a.ndim() == 2;
   const long rows = batch ? static_cast<long>(a.shape(0)) : 1;
@@ -69,7 +69,7 @@ StateArray stateArrayOrZeros(py::handle value, const char* name, int width, doub
 }
 
 StateArray constantState(const double* values, int width) {
-  py::array_t<double, py::array::c_style> a(width);
+  DoubleArray a(width);
   std::copy(values, values + width, a.mutable_data());
   return StateArray(std::move(a), 1, false, width);
 }

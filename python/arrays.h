@@ -26,9 +26,12 @@ constexpr double kMaxAcceleration = 1e5;  // m/s^2, rad/s^2
 constexpr double kMaxLegForce = 1e8;      // N (and N, N m on the plate)
 constexpr double kNoRange = std::numeric_limits<double>::infinity();
 
+// float64 in C order, converted from whatever NumPy gives.
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
 class StateArray {
  public:
-  StateArray(py::array_t<double, py::array::c_style> array, long rows, bool batch, int width)
+  StateArray(DoubleArray array, long rows, bool batch, int width)
       : array_(std::move(array)), data_(array_.data()), rows_(rows), batch_(batch), width_(width) {}
 
   long rows() const { return rows_; }  // 1 for one state
@@ -41,7 +44,7 @@ class StateArray {
   }
 
  private:
-  py::array_t<double, py::array::c_style> array_;  // keeps the (converted) data alive
+  DoubleArray array_;  // keeps the (converted) data alive
   const double* data_;
   long rows_;
   bool batch_;

@@ -42,7 +42,8 @@ void bindErrors(py::module_& m) {
       "'near_singularity', 'unreachable', 'not_finite', 'no_convergence', 'singular_matrix', ...), stage (1, 2 or "
       "None), leg (1-based, or None), value and limit (the offending number and its bound, m or the condition "
       "number), row (the batch row, or None for one state).";
-  py::register_exception_translator([](std::exception_ptr p) {
+  // By value: pybind11's translator type takes it so.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const WorkspaceFailure& e) {
