@@ -26,7 +26,7 @@ echo "== clang-tidy clean after $((SECONDS - start)) s"
 unformatted=()
 while read -r file; do
   clang-format --style=file "$file" | cmp -s - "$file" || unformatted+=("$file")
-done < <(git ls-files '*.cpp' '*.h' | grep -v -e '^generated/' -e '^tests/firmware_reference/controller_cases.h$')
+done < <(git ls-files '*.cpp' '*.h' | grep -v -e '^generated/' -e '^tests/firmware_reference/controller_cases.h$' -e '^tests/firmware_reference/encoder_cases.h$')
 if ((${#unformatted[@]})); then
   printf 'not formatted (clang-format -i FILE):\n'; printf '  %s\n' "${unformatted[@]}"
   exit 1

@@ -204,8 +204,9 @@ gsp_status runLaw(const Config& config, State& state, const Input& input, const 
   const core::ControllerGains<real> gains{config.kp1, config.kd1, config.kp2, config.kd2};
   const core::PoseMotion<real> ref1{vec6(reference.p1), vec6(reference.p1_rate), vec6(reference.p1_accel)};
   core::Vec12<real> U;
-  const core::Status<real> s = core::controllerStep(parameters<real>(config), controllerLimits<real>(config), law, gains, data, input, ref1,
-                                                    core::Vec6<real>(vec6(reference.p2_goal)), U);
+  const core::Status<real> s =
+      core::controllerStep(parameters<real>(config), controllerLimits<real>(config), law, gains, data, input, ref1,
+                           core::Vec6<real>(vec6(reference.p2_goal)), U);
   for (int k = 0; k < GSP_LEG_FORCES; ++k) {
     state.safe_output[k] = data.last_output[k];
     leg_forces[k] = U[k];
@@ -278,8 +279,7 @@ gsp_status sensingStatusOf(const core::Status<real>& s) {
   return statusOf(s);
 }
 
-template <typename real, typename Config, typename Encoders, typename Legs, typename Measurement,
-          typename EncoderState>
+template <typename real, typename Config, typename Encoders, typename Legs, typename Measurement, typename EncoderState>
 gsp_status initLegs(const Config* config, const Encoders* encoders, const Legs* hold, const Measurement* guess,
                     EncoderState* state) {
   if (!config || !encoders || !hold || !guess || !state) return GSP_BAD_ARGUMENT;
@@ -323,10 +323,10 @@ GSP_NOINLINE core::Status<real> sense(const Config& config, const Encoders& enco
   setTuning(encoders, state, w.tuning);
   loadEstimator(state, w.estimator);
   const core::Vec6<real> none = core::Vec6<real>::Zero();
-  const core::Status<real> s = core::plateStateFromLegs(
-      parameters<real>(config), controllerLimits<real>(config), w.tuning, encoders.kinematics_iterations,
-      encoders.kinematics_tolerance, w.estimator, core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(legs.legs)),
-      none, none, w.plates);
+  const core::Status<real> s =
+      core::plateStateFromLegs(parameters<real>(config), controllerLimits<real>(config), w.tuning,
+                               encoders.kinematics_iterations, encoders.kinematics_tolerance, w.estimator,
+                               core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(legs.legs)), none, none, w.plates);
   storeEstimator(w.estimator, state);
   return s;
 }

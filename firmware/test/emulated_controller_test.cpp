@@ -212,9 +212,8 @@ int main() {
       const long used = stackUsedBelow(top);
       if (used > t.stack) t.stack = used;
       // A jump's residual is the precision's own: only its stage, leg and kind must match.
-      const bool fault_ok = status == GSP_NO_CONVERGENCE
-                                ? encoder_state.controller.fault.stage == host.fault_stage
-                                : sameFault(encoder_state.controller, host, kEncoderTolerance);
+      const bool fault_ok = status == GSP_NO_CONVERGENCE ? encoder_state.controller.fault.stage == host.fault_stage
+                                                         : sameFault(encoder_state.controller, host, kEncoderTolerance);
       compare(t, "encoder step", i, status, host.status, U, host.leg_forces, fault_ok, kEncoderTolerance);
     }
     report(seq.law == GSP_LAW_PAPER_PD ? "paper_pd from the leg lengths" : "computed_torque from the leg lengths", t,

@@ -220,10 +220,10 @@ typedef struct gsp_leg_lengths {
 
 /* Caller-owned; prepare it with gsp_controller_init_legs. */
 typedef struct gsp_encoder_state {
-  gsp_controller_state controller; /* safe output, fault and workspace, as for the pose step */
-  double estimate[12][3];          /* per plate coordinate: p, p', p'' at the last lengths' time */
-  double covariance[12][6];        /* their covariance, upper triangle (00 01 02 11 12 22) */
-  double variance[12];             /* each coordinate's measurement variance (m^2, rad^2) */
+  gsp_controller_state controller;          /* safe output, fault and workspace, as for the pose step */
+  double estimate[12][3];                   /* per plate coordinate: p, p', p'' at the last lengths' time */
+  double covariance[12][6];                 /* their covariance, upper triangle (00 01 02 11 12 22) */
+  double variance[12];                      /* each coordinate's measurement variance (m^2, rad^2) */
   double scratch[GSP_ENCODER_SCRATCH_SIZE]; /* the estimator's workspace: nothing in it outlives a call */
 } gsp_encoder_state;
 

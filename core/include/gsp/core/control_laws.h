@@ -256,8 +256,8 @@ bool finite(const PlateMeasurement<real>& meas, Mounting mounting) {
 // plate 2's motion relative to it is returned. Not inlined: its frame
 // motions leave the stack before the law runs.
 template <typename real>
-GSP_NOINLINE FrameMotion<real> plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas, Vec12<real>& p,
-                             Vec12<real>& pd) {
+GSP_NOINLINE FrameMotion<real> plateState(const FrameMotion<real>& base, const PlateMeasurement<real>& meas,
+                                          Vec12<real>& p, Vec12<real>& pd) {
   FrameMotion<real> rel = relativeMotion(base, frameMotion(poseWithRate(meas.p2_world, meas.p2d_world)));
   const PoseMotion<real> rel_pose = poseMotion(rel);
   p << meas.p1, rel_pose.p;

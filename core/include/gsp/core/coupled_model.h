@@ -145,8 +145,7 @@ void addLowerStage(const DualStageParameters<real>& m, CoupledModel<real>& c, co
 // Stage 2's base motion and gravity in its base axes, from plate 1's.
 template <typename real>
 void upperBase(const DualStageParameters<real>& m, ModelData<real>& d, const real* p1, const real* p1d) {
-  gen::base_twist(p1, p1d, m.upper_param, d.twist.data(), d.A.data(), d.twist_bias.data(),
-                  d.gravity_base.data());
+  gen::base_twist(p1, p1d, m.upper_param, d.twist.data(), d.A.data(), d.twist_bias.data(), d.gravity_base.data());
   for (int k = 0; k < layout::kParam; ++k)
     d.upper_param[k] = m.upper_param[k];
   setBaseGravity(d.upper_param, d.gravity_base);

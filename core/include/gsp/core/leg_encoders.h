@@ -57,9 +57,9 @@ void predictedPlates(const EstimatorTuning<real>& t, const PlateEstimator<real>&
 template <typename real>
 GSP_NOINLINE Status<real> plateStateFromLegs(const DualStageParameters<real>& m, const ControllerLimits<real>& lim,
                                              const EstimatorTuning<real>& t, int iterations, real tolerance,
-                                             PlateEstimator<real>& e, const Vec12<real>& legs,
-                                             const Vec6<real>& deck_p, const Vec6<real>& deck_pd,
-                                             PlateState<real>& state, real (*P_now)[6] = nullptr) {
+                                             PlateEstimator<real>& e, const Vec12<real>& legs, const Vec6<real>& deck_p,
+                                             const Vec6<real>& deck_pd, PlateState<real>& state,
+                                             real (*P_now)[6] = nullptr) {
   Vec12<real> z, zd = Vec12<real>::Zero();
   predictedPlates(t, e, z);
   if (m.mounting == Mounting::deck) {
