@@ -10,16 +10,28 @@ find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND)
   find_package(pybind11 2.6 CONFIG)
 endif()
-# A sanitized module could only be imported with the sanitizer's run-time preloaded.
-if(pybind11_FOUND AND NOT GSP_SANITIZE)
-  set(python_found ON)
+# AUTO (the default): built when found, so that a build configured before
+# the packages were installed builds it once they are. A sanitized module
+# could only be imported with the sanitizer's run-time preloaded.
+set(GSP_BUILD_PYTHON AUTO CACHE STRING
+    "Build the Python module gsp: AUTO (when pybind11 and python3 with NumPy are found), ON or OFF")
+set_property(CACHE GSP_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+if(GSP_BUILD_PYTHON STREQUAL "AUTO")
+  set(build_python OFF)
+  if(pybind11_FOUND AND NOT GSP_SANITIZE)
+    set(build_python ON)
+  endif()
 else()
-  set(python_found OFF)
+  set(build_python ${GSP_BUILD_PYTHON})
 endif()
-option(GSP_BUILD_PYTHON "Build the Python module gsp (pybind11 and python3 with NumPy found)" ${python_found})
-if(NOT GSP_BUILD_PYTHON)
-  message(STATUS "gsp Python module: not built (pybind11, python3 with NumPy: ${python_found})")
+if(NOT build_python)
+  message(STATUS "gsp Python module: not built (GSP_BUILD_PYTHON ${GSP_BUILD_PYTHON}; AUTO builds it with "
+                 "pybind11 and python3 with NumPy found, outside the sanitizer build)")
   return()
+endif()
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "GSP_BUILD_PYTHON needs pybind11 and python3 with NumPy (tools/install_packages.sh installs "
+                      "Debian's); Python3_EXECUTABLE: ${Python3_EXECUTABLE}")
 endif()
 
 # The CLI's option parsing, checks and messages (simulate, ship motion, the
