@@ -69,6 +69,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   dual_stage_dynamics.cpp
   dynamics.cpp
   errors.cpp
+  interrupts.cpp
   kinematics.cpp
   models.cpp
   module.cpp

@@ -5,6 +5,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "errors.h"
+#include "interrupts.h"
 #include "warnings.h"
 
 #include "operability_sweep.h"
@@ -246,7 +247,7 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
     const DualStageModel m = makeModel(o, warnings);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    app::runSweep(m, makeSetup(o, m), cases, threads, [](size_t) {});
+    app::runSweep(m, makeSetup(o, m), cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
   }
   warnAboutRobot(warnings);
   py::dict out = outcomes(cases);

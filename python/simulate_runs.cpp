@@ -1,6 +1,7 @@
 #include "simulate_runs.h"
 
 #include "errors.h"
+#include "interrupts.h"
 
 #include "simulate_motion.h"
 #include "simulate_report.h"
@@ -185,8 +186,9 @@ KeptSimulation runSimulation(const SimulateOptions& asked) {
         stream.next(p);
     };
     r.rows.reserve(static_cast<size_t>(std::lround(o.duration / o.output_period)) + 1);
-    simulate(m, reference_at, k.reference.home1, r.options, r.result,
-             [&](const SimulationSample& row) { r.rows.push_back(row); });
+    simulate(
+        m, reference_at, k.reference.home1, r.options, r.result,
+        [&](const SimulationSample& row) { r.rows.push_back(row); }, [](double) { stopOnInterrupt(); });
   }
   k.reference.samples = {};
   return k;

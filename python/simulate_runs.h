@@ -36,7 +36,8 @@ struct KeptSimulation {
 
 // Throws app::RunInputError, RobotFileError and MotionFileError for bad
 // input, WorkspaceFailure when the reference at a set scale leaves the
-// workspace (the CLI's exit 3), as gsp simulate does. Needs no GIL.
+// workspace (the CLI's exit 3), as gsp simulate does. Runs without the GIL
+// and takes it a hundred times a run to see Ctrl-C.
 KeptSimulation runSimulation(const app::SimulateOptions& options);
 
 }  // namespace gsp::python

@@ -118,3 +118,20 @@ def test_operability_is_the_clis(tmp_path):
     assert [w["heading"] for w in ours["workability"]] == [180, 120]
     for w, theirs in zip(ours["workability"], workability["per_heading"]):
         assert (w["percent"], w["beyond_grid_percent"]) == (theirs["workable_percent"], theirs["beyond_grid_percent"])
+
+
+def test_ctrl_c_stops_a_long_simulation():
+    """The run polls for signals while it computes without the GIL."""
+    import os
+    import signal
+    import threading
+    import time
+
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        # About 4 s of computing, 0.6 s of it planning (which does not poll).
+        gsp.simulate(duration=240, runs=["computed-torque"], state="exact", components=20)
+    # Python would raise it anyway once the call returned: it must return early.
+    assert time.perf_counter() - start < 2.5
