@@ -74,6 +74,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   models.cpp
   module.cpp
   operability.cpp
+  operability_options.cpp
   robots.cpp
   ship_motion.cpp
   simulate.cpp
