@@ -33,6 +33,7 @@ add_library(gsp_app STATIC
   simulate_motion.cpp
   simulate_report.cpp
   simulate_run.cpp
+  simulate_setup.cpp
   terminal_safe_output.cpp
   text_output.cpp
   version.cpp)

@@ -8,6 +8,7 @@
 #include "scenario_writer.h"
 #include "simulate_motion.h"
 #include "simulate_report.h"
+#include "simulate_setup.h"
 
 #include "gsp/robot_file.h"
 #include "gsp/scenario.h"
@@ -34,96 +35,12 @@ StageModel load_stage(const std::string& name) {
   return makeStageModel(r);
 }
 
-Vector6d goal_pose(const SimulateOptions& o) {
-  Vector6d g;
-  g << o.goal[0], o.goal[1], o.goal[2], o.goal[3] * kDegToRad, o.goal[4] * kDegToRad, o.goal[5] * kDegToRad;
-  return g;
-}
-
 SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   SimulateRun r;
   r.key = key;
-  SimulationOptions& s = r.options;
-  s.duration = o.duration;
-  s.dt = o.dt;
-  s.control_period = 1.0 / o.control_rate;
-  s.output_period = o.output_period;
-  s.plate2_goal = goal_pose(o);
-  s.noise = {o.noise_position, o.noise_angle_deg * kDegToRad, o.noise_velocity, o.noise_rate_deg * kDegToRad};
-  s.delay = o.delay;
-  s.state = o.state == "exact" ? StateSource::exact : StateSource::estimated;
-  for (int k = 0; k < 2; ++k) {
-    s.sensors.encoders[k].resolution = o.encoder_resolution[k];
-    s.sensors.encoders[k].noise = o.encoder_noise[k];
-  }
-  s.sensors.latency = o.latency;
-  s.sensors.estimator_corner_hz = o.estimator_corner;
-  MruModel& mru = s.sensors.mru;
-  mru.angle_noise = o.mru_angle_noise_deg * kDegToRad;
-  mru.angle_noise_time = o.mru_angle_noise_time;
-  mru.rate_noise = o.mru_rate_noise_deg * kDegToRad;
-  mru.rate_bias = o.mru_rate_bias_deg * kDegToRad;
-  mru.acceleration_noise = o.mru_acceleration_noise;
-  mru.heave_period = o.mru_heave_period;
-  mru.latency = o.mru_latency;
-  s.sensors.deck_corner_hz = o.deck_estimator_corner;
-  s.seed = o.seed;
-  s.limit_forces = o.force_limits;
-  const bool deck = o.mounting == "deck";
-  if (key == "computed-torque") {
-    r.label = deck ? "computed torque, on the deck" : "computed torque, coupled plant";
-    s.law = ControlLaw::computed_torque;
-    s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd};
-  } else {
-    r.label = deck             ? "paper's law, on the deck"
-              : key == "paper" ? "paper's law, coupled plant"
-                               : "paper's law, decoupled plant";
-    s.law = ControlLaw::paper_pd;
-    s.gains = {o.kp1, o.kd1, o.kp2, o.kd2};
-    s.coupled_plant = key == "paper";
-  }
+  r.label = runLabel(key, o);
+  r.options = simulationOptions(key, o);
   return r;
-}
-
-// One plan for every run: the motion and the robots alone set it.
-ReferencePlan make_plan(const SimulateOptions& o, const MotionSource& motion) {
-  ReferencePlan plan;
-  plan.duration = o.duration;
-  plan.period = 1.0 / o.control_rate;
-  plan.start_time = std::isfinite(motion.startTime()) ? motion.startTime() : 0.0;
-  plan.plate2_goal = goal_pose(o);
-  if (!std::isnan(o.translation_scale)) plan.translation_scale = o.translation_scale;
-  if (!std::isnan(o.rotation_scale)) plan.rotation_scale = o.rotation_scale;
-  plan.stroke_margin = o.margin;
-  return plan;
-}
-
-// A recorded motion must cover the whole run; the span check of
-// fitPlateReference would otherwise stop it with a less helpful message.
-void check_motion_span(const SimulateOptions& o, const MotionSource& motion, const ReferencePlan& plan) {
-  if (o.motion_file.empty()) return;
-  const double needed = std::lround(plan.duration / plan.period) * plan.period;
-  const double end = plan.start_time + needed;
-  if (motion.endTime() < end)
-    throw RunInputError(fmt::format(
-        "the recorded motion {} ends at t = {:.3f} s ({:.3f} s after its start at {:.3f} s); the run needs {:.3f} s, "
-        "to t = {:.3f} s: shorten the run (--duration, time.duration) or record more",
-        o.motion_file, motion.endTime(), motion.endTime() - plan.start_time, plan.start_time, needed, end));
-}
-
-// What a refused reference means, and which option changes it.
-std::string workspace_hint(const SimulateOptions& o, const Status& s) {
-  if (s.code == StatusCode::near_singularity) return " (the limit is --max-condition, limits.max_condition)";
-  if (s.code != StatusCode::leg_too_short && s.code != StatusCode::leg_too_long) return "";
-  if (o.mounting == "deck")
-    return fmt::format(
-        " (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin; the ship's motion at the mount: "
-        "--lever-arm, a calmer sea)",
-        100 * o.margin);
-  return fmt::format(
-      " (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin; the scale {}: --scale, "
-      "motion.scale)",
-      100 * o.margin, referenceScaleText(o.translation_scale, o.rotation_scale));
 }
 
 // The sea (or the record), the heading and the scale, short enough for a title.
@@ -187,8 +104,8 @@ int runSimulate(const SimulateOptions& asked) {
   std::vector<SimulateRun> runs;
   for (const std::string& key : o.runs)
     runs.push_back(make_run(key, o));
-  const ReferencePlan plan = make_plan(o, *motion);
-  check_motion_span(o, *motion, plan);
+  const ReferencePlan plan = referencePlan(o, *motion);
+  checkMotionSpan(o, *motion, plan);
   // A short run holds its reference, planned once for all runs; a longer
   // one (past kPlanSamplesHeld) samples it from the motion as each run goes.
   bool hold = std::lround(plan.duration / plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
@@ -204,10 +121,10 @@ int runSimulate(const SimulateOptions& asked) {
       throw RunInputError(
           fmt::format("plate 2's goal cannot be held even with plate 1 at its home: {}{} (--goal, "
                       "goal.plate2)",
-                      describe(s), workspace_hint(o, s)));
+                      describe(s), workspaceHint(o, s)));
     if (m.mounting == Mounting::lab) {
       std::cerr << fmt::format("gsp simulate: the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}\n",
-                               failure_time, motion_time, describe(s), workspace_hint(o, s));
+                               failure_time, motion_time, describe(s), workspaceHint(o, s));
       return 3;
     }
     // On the deck nothing can scale the ship's motion down: the runs go to
@@ -216,7 +133,7 @@ int runSimulate(const SimulateOptions& asked) {
     std::cerr << fmt::format(
         "warning: on the deck the ship's motion asks more than stage 2's strokes at t = {:.3f} s{}: {}{}; the runs "
         "go on to the limit they reach\n",
-        failure_time, motion_time, describe(s), workspace_hint(o, s));
+        failure_time, motion_time, describe(s), workspaceHint(o, s));
     hold = false;
   }
   printPlan(o, m, description, plan, reference);

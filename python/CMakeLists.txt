@@ -53,6 +53,7 @@ add_library(gsp_python_app OBJECT
   ${app}/simulate_flags.cpp
   ${app}/simulate_motion.cpp
   ${app}/simulate_report.cpp
+  ${app}/simulate_setup.cpp
   ${app}/text_output.cpp
   ${app}/version.cpp)
 set_target_properties(gsp_python_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
