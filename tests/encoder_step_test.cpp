@@ -54,7 +54,7 @@ template <>
 struct Steps<double> {
   using Config = gsp_controller_config;
   using Encoders = gsp_encoder_config;
-  using Legs = gsp_leg_lengths;
+  using Legs = gsp_encoder_measurement;
   using Measurement = gsp_measurement;
   using Reference = gsp_reference;
   using State = gsp_encoder_state;
@@ -66,7 +66,7 @@ template <>
 struct Steps<float> {
   using Config = gsp_controller_config_f;
   using Encoders = gsp_encoder_config_f;
-  using Legs = gsp_leg_lengths_f;
+  using Legs = gsp_encoder_measurement_f;
   using Measurement = gsp_measurement_f;
   using Reference = gsp_reference_f;
   using State = gsp_encoder_state_f;
@@ -175,13 +175,13 @@ struct EncoderFixture : ::testing::Test {
   void SetUp() override {
     config.lower_limits = cAbiLimits<gsp_stage_limits>(dual().lower);
     config.upper_limits = cAbiLimits<gsp_stage_limits>(dual().upper);
-    const gsp_leg_lengths hold = cAbiLegs<gsp_leg_lengths>(legLengthsOf(dual(), r.ticks[0].measurement));
+    const gsp_encoder_measurement hold = cAbiLegs<gsp_encoder_measurement>(legLengthsOf(dual(), r.ticks[0].measurement));
     ASSERT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
   }
   Vector12d nextLegs() { return legLengthsOf(dual(), r.ticks[++tick].measurement); }
   gsp_reference reference() const { return cAbiReference<gsp_reference>(r.ticks[tick].reference1, r.goal2); }
   gsp_status step(const Vector12d& legs, Vector12d& U) {
-    const gsp_leg_lengths l = cAbiLegs<gsp_leg_lengths>(legs);
+    const gsp_encoder_measurement l = cAbiLegs<gsp_encoder_measurement>(legs);
     const gsp_reference ref = reference();
     return gsp_controller_step_legs(&config, &encoders, state.get(), &l, &ref, U.data());
   }
@@ -245,7 +245,7 @@ TEST_F(EncoderFixture, BadConfigurationsAreRefused) {
     Vector12d out = Vector12d::Constant(-1);
     EXPECT_EQ(step(nextLegs(), out), GSP_BAD_ARGUMENT);
     EXPECT_EQ(out, good);  // the safe output
-    const gsp_leg_lengths hold = cAbiLegs<gsp_leg_lengths>(legLengthsOf(dual(), r.ticks[0].measurement));
+    const gsp_encoder_measurement hold = cAbiLegs<gsp_encoder_measurement>(legLengthsOf(dual(), r.ticks[0].measurement));
     gsp_encoder_state fresh;
     EXPECT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, &fresh), GSP_BAD_ARGUMENT);
   };
@@ -266,11 +266,11 @@ TEST_F(EncoderFixture, BadConfigurationsAreRefused) {
 TEST_F(EncoderFixture, InitRefusesLengthsPastAStroke) {
   Vector12d legs = legLengthsOf(dual(), r.ticks[0].measurement);
   legs[7] = dual().upper.leg_min - 1e-3;
-  const gsp_leg_lengths hold = cAbiLegs<gsp_leg_lengths>(legs);
+  const gsp_encoder_measurement hold = cAbiLegs<gsp_encoder_measurement>(legs);
   gsp_encoder_state fresh;
   EXPECT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, &fresh), GSP_LEG_TOO_SHORT);
   Vector12d U;
-  const gsp_leg_lengths l = cAbiLegs<gsp_leg_lengths>(legs);
+  const gsp_encoder_measurement l = cAbiLegs<gsp_encoder_measurement>(legs);
   const gsp_reference ref = reference();
   EXPECT_EQ(gsp_controller_step_legs(&config, &encoders, &fresh, &l, &ref, U.data()), GSP_BAD_ARGUMENT);
 }
@@ -295,7 +295,7 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
     c.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
     const gsp_encoder_config e = {seq.encoders[0], seq.encoders[1], {seq.encoders[2], seq.encoders[3]},
                                   seq.encoders[4], seq.encoders[5], seq.kinematics_iterations};
-    gsp_leg_lengths hold;
+    gsp_encoder_measurement hold;
     for (int k = 0; k < 12; ++k)
       hold.legs[k] = seq.hold[k];
     const gsp_measurement g0 = measurementFromArray(seq.guess);
@@ -305,7 +305,7 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
                                 Eigen::Map<const Vector12d>(seq.init_forces), 1e-12, "init"));
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const EncoderStep& step = kEncoderSteps[i];
-      gsp_leg_lengths legs;
+      gsp_encoder_measurement legs;
       for (int k = 0; k < 12; ++k)
         legs.legs[k] = step.legs[k];
       const gsp_reference ref = referenceFromArray(step.reference);

@@ -28,7 +28,7 @@ int main() {
   gsp_status s = gsp_controller_init_f(config, measurement, state);
   s |= gsp_controller_step_f(config, state, measurement, reference, leg_forces);
   const auto* encoders = at<const gsp_encoder_config_f>(kBuffers + 0x2400);
-  const auto* legs = at<const gsp_leg_lengths_f>(kBuffers + 0x2500);
+  const auto* legs = at<const gsp_encoder_measurement_f>(kBuffers + 0x2500);
   auto* encoder_state = at<gsp_encoder_state_f>(kBuffers + 0x4000);
   s |= gsp_controller_init_legs_f(config, encoders, legs, measurement, encoder_state);
   s |= gsp_controller_step_legs_f(config, encoders, encoder_state, legs, reference, leg_forces);
@@ -41,7 +41,7 @@ int main() {
   gsp_status s = gsp_controller_init(config, measurement, state);
   s |= gsp_controller_step(config, state, measurement, reference, leg_forces);
   const auto* encoders = at<const gsp_encoder_config>(kBuffers + 0x2400);
-  const auto* legs = at<const gsp_leg_lengths>(kBuffers + 0x2500);
+  const auto* legs = at<const gsp_encoder_measurement>(kBuffers + 0x2500);
   auto* encoder_state = at<gsp_encoder_state>(kBuffers + 0x4000);
   s |= gsp_controller_init_legs(config, encoders, legs, measurement, encoder_state);
   s |= gsp_controller_step_legs(config, encoders, encoder_state, legs, reference, leg_forces);

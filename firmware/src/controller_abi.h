@@ -77,7 +77,8 @@ bool limitsValid(const Limits& l) {
 // by init only (512 numbers).
 template <typename Config>
 bool stepConfigurationValid(const Config& c) {
-  return (c.law == GSP_LAW_PAPER_PD || c.law == GSP_LAW_COMPUTED_TORQUE) && finite(c.gravity) &&
+  return (c.law == GSP_LAW_PAPER_PD || c.law == GSP_LAW_COMPUTED_TORQUE) &&
+         (c.mounting == GSP_MOUNTING_LAB || c.mounting == GSP_MOUNTING_DECK) && finite(c.gravity) &&
          finite(c.lower_leg_damping) && finite(c.upper_leg_damping) && finite(c.kp1) && finite(c.kd1) &&
          finite(c.kp2) && finite(c.kd2) && limitsValid(c.lower_limits) && limitsValid(c.upper_limits);
 }
@@ -109,12 +110,13 @@ core::DualStageParameters<real> parameters(const Config& c) {
   m.gravity = Eigen::Map<const core::Vec3<real>>(c.gravity);
   m.lower_leg_damping = c.lower_leg_damping;
   m.upper_leg_damping = c.upper_leg_damping;
+  m.mounting = c.mounting == GSP_MOUNTING_DECK ? core::Mounting::deck : core::Mounting::lab;
   return m;
 }
 
 template <typename real, typename Measurement>
 core::PlateMeasurement<real> plateMeasurement(const Measurement& m) {
-  return {vec6(m.p1), vec6(m.p1_rate), vec6(m.p2), vec6(m.p2_rate)};
+  return {vec6(m.p1), vec6(m.p1_rate), vec6(m.p2), vec6(m.p2_rate), vec6(m.p1_accel)};
 }
 
 // The core's Status as the C interface reports it: the one place where the
@@ -167,9 +169,27 @@ gsp_status prepare(const core::DualStageParameters<real>& m, const core::Vec12<r
   return recordFault(state, GSP_OK, core::Status<real>{});
 }
 
+// On the deck the lower stage's parameters are not read.
 template <typename Config>
 bool initConfigurationValid(const Config& c) {
-  return stepConfigurationValid(c) && finite(c.lower_param) && finite(c.upper_param);
+  return stepConfigurationValid(c) && (c.mounting == GSP_MOUNTING_DECK || finite(c.lower_param)) &&
+         finite(c.upper_param);
+}
+
+// The poses of `meas` (plate 1's replaced by `deck` when given) held still,
+// in plate coordinates; false when one is not finite. Not inlined: its
+// temporaries leave the stack before the model runs.
+template <typename real, typename Measurement>
+GSP_NOINLINE bool stillPlates(const core::DualStageParameters<real>& m, const Measurement& meas, const real* deck,
+                              core::Vec12<real>& p) {
+  core::PlateMeasurement<real> still = plateMeasurement<real>(meas);
+  if (deck) still.p1 = Eigen::Map<const core::Vec6<real>>(deck);
+  if (!still.p1.allFinite() || !still.p2_world.allFinite()) return false;
+  still.p1d.setZero();
+  still.p2d_world.setZero();
+  core::Vec12<real> pd;
+  core::measuredPlateState(m, still, p, pd);
+  return true;
 }
 
 template <typename real, typename Config, typename Measurement, typename State>
@@ -177,13 +197,9 @@ gsp_status init(const Config* config, const Measurement* hold, State* state) {
   if (!config || !hold || !state) return GSP_BAD_ARGUMENT;
   state->ready = 0;
   if (!initConfigurationValid(*config)) return GSP_BAD_ARGUMENT;
-  core::PlateMeasurement<real> meas = plateMeasurement<real>(*hold);
-  if (!meas.p1.allFinite() || !meas.p2_world.allFinite()) return GSP_BAD_MEASUREMENT;
-  meas.p1d.setZero();
-  meas.p2d_world.setZero();
   const core::DualStageParameters<real> m = parameters<real>(*config);
-  core::Vec12<real> p, pd;
-  core::measuredPlateState(m, meas, p, pd);
+  core::Vec12<real> p;
+  if (!stillPlates<real>(m, *hold, nullptr, p)) return GSP_BAD_MEASUREMENT;
   return prepare(m, p, *state);
 }
 
@@ -192,11 +208,12 @@ bool referenceFinite(const Reference& r) {
   return finite(r.p1) && finite(r.p1_rate) && finite(r.p1_accel) && finite(r.p2_goal);
 }
 
-// The law on `input` (the world measurement, or the plate state an
-// estimator gives), both checked and reported as the host checks them.
-template <typename real, typename Config, typename Reference, typename State, typename Input>
-gsp_status runLaw(const Config& config, State& state, const Input& input, const Reference& reference,
-                  real* leg_forces) {
+// The law on the world measurement `world` or, when that is null, on the
+// plate state an estimator gives, checked and reported as the host checks
+// them. One function for both inputs: the image holds it once.
+template <typename real, typename Config, typename Reference, typename State>
+gsp_status runLaw(const Config& config, State& state, const core::PlateMeasurement<real>* world,
+                  const core::PlateState<real>* plates, const Reference& reference, real* leg_forces) {
   core::ControllerData<real>& data = freshWorkspace<real>(state);
   data.last_output = Eigen::Map<const core::Vec12<real>>(state.safe_output);
   const core::ControlLaw law =
@@ -204,9 +221,11 @@ gsp_status runLaw(const Config& config, State& state, const Input& input, const 
   const core::ControllerGains<real> gains{config.kp1, config.kd1, config.kp2, config.kd2};
   const core::PoseMotion<real> ref1{vec6(reference.p1), vec6(reference.p1_rate), vec6(reference.p1_accel)};
   core::Vec12<real> U;
-  const core::Status<real> s =
-      core::controllerStep(parameters<real>(config), controllerLimits<real>(config), law, gains, data, input, ref1,
-                           core::Vec6<real>(vec6(reference.p2_goal)), U);
+  const core::DualStageParameters<real> m = parameters<real>(config);
+  const core::ControllerLimits<real> limits = controllerLimits<real>(config);
+  const core::Vec6<real> goal2 = vec6(reference.p2_goal);
+  const core::Status<real> s = world ? core::controllerStep(m, limits, law, gains, data, *world, ref1, goal2, U)
+                                     : core::controllerStep(m, limits, law, gains, data, *plates, ref1, goal2, U);
   for (int k = 0; k < GSP_LEG_FORCES; ++k) {
     state.safe_output[k] = data.last_output[k];
     leg_forces[k] = U[k];
@@ -226,28 +245,50 @@ gsp_status step(const Config* config, State* state, const Measurement* measureme
     writeSafeOutput(*state, leg_forces);
     return recordFault(*state, GSP_BAD_REFERENCE, core::Status<real>{});
   }
-  return runLaw<real>(*config, *state, plateMeasurement<real>(*measurement), *reference, leg_forces);
+  const core::PlateMeasurement<real> world = plateMeasurement<real>(*measurement);
+  return runLaw<real>(*config, *state, &world, nullptr, *reference, leg_forces);
 }
 
 // ---- encoder input ----
 
+// The motion reference unit's tuning, read on the deck only.
 template <typename Encoders>
-bool encodersValid(const Encoders& e) {
-  return finite(e.period) && e.period > 0 && finite(e.latency) && e.latency >= 0 && finite(e.encoder_noise) &&
-         e.encoder_noise[0] > 0 && e.encoder_noise[1] > 0 && finite(e.corner_hz) && e.corner_hz > 0 &&
-         finite(e.kinematics_tolerance) && e.kinematics_tolerance > 0 && e.kinematics_iterations >= 1 &&
-         e.kinematics_iterations <= 30;
+bool deckUnitValid(const Encoders& e) {
+  bool ok = finite(e.deck_latency) && e.deck_latency >= 0 && finite(e.deck_corner_hz) && e.deck_corner_hz > 0;
+  for (int i = 0; i < 6; ++i)
+    ok = ok && finite(e.deck_noise[i]) && e.deck_noise[i] > 0 && finite(e.deck_rate_noise[i]) &&
+         e.deck_rate_noise[i] >= 0;
+  return ok;
+}
+
+// On the deck stage 1's encoder noise is not read.
+template <typename Config, typename Encoders>
+bool encodersValid(const Config& c, const Encoders& e) {
+  const bool deck = c.mounting == GSP_MOUNTING_DECK;
+  return finite(e.period) && e.period > 0 && finite(e.latency) && e.latency >= 0 &&
+         (deck || (finite(e.encoder_noise[0]) && e.encoder_noise[0] > 0)) && finite(e.encoder_noise[1]) &&
+         e.encoder_noise[1] > 0 && finite(e.corner_hz) && e.corner_hz > 0 && finite(e.kinematics_tolerance) &&
+         e.kinematics_tolerance > 0 && e.kinematics_iterations >= 1 && e.kinematics_iterations <= 30 &&
+         (!deck || deckUnitValid(e));
 }
 
 // The estimator's tuning: the configuration's, and the variances init
-// derived from the encoders at its pose.
-template <typename real, typename Encoders, typename EncoderState>
-void setTuning(const Encoders& e, const EncoderState& state, core::EstimatorTuning<real>& t) {
+// derived from the encoders at its pose (on the deck plate 1's from the
+// unit, whose rates are measured too).
+template <typename real, typename Config, typename Encoders, typename EncoderState>
+void setTuning(const Config& c, const Encoders& e, const EncoderState& state, core::EstimatorTuning<real>& t) {
+  constexpr real two_pi = real(2 * 3.14159265358979323846);
   t.period = e.period;
   t.latency.setConstant(e.latency);
-  t.corner.setConstant(real(2 * 3.14159265358979323846) * e.corner_hz);
+  t.corner.setConstant(two_pi * e.corner_hz);
   t.variance = Eigen::Map<const core::Vec12<real>>(state.variance);
   t.rate_variance.setZero();
+  if (c.mounting != GSP_MOUNTING_DECK) return;
+  for (int i = 0; i < 6; ++i) {
+    t.latency[i] = e.deck_latency;
+    t.corner[i] = two_pi * e.deck_corner_hz;
+    t.rate_variance[i] = e.deck_rate_noise[i] * e.deck_rate_noise[i];
+  }
 }
 
 template <typename real, typename EncoderState>
@@ -279,19 +320,19 @@ gsp_status sensingStatusOf(const core::Status<real>& s) {
   return statusOf(s);
 }
 
-template <typename real, typename Config, typename Encoders, typename Legs, typename Measurement, typename EncoderState>
-gsp_status initLegs(const Config* config, const Encoders* encoders, const Legs* hold, const Measurement* guess,
+template <typename real, typename Config, typename Encoders, typename EncoderMeasurement, typename Measurement, typename EncoderState>
+gsp_status initLegs(const Config* config, const Encoders* encoders, const EncoderMeasurement* hold, const Measurement* guess,
                     EncoderState* state) {
   if (!config || !encoders || !hold || !guess || !state) return GSP_BAD_ARGUMENT;
   state->controller.ready = 0;
-  if (!initConfigurationValid(*config) || !encodersValid(*encoders)) return GSP_BAD_ARGUMENT;
-  core::PlateMeasurement<real> near = plateMeasurement<real>(*guess);
-  if (!near.p1.allFinite() || !near.p2_world.allFinite()) return GSP_BAD_ARGUMENT;
-  near.p1d.setZero();
-  near.p2d_world.setZero();
+  if (!initConfigurationValid(*config) || !encodersValid(*config, *encoders)) return GSP_BAD_ARGUMENT;
+  const bool deck = config->mounting == GSP_MOUNTING_DECK;
+  // On the deck plate 1 is the ship, where its unit says.
+  if (deck && (!finite(hold->deck) || !finite(hold->deck_rate) || !finite(hold->deck_accel)))
+    return GSP_BAD_MEASUREMENT;
   const core::DualStageParameters<real> m = parameters<real>(*config);
-  core::Vec12<real> p, pd;
-  core::measuredPlateState(m, near, p, pd);
+  core::Vec12<real> p;
+  if (!stillPlates<real>(m, *guess, deck ? hold->deck : nullptr, p)) return GSP_BAD_ARGUMENT;
   // From the guess to the tolerance, then two steps more: a float
   // tolerance stops short of what float resolves.
   const core::Vec12<real> legs = Eigen::Map<const core::Vec12<real>>(hold->legs);
@@ -300,7 +341,9 @@ gsp_status initLegs(const Config* config, const Encoders* encoders, const Legs* 
   if (solved.ok()) solved = core::platesFromLegs(m, limits, legs, 30, encoders->kinematics_tolerance, p, 2);
   if (!solved.ok()) return sensingStatusOf(solved);
   const real* params[2] = {m.lower_param, m.upper_param};
-  for (int k = 0; k < 2; ++k) {
+  for (int i = 0; deck && i < 6; ++i)
+    state->variance[i] = encoders->deck_noise[i] * encoders->deck_noise[i];
+  for (int k = deck ? 1 : 0; k < 2; ++k) {
     core::Vec6<real> v;
     const real sigma = encoders->encoder_noise[k];
     if (!core::encoderPoseVariance(params[k], core::Vec6<real>(p.template segment<6>(6 * k)), sigma * sigma, v))
@@ -309,34 +352,39 @@ gsp_status initLegs(const Config* config, const Encoders* encoders, const Legs* 
       state->variance[6 * k + i] = v[i];
   }
   EncoderWorkspace<real>& w = freshIn<EncoderWorkspace<real>>(state->scratch);
-  setTuning(*encoders, *state, w.tuning);
+  setTuning(*config, *encoders, *state, w.tuning);
   core::startEstimator(w.tuning, w.estimator, p);
+  // The deck moves: its estimate starts at the unit's rate and acceleration.
+  for (int i = 0; deck && i < 6; ++i) {
+    w.estimator.x[i][1] = hold->deck_rate[i];
+    w.estimator.x[i][2] = hold->deck_accel[i];
+  }
   storeEstimator(w.estimator, *state);
   return prepare(m, p, state->controller);
 }
 
 // The plates from the lengths, into w.plates, the estimator stepped. Not
 // inlined: its temporaries leave the stack before the law runs.
-template <typename real, typename Config, typename Encoders, typename EncoderState, typename Legs>
+template <typename real, typename Config, typename Encoders, typename EncoderState, typename EncoderMeasurement>
 GSP_NOINLINE core::Status<real> sense(const Config& config, const Encoders& encoders, EncoderState& state,
-                                      const Legs& legs, EncoderWorkspace<real>& w) {
-  setTuning(encoders, state, w.tuning);
+                                      const EncoderMeasurement& legs, EncoderWorkspace<real>& w) {
+  setTuning(config, encoders, state, w.tuning);
   loadEstimator(state, w.estimator);
-  const core::Vec6<real> none = core::Vec6<real>::Zero();
-  const core::Status<real> s =
-      core::plateStateFromLegs(parameters<real>(config), controllerLimits<real>(config), w.tuning,
-                               encoders.kinematics_iterations, encoders.kinematics_tolerance, w.estimator,
-                               core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(legs.legs)), none, none, w.plates);
+  const core::Status<real> s = core::plateStateFromLegs(
+      parameters<real>(config), controllerLimits<real>(config), w.tuning, encoders.kinematics_iterations,
+      encoders.kinematics_tolerance, w.estimator, core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(legs.legs)),
+      core::Vec6<real>(vec6(legs.deck)), core::Vec6<real>(vec6(legs.deck_rate)), w.plates);
   storeEstimator(w.estimator, state);
   return s;
 }
 
-template <typename real, typename Config, typename Encoders, typename EncoderState, typename Legs, typename Reference>
-gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState* state, const Legs* legs,
+template <typename real, typename Config, typename Encoders, typename EncoderState, typename EncoderMeasurement, typename Reference>
+gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState* state, const EncoderMeasurement* legs,
                     const Reference* reference, real* leg_forces) {
   if (!state || !leg_forces || state->controller.ready != GSP_STATE_READY) return GSP_BAD_ARGUMENT;
   auto& controller = state->controller;
-  if (!config || !encoders || !legs || !reference || !stepConfigurationValid(*config) || !encodersValid(*encoders)) {
+  if (!config || !encoders || !legs || !reference || !stepConfigurationValid(*config) ||
+      !encodersValid(*config, *encoders)) {
     writeSafeOutput(controller, leg_forces);
     return recordFault(controller, GSP_BAD_ARGUMENT, core::Status<real>{});
   }
@@ -351,7 +399,7 @@ gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState
     writeSafeOutput(controller, leg_forces);
     return recordFault(controller, GSP_BAD_REFERENCE, core::Status<real>{});
   }
-  return runLaw<real>(*config, controller, w.plates, *reference, leg_forces);
+  return runLaw<real>(*config, controller, nullptr, &w.plates, *reference, leg_forces);
 }
 
 }  // namespace gsp::firmware

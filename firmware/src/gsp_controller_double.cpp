@@ -13,13 +13,13 @@ extern "C" gsp_status gsp_controller_step(const gsp_controller_config* config, g
 }
 
 extern "C" gsp_status gsp_controller_init_legs(const gsp_controller_config* config, const gsp_encoder_config* encoders,
-                                               const gsp_leg_lengths* hold, const gsp_measurement* guess,
+                                               const gsp_encoder_measurement* hold, const gsp_measurement* guess,
                                                gsp_encoder_state* state) {
   return gsp::firmware::initLegs<double>(config, encoders, hold, guess, state);
 }
 
 extern "C" gsp_status gsp_controller_step_legs(const gsp_controller_config* config, const gsp_encoder_config* encoders,
-                                               gsp_encoder_state* state, const gsp_leg_lengths* legs,
+                                               gsp_encoder_state* state, const gsp_encoder_measurement* measurement,
                                                const gsp_reference* reference, double leg_forces[GSP_LEG_FORCES]) {
-  return gsp::firmware::stepLegs<double>(config, encoders, state, legs, reference, leg_forces);
+  return gsp::firmware::stepLegs<double>(config, encoders, state, measurement, reference, leg_forces);
 }

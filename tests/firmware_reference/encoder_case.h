@@ -9,7 +9,7 @@
 namespace firmware_cases {
 
 struct EncoderStep {
-  double legs[12];             // m, gsp_leg_lengths' order
+  double legs[12];             // m, gsp_encoder_measurement' order
   double reference[24];        // gsp_reference's order: p1, p1_rate, p1_accel, p2_goal (world)
   int status;                  // gsp_status the host returned
   double leg_forces[12];       // N, what the host wrote

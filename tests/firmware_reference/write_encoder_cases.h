@@ -57,7 +57,7 @@ inline std::string encoderCasesHeader(const DualStageModel& m, const std::vector
     near.p1[2] += 5e-3;
     near.p2_world[2] += 5e-3;
     const Vector12d hold = legLengthsOf(m, r.ticks[0].measurement);
-    const gsp_leg_lengths hold_c = cAbiLegs<gsp_leg_lengths>(hold);
+    const gsp_encoder_measurement hold_c = cAbiLegs<gsp_encoder_measurement>(hold);
     const gsp_measurement guess = cAbiMeasurement<gsp_measurement>(near);
     gsp_encoder_state state;
     const gsp_status init_status = gsp_controller_init_legs(&config, &encoders, &hold_c, &guess, &state);
@@ -65,7 +65,7 @@ inline std::string encoderCasesHeader(const DualStageModel& m, const std::vector
 
     const EncoderTicks ticks = encoderTicks(m, r, good_ticks);
     for (const auto& [legs, ref] : ticks) {
-      const gsp_leg_lengths legs_c = cAbiLegs<gsp_leg_lengths>(legs);
+      const gsp_encoder_measurement legs_c = cAbiLegs<gsp_encoder_measurement>(legs);
       const gsp_reference ref_c = referenceFromArray(ref.data());
       double U[GSP_LEG_FORCES];
       const gsp_status s = gsp_controller_step_legs(&config, &encoders, &state, &legs_c, &ref_c, U);

@@ -109,6 +109,19 @@ enum {
   GSP_LAW_COMPUTED_TORQUE = 1
 };
 
+typedef int32_t gsp_mounting;
+enum {
+  /* The lab's dual stage: stage 1 (E1500) on the floor, stage 2 (M600) on
+     its plate; plate 1 follows the reference. */
+  GSP_MOUNTING_LAB = 0,
+  /* Stage 2 alone on a ship's deck: plate 1 is the ship's frame at its motion
+     reference unit (the unit measures it), stage 2's base is upper_param's
+     mount in that frame (the lever arm and the base's turn). Stage 1 does
+     not exist: its parameters, damping, gains and limits, plate 1's
+     reference and legs 1-6 are not read, and its six forces are zero. */
+  GSP_MOUNTING_DECK = 1
+};
+
 #define GSP_PARAM_SIZE 256 /* entries of a stage's parameter array */
 #define GSP_LEG_FORCES 12  /* lower stage's six, then the upper stage's six */
 
@@ -154,11 +167,13 @@ typedef struct gsp_controller_config {
   double kp1, kd1; /* stage 1's gains (units: see the law) */
   double kp2, kd2; /* stage 2's gains */
   gsp_stage_limits lower_limits, upper_limits;
+  gsp_mounting mounting; /* GSP_MOUNTING_LAB (0, so a zeroed configuration is the lab's) or GSP_MOUNTING_DECK */
 } gsp_controller_config;
 
 typedef struct gsp_measurement {
-  double p1[6], p1_rate[6]; /* plate 1's world pose and pose rate */
+  double p1[6], p1_rate[6]; /* plate 1's world pose and pose rate (on the deck: the ship's, as its unit gives them) */
   double p2[6], p2_rate[6]; /* plate 2's world pose and pose rate */
+  double p1_accel[6];       /* on the deck only: plate 1's acceleration, which computed torque feeds forward */
 } gsp_measurement;
 
 typedef struct gsp_reference {
@@ -196,8 +211,10 @@ gsp_status gsp_controller_step(const gsp_controller_config* config, gsp_controll
    with a Kalman filter per plate coordinate on a constant-acceleration model
    (docs/model.md section 7), whose estimate, predicted over the lengths'
    latency, the law runs on. Plate coordinates: plate 1's pose in the world,
-   plate 2's relative to stage 2's base (its mount on plate 1). The lab's
-   dual stage only (both stages have legs). In float, forward kinematics
+   plate 2's relative to stage 2's base (its mount on plate 1). On the deck
+   plate 1 has no legs: its coordinates come from the ship's motion
+   reference unit (pose and rate each tick), filtered by the same
+   estimator with the unit's noise and latency and a slow corner. In float, forward kinematics
    resolves the plates to a few um (the lengths round at 2.4e-7 m), which
    the estimator's rates carry into the forces: up to 4 % of them against
    double on the main job (README.md, Firmware). */
@@ -212,11 +229,25 @@ typedef struct gsp_encoder_config {
                                     e.g. 1e-10 in double, 1e-5 in float (whose lengths round at 2.4e-7 m) */
   int32_t kinematics_iterations; /* Newton steps per stage and step, at most (1 to 30); at least one is taken
                                     from the prediction, and a warm start at 1 kHz needs no more */
+  /* On the deck only (GSP_MOUNTING_DECK), the motion reference unit's: */
+  double deck_latency;       /* s: how old its pose and rate are when the step runs (>= 0) */
+  double deck_corner_hz;     /* the estimator's corner for plate 1's coordinates (Hz, > 0), e.g. 0.5: slow,
+                                since the unit's rates carry the motion */
+  double deck_noise[6];      /* rms error of its pose (m, m, m, rad, rad, rad; > 0) */
+  double deck_rate_noise[6]; /* rms error of its pose rates (m/s, rad/s; a gyro's bias counted in), >= 0;
+                                0: that rate is not given, and only the pose is filtered */
 } gsp_encoder_config;
 
-typedef struct gsp_leg_lengths {
-  double legs[GSP_LEG_FORCES]; /* m: legs 1-6 of stage 1, then of stage 2, as measured */
-} gsp_leg_lengths;
+/* What the machine measures each tick for the encoder-input step. */
+typedef struct gsp_encoder_measurement {
+  double legs[GSP_LEG_FORCES]; /* m: legs 1-6 of stage 1 (not read on the deck), then of stage 2 */
+  /* On the deck only: the ship's motion reference unit at plate 1, world
+     pose and pose rate (as gsp_measurement's p1, p1_rate), and its
+     acceleration, which only gsp_controller_init_legs reads (it starts the
+     estimate's; each step feeds the estimate's own forward, as the host's
+     simulation does). */
+  double deck[6], deck_rate[6], deck_accel[6];
+} gsp_encoder_measurement;
 
 /* Caller-owned; prepare it with gsp_controller_init_legs. */
 typedef struct gsp_encoder_state {
@@ -231,19 +262,22 @@ typedef struct gsp_encoder_state {
    forward kinematics from `guess` (world poses near the machine's, e.g. its
    home poses; rates ignored) with up to 30 Newton steps, the estimator
    started at rest there, and the safe output the forces that hold those
-   poses still. */
+   poses still. On the deck plate 1 is `hold`'s deck (guess.p1 is not read),
+   its estimate starts at the unit's rate and acceleration, and the safe
+   output holds plate 2 on a still deck. */
 gsp_status gsp_controller_init_legs(const gsp_controller_config* config, const gsp_encoder_config* encoders,
-                                    const gsp_leg_lengths* hold, const gsp_measurement* guess,
+                                    const gsp_encoder_measurement* hold, const gsp_measurement* guess,
                                     gsp_encoder_state* state);
 
 /* One controller step from the measured lengths: writes leg_forces
    (N). Besides the pose step's statuses: GSP_BAD_MEASUREMENT for a NaN or
-   infinite length (the fault names the stage and leg), GSP_LEG_TOO_SHORT /
+   infinite length (the fault names the stage and leg) or, on the deck, deck
+   pose or rate (stage 1, leg 0), GSP_LEG_TOO_SHORT /
    GSP_LEG_TOO_LONG for a measured length outside its stroke (value: the
    length), GSP_NO_CONVERGENCE, GSP_SINGULAR. When the lengths cannot be
    solved the estimator only predicts, and the safe output is held. */
 gsp_status gsp_controller_step_legs(const gsp_controller_config* config, const gsp_encoder_config* encoders,
-                                    gsp_encoder_state* state, const gsp_leg_lengths* legs,
+                                    gsp_encoder_state* state, const gsp_encoder_measurement* measurement,
                                     const gsp_reference* reference, double leg_forces[GSP_LEG_FORCES]);
 
 /* ---- single precision: the same, in float -------------------------------- */
@@ -272,11 +306,13 @@ typedef struct gsp_controller_config_f {
   float kp1, kd1;
   float kp2, kd2;
   gsp_stage_limits_f lower_limits, upper_limits;
+  gsp_mounting mounting;
 } gsp_controller_config_f;
 
 typedef struct gsp_measurement_f {
   float p1[6], p1_rate[6];
   float p2[6], p2_rate[6];
+  float p1_accel[6];
 } gsp_measurement_f;
 
 typedef struct gsp_reference_f {
@@ -305,11 +341,16 @@ typedef struct gsp_encoder_config_f {
   float corner_hz;
   float kinematics_tolerance;
   int32_t kinematics_iterations;
+  float deck_latency;
+  float deck_corner_hz;
+  float deck_noise[6];
+  float deck_rate_noise[6];
 } gsp_encoder_config_f;
 
-typedef struct gsp_leg_lengths_f {
+typedef struct gsp_encoder_measurement_f {
   float legs[GSP_LEG_FORCES];
-} gsp_leg_lengths_f;
+  float deck[6], deck_rate[6], deck_accel[6];
+} gsp_encoder_measurement_f;
 
 typedef struct gsp_encoder_state_f {
   gsp_controller_state_f controller;
@@ -320,11 +361,11 @@ typedef struct gsp_encoder_state_f {
 } gsp_encoder_state_f;
 
 gsp_status gsp_controller_init_legs_f(const gsp_controller_config_f* config, const gsp_encoder_config_f* encoders,
-                                      const gsp_leg_lengths_f* hold, const gsp_measurement_f* guess,
+                                      const gsp_encoder_measurement_f* hold, const gsp_measurement_f* guess,
                                       gsp_encoder_state_f* state);
 
 gsp_status gsp_controller_step_legs_f(const gsp_controller_config_f* config, const gsp_encoder_config_f* encoders,
-                                      gsp_encoder_state_f* state, const gsp_leg_lengths_f* legs,
+                                      gsp_encoder_state_f* state, const gsp_encoder_measurement_f* measurement,
                                       const gsp_reference_f* reference, float leg_forces[GSP_LEG_FORCES]);
 
 /* A short name for a status ("ok", "bad_measurement", ...), for logs. */

@@ -50,7 +50,8 @@ void predictedPlates(const EstimatorTuning<real>& t, const PlateEstimator<real>&
 // stepped on them (or, when they
 // cannot be solved, only predicted), and the estimate now into `state`.
 // `deck_p`, `deck_pd` are plate 1's measured pose and rate on the deck
-// (the ship's motion reference unit; not read in the lab). The estimator
+// (the ship's motion reference unit; not read in the lab; NaN or Inf there
+// is refused as not_finite at stage 1). The estimator
 // must have been started. `P_now`, when given, receives the estimate's
 // covariance (estimateNow).
 // Not inlined: its vectors leave the stack before the law runs.
@@ -62,11 +63,14 @@ GSP_NOINLINE Status<real> plateStateFromLegs(const DualStageParameters<real>& m,
                                              real (*P_now)[6] = nullptr) {
   Vec12<real> z, zd = Vec12<real>::Zero();
   predictedPlates(t, e, z);
+  Status<real> s = Status<real>::success();
   if (m.mounting == Mounting::deck) {
     z.template head<6>() = deck_p;
     zd.template head<6>() = deck_pd;
+    // A NaN from the unit would stay in the estimate for good.
+    if (!deck_p.allFinite() || !deck_pd.allFinite()) s = Status<real>::failure(StatusCode::not_finite).atStage(1);
   }
-  const Status<real> s = platesFromLegs(m, lim, legs, iterations, tolerance, z, 1);
+  if (s.ok()) s = platesFromLegs(m, lim, legs, iterations, tolerance, z, 1);
   if (s.ok())
     estimatorStep(t, e, z, zd);
   else
