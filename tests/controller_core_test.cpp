@@ -5,6 +5,7 @@
 #include "test_robots.h"
 
 #include "firmware_reference/c_abi_inputs.h"
+#include "firmware_reference/deck_job_recording.h"
 #include "firmware_reference/limit_cases.h"
 #include "firmware_reference/main_job_recording.h"
 #include "firmware_reference/write_cases.h"
@@ -272,6 +273,74 @@ TEST(CAbi, EachLimitTripsAsOnTheHost) {
   EXPECT_EQ(gsp_controller_init(&bad, &hold, &state), GSP_BAD_ARGUMENT) << "a condition limit below 1";
 }
 
+// On the deck (GSP_MOUNTING_DECK) the C ABI's pose step is the runtime's
+// controllerStep on the deck model (makeDeckModel): over the deck's job,
+// in double to 1e-12 of max(|U|, 1 N) (the same code on the same
+// measurements: measured 0), stage 1's forces zero. In float 1.1e-2
+// (computed torque) and 8e-4 (paper's law), against the lab's 3e-5: the
+// deck's base is 40 m from the unit's reference point, where float
+// resolves world positions to 2.4e-6 m, 20 times the lab's 2 m.
+TEST(CAbi, OnTheDeckThePoseStepIsTheRuntimes) {
+  for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
+    SCOPED_TRACE(law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque");
+    const MainJobRecording r = recordDeckJob(law, 2.0);
+    ASSERT_EQ(r.ticks.size(), 2001u);
+    const gsp_controller_config config = cAbiConfig<gsp_controller_config>(deckJobModel(), law, r.gains);
+    const gsp_controller_config_f config_f = cAbiConfig<gsp_controller_config_f>(deckJobModel(), law, r.gains);
+    EXPECT_EQ(config.mounting, GSP_MOUNTING_DECK);
+    const gsp_measurement hold = cAbiMeasurement<gsp_measurement>(r.start);
+    const gsp_measurement_f hold_f = cAbiMeasurement<gsp_measurement_f>(r.start);
+    auto state = std::make_unique<gsp_controller_state>();
+    auto state_f = std::make_unique<gsp_controller_state_f>();
+    ASSERT_EQ(gsp_controller_init(&config, &hold, state.get()), GSP_OK);
+    ASSERT_EQ(gsp_controller_init_f(&config_f, &hold_f, state_f.get()), GSP_OK);
+    double worst = 0, worst_f = 0;
+    for (size_t k = 0; k < r.ticks.size(); ++k) {
+      const ControllerTick& t = r.ticks[k];
+      ASSERT_TRUE(t.status.ok()) << "tick " << k;
+      const gsp_measurement meas = cAbiMeasurement<gsp_measurement>(t.measurement);
+      const gsp_reference ref = cAbiReference<gsp_reference>(t.reference1, r.goal2);
+      const gsp_measurement_f meas_f = cAbiMeasurement<gsp_measurement_f>(t.measurement);
+      const gsp_reference_f ref_f = cAbiReference<gsp_reference_f>(t.reference1, r.goal2);
+      Vector12d U;
+      Eigen::Matrix<float, 12, 1> U_f;
+      ASSERT_EQ(gsp_controller_step(&config, state.get(), &meas, &ref, U.data()), GSP_OK) << "tick " << k;
+      ASSERT_EQ(gsp_controller_step_f(&config_f, state_f.get(), &meas_f, &ref_f, U_f.data()), GSP_OK) << "tick " << k;
+      EXPECT_EQ(U.head<6>(), Vector6d::Zero()) << "no stage 1 on the deck";
+      worst = std::max(worst, relativeDifference(U, t.U));
+      worst_f = std::max(worst_f, relativeDifference(U_f.cast<double>(), t.U));
+    }
+    EXPECT_LE(worst, 1e-12);
+    EXPECT_LT(worst_f, 3e-2);
+    std::cout << "[ info ] on the deck, C ABI against the runtime over 2 s: double " << worst << ", float " << worst_f
+              << " of max(|U|, 1 N)\n";
+  }
+}
+
+// On the deck the acceleration is a measurement like the poses; the lower
+// stage's parameters are not read; a mounting other than the two is refused.
+TEST(CAbi, OnTheDeckRefusesANaNAccelerationAndReadsNoLowerStage) {
+  const MainJobRecording r = recordDeckJob(ControlLaw::computed_torque, 0.01);
+  gsp_controller_config config = cAbiConfig<gsp_controller_config>(deckJobModel(), r.law, r.gains);
+  config.lower_param[0] = NAN;
+  const gsp_measurement hold = cAbiMeasurement<gsp_measurement>(r.start);
+  gsp_controller_state state;
+  ASSERT_EQ(gsp_controller_init(&config, &hold, &state), GSP_OK) << "stage 1's parameters are not read";
+  const gsp_reference ref = cAbiReference<gsp_reference>(r.ticks[1].reference1, r.goal2);
+  gsp_measurement meas = cAbiMeasurement<gsp_measurement>(r.ticks[1].measurement);
+  double U[GSP_LEG_FORCES];
+  ASSERT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), GSP_OK);
+  const Vector12d good = Eigen::Map<const Vector12d>(U);
+  meas.p1_accel[2] = NAN;
+  EXPECT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), GSP_BAD_MEASUREMENT);
+  EXPECT_EQ(Eigen::Map<const Vector12d>(U), good) << "the last good forces held";
+  config.mounting = 2;
+  EXPECT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), GSP_BAD_ARGUMENT);
+  EXPECT_EQ(gsp_controller_init(&config, &hold, &state), GSP_BAD_ARGUMENT);
+  config.mounting = GSP_MOUNTING_LAB;
+  EXPECT_EQ(gsp_controller_init(&config, &hold, &state), GSP_BAD_ARGUMENT) << "in the lab stage 1's are read";
+}
+
 // The emulated firmware test replays tests/firmware_reference/controller_cases.h;
 // its outputs must still be the host's. With GSP_WRITE_FIRMWARE_CASES=<path>
 // this test writes the file instead (a fresh recording of the main job).
@@ -279,10 +348,12 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
   if (const char* path = std::getenv("GSP_WRITE_FIRMWARE_CASES")) {
     const PlateReference reference = mainJobReference(dual(), 60.0);
     ASSERT_FALSE(reference.samples.empty());
-    std::vector<MainJobRecording> recordings;
-    for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque})
+    std::vector<MainJobRecording> recordings, on_deck;
+    for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
       recordings.push_back(recordMainJob(dual(), reference, law, 60.0));
-    std::ofstream(path) << casesHeader(dual(), recordings);
+      on_deck.push_back(recordDeckJob(law, 2.0));
+    }
+    std::ofstream(path) << casesHeader(dual(), recordings, on_deck);
     std::cout << "[ info ] wrote " << path << "\n";
     return;
   }
@@ -301,10 +372,14 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     ASSERT_NEAR(kUpperParam[k], dual().upper.param[k], 1e-14 * std::max(1.0, std::abs(kUpperParam[k])))
         << "the M600's parameters changed; refresh the cases";
   }
+  for (int k = 0; k < layout::kParam; ++k)
+    ASSERT_NEAR(kDeckUpperParam[k], deckJobModel().upper.param[k], 1e-14 * std::max(1.0, std::abs(kDeckUpperParam[k])))
+        << "the M600's parameters on the deck changed; refresh the cases";
   for (const Sequence& seq : kSequences) {
     const ControllerGains g{seq.gains[0], seq.gains[1], seq.gains[2], seq.gains[3]};
     gsp_controller_config config = cAbiConfig<gsp_controller_config>(
-        dual(), seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
+        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(),
+        seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
     config.lower_limits = {seq.limits[0], seq.limits[1], seq.limits[2], seq.limits[3]};
     config.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
     const gsp_measurement hold = measurementFromArray(seq.hold);

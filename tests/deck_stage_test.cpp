@@ -3,6 +3,7 @@
 // but turned, one accelerating in a straight line: gravity changed), forward
 // against inverse dynamics; the interpolated deck motion; runs on a calm and
 // a heaving deck; an operability case of each outcome.
+#include "deck_swell.h"
 #include "test_robots.h"
 
 #include "gsp/motion_source.h"
@@ -15,15 +16,6 @@
 
 namespace gsp::test {
 namespace {
-
-// The M600 on the aft deck: 40 m aft of the motion reference point, 2 m to
-// port, 6 m above it, its base turned 0.3 rad about z.
-Transform aftDeck() {
-  Transform t;
-  t.R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.t << -40, 2, 6;
-  return t;
-}
 
 DualStageModel deck() { return makeDeckModel(m600(), aftDeck()); }
 
@@ -171,24 +163,6 @@ TEST(DeckStage, TheInterpolatedMotionIsExactForAQuintic) {
   }
 }
 
-// A deck heaving and rolling as cosines: its reference at tick k.
-struct Swell {
-  double heave = 0, roll = 0, w = 0;
-  PoseMotion at(double t) const {
-    PoseMotion r;
-    r.p.setZero();
-    r.pd.setZero();
-    r.pdd.setZero();
-    r.p[2] = heave * std::cos(w * t);
-    r.pd[2] = -heave * w * std::sin(w * t);
-    r.pdd[2] = -heave * w * w * std::cos(w * t);
-    r.p[3] = roll * std::sin(w * t);
-    r.pd[3] = roll * w * std::cos(w * t);
-    r.pdd[3] = -roll * w * w * std::sin(w * t);
-    return r;
-  }
-};
-
 SimulationResult runOnDeck(const DualStageModel& m, const Swell& swell, ControlLaw law, double duration) {
   SimulationOptions o;
   o.duration = duration;
@@ -222,7 +196,7 @@ TEST(DeckStage, OnAHeavingRollingDeckComputedTorqueHoldsPlateTwoAndThePaperLawLa
   // would be 2e-5 m); the paper's law, which does not compensate the base's
   // motion, trails by orders of magnitude more (7e-5 m).
   const DualStageModel m = deck();
-  const Swell swell{0.03, 0.5 * M_PI / 180, 1.0};
+  const Swell swell{0.03, 0.5 * M_PI / 180, 1.0, M_PI / 2};  // heave as a cosine
   const SimulationResult ct = runOnDeck(m, swell, ControlLaw::computed_torque, 6);
   const SimulationResult pd = runOnDeck(m, swell, ControlLaw::paper_pd, 6);
   EXPECT_LT(ct.stage[1].max_position_error, 1e-6);  // 2.2e-7 m here

@@ -4,9 +4,12 @@
 // emulated firmware replays (firmware_reference/encoder_cases.h).
 #include "test_robots.h"
 
+#include "firmware_reference/deck_job_recording.h"
 #include "firmware_reference/encoder_inputs.h"
 #include "firmware_reference/main_job_recording.h"
 #include "firmware_reference/write_encoder_cases.h"
+
+#include "gsp/core/leg_encoders.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -30,6 +33,17 @@ const std::vector<MainJobRecording>& recordings() {
     std::vector<MainJobRecording> out;
     for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque})
       out.push_back(recordMainJob(dual(), reference, law, duration));
+    return out;
+  }();
+  return r;
+}
+
+// Both laws' deck job over 2 s.
+const std::vector<MainJobRecording>& deckRecordings() {
+  static const std::vector<MainJobRecording> r = [] {
+    std::vector<MainJobRecording> out;
+    for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque})
+      out.push_back(recordDeckJob(law, 2.0));
     return out;
   }();
   return r;
@@ -275,9 +289,201 @@ TEST_F(EncoderFixture, InitRefusesLengthsPastAStroke) {
   EXPECT_EQ(gsp_controller_step_legs(&config, &encoders, &fresh, &l, &ref, U.data()), GSP_BAD_ARGUMENT);
 }
 
+// ---- on the deck ----
+
+// The deck's encoder step from its lengths and the unit's exact deck motion
+// (plate 1's pose, rate and acceleration in each tick's measurement).
+struct DeckRun {
+  const MainJobRecording& r;
+  gsp_controller_config config;
+  gsp_encoder_config encoders;
+  std::unique_ptr<gsp_encoder_state> state = std::make_unique<gsp_encoder_state>();
+  int tick = 0;
+
+  DeckRun(const MainJobRecording& recording, const EncoderCaseSettings& settings)
+      : r(recording),
+        config(cAbiConfig<gsp_controller_config>(deckJobModel(), r.law, r.gains)),
+        encoders(cAbiEncoders<gsp_encoder_config>(settings)) {
+    config.upper_limits = cAbiLimits<gsp_stage_limits>(deckJobModel().upper);
+    config.upper_limits.force_limit = 0;  // the runtime's limits() check strokes and the condition only
+  }
+  gsp_encoder_measurement measured(int k) const {
+    const PlateMeasurement& meas = r.ticks[k].measurement;
+    return cAbiLegs<gsp_encoder_measurement>(legLengthsOf(deckJobModel(), meas), meas);
+  }
+  gsp_status init() {
+    const gsp_encoder_measurement hold = measured(0);
+    const gsp_measurement guess = cAbiMeasurement<gsp_measurement>(r.ticks[0].measurement);
+    return gsp_controller_init_legs(&config, &encoders, &hold, &guess, state.get());
+  }
+  gsp_status step(const gsp_encoder_measurement& m, Vector12d& U) {
+    const gsp_reference ref = cAbiReference<gsp_reference>(r.ticks[tick].reference1, r.goal2);
+    return gsp_controller_step_legs(&config, &encoders, state.get(), &m, &ref, U.data());
+  }
+  gsp_status next(Vector12d& U) { return step(measured(++tick), U); }
+};
+
+EncoderCaseSettings deckSettings(const SensorModel& sensors) {
+  EncoderCaseSettings e;
+  e.noise = std::sqrt(sensors.encoders[1].variance());
+  e.latency = sensors.latency;
+  e.corner_hz = sensors.estimator_corner_hz;
+  e.iterations = sensors.kinematics_iterations;
+  e.tolerance = kKinematicsTolerance;
+  setDeckUnit(deckJobModel(), sensors, e);
+  return e;
+}
+
+// The C ABI's deck fields give the estimator the runtime's tuning
+// (estimatorTuning for the same SensorModel: the unit's pose and rate
+// variances, its latency, the deck's corner; stage 2's encoder variances at
+// the init pose), and each encoder step is then the runtime's sensing chain
+// (core::plateStateFromLegs on the runtime's tuning, then its controllerStep
+// on the estimate) over 2 s, to 1e-9 of max(|U|, 1 N): the deck fields
+// carry the runtime's variances through a square root and back and its
+// corner through 2 pi, last bits which the estimator's differentiation
+// carries into the forces (measured: 3.4e-11, 7.2e-11).
+TEST(EncoderStep, OnTheDeckIsTheRuntimesSensingChain) {
+  const SensorModel sensors;
+  const DualStageModel& m = deckJobModel();
+  for (const MainJobRecording& r : deckRecordings()) {
+    SCOPED_TRACE(lawName(r.law));
+    DeckRun run(r, deckSettings(sensors));
+    ASSERT_EQ(run.init(), GSP_OK);
+    Vector12d p0;
+    for (int i = 0; i < 12; ++i)
+      p0[i] = run.state->estimate[i][0];
+    const core::EstimatorTuning<double> t = estimatorTuning(m, sensors, 1e-3, p0);
+    for (int i = 0; i < 12; ++i)
+      EXPECT_NEAR(run.state->variance[i], t.variance[i], 1e-12 * t.variance[i]) << "coordinate " << i;
+    // The runtime's chain, started where the C ABI's estimator stands.
+    core::PlateEstimator<double> e;
+    for (int i = 0; i < 12; ++i)
+      for (int k = 0; k < 6; ++k) {
+        if (k < 3) e.x[i][k] = run.state->estimate[i][k];
+        e.P[i][k] = run.state->covariance[i][k];
+      }
+    e.started = true;
+    auto host = std::make_unique<ControllerData>();
+    ASSERT_TRUE(initController(m, *host, p0).ok());
+    double worst = 0;
+    for (int k = 1; k < static_cast<int>(r.ticks.size()); ++k) {
+      const PlateMeasurement& meas = r.ticks[k].measurement;
+      PlateState estimate;
+      ASSERT_TRUE(core::plateStateFromLegs(m.view(), m.limits(), t, sensors.kinematics_iterations,
+                                           kKinematicsTolerance, e, legLengthsOf(m, meas), meas.p1, meas.p1d,
+                                           estimate)
+                      .ok());
+      Vector12d U_host, U;
+      ASSERT_TRUE(controllerStep(m, r.law, r.gains, *host, estimate, r.ticks[k].reference1, r.goal2, U_host).ok());
+      ASSERT_EQ(run.next(U), GSP_OK) << "tick " << k;
+      worst = std::max(worst, relativeDifference(U, U_host));
+    }
+    EXPECT_LE(worst, 1e-9);
+    std::cout << "[ info ] " << lawName(r.law) << " on the deck: C ABI encoder step against the runtime's chain: "
+              << worst << " of max(|U|, 1 N)\n";
+  }
+}
+
+// With fresh measurements (no latency) of exact lengths and the exact deck
+// motion, and the deck's corner as fast as the plates' (100 Hz), the
+// encoder step on the deck follows the pose step on the exact poses, rates
+// and deck acceleration once the start (stage 2 at rest) has passed: the
+// estimator is exact on polynomials of degree 2 and lags only the swell's
+// jerk (measured over ticks 200-2000: 2.7e-6 for the paper's law, 1.5e-5
+// for computed torque, of max(|U|, 1 N)). At the runtime's 0.5 Hz deck
+// corner, chosen for the unit's noise, the estimate lags this 6.3 s swell
+// by enough to move the forces 1.8 % and 10 % (the base is 40 m from the
+// unit: a lagging roll is a lagging base).
+TEST(EncoderStep, OnTheDeckOnExactMotionGivesThePoseStepsForces) {
+  SensorModel fresh;
+  fresh.latency = 0;
+  fresh.mru.latency = 0;
+  fresh.deck_corner_hz = 100;
+  const int settled = 200;
+  for (const MainJobRecording& r : deckRecordings()) {
+    DeckRun run(r, deckSettings(fresh));
+    ASSERT_EQ(run.init(), GSP_OK);
+    const gsp_measurement hold = cAbiMeasurement<gsp_measurement>(r.start);
+    auto pose_state = std::make_unique<gsp_controller_state>();
+    ASSERT_EQ(gsp_controller_init(&run.config, &hold, pose_state.get()), GSP_OK);
+    double worst = 0;
+    for (int k = 1; k < static_cast<int>(r.ticks.size()); ++k) {
+      Vector12d U, U_pose;
+      ASSERT_EQ(run.next(U), GSP_OK) << "tick " << k;
+      const gsp_measurement meas = cAbiMeasurement<gsp_measurement>(r.ticks[k].measurement);
+      const gsp_reference ref = cAbiReference<gsp_reference>(r.ticks[k].reference1, r.goal2);
+      ASSERT_EQ(gsp_controller_step(&run.config, pose_state.get(), &meas, &ref, U_pose.data()), GSP_OK);
+      EXPECT_EQ(U.head<6>(), Vector6d::Zero()) << "no stage 1 on the deck";
+      if (k >= settled) worst = std::max(worst, relativeDifference(U, U_pose));
+    }
+    EXPECT_LT(worst, r.law == ControlLaw::paper_pd ? 1e-5 : 5e-5) << lawName(r.law);
+    std::cout << "[ info ] " << lawName(r.law) << " on the deck: encoder step against the pose step over 2 s: "
+              << worst << " of max(|U|, 1 N)\n";
+  }
+}
+
+// A NaN from the unit is refused as the encoders' NaN is (naming stage 1,
+// no leg), the forces held bit for bit, and the estimator, which only
+// predicted, serves the next good tick; stage 1's lengths are never read
+// (legLengthsOf gives NaN there on every tick).
+TEST(EncoderStep, OnTheDeckANaNDeckMotionIsRefusedAndTheNextTickServed) {
+  DeckRun run(deckRecordings()[1], deckSettings(SensorModel{}));
+  ASSERT_EQ(run.init(), GSP_OK);
+  Vector12d good, U;
+  for (int k = 0; k < 20; ++k)
+    ASSERT_EQ(run.next(good), GSP_OK);
+  const gsp_fault& f = run.state->controller.fault;
+  for (int spoil : {0, 1}) {
+    gsp_encoder_measurement m = run.measured(++run.tick);
+    (spoil == 0 ? m.deck[4] : m.deck_rate[2]) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(run.step(m, U), GSP_BAD_MEASUREMENT);
+    EXPECT_EQ(f.stage, 1);
+    EXPECT_EQ(f.leg, 0);
+    EXPECT_EQ(U, good);
+  }
+  EXPECT_EQ(run.next(U), GSP_OK);
+  EXPECT_LT(relativeDifference(U, good), 0.05);
+  for (int i = 0; i < 12; ++i)
+    EXPECT_TRUE(std::isfinite(run.state->estimate[i][0]) && std::isfinite(run.state->estimate[i][1]));
+}
+
+TEST(EncoderStep, OnTheDeckBadUnitConfigurationsAreRefused) {
+  DeckRun run(deckRecordings()[1], deckSettings(SensorModel{}));
+  run.encoders.encoder_noise[0] = 0;  // stage 1's encoders are not read on the deck
+  ASSERT_EQ(run.init(), GSP_OK);
+  Vector12d U;
+  ASSERT_EQ(run.next(U), GSP_OK);
+  const Vector12d good = U;
+  const gsp_encoder_config ok = run.encoders;
+  const auto refused = [&](auto&& spoil) {
+    run.encoders = ok;
+    spoil(run.encoders);
+    Vector12d out = Vector12d::Constant(-1);
+    EXPECT_EQ(run.next(out), GSP_BAD_ARGUMENT);
+    EXPECT_EQ(out, good);
+    DeckRun fresh(run.r, deckSettings(SensorModel{}));
+    fresh.encoders = run.encoders;
+    EXPECT_EQ(fresh.init(), GSP_BAD_ARGUMENT);
+  };
+  refused([](gsp_encoder_config& e) { e.deck_noise[2] = 0; });
+  refused([](gsp_encoder_config& e) { e.deck_rate_noise[3] = -1e-4; });
+  refused([](gsp_encoder_config& e) { e.deck_corner_hz = 0; });
+  refused([](gsp_encoder_config& e) { e.deck_latency = std::numeric_limits<double>::quiet_NaN(); });
+  refused([](gsp_encoder_config& e) { e.encoder_noise[1] = 0; });
+  run.encoders = ok;
+  // At init, a NaN in the unit's motion is a bad measurement.
+  DeckRun fresh(run.r, deckSettings(SensorModel{}));
+  gsp_encoder_measurement hold = fresh.measured(0);
+  hold.deck_accel[5] = std::numeric_limits<double>::quiet_NaN();
+  const gsp_measurement guess = cAbiMeasurement<gsp_measurement>(run.r.ticks[0].measurement);
+  EXPECT_EQ(gsp_controller_init_legs(&fresh.config, &fresh.encoders, &hold, &guess, fresh.state.get()),
+            GSP_BAD_MEASUREMENT);
+}
+
 TEST(EncoderReference, CommittedCasesMatchTheHost) {
   if (const char* path = std::getenv("GSP_WRITE_ENCODER_CASES")) {
-    std::ofstream(path) << encoderCasesHeader(dual(), recordings(), kGoodTicks);
+    std::ofstream(path) << encoderCasesHeader(dual(), recordings(), deckRecordings(), kGoodTicks);
     std::cout << "[ info ] wrote " << path << "\n";
     return;
   }
@@ -290,14 +496,31 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
   for (const EncoderSequence& seq : kEncoderSequences) {
     const ControllerGains g{seq.gains[0], seq.gains[1], seq.gains[2], seq.gains[3]};
     gsp_controller_config c = cAbiConfig<gsp_controller_config>(
-        dual(), seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
+        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(),
+        seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
     c.lower_limits = {seq.limits[0], seq.limits[1], seq.limits[2], seq.limits[3]};
     c.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
-    const gsp_encoder_config e = {seq.encoders[0], seq.encoders[1], {seq.encoders[2], seq.encoders[3]},
-                                  seq.encoders[4], seq.encoders[5], seq.kinematics_iterations};
-    gsp_encoder_measurement hold;
-    for (int k = 0; k < 12; ++k)
-      hold.legs[k] = seq.hold[k];
+    gsp_encoder_config e{};
+    e.period = seq.encoders[0];
+    e.latency = seq.encoders[1];
+    e.encoder_noise[0] = seq.encoders[2];
+    e.encoder_noise[1] = seq.encoders[3];
+    e.corner_hz = seq.encoders[4];
+    e.kinematics_tolerance = seq.encoders[5];
+    e.kinematics_iterations = seq.kinematics_iterations;
+    e.deck_latency = seq.deck_unit[0];
+    e.deck_corner_hz = seq.deck_unit[1];
+    fill(e.deck_noise, seq.deck_unit + 2);
+    fill(e.deck_rate_noise, seq.deck_unit + 8);
+    const auto encoderMeasurement = [](const double* legs, const double* deck) {
+      gsp_encoder_measurement m;
+      fill(m.legs, legs);
+      fill(m.deck, deck);
+      fill(m.deck_rate, deck + 6);
+      fill(m.deck_accel, deck + 12);
+      return m;
+    };
+    const gsp_encoder_measurement hold = encoderMeasurement(seq.hold, seq.hold + 12);
     const gsp_measurement g0 = measurementFromArray(seq.guess);
     auto s = std::make_unique<gsp_encoder_state>();
     ASSERT_EQ(gsp_controller_init_legs(&c, &e, &hold, &g0, s.get()), seq.init_status);
@@ -305,9 +528,7 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
                                 Eigen::Map<const Vector12d>(seq.init_forces), 1e-12, "init"));
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const EncoderStep& step = kEncoderSteps[i];
-      gsp_encoder_measurement legs;
-      for (int k = 0; k < 12; ++k)
-        legs.legs[k] = step.legs[k];
+      const gsp_encoder_measurement legs = encoderMeasurement(step.legs, step.deck);
       const gsp_reference ref = referenceFromArray(step.reference);
       double U[GSP_LEG_FORCES];
       EXPECT_EQ(gsp_controller_step_legs(&c, &e, s.get(), &legs, &ref, U), step.status) << "step " << i;

@@ -3,6 +3,7 @@
 // angles' error against its data sheet, plate 2's world error against what
 // the unit's error alone makes of it, and both laws on the deck at the
 // default sensors.
+#include "deck_swell.h"
 #include "test_robots.h"
 
 #include "gsp/pose.h"
@@ -22,24 +23,6 @@ DualStageModel midships() {
   t.t << 0, 0, 10.5;
   return makeDeckModel(m600(), t);
 }
-
-// A deck heaving and rolling as sines of one frequency.
-struct Swell {
-  double heave = 0, roll = 0, w = 0;
-  PoseMotion at(double t) const {
-    PoseMotion r;
-    r.p.setZero();
-    r.pd.setZero();
-    r.pdd.setZero();
-    r.p[2] = heave * std::sin(w * t);
-    r.pd[2] = heave * w * std::cos(w * t);
-    r.pdd[2] = -heave * w * w * std::sin(w * t);
-    r.p[3] = roll * std::sin(w * t);
-    r.pd[3] = roll * w * std::cos(w * t);
-    r.pdd[3] = -roll * w * w * std::sin(w * t);
-    return r;
-  }
-};
 
 // 10 cm of heave and 0.3 deg of roll at an 8 s period: inside the M600's
 // strokes 10.5 m above the roll axis.

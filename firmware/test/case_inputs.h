@@ -43,13 +43,14 @@ void put(real (&to)[N], const double* from) {
     to[k] = static_cast<real>(from[k]);
 }
 
-// gsp_measurement's order: p1, p1_rate, p2, p2_rate.
+// gsp_measurement's order: p1, p1_rate, p2, p2_rate, p1_accel.
 inline Measurement measurementOf(const double* v) {
   Measurement m;
   put(m.p1, v);
   put(m.p1_rate, v + 6);
   put(m.p2, v + 12);
   put(m.p2_rate, v + 18);
+  put(m.p1_accel, v + 24);
   return m;
 }
 
@@ -72,26 +73,33 @@ void setLimits(Limits& l, const double* from) {
   l.max_condition = static_cast<real>(from[3]);
 }
 
-// The configuration's fixed part: both stages' parameters, gravity, damping.
-inline void setModel(Config& c) {
+// The configuration's fixed part for a mounting: both stages' parameters
+// (on the deck stage 2's there), gravity, damping.
+inline void setModel(Config& c, int mounting = GSP_MOUNTING_LAB) {
   using namespace firmware_cases;
+  c.mounting = mounting;
   put(c.lower_param, kLowerParam);
-  put(c.upper_param, kUpperParam);
+  put(c.upper_param, mounting == GSP_MOUNTING_DECK ? kDeckUpperParam : kUpperParam);
   put(c.gravity, kGravity);
   c.lower_leg_damping = static_cast<real>(kLowerLegDamping);
   c.upper_leg_damping = static_cast<real>(kUpperLegDamping);
 }
 
-// Whether a sequence sets any limit.
+// Whether a sequence sets any limit (the lab's limit sequences; the deck's
+// run under stage 2's strokes).
 inline bool setsLimits(const firmware_cases::Sequence& s) {
   for (double v : s.limits)
     if (v != 0) return true;
   return false;
 }
 
-inline Legs legsOf(const double* v) {
+// The lengths and the deck's motion (pose, rate, acceleration; read on the deck only).
+inline Legs legsOf(const double* legs, const double* deck) {
   Legs l;
-  put(l.legs, v);
+  put(l.legs, legs);
+  put(l.deck, deck);
+  put(l.deck_rate, deck + 6);
+  put(l.deck_accel, deck + 12);
   return l;
 }
 
@@ -112,6 +120,10 @@ inline void setEncoderSequence(Config& c, Encoders& e, const firmware_cases::Enc
   e.corner_hz = static_cast<real>(seq.encoders[4]);
   e.kinematics_tolerance = static_cast<real>(seq.encoders[GSP_FIRMWARE_FLOAT ? 6 : 5]);
   e.kinematics_iterations = seq.kinematics_iterations;
+  e.deck_latency = static_cast<real>(seq.deck_unit[0]);
+  e.deck_corner_hz = static_cast<real>(seq.deck_unit[1]);
+  put(e.deck_noise, seq.deck_unit + 2);
+  put(e.deck_rate_noise, seq.deck_unit + 8);
 }
 
 }  // namespace firmware_test

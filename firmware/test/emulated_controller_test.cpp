@@ -13,6 +13,14 @@
 //     the whole main job (controller_core_test, MainJob.FloatAgainstDouble:
 //     3e-5 at worst over 60001 ticks; float_main_job_test), which these
 //     steps are drawn from (measured: 5e-6).
+// On the deck (the deck's job: stage 2 alone, its base 40 m from the
+// unit's reference point) the world poses are 20 times larger and their
+// last bits cost more: one ulp of each pose moves the forces by 1.3e-12
+// (paper's law) and 1.8e-11 (computed torque) on the host, against 8.5e-15
+// and 1.3e-13 in the lab. Tolerances: double 1e-10 (measured: 3.7e-11),
+// float 3e-2, the host's bound for float against double on the deck
+// (controller_core_test, CAbi.OnTheDeckThePoseStepIsTheRuntimes, measured
+// 1.1e-2).
 // Then the encoder-input cases (encoder_cases.h): per law 40 consecutive
 // ticks of the main job from the leg lengths, a NaN length, a length past
 // its stroke, a jump forward kinematics cannot follow in its two steps and
@@ -40,10 +48,12 @@ using namespace firmware_test;
 
 #if GSP_FIRMWARE_FLOAT
 constexpr double kTolerance = 2e-4;
+constexpr double kDeckTolerance = 3e-2;
 constexpr double kEncoderTolerance = 0.1;
 constexpr const char* kName = "float on Cortex-M4F";
 #else
 constexpr double kTolerance = 1e-12;
+constexpr double kDeckTolerance = 1e-10;
 constexpr double kEncoderTolerance = 1e-9;
 constexpr const char* kName = "double on Cortex-M7";
 #endif
@@ -82,8 +92,10 @@ struct Tally {
 };
 
 const char* lawName(const firmware_cases::Sequence& s) {
+  const bool paper = s.law == GSP_LAW_PAPER_PD;
+  if (s.mounting == GSP_MOUNTING_DECK) return paper ? "paper_pd on the deck" : "computed_torque on the deck";
   const bool limited = setsLimits(s);
-  if (s.law == GSP_LAW_PAPER_PD) return limited ? "paper_pd, each limit tripped" : "paper_pd";
+  if (paper) return limited ? "paper_pd, each limit tripped" : "paper_pd";
   return limited ? "computed_torque, each limit tripped" : "computed_torque";
 }
 
@@ -159,11 +171,11 @@ void compare(Tally& t, const char* what, int index, int status, int expected_sta
 
 int main() {
   using namespace firmware_cases;
-  setModel(config);
 
   Tally all;
   for (const Sequence& seq : kSequences) {
     Tally t;
+    setModel(config, seq.mounting);
     config.law = seq.law;
     config.kp1 = static_cast<real>(seq.gains[0]);
     config.kd1 = static_cast<real>(seq.gains[1]);
@@ -171,9 +183,10 @@ int main() {
     config.kd2 = static_cast<real>(seq.gains[3]);
     setLimits(config.lower_limits, seq.limits);
     setLimits(config.upper_limits, seq.limits + 4);
+    const double tolerance = seq.mounting == GSP_MOUNTING_DECK ? kDeckTolerance : kTolerance;
     const Measurement hold = measurementOf(seq.hold);
     const gsp_status s = init(&config, &hold, &state);
-    compare(t, "init of law", seq.law, s, seq.init_status, state.safe_output, seq.init_forces);
+    compare(t, "init of law", seq.law, s, seq.init_status, state.safe_output, seq.init_forces, true, tolerance);
 
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const Measurement meas = measurementOf(kSteps[i].measurement);
@@ -185,9 +198,10 @@ int main() {
       const long used = stackUsedBelow(top);
       if (used > t.stack) t.stack = used;
       double nudged[GSP_LEG_FORCES];
-      compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged), sameFault(state, kSteps[i]));
+      compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged),
+              sameFault(state, kSteps[i], tolerance), tolerance);
     }
-    report(lawName(seq), t);
+    report(lawName(seq), t, tolerance);
     all.checked += t.checked;
     all.failed += t.failed;
     if (t.worst > all.worst) all.worst = t.worst;
@@ -195,15 +209,16 @@ int main() {
   }
   for (const EncoderSequence& seq : kEncoderSequences) {
     Tally t;
+    setModel(config, seq.mounting);
     setEncoderSequence(config, encoders, seq);
-    const Legs hold = legsOf(seq.hold);
+    const Legs hold = legsOf(seq.hold, seq.hold + 12);
     const Measurement guess = measurementOf(seq.guess);
     const gsp_status s = init_legs(&config, &encoders, &hold, &guess, &encoder_state);
     compare(t, "init from the lengths of law", seq.law, s, seq.init_status, encoder_state.controller.safe_output,
             seq.init_forces, true, kEncoderTolerance);
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const EncoderStep& host = kEncoderSteps[i];
-      const Legs legs = legsOf(host.legs);
+      const Legs legs = legsOf(host.legs, host.deck);
       const Reference ref = referenceOf(host.reference);
       real U[GSP_LEG_FORCES];
       std::uint32_t* top = stackPointer();
@@ -216,8 +231,12 @@ int main() {
                                                          : sameFault(encoder_state.controller, host, kEncoderTolerance);
       compare(t, "encoder step", i, status, host.status, U, host.leg_forces, fault_ok, kEncoderTolerance);
     }
-    report(seq.law == GSP_LAW_PAPER_PD ? "paper_pd from the leg lengths" : "computed_torque from the leg lengths", t,
-           kEncoderTolerance);
+    const bool paper = seq.law == GSP_LAW_PAPER_PD;
+    if (seq.mounting == GSP_MOUNTING_DECK)
+      report(paper ? "paper_pd from the leg lengths on the deck" : "computed_torque from the leg lengths on the deck", t,
+             kEncoderTolerance);
+    else
+      report(paper ? "paper_pd from the leg lengths" : "computed_torque from the leg lengths", t, kEncoderTolerance);
     all.checked += t.checked;
     all.failed += t.failed;
     if (t.stack > all.stack) all.stack = t.stack;

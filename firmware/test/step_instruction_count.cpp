@@ -10,11 +10,13 @@
 //     (tests/firmware_reference/controller_cases.h), filled the way
 //     emulated_controller_test.cpp does. The status must be the host's, so
 //     the counted paths are the ones the host took; the forces are that
-//     test's concern. Sequences that set the configuration's limits are
-//     left out: this counts the steps of the main job;
+//     test's concern. The lab's sequences that set the configuration's
+//     limits are left out: this counts the steps of the main job; the
+//     deck's job counts as "<law>_deck";
 //   "count <law>_legs <case> <status>": one encoder-input step of the
 //     host's encoder cases (encoder_cases.h), every tick of each sequence
-//     in order, since the estimator carries from tick to tick.
+//     in order, since the estimator carries from tick to tick ("_legs_deck"
+//     on the deck).
 #include "case_inputs.h"
 #include "semihosting.h"
 
@@ -118,11 +120,13 @@ int main() {
   calibrate(1);
   calibrate(1000);
 
-  setModel(config);
-
   bool ok = true;
   for (const Sequence& seq : kSequences) {
-    if (setsLimits(seq)) continue;
+    const bool deck = seq.mounting == GSP_MOUNTING_DECK;
+    if (setsLimits(seq) && !deck) continue;
+    setModel(config, seq.mounting);
+    setLimits(config.lower_limits, seq.limits);
+    setLimits(config.upper_limits, seq.limits + 4);
     config.law = seq.law;
     config.kp1 = static_cast<real>(seq.gains[0]);
     config.kd1 = static_cast<real>(seq.gains[1]);
@@ -140,7 +144,7 @@ int main() {
       const Measurement meas = measurementOf(kSteps[i].measurement);
       const Reference ref = referenceOf(kSteps[i].reference);
       real U[GSP_LEG_FORCES];
-      announce(lawName(seq.law), "", i, kSteps[i].status);
+      announce(lawName(seq.law), deck ? "_deck" : "", i, kSteps[i].status);
       if (gsp_count_step_call(&config, &state, &meas, &ref, U) != kSteps[i].status) {
         mps2::write("FAIL: the status of step ");
         mps2::writeInt(i);
@@ -150,8 +154,9 @@ int main() {
     }
   }
   for (const EncoderSequence& seq : kEncoderSequences) {
+    setModel(config, seq.mounting);
     setEncoderSequence(config, encoders, seq);
-    const Legs hold = legsOf(seq.hold);
+    const Legs hold = legsOf(seq.hold, seq.hold + 12);
     const Measurement guess = measurementOf(seq.guess);
     if (init_legs(&config, &encoders, &hold, &guess, &encoder_state) != seq.init_status) {
       mps2::write("FAIL: the init from the lengths differs from the host's\n");
@@ -159,10 +164,11 @@ int main() {
       continue;
     }
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
-      const Legs legs = legsOf(kEncoderSteps[i].legs);
+      const Legs legs = legsOf(kEncoderSteps[i].legs, kEncoderSteps[i].deck);
       const Reference ref = referenceOf(kEncoderSteps[i].reference);
       real U[GSP_LEG_FORCES];
-      announce(lawName(seq.law), "_legs", i, kEncoderSteps[i].status);
+      announce(lawName(seq.law), seq.mounting == GSP_MOUNTING_DECK ? "_legs_deck" : "_legs", i,
+               kEncoderSteps[i].status);
       if (gsp_count_step_legs_call(&config, &encoders, &encoder_state, &legs, &ref, U) != kEncoderSteps[i].status) {
         mps2::write("FAIL: the status of encoder step ");
         mps2::writeInt(i);

@@ -30,6 +30,7 @@ Config cAbiConfig(const DualStageModel& m, ControlLaw law, const ControllerGains
   c.kd1 = static_cast<real>(g.kd1);
   c.kp2 = static_cast<real>(g.kp2);
   c.kd2 = static_cast<real>(g.kd2);
+  c.mounting = m.mounting == Mounting::deck ? GSP_MOUNTING_DECK : GSP_MOUNTING_LAB;
   return c;
 }
 
@@ -40,6 +41,7 @@ Measurement cAbiMeasurement(const PlateMeasurement& from) {
   fill(m.p1_rate, from.p1d);
   fill(m.p2, from.p2_world);
   fill(m.p2_rate, from.p2d_world);
+  fill(m.p1_accel, from.p1dd);
   return m;
 }
 

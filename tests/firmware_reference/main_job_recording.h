@@ -88,19 +88,26 @@ using MainJobController = std::function<Status(const PlateMeasurement&, const Po
 
 // The closed loop of simulate() (RK4 at 1 ms, the controller every 1 ms,
 // the leg forces held in between) from r.x0, recording every tick in r.ticks.
+// On the deck r.reference1 is the deck's motion: plate 1 moves so, its
+// acceleration is measured with the poses, and only stage 2 is integrated.
 inline void runMainJob(const DualStageModel& m, MainJobRecording& r, const MainJobController& controller) {
   auto plant = std::make_unique<DualStageData>();
   Eigen::Matrix<double, 24, 1> x = r.x0;
   const size_t ticks = r.reference1.size() - 1;
+  const bool deck = m.mounting == Mounting::deck;
   r.ticks.clear();
   r.ticks.reserve(ticks + 1);
   for (size_t k = 0; k <= ticks; ++k) {
     ControllerTick t;
     t.measurement = measurePlates(m, x);
+    if (deck) t.measurement.p1dd = r.reference1[k].pdd;
     t.reference1 = r.reference1[k];
     t.status = controller(t.measurement, t.reference1, t.U);
     r.ticks.push_back(t);
-    if (k == ticks || !plantStep(m, *plant, true, t.U, 1e-3, x).ok()) break;
+    if (k == ticks) break;
+    const Status s = deck ? deckPlantStep(m, *plant, t.U, r.reference1[k], r.reference1[k + 1], 1e-3, 0, 1e-3, x)
+                          : plantStep(m, *plant, true, t.U, 1e-3, x);
+    if (!s.ok()) break;
   }
 }
 

@@ -1,8 +1,8 @@
 // The layout of the firmware reference cases (controller_cases.h, written on
 // the host by tests/controller_core_test.cpp from the host runtime): both
-// stages' parameters, then per law a sequence of controller steps from
-// gsp_controller_init, each with the status, leg forces and fault the host
-// computed.
+// stages' parameters (and stage 2's on the deck), then per law and mounting
+// a sequence of controller steps from gsp_controller_init, each with the
+// status, leg forces and fault the host computed.
 // Plain constexpr data, so a bare-metal test image can embed it.
 #pragma once
 
@@ -14,7 +14,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Step {
-  double measurement[24];      // gsp_measurement's order: p1, p1_rate, p2, p2_rate (world)
+  double measurement[30];      // gsp_measurement's order: p1, p1_rate, p2, p2_rate (world), p1_accel
   double reference[24];        // gsp_reference's order: p1, p1_rate, p1_accel, p2_goal (world)
   int status;                  // gsp_status the host returned
   double leg_forces[12];       // N, what the host wrote (the safe output on a refused step)
@@ -24,9 +24,10 @@ struct Step {
 
 struct Sequence {
   int law;           // gsp_law
+  int mounting;      // gsp_mounting: on the deck stage 2's parameters are kDeckUpperParam
   double gains[4];   // kp1, kd1, kp2, kd2
   double limits[8];  // gsp_stage_limits of stage 1, then stage 2: leg_min, leg_max, force_limit, max_condition
-  double hold[24];   // the measurement gsp_controller_init was given
+  double hold[30];   // the measurement gsp_controller_init was given
   int init_status;
   double init_forces[12];      // the safe output init left
   int first_step, step_count;  // the sequence's steps in kSteps

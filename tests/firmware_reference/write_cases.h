@@ -1,13 +1,16 @@
 // Writes controller_cases.h (layout in reference_case.h): per law, steps
 // every 4 s along the main job, then a NaN and an infinite measurement, a NaN
 // reference, and a good step again; then per law the limit sequence of
-// limit_cases.h under its limits. Each is replayed from gsp_controller_init
+// limit_cases.h under its limits; then per law on the deck (the deck's job,
+// deck_job_recording.h, under stage 2's strokes) steps every 0.25 s, a NaN
+// deck acceleration, plate 2 raised past a stroke, and a good step again. Each is replayed from gsp_controller_init
 // through the host's C ABI (double), whose statuses, leg forces and faults
 // become the reference. The emulated firmware test replays the same
 // sequences.
 #pragma once
 
 #include "c_abi_inputs.h"
+#include "deck_job_recording.h"
 #include "limit_cases.h"
 #include "main_job_recording.h"
 #include "reference_case.h"
@@ -26,6 +29,7 @@ inline gsp_measurement measurementFromArray(const double* v) {
     m.p1_rate[k] = v[6 + k];
     m.p2[k] = v[12 + k];
     m.p2_rate[k] = v[18 + k];
+    m.p1_accel[k] = v[24 + k];
   }
   return m;
 }
@@ -43,7 +47,7 @@ inline gsp_reference referenceFromArray(const double* v) {
 
 inline std::vector<double> arrayOf(const PlateMeasurement& m) {
   std::vector<double> v;
-  for (const Vector6d* x : {&m.p1, &m.p1d, &m.p2_world, &m.p2d_world})
+  for (const Vector6d* x : {&m.p1, &m.p1d, &m.p2_world, &m.p2d_world, &m.p1dd})
     v.insert(v.end(), x->data(), x->data() + 6);
   return v;
 }
@@ -70,8 +74,10 @@ inline std::string list(const double* v, int n) {
   return s + "}";
 }
 
-// The header's text for the recordings' laws.
-inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJobRecording>& recordings) {
+// The header's text for the recordings' laws, in the lab and (`deck`) on
+// the deck.
+inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJobRecording>& recordings,
+                               const std::vector<MainJobRecording>& deck) {
   std::string seq_text, step_text;
   int first = 0;
   // One sequence: init on `hold`, then each step, the C ABI's outcomes written.
@@ -90,7 +96,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
       double U[GSP_LEG_FORCES];
       const gsp_status s = gsp_controller_step(&config, &state, &mc, &rc, U);
       const gsp_fault& f = state.fault;
-      step_text += "    {" + list(meas.data(), 24) + ",\n     " + list(ref.data(), 24) + ",\n     " +
+      step_text += "    {" + list(meas.data(), 30) + ",\n     " + list(ref.data(), 24) + ",\n     " +
                    std::to_string(s) + ", " + list(U, GSP_LEG_FORCES) + ",\n     " + std::to_string(f.stage) + ", " +
                    std::to_string(f.leg) + ", " + number(f.value) + ", " + number(f.limit) + "},\n";
     }
@@ -99,8 +105,9 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     const gsp_stage_limits& l2 = config.upper_limits;
     const double limits[8] = {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
                               l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
-    seq_text += "    {" + std::to_string(config.law) + ", " + list(gains, 4) + ", " + list(limits, 8) + ",\n     " +
-                list(hold.data(), 24) + ",\n     " + std::to_string(init_status) + ", " +
+    seq_text += "    {" + std::to_string(config.law) + ", " + std::to_string(config.mounting) + ", " + list(gains, 4) +
+                ", " + list(limits, 8) + ",\n     " + list(hold.data(), 30) + ",\n     " +
+                std::to_string(init_status) + ", " +
                 list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " + std::to_string(steps.size()) +
                 "},\n";
     first += static_cast<int>(steps.size());
@@ -128,14 +135,30 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     const Vector12d home = dualHome(seq.model, r.goal2);
     add_sequence(config, r.gains, arrayOf(stillPlates(home.head<6>(), r.goal2)), steps);
   }
+  const DualStageModel& on_deck = deckJobModel();
+  for (const MainJobRecording& r : deck) {
+    gsp_controller_config config = cAbiConfig<gsp_controller_config>(on_deck, r.law, r.gains);
+    config.upper_limits = cAbiLimits<gsp_stage_limits>(on_deck.upper);
+    Steps steps;
+    for (size_t k = 0; k < r.ticks.size(); k += 250)
+      steps.emplace_back(arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2));
+    const auto good = steps.back();
+    auto nan_accel = good, raised = good;
+    nan_accel.first[24 + 3] = firmware_cases::kNaN;  // the deck's roll acceleration
+    raised.first[12 + 2] += 0.3;                     // plate 2 0.3 m up: past the M600's strokes
+    steps.insert(steps.end(), {nan_accel, raised, good});
+    add_sequence(config, r.gains, arrayOf(r.start), steps);
+  }
   std::string text =
       "// Generated by tests/controller_core_test.cpp (FirmwareReference) from the host runtime's C ABI;\n"
-      "// do not edit. Steps along the main job for both laws, then refused inputs, then each limit tripped.\n"
+      "// do not edit. Steps along the main job for both laws, then refused inputs, then each limit tripped,\n"
+      "// then the deck's job.\n"
       "// Refresh: GSP_WRITE_FIRMWARE_CASES=<this file> <build>/tests/controller_core_test "
       "--gtest_filter=FirmwareReference.*\n"
       "#pragma once\n\n#include \"reference_case.h\"\n\nnamespace firmware_cases {\n\n";
   text += "inline constexpr double kLowerParam[256] = " + list(m.lower.param.data(), 256) + ";\n";
   text += "inline constexpr double kUpperParam[256] = " + list(m.upper.param.data(), 256) + ";\n";
+  text += "inline constexpr double kDeckUpperParam[256] = " + list(on_deck.upper.param.data(), 256) + ";\n";
   text += "inline constexpr double kGravity[3] = " + list(m.lower.robot.gravity.data(), 3) + ";\n";
   text += "inline constexpr double kLowerLegDamping = " + number(m.lower.leg_damping) + ";\n";
   text += "inline constexpr double kUpperLegDamping = " + number(m.upper.leg_damping) + ";\n\n";

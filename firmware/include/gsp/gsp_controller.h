@@ -117,8 +117,13 @@ enum {
   /* Stage 2 alone on a ship's deck: plate 1 is the ship's frame at its motion
      reference unit (the unit measures it), stage 2's base is upper_param's
      mount in that frame (the lever arm and the base's turn). Stage 1 does
-     not exist: its parameters, damping, gains and limits, plate 1's
-     reference and legs 1-6 are not read, and its six forces are zero. */
+     not exist: its parameters and legs 1-6 are not read, its damping,
+     gains and limits and plate 1's reference are not used (zero them: they
+     are still checked to be finite and valid), and its six forces are
+     zero. In float, world positions round at 6e-8 of their size: with the
+     base 40 m from the unit's reference point the forces differ from
+     double's by up to 1 % (README.md, Firmware); a reference point near
+     the base serves float better. */
   GSP_MOUNTING_DECK = 1
 };
 
