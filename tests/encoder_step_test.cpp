@@ -189,7 +189,8 @@ struct EncoderFixture : ::testing::Test {
   void SetUp() override {
     config.lower_limits = cAbiLimits<gsp_stage_limits>(dual().lower);
     config.upper_limits = cAbiLimits<gsp_stage_limits>(dual().upper);
-    const gsp_encoder_measurement hold = cAbiLegs<gsp_encoder_measurement>(legLengthsOf(dual(), r.ticks[0].measurement));
+    const gsp_encoder_measurement hold =
+        cAbiLegs<gsp_encoder_measurement>(legLengthsOf(dual(), r.ticks[0].measurement));
     ASSERT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
   }
   Vector12d nextLegs() { return legLengthsOf(dual(), r.ticks[++tick].measurement); }
@@ -259,7 +260,8 @@ TEST_F(EncoderFixture, BadConfigurationsAreRefused) {
     Vector12d out = Vector12d::Constant(-1);
     EXPECT_EQ(step(nextLegs(), out), GSP_BAD_ARGUMENT);
     EXPECT_EQ(out, good);  // the safe output
-    const gsp_encoder_measurement hold = cAbiLegs<gsp_encoder_measurement>(legLengthsOf(dual(), r.ticks[0].measurement));
+    const gsp_encoder_measurement hold =
+        cAbiLegs<gsp_encoder_measurement>(legLengthsOf(dual(), r.ticks[0].measurement));
     gsp_encoder_state fresh;
     EXPECT_EQ(gsp_controller_init_legs(&config, &encoders, &hold, &guess, &fresh), GSP_BAD_ARGUMENT);
   };
@@ -370,9 +372,8 @@ TEST(EncoderStep, OnTheDeckIsTheRuntimesSensingChain) {
     for (int k = 1; k < static_cast<int>(r.ticks.size()); ++k) {
       const PlateMeasurement& meas = r.ticks[k].measurement;
       PlateState estimate;
-      ASSERT_TRUE(core::plateStateFromLegs(m.view(), m.limits(), t, sensors.kinematics_iterations,
-                                           kKinematicsTolerance, e, legLengthsOf(m, meas), meas.p1, meas.p1d,
-                                           estimate)
+      ASSERT_TRUE(core::plateStateFromLegs(m.view(), m.limits(), t, sensors.kinematics_iterations, kKinematicsTolerance,
+                                           e, legLengthsOf(m, meas), meas.p1, meas.p1d, estimate)
                       .ok());
       Vector12d U_host, U;
       ASSERT_TRUE(controllerStep(m, r.law, r.gains, *host, estimate, r.ticks[k].reference1, r.goal2, U_host).ok());
@@ -380,8 +381,8 @@ TEST(EncoderStep, OnTheDeckIsTheRuntimesSensingChain) {
       worst = std::max(worst, relativeDifference(U, U_host));
     }
     EXPECT_LE(worst, 1e-9);
-    std::cout << "[ info ] " << lawName(r.law) << " on the deck: C ABI encoder step against the runtime's chain: "
-              << worst << " of max(|U|, 1 N)\n";
+    std::cout << "[ info ] " << lawName(r.law)
+              << " on the deck: C ABI encoder step against the runtime's chain: " << worst << " of max(|U|, 1 N)\n";
   }
 }
 
@@ -418,8 +419,51 @@ TEST(EncoderStep, OnTheDeckOnExactMotionGivesThePoseStepsForces) {
       if (k >= settled) worst = std::max(worst, relativeDifference(U, U_pose));
     }
     EXPECT_LT(worst, r.law == ControlLaw::paper_pd ? 1e-5 : 5e-5) << lawName(r.law);
-    std::cout << "[ info ] " << lawName(r.law) << " on the deck: encoder step against the pose step over 2 s: "
-              << worst << " of max(|U|, 1 N)\n";
+    std::cout << "[ info ] " << lawName(r.law) << " on the deck: encoder step against the pose step over 2 s: " << worst
+              << " of max(|U|, 1 N)\n";
+  }
+}
+
+// The deck's encoder step in float against double over the deck's job at
+// the default sensors. Measured: at most 1.9e-2 (paper's law) and 3.9e-2
+// (computed torque) of max(|U|, 1 N): float's forward kinematics (a few um)
+// as in the lab, and the deck's world poses, 40 m from the unit's reference
+// point, round at 2.4e-6 m.
+TEST(EncoderStep, OnTheDeckFloatFollowsDouble) {
+  const EncoderCaseSettings settings = deckSettings(SensorModel{});
+  const DualStageModel& m = deckJobModel();
+  const auto run = [&](const MainJobRecording& r, auto precision, std::vector<Vector12d>& forces) {
+    using real = decltype(precision);
+    using S = Steps<real>;
+    auto config = cAbiConfig<typename S::Config>(m, r.law, r.gains);
+    const auto encoders = cAbiEncoders<typename S::Encoders>(settings, std::is_same_v<real, float>);
+    const auto measured = [&](int k) {
+      const PlateMeasurement& meas = r.ticks[k].measurement;
+      return cAbiLegs<typename S::Legs>(legLengthsOf(m, meas), meas);
+    };
+    const auto hold = measured(0);
+    const auto guess = cAbiMeasurement<typename S::Measurement>(r.ticks[0].measurement);
+    auto state = std::make_unique<typename S::State>();
+    ASSERT_EQ(S::init(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
+    for (int k = 1; k < static_cast<int>(r.ticks.size()); ++k) {
+      const auto legs = measured(k);
+      const auto ref = cAbiReference<typename S::Reference>(r.ticks[k].reference1, r.goal2);
+      Eigen::Matrix<real, 12, 1> U;
+      ASSERT_EQ(S::step(&config, &encoders, state.get(), &legs, &ref, U.data()), GSP_OK) << "tick " << k;
+      forces.push_back(U.template cast<double>());
+    }
+  };
+  for (const MainJobRecording& r : deckRecordings()) {
+    std::vector<Vector12d> in_double, in_float;
+    run(r, 0.0, in_double);
+    run(r, 0.0f, in_float);
+    ASSERT_EQ(in_float.size(), in_double.size());
+    double worst = 0;
+    for (size_t k = 0; k < in_double.size(); ++k)
+      worst = std::max(worst, relativeDifference(in_float[k], in_double[k]));
+    EXPECT_LT(worst, 0.1) << lawName(r.law);
+    std::cout << "[ info ] " << lawName(r.law) << " on the deck: float against double over 2 s: at most " << worst
+              << " of max(|U|, 1 N)\n";
   }
 }
 

@@ -320,9 +320,10 @@ gsp_status sensingStatusOf(const core::Status<real>& s) {
   return statusOf(s);
 }
 
-template <typename real, typename Config, typename Encoders, typename EncoderMeasurement, typename Measurement, typename EncoderState>
-gsp_status initLegs(const Config* config, const Encoders* encoders, const EncoderMeasurement* hold, const Measurement* guess,
-                    EncoderState* state) {
+template <typename real, typename Config, typename Encoders, typename EncoderMeasurement, typename Measurement,
+          typename EncoderState>
+gsp_status initLegs(const Config* config, const Encoders* encoders, const EncoderMeasurement* hold,
+                    const Measurement* guess, EncoderState* state) {
   if (!config || !encoders || !hold || !guess || !state) return GSP_BAD_ARGUMENT;
   state->controller.ready = 0;
   if (!initConfigurationValid(*config) || !encodersValid(*config, *encoders)) return GSP_BAD_ARGUMENT;
@@ -378,7 +379,8 @@ GSP_NOINLINE core::Status<real> sense(const Config& config, const Encoders& enco
   return s;
 }
 
-template <typename real, typename Config, typename Encoders, typename EncoderState, typename EncoderMeasurement, typename Reference>
+template <typename real, typename Config, typename Encoders, typename EncoderState, typename EncoderMeasurement,
+          typename Reference>
 gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState* state, const EncoderMeasurement* legs,
                     const Reference* reference, real* leg_forces) {
   if (!state || !leg_forces || state->controller.ready != GSP_STATE_READY) return GSP_BAD_ARGUMENT;

@@ -233,8 +233,8 @@ int main() {
     }
     const bool paper = seq.law == GSP_LAW_PAPER_PD;
     if (seq.mounting == GSP_MOUNTING_DECK)
-      report(paper ? "paper_pd from the leg lengths on the deck" : "computed_torque from the leg lengths on the deck", t,
-             kEncoderTolerance);
+      report(paper ? "paper_pd from the leg lengths on the deck" : "computed_torque from the leg lengths on the deck",
+             t, kEncoderTolerance);
     else
       report(paper ? "paper_pd from the leg lengths" : "computed_torque from the leg lengths", t, kEncoderTolerance);
     all.checked += t.checked;

@@ -106,10 +106,9 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     const double limits[8] = {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
                               l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
     seq_text += "    {" + std::to_string(config.law) + ", " + std::to_string(config.mounting) + ", " + list(gains, 4) +
-                ", " + list(limits, 8) + ",\n     " + list(hold.data(), 30) + ",\n     " +
-                std::to_string(init_status) + ", " +
-                list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " + std::to_string(steps.size()) +
-                "},\n";
+                ", " + list(limits, 8) + ",\n     " + list(hold.data(), 30) + ",\n     " + std::to_string(init_status) +
+                ", " + list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " +
+                std::to_string(steps.size()) + "},\n";
     first += static_cast<int>(steps.size());
   };
   for (const MainJobRecording& r : recordings) {

@@ -7,11 +7,13 @@
  * twelve leg forces to command. Two inputs: the twelve leg lengths as the
  * legs' encoders measure them (gsp_controller_step_legs: forward kinematics
  * and a state estimator inside), or the plates' world poses and pose rates
- * where motion reference units measure them (gsp_controller_step). The numerical core is the same code the
- * host runtime (gsp::controllerStep) runs, compiled in double precision
+ * where motion reference units measure them (gsp_controller_step). Either
+ * runs the lab's dual stage or the M600 alone on a ship's deck
+ * (gsp_mounting). The numerical core is the same code the host runtime
+ * (gsp::controllerStep) runs, compiled in double precision
  * (gsp_controller_step; a Cortex-M7's double-precision FPU) or in single
- * precision (gsp_controller_step_f; a Cortex-M4F). See docs/model.md sections 6-7
- * for the model and the laws.
+ * precision (gsp_controller_step_f; a Cortex-M4F). See docs/model.md
+ * sections 6-7 for the model and the laws.
  *
  * Units are SI throughout: m, rad, s, kg, N. Angles are never degrees.
  *
@@ -236,8 +238,9 @@ typedef struct gsp_encoder_config {
                                     from the prediction, and a warm start at 1 kHz needs no more */
   /* On the deck only (GSP_MOUNTING_DECK), the motion reference unit's: */
   double deck_latency;       /* s: how old its pose and rate are when the step runs (>= 0) */
-  double deck_corner_hz;     /* the estimator's corner for plate 1's coordinates (Hz, > 0), e.g. 0.5: slow,
-                                since the unit's rates carry the motion */
+  double deck_corner_hz;     /* the estimator's corner for plate 1's coordinates (Hz, > 0), e.g. 0.5, the
+                                host's default: a slower corner passes less of the unit's noise through the
+                                lever arm but lags the deck more (README.md, Firmware) */
   double deck_noise[6];      /* rms error of its pose (m, m, m, rad, rad, rad; > 0) */
   double deck_rate_noise[6]; /* rms error of its pose rates (m/s, rad/s; a gyro's bias counted in), >= 0;
                                 0: that rate is not given, and only the pose is filtered */
