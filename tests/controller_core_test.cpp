@@ -207,6 +207,37 @@ TEST(CAbi, RefusedInputsHoldTheSafeOutput) {
   EXPECT_STREQ(gsp_status_name(GSP_BAD_REFERENCE), "bad_reference");
 }
 
+// Overflow inside a step is refused in either precision at its own range:
+// the committed cases trip it in double with a plate 1e200 m away and a rate
+// of 1e306 m/s (infinite in float, so a float image skips them); in float
+// a plate 1e36 m away and a rate of 1e37 m/s do it, which double serves.
+TEST(CAbi, FloatRefusesOverflowAtItsOwnRange) {
+  const Vector12d home = dualHome(dual(), kGoal);
+  const PlateMeasurement still = stillPlates(home.head<6>(), kGoal);
+  for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
+    SCOPED_TRACE(law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque");
+    const ControllerGains g =
+        law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
+    const gsp_controller_config_f config = cAbiConfig<gsp_controller_config_f>(dual(), law, g);
+    const gsp_measurement_f hold = cAbiMeasurement<gsp_measurement_f>(still);
+    const gsp_reference_f ref = cAbiReference<gsp_reference_f>(stillPose(Vector6d(home.head<6>())), kGoal);
+    gsp_controller_state_f state;
+    ASSERT_EQ(gsp_controller_init_f(&config, &hold, &state), GSP_OK);
+    using Vector12f = Eigen::Matrix<float, 12, 1>;
+    const Vector12f safe = Eigen::Map<const Vector12f>(state.safe_output);
+    float U[GSP_LEG_FORCES];
+    gsp_measurement_f far = hold, fast = hold;
+    far.p2[0] = 1e36f;
+    fast.p1_rate[0] = 1e37f;
+    const gsp_status far_status = law == ControlLaw::paper_pd ? GSP_SINGULAR : GSP_UNREACHABLE;
+    const gsp_status fast_status = law == ControlLaw::paper_pd ? GSP_NOT_FINITE : GSP_UNREACHABLE;
+    EXPECT_EQ(gsp_controller_step_f(&config, &state, &far, &ref, U), far_status);
+    EXPECT_EQ(Eigen::Map<const Vector12f>(U), safe);
+    EXPECT_EQ(gsp_controller_step_f(&config, &state, &fast, &ref, U), fast_status);
+    EXPECT_EQ(Eigen::Map<const Vector12f>(U), safe);
+  }
+}
+
 // The configuration's limits, tripped one by one: the C ABI refuses each
 // step as the host's core does with the same limits (the robot files'
 // strokes and force limits, a condition limit), with the same stage, leg,
@@ -318,7 +349,8 @@ TEST(CAbi, OnTheDeckThePoseStepIsTheRuntimes) {
 }
 
 // On the deck the acceleration is a measurement like the poses; the lower
-// stage's parameters are not read; a mounting other than the two is refused.
+// stage's parameters are not read; a state prepared on the deck is not
+// stepped in the lab, and a mounting other than the two is refused.
 TEST(CAbi, OnTheDeckRefusesANaNAccelerationAndReadsNoLowerStage) {
   const MainJobRecording r = recordDeckJob(ControlLaw::computed_torque, 0.01);
   gsp_controller_config config = cAbiConfig<gsp_controller_config>(deckJobModel(), r.law, r.gains);
@@ -334,6 +366,10 @@ TEST(CAbi, OnTheDeckRefusesANaNAccelerationAndReadsNoLowerStage) {
   meas.p1_accel[2] = NAN;
   EXPECT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), GSP_BAD_MEASUREMENT);
   EXPECT_EQ(Eigen::Map<const Vector12d>(U), good) << "the last good forces held";
+  config.mounting = GSP_MOUNTING_LAB;
+  EXPECT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), GSP_BAD_ARGUMENT)
+      << "a state prepared on the deck is not stepped in the lab";
+  EXPECT_EQ(Eigen::Map<const Vector12d>(U), good);
   config.mounting = 2;
   EXPECT_EQ(gsp_controller_step(&config, &state, &meas, &ref, U), GSP_BAD_ARGUMENT);
   EXPECT_EQ(gsp_controller_init(&config, &hold, &state), GSP_BAD_ARGUMENT);

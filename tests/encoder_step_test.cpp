@@ -516,6 +516,10 @@ TEST(EncoderStep, OnTheDeckBadUnitConfigurationsAreRefused) {
   refused([](gsp_encoder_config& e) { e.deck_latency = std::numeric_limits<double>::quiet_NaN(); });
   refused([](gsp_encoder_config& e) { e.encoder_noise[1] = 0; });
   run.encoders = ok;
+  run.config.mounting = GSP_MOUNTING_LAB;
+  EXPECT_EQ(run.next(U), GSP_BAD_ARGUMENT) << "a state prepared on the deck is not stepped in the lab";
+  EXPECT_EQ(U, good);
+  run.config.mounting = GSP_MOUNTING_DECK;
   // At init, a NaN in the unit's motion is a bad measurement.
   DeckRun fresh(run.r, deckSettings(SensorModel{}));
   gsp_encoder_measurement hold = fresh.measured(0);

@@ -165,6 +165,7 @@ gsp_status prepare(const core::DualStageParameters<real>& m, const core::Vec12<r
   if (!data.last_output.allFinite()) return GSP_NOT_FINITE;
   for (int k = 0; k < GSP_LEG_FORCES; ++k)
     state.safe_output[k] = data.last_output[k];
+  state.mounting = m.mounting == core::Mounting::deck ? GSP_MOUNTING_DECK : GSP_MOUNTING_LAB;
   state.ready = GSP_STATE_READY;
   return recordFault(state, GSP_OK, core::Status<real>{});
 }
@@ -237,7 +238,8 @@ template <typename real, typename Config, typename Measurement, typename Referen
 gsp_status step(const Config* config, State* state, const Measurement* measurement, const Reference* reference,
                 real* leg_forces) {
   if (!state || !leg_forces || state->ready != GSP_STATE_READY) return GSP_BAD_ARGUMENT;
-  if (!config || !measurement || !reference || !stepConfigurationValid(*config)) {
+  if (!config || !measurement || !reference || !stepConfigurationValid(*config) ||
+      config->mounting != state->mounting) {
     writeSafeOutput(*state, leg_forces);
     return recordFault(*state, GSP_BAD_ARGUMENT, core::Status<real>{});
   }
@@ -368,31 +370,31 @@ gsp_status initLegs(const Config* config, const Encoders* encoders, const Encode
 // inlined: its temporaries leave the stack before the law runs.
 template <typename real, typename Config, typename Encoders, typename EncoderState, typename EncoderMeasurement>
 GSP_NOINLINE core::Status<real> sense(const Config& config, const Encoders& encoders, EncoderState& state,
-                                      const EncoderMeasurement& legs, EncoderWorkspace<real>& w) {
+                                      const EncoderMeasurement& measured, EncoderWorkspace<real>& w) {
   setTuning(config, encoders, state, w.tuning);
   loadEstimator(state, w.estimator);
   const core::Status<real> s = core::plateStateFromLegs(
       parameters<real>(config), controllerLimits<real>(config), w.tuning, encoders.kinematics_iterations,
-      encoders.kinematics_tolerance, w.estimator, core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(legs.legs)),
-      core::Vec6<real>(vec6(legs.deck)), core::Vec6<real>(vec6(legs.deck_rate)), w.plates);
+      encoders.kinematics_tolerance, w.estimator, core::Vec12<real>(Eigen::Map<const core::Vec12<real>>(measured.legs)),
+      core::Vec6<real>(vec6(measured.deck)), core::Vec6<real>(vec6(measured.deck_rate)), w.plates);
   storeEstimator(w.estimator, state);
   return s;
 }
 
 template <typename real, typename Config, typename Encoders, typename EncoderState, typename EncoderMeasurement,
           typename Reference>
-gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState* state, const EncoderMeasurement* legs,
-                    const Reference* reference, real* leg_forces) {
+gsp_status stepLegs(const Config* config, const Encoders* encoders, EncoderState* state,
+                    const EncoderMeasurement* measured, const Reference* reference, real* leg_forces) {
   if (!state || !leg_forces || state->controller.ready != GSP_STATE_READY) return GSP_BAD_ARGUMENT;
   auto& controller = state->controller;
-  if (!config || !encoders || !legs || !reference || !stepConfigurationValid(*config) ||
-      !encodersValid(*config, *encoders)) {
+  if (!config || !encoders || !measured || !reference || !stepConfigurationValid(*config) ||
+      config->mounting != controller.mounting || !encodersValid(*config, *encoders)) {
     writeSafeOutput(controller, leg_forces);
     return recordFault(controller, GSP_BAD_ARGUMENT, core::Status<real>{});
   }
   // The estimator steps on every tick with lengths, whatever the reference.
   EncoderWorkspace<real>& w = freshIn<EncoderWorkspace<real>>(state->scratch);
-  const core::Status<real> sensed = sense(*config, *encoders, *state, *legs, w);
+  const core::Status<real> sensed = sense(*config, *encoders, *state, *measured, w);
   if (!sensed.ok()) {
     writeSafeOutput(controller, leg_forces);
     return recordFault(controller, sensingStatusOf(sensed), sensed);

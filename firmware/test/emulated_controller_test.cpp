@@ -21,6 +21,9 @@
 // float 3e-2, the host's bound for float against double on the deck
 // (controller_core_test, CAbi.OnTheDeckThePoseStepIsTheRuntimes, measured
 // 1.1e-2).
+// A float image skips the steps whose inputs lie beyond float's range
+// (double_only: a plate 1e200 m away, a rate of 1e306 m/s), which trip
+// GSP_SINGULAR, GSP_UNREACHABLE and GSP_NOT_FINITE in double.
 // Then the encoder-input cases (encoder_cases.h): per law 40 consecutive
 // ticks of the main job from the leg lengths, a NaN length, a length past
 // its stroke, a jump forward kinematics cannot follow in its two steps and
@@ -30,7 +33,12 @@
 // the host's bound for the float encoder step against double
 // (encoder_step_test, EncoderStep.FloatFollowsDouble, measured 4e-2 at
 // worst over 1000 ticks): float's forward kinematics resolves the plates to
-// a few um, which the estimator's rates carry through K_D.
+// a few um, which the estimator's rates carry through K_D. The same follow
+// on the deck's job, with the unit's deck motion and a NaN deck roll
+// (EncoderStep.OnTheDeckFloatFollowsDouble: 3.9e-2 on the host).
+// After each pose sequence, what the interface refuses by its own
+// definition (GSP_BAD_ARGUMENT: an unknown law, another mounting than
+// init's, a null measurement) must hold the host's last forces.
 // Also measures each law's deepest step stack by painting the stack first.
 // With GSP_PERTURBED_STEP=<i> the host's forces of step i are nudged by ten
 // tolerances, so that step, and only it, must fail (CTest checks that).
@@ -105,11 +113,15 @@ void report(const char* what, const Tally& t, double tolerance = kTolerance) {
   mps2::writeInt(t.checked);
   mps2::write(" host cases, ");
   mps2::writeInt(t.failed);
-  mps2::write(" failed, worst relative leg-force difference ");
-  mps2::writeScientific(t.worst);
-  mps2::write(" (tolerance ");
-  mps2::writeScientific(tolerance);
-  mps2::write("), deepest step stack ");
+  if (tolerance > 0) {
+    mps2::write(" failed, worst relative leg-force difference ");
+    mps2::writeScientific(t.worst);
+    mps2::write(" (tolerance ");
+    mps2::writeScientific(tolerance);
+    mps2::write("), deepest step stack ");
+  } else {
+    mps2::write(" failed, each group within its tolerance above, deepest step stack ");
+  }
   mps2::writeInt(t.stack);
   mps2::write(" bytes (painted)\n");
 }
@@ -189,6 +201,7 @@ int main() {
     compare(t, "init of law", seq.law, s, seq.init_status, state.safe_output, seq.init_forces, true, tolerance);
 
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
+      if (GSP_FIRMWARE_FLOAT && kSteps[i].double_only) continue;  // infinite in float: a bad measurement
       const Measurement meas = measurementOf(kSteps[i].measurement);
       const Reference ref = referenceOf(kSteps[i].reference);
       real U[GSP_LEG_FORCES];
@@ -201,10 +214,26 @@ int main() {
       compare(t, "step", i, status, kSteps[i].status, U, expectedForces(i, nudged),
               sameFault(state, kSteps[i], tolerance), tolerance);
     }
+    // What the interface refuses by its own definition, whatever the host:
+    // an unknown law, a mounting other than init's, a null measurement;
+    // each holds the safe output (checked against the host's last forces).
+    const Measurement meas = measurementOf(kSteps[seq.first_step].measurement);
+    const Reference ref = referenceOf(kSteps[seq.first_step].reference);
+    const double* held = kSteps[seq.first_step + seq.step_count - 1].leg_forces;
+    real U[GSP_LEG_FORCES];
+    config.law = 7;
+    compare(t, "unknown law", seq.law, step(&config, &state, &meas, &ref, U), GSP_BAD_ARGUMENT, U, held, true,
+            tolerance);
+    config.law = seq.law;
+    config.mounting = seq.mounting == GSP_MOUNTING_DECK ? GSP_MOUNTING_LAB : GSP_MOUNTING_DECK;
+    compare(t, "other mounting", seq.law, step(&config, &state, &meas, &ref, U), GSP_BAD_ARGUMENT, U, held, true,
+            tolerance);
+    config.mounting = seq.mounting;
+    compare(t, "null measurement", seq.law, step(&config, &state, nullptr, &ref, U), GSP_BAD_ARGUMENT, U, held, true,
+            tolerance);
     report(lawName(seq), t, tolerance);
     all.checked += t.checked;
     all.failed += t.failed;
-    if (t.worst > all.worst) all.worst = t.worst;
     if (t.stack > all.stack) all.stack = t.stack;
   }
   for (const EncoderSequence& seq : kEncoderSequences) {
@@ -241,7 +270,7 @@ int main() {
     all.failed += t.failed;
     if (t.stack > all.stack) all.stack = t.stack;
   }
-  report(kName, all);
+  report(kName, all, 0);
   mps2::write(all.failed ? "FAIL\n" : "PASS\n");
   return all.failed ? 1 : 0;
 }

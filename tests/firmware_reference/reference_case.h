@@ -20,6 +20,7 @@ struct Step {
   double leg_forces[12];       // N, what the host wrote (the safe output on a refused step)
   int fault_stage, fault_leg;  // the state's fault after the step (gsp_fault)
   double fault_value, fault_limit;
+  int double_only;  // 1: a measured value beyond float's range, which a float image skips
 };
 
 struct Sequence {

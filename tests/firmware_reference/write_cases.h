@@ -1,6 +1,7 @@
 // Writes controller_cases.h (layout in reference_case.h): per law, steps
 // every 4 s along the main job, then a NaN and an infinite measurement, a NaN
-// reference, and a good step again; then per law the limit sequence of
+// reference, a plate 1e200 m away, a rate of 1e306 m/s, plate 2 in plate 1's
+// plane, and a good step again; then per law the limit sequence of
 // limit_cases.h under its limits; then per law on the deck (the deck's job,
 // deck_job_recording.h, under stage 2's strokes) steps every 0.25 s, a NaN
 // deck acceleration, plate 2 raised past a stroke, and a good step again. Each is replayed from gsp_controller_init
@@ -91,6 +92,11 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     for (int k = 0; k < GSP_LEG_FORCES; ++k)
       init_forces[k] = state.safe_output[k];
     for (const auto& [meas, ref] : steps) {
+      // A value beyond float's range is infinite in a float image: there
+      // the step is a bad measurement, and the float image skips it.
+      bool double_only = false;
+      for (double v : meas)
+        double_only = double_only || (std::isfinite(v) && std::abs(v) > 3.4e38);
       const gsp_measurement mc = measurementFromArray(meas.data());
       const gsp_reference rc = referenceFromArray(ref.data());
       double U[GSP_LEG_FORCES];
@@ -98,7 +104,8 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
       const gsp_fault& f = state.fault;
       step_text += "    {" + list(meas.data(), 30) + ",\n     " + list(ref.data(), 24) + ",\n     " +
                    std::to_string(s) + ", " + list(U, GSP_LEG_FORCES) + ",\n     " + std::to_string(f.stage) + ", " +
-                   std::to_string(f.leg) + ", " + number(f.value) + ", " + number(f.limit) + "},\n";
+                   std::to_string(f.leg) + ", " + number(f.value) + ", " + number(f.limit) + ", " +
+                   std::to_string(double_only ? 1 : 0) + "},\n";
     }
     const double gains[4] = {g.kp1, g.kd1, g.kp2, g.kd2};
     const gsp_stage_limits& l1 = config.lower_limits;
@@ -116,11 +123,19 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     for (size_t k = 0; k < r.ticks.size(); k += 4000)
       steps.emplace_back(arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2));
     const auto good = steps.back();
-    auto nan_measurement = good, inf_measurement = good, nan_reference = good;
+    auto nan_measurement = good, inf_measurement = good, nan_reference = good, far = good, fast = good, planar = good;
     nan_measurement.first[14] = firmware_cases::kNaN;     // plate 2's z
     inf_measurement.first[3] = firmware_cases::kInf;      // plate 1's alpha
     nan_reference.second[12 + 2] = firmware_cases::kNaN;  // plate 1's commanded z''
-    steps.insert(steps.end(), {nan_measurement, inf_measurement, nan_reference, good});
+    // Overflow inside the step, and a J_d singular to the last bit.
+    far.first[12] = 1e200;  // plate 2 1e200 m away: the legs' directions are 0/0
+    fast.first[6] = 1e306;  // plate 1 at 1e306 m/s: the forces overflow
+    // Both plates still at home, plate 2 lowered into plate 1's plane: no leg has a vertical component.
+    const Vector12d home = dualHome(m, r.goal2);
+    Vector6d lowered = r.goal2;
+    lowered[2] = home[2];
+    planar.first = arrayOf(stillPlates(home.head<6>(), lowered));
+    steps.insert(steps.end(), {nan_measurement, inf_measurement, nan_reference, far, fast, planar, good});
     add_sequence(cAbiConfig<gsp_controller_config>(m, r.law, r.gains), r.gains, arrayOf(r.start), steps);
   }
   for (const MainJobRecording& r : recordings) {

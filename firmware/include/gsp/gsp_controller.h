@@ -82,7 +82,8 @@ enum {
   GSP_NOT_FINITE = 5,      /* a result came out NaN or infinite (e.g. plate 2 at beta = +-pi/2, where
                               angle rates are undefined, or an overflow) */
   GSP_BAD_ARGUMENT = 6,    /* a null pointer, an unknown law, a non-finite or out-of-range configuration
-                              value, or a state gsp_controller_init did not prepare */
+                              value, or a state gsp_controller_init did not prepare or prepared
+                              for the other mounting */
   /* The configuration's limits (gsp_stage_limits), checked every step before
      the law runs (strokes) or on its result (condition, forces); the state's
      fault says which stage and leg, the value and the limit. */
@@ -192,6 +193,7 @@ typedef struct gsp_reference {
 typedef struct gsp_controller_state {
   double safe_output[GSP_LEG_FORCES]; /* the last good leg forces, N */
   uint32_t ready;                     /* GSP_STATE_READY once prepared */
+  gsp_mounting mounting;              /* the mounting init prepared it for: a step on another is refused */
   gsp_fault fault;                    /* what the last step refused */
   double scratch[GSP_SCRATCH_SIZE];   /* the step's workspace: nothing in it outlives a call */
 } gsp_controller_state;
@@ -331,6 +333,7 @@ typedef struct gsp_reference_f {
 typedef struct gsp_controller_state_f {
   float safe_output[GSP_LEG_FORCES];
   uint32_t ready;
+  gsp_mounting mounting;
   gsp_fault_f fault;
   float scratch[GSP_SCRATCH_SIZE];
 } gsp_controller_state_f;
