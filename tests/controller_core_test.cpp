@@ -412,12 +412,10 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     ASSERT_NEAR(kDeckUpperParam[k], deckJobModel().upper.param[k], 1e-14 * std::max(1.0, std::abs(kDeckUpperParam[k])))
         << "the M600's parameters on the deck changed; refresh the cases";
   for (const Sequence& seq : kSequences) {
-    const ControllerGains g{seq.gains[0], seq.gains[1], seq.gains[2], seq.gains[3]};
+    // The model's parameters, then the sequence's law, gains and limits.
     gsp_controller_config config = cAbiConfig<gsp_controller_config>(
-        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(),
-        seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
-    config.lower_limits = {seq.limits[0], seq.limits[1], seq.limits[2], seq.limits[3]};
-    config.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
+        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(), ControlLaw::paper_pd, ControllerGains{});
+    setSequence(config, seq);
     const gsp_measurement hold = measurementFromArray(seq.hold);
     gsp_controller_state state;
     ASSERT_EQ(gsp_controller_init(&config, &hold, &state), seq.init_status);

@@ -542,33 +542,12 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
 #else
   using namespace firmware_cases;
   for (const EncoderSequence& seq : kEncoderSequences) {
-    const ControllerGains g{seq.gains[0], seq.gains[1], seq.gains[2], seq.gains[3]};
+    // The model's parameters, then the sequence's law, gains and limits.
     gsp_controller_config c = cAbiConfig<gsp_controller_config>(
-        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(),
-        seq.law == GSP_LAW_PAPER_PD ? ControlLaw::paper_pd : ControlLaw::computed_torque, g);
-    c.lower_limits = {seq.limits[0], seq.limits[1], seq.limits[2], seq.limits[3]};
-    c.upper_limits = {seq.limits[4], seq.limits[5], seq.limits[6], seq.limits[7]};
-    gsp_encoder_config e{};
-    e.period = seq.encoders[0];
-    e.latency = seq.encoders[1];
-    e.encoder_noise[0] = seq.encoders[2];
-    e.encoder_noise[1] = seq.encoders[3];
-    e.corner_hz = seq.encoders[4];
-    e.kinematics_tolerance = seq.encoders[5];
-    e.kinematics_iterations = seq.kinematics_iterations;
-    e.deck_latency = seq.deck_unit[0];
-    e.deck_corner_hz = seq.deck_unit[1];
-    fill(e.deck_noise, seq.deck_unit + 2);
-    fill(e.deck_rate_noise, seq.deck_unit + 8);
-    const auto encoderMeasurement = [](const double* legs, const double* deck) {
-      gsp_encoder_measurement m;
-      fill(m.legs, legs);
-      fill(m.deck, deck);
-      fill(m.deck_rate, deck + 6);
-      fill(m.deck_accel, deck + 12);
-      return m;
-    };
-    const gsp_encoder_measurement hold = encoderMeasurement(seq.hold, seq.hold + 12);
+        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(), ControlLaw::paper_pd, ControllerGains{});
+    setSequence(c, seq);
+    const gsp_encoder_config e = encodersOf<gsp_encoder_config>(seq, false);
+    const gsp_encoder_measurement hold = encoderMeasurementOf<gsp_encoder_measurement>(seq.hold, seq.hold + 12);
     const gsp_measurement g0 = measurementFromArray(seq.guess);
     auto s = std::make_unique<gsp_encoder_state>();
     ASSERT_EQ(gsp_controller_init_legs(&c, &e, &hold, &g0, s.get()), seq.init_status);
@@ -576,7 +555,7 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
                                 Eigen::Map<const Vector12d>(seq.init_forces), 1e-12, "init"));
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const EncoderStep& step = kEncoderSteps[i];
-      const gsp_encoder_measurement legs = encoderMeasurement(step.legs, step.deck);
+      const auto legs = encoderMeasurementOf<gsp_encoder_measurement>(step.legs, step.deck);
       const gsp_reference ref = referenceFromArray(step.reference);
       double U[GSP_LEG_FORCES];
       EXPECT_EQ(gsp_controller_step_legs(&c, &e, s.get(), &legs, &ref, U), step.status) << "step " << i;

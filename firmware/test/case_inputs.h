@@ -3,6 +3,7 @@
 // that replay them (emulated_controller_test.cpp, step_instruction_count.cpp).
 #pragma once
 
+#include "case_structs.h"
 #include "controller_cases.h"
 #include "encoder_cases.h"
 #include "gsp/gsp_controller.h"
@@ -37,41 +38,7 @@ constexpr auto init_legs = gsp_controller_init_legs;
 constexpr auto step_legs = gsp_controller_step_legs;
 #endif
 
-template <int N>
-void put(real (&to)[N], const double* from) {
-  for (int k = 0; k < N; ++k)
-    to[k] = static_cast<real>(from[k]);
-}
-
-// gsp_measurement's order: p1, p1_rate, p2, p2_rate, p1_accel.
-inline Measurement measurementOf(const double* v) {
-  Measurement m;
-  put(m.p1, v);
-  put(m.p1_rate, v + 6);
-  put(m.p2, v + 12);
-  put(m.p2_rate, v + 18);
-  put(m.p1_accel, v + 24);
-  return m;
-}
-
-// gsp_reference's order: p1, p1_rate, p1_accel, p2_goal.
-inline Reference referenceOf(const double* v) {
-  Reference r;
-  put(r.p1, v);
-  put(r.p1_rate, v + 6);
-  put(r.p1_accel, v + 12);
-  put(r.p2_goal, v + 18);
-  return r;
-}
-
-// leg_min, leg_max, force_limit, max_condition.
-template <class Limits>
-void setLimits(Limits& l, const double* from) {
-  l.leg_min = static_cast<real>(from[0]);
-  l.leg_max = static_cast<real>(from[1]);
-  l.force_limit = static_cast<real>(from[2]);
-  l.max_condition = static_cast<real>(from[3]);
-}
+using firmware_cases::put;
 
 // The configuration's fixed part for a mounting: both stages' parameters
 // (on the deck stage 2's there), gravity, damping.
@@ -93,37 +60,23 @@ inline bool setsLimits(const firmware_cases::Sequence& s) {
   return false;
 }
 
-// The lengths and the deck's motion (pose, rate, acceleration; read on the deck only).
+inline Measurement measurementOf(const double* v) { return firmware_cases::measurementOf<Measurement>(v); }
+inline Reference referenceOf(const double* v) { return firmware_cases::referenceOf<Reference>(v); }
 inline Legs legsOf(const double* legs, const double* deck) {
-  Legs l;
-  put(l.legs, legs);
-  put(l.deck, deck);
-  put(l.deck_rate, deck + 6);
-  put(l.deck_accel, deck + 12);
-  return l;
+  return firmware_cases::encoderMeasurementOf<Legs>(legs, deck);
 }
 
-// An encoder sequence's configuration: its law, gains and limits, and its
+// A sequence's model, law, gains and limits, and (encoder sequences) its
 // encoders with the tolerance for this image's precision.
+template <class Sequence>
+void setSequence(Config& c, const Sequence& seq) {
+  setModel(c, seq.mounting);
+  firmware_cases::setSequence(c, seq);
+}
+
 inline void setEncoderSequence(Config& c, Encoders& e, const firmware_cases::EncoderSequence& seq) {
-  c.law = seq.law;
-  c.kp1 = static_cast<real>(seq.gains[0]);
-  c.kd1 = static_cast<real>(seq.gains[1]);
-  c.kp2 = static_cast<real>(seq.gains[2]);
-  c.kd2 = static_cast<real>(seq.gains[3]);
-  setLimits(c.lower_limits, seq.limits);
-  setLimits(c.upper_limits, seq.limits + 4);
-  e.period = static_cast<real>(seq.encoders[0]);
-  e.latency = static_cast<real>(seq.encoders[1]);
-  e.encoder_noise[0] = static_cast<real>(seq.encoders[2]);
-  e.encoder_noise[1] = static_cast<real>(seq.encoders[3]);
-  e.corner_hz = static_cast<real>(seq.encoders[4]);
-  e.kinematics_tolerance = static_cast<real>(seq.encoders[GSP_FIRMWARE_FLOAT ? 6 : 5]);
-  e.kinematics_iterations = seq.kinematics_iterations;
-  e.deck_latency = static_cast<real>(seq.deck_unit[0]);
-  e.deck_corner_hz = static_cast<real>(seq.deck_unit[1]);
-  put(e.deck_noise, seq.deck_unit + 2);
-  put(e.deck_rate_noise, seq.deck_unit + 8);
+  setSequence(c, seq);
+  e = firmware_cases::encodersOf<Encoders>(seq, GSP_FIRMWARE_FLOAT);
 }
 
 }  // namespace firmware_test

@@ -187,14 +187,7 @@ int main() {
   Tally all;
   for (const Sequence& seq : kSequences) {
     Tally t;
-    setModel(config, seq.mounting);
-    config.law = seq.law;
-    config.kp1 = static_cast<real>(seq.gains[0]);
-    config.kd1 = static_cast<real>(seq.gains[1]);
-    config.kp2 = static_cast<real>(seq.gains[2]);
-    config.kd2 = static_cast<real>(seq.gains[3]);
-    setLimits(config.lower_limits, seq.limits);
-    setLimits(config.upper_limits, seq.limits + 4);
+    setSequence(config, seq);
     const double tolerance = seq.mounting == GSP_MOUNTING_DECK ? kDeckTolerance : kTolerance;
     const Measurement hold = measurementOf(seq.hold);
     const gsp_status s = init(&config, &hold, &state);
@@ -238,7 +231,6 @@ int main() {
   }
   for (const EncoderSequence& seq : kEncoderSequences) {
     Tally t;
-    setModel(config, seq.mounting);
     setEncoderSequence(config, encoders, seq);
     const Legs hold = legsOf(seq.hold, seq.hold + 12);
     const Measurement guess = measurementOf(seq.guess);

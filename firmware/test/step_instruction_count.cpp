@@ -124,14 +124,7 @@ int main() {
   for (const Sequence& seq : kSequences) {
     const bool deck = seq.mounting == GSP_MOUNTING_DECK;
     if (setsLimits(seq) && !deck) continue;
-    setModel(config, seq.mounting);
-    setLimits(config.lower_limits, seq.limits);
-    setLimits(config.upper_limits, seq.limits + 4);
-    config.law = seq.law;
-    config.kp1 = static_cast<real>(seq.gains[0]);
-    config.kd1 = static_cast<real>(seq.gains[1]);
-    config.kp2 = static_cast<real>(seq.gains[2]);
-    config.kd2 = static_cast<real>(seq.gains[3]);
+    setSequence(config, seq);
     const Measurement hold = measurementOf(seq.hold);
     if (init(&config, &hold, &state) != seq.init_status) {
       mps2::write("FAIL: init of ");
@@ -155,7 +148,6 @@ int main() {
     }
   }
   for (const EncoderSequence& seq : kEncoderSequences) {
-    setModel(config, seq.mounting);
     setEncoderSequence(config, encoders, seq);
     const Legs hold = legsOf(seq.hold, seq.hold + 12);
     const Measurement guess = measurementOf(seq.guess);

@@ -10,7 +10,6 @@
 #include "test_robots.h"
 
 #include <cmath>
-#include <memory>
 
 namespace gsp::test {
 
@@ -41,11 +40,7 @@ inline MainJobRecording recordDeckJob(ControlLaw law, double duration) {
   r.hold = r.x0.head<12>();
   r.start = measurePlates(m, r.x0);
   r.start.p1dd = deck0.pdd;
-  auto ctrl = std::make_unique<ControllerData>();
-  if (!initController(m, *ctrl, r.hold).ok()) return r;
-  runMainJob(m, r, [&](const PlateMeasurement& meas, const PoseMotion& ref1, Vector12d& U) {
-    return controllerStep(m, law, r.gains, *ctrl, meas, ref1, r.goal2, U);
-  });
+  runWithRuntimeController(m, r);
   return r;
 }
 

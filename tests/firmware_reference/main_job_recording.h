@@ -111,15 +111,20 @@ inline void runMainJob(const DualStageModel& m, MainJobRecording& r, const MainJ
   }
 }
 
+// r's closed loop with the runtime's controllerStep, initialised on r.hold.
+inline void runWithRuntimeController(const DualStageModel& m, MainJobRecording& r) {
+  auto ctrl = std::make_unique<ControllerData>();
+  if (!initController(m, *ctrl, r.hold).ok()) return;
+  runMainJob(m, r, [&](const PlateMeasurement& meas, const PoseMotion& ref1, Vector12d& U) {
+    return controllerStep(m, r.law, r.gains, *ctrl, meas, ref1, r.goal2, U);
+  });
+}
+
 // The main job with the runtime's controllerStep, as simulate() runs it.
 inline MainJobRecording recordMainJob(const DualStageModel& m, const PlateReference& reference, ControlLaw law,
                                       double duration) {
   MainJobRecording r = mainJobStart(m, reference, law, duration);
-  auto ctrl = std::make_unique<ControllerData>();
-  if (!initController(m, *ctrl, r.hold).ok()) return r;
-  runMainJob(m, r, [&](const PlateMeasurement& meas, const PoseMotion& ref1, Vector12d& U) {
-    return controllerStep(m, law, r.gains, *ctrl, meas, ref1, r.goal2, U);
-  });
+  runWithRuntimeController(m, r);
   return r;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "c_abi_inputs.h"
+#include "case_structs.h"
 #include "deck_job_recording.h"
 #include "limit_cases.h"
 #include "main_job_recording.h"
@@ -24,27 +25,10 @@
 namespace gsp::test {
 
 inline gsp_measurement measurementFromArray(const double* v) {
-  gsp_measurement m;
-  for (int k = 0; k < 6; ++k) {
-    m.p1[k] = v[k];
-    m.p1_rate[k] = v[6 + k];
-    m.p2[k] = v[12 + k];
-    m.p2_rate[k] = v[18 + k];
-    m.p1_accel[k] = v[24 + k];
-  }
-  return m;
+  return firmware_cases::measurementOf<gsp_measurement>(v);
 }
 
-inline gsp_reference referenceFromArray(const double* v) {
-  gsp_reference r;
-  for (int k = 0; k < 6; ++k) {
-    r.p1[k] = v[k];
-    r.p1_rate[k] = v[6 + k];
-    r.p1_accel[k] = v[12 + k];
-    r.p2_goal[k] = v[18 + k];
-  }
-  return r;
-}
+inline gsp_reference referenceFromArray(const double* v) { return firmware_cases::referenceOf<gsp_reference>(v); }
 
 inline std::vector<double> arrayOf(const PlateMeasurement& m) {
   std::vector<double> v;

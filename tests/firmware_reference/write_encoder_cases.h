@@ -49,8 +49,8 @@ inline std::vector<EncoderTick> encoderTicks(const DualStageModel& m, const Main
   if (deck) refused([](EncoderTick& t) { t.measured.p1[3] = firmware_cases::kNaN; });  // the deck's roll
   const int first_leg = deck ? 6 : 0;
   refused([&](EncoderTick& t) { t.legs[first_leg + 3] = firmware_cases::kNaN; });  // leg 4
-  refused([&](EncoderTick& t) { t.legs[8] = m.upper.leg_max + 0.01; });           // stage 2, leg 3 past its stroke
-  refused([&](EncoderTick& t) { t.legs[first_leg] += 0.1; });                     // leg 1 jumps 10 cm
+  refused([&](EncoderTick& t) { t.legs[8] = m.upper.leg_max + 0.01; });            // stage 2, leg 3 past its stroke
+  refused([&](EncoderTick& t) { t.legs[first_leg] += 0.1; });                      // leg 1 jumps 10 cm
   // Plate 1's commanded z'' in the lab, plate 2's goal z on the deck.
   refused([&](EncoderTick& t) { t.reference[deck ? 18 + 2 : 12 + 2] = firmware_cases::kNaN; });
   return ticks;
@@ -96,8 +96,8 @@ inline void addEncoderSequences(const DualStageModel& m, const std::vector<MainJ
       const std::vector<double> deck_motion = deck ? deckArray(t.measured) : std::vector<double>(18, 0.0);
       step_text += "    {" + list(t.legs.data(), 12) + ",\n     " + list(deck_motion.data(), 18) + ",\n     " +
                    list(t.reference.data(), 24) + ",\n     " + std::to_string(s) + ", " + list(U, GSP_LEG_FORCES) +
-                   ",\n     " + std::to_string(f.stage) + ", " + std::to_string(f.leg) + ", " + number(f.value) +
-                   ", " + number(f.limit) + "},\n";
+                   ",\n     " + std::to_string(f.stage) + ", " + std::to_string(f.leg) + ", " + number(f.value) + ", " +
+                   number(f.limit) + "},\n";
     }
     const double gains[4] = {r.gains.kp1, r.gains.kd1, r.gains.kp2, r.gains.kd2};
     const gsp_stage_limits& l1 = config.lower_limits;
@@ -110,8 +110,8 @@ inline void addEncoderSequences(const DualStageModel& m, const std::vector<MainJ
     const std::vector<double> hold_deck = deck ? deckArray(at0) : std::vector<double>(18, 0.0);
     hold_all.insert(hold_all.end(), hold_deck.begin(), hold_deck.end());
     seq_text += "    {" + std::to_string(config.law) + ", " + std::to_string(config.mounting) + ", " + list(gains, 4) +
-                ", " + list(limits, 8) + ",\n     " + list(enc, 7) + ", " + std::to_string(settings.iterations) +
-                ", " + list(settings.deck_unit, 14) + ",\n     " + list(hold_all.data(), 30) + ",\n     " +
+                ", " + list(limits, 8) + ",\n     " + list(enc, 7) + ", " + std::to_string(settings.iterations) + ", " +
+                list(settings.deck_unit, 14) + ",\n     " + list(hold_all.data(), 30) + ",\n     " +
                 list(arrayOf(near).data(), 30) + ",\n     " + std::to_string(init_status) + ", " + init_forces + ", " +
                 std::to_string(first) + ", " + std::to_string(ticks.size()) + "},\n";
     first += static_cast<int>(ticks.size());
