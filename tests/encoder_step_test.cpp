@@ -4,6 +4,7 @@
 // emulated firmware replays (firmware_reference/encoder_cases.h).
 #include "test_robots.h"
 
+#include "firmware_reference/c_abi_precision.h"
 #include "firmware_reference/deck_job_recording.h"
 #include "firmware_reference/encoder_inputs.h"
 #include "firmware_reference/main_job_recording.h"
@@ -60,33 +61,9 @@ double relativeDifference(const A& a, const Vector12d& b) {
   return worst;
 }
 
-// Both steps of one precision on one recording.
+// The interface's structs and calls in one precision.
 template <class real>
-struct Steps;
-
-template <>
-struct Steps<double> {
-  using Config = gsp_controller_config;
-  using Encoders = gsp_encoder_config;
-  using Legs = gsp_encoder_measurement;
-  using Measurement = gsp_measurement;
-  using Reference = gsp_reference;
-  using State = gsp_encoder_state;
-  static constexpr auto init = gsp_controller_init_legs;
-  static constexpr auto step = gsp_controller_step_legs;
-};
-
-template <>
-struct Steps<float> {
-  using Config = gsp_controller_config_f;
-  using Encoders = gsp_encoder_config_f;
-  using Legs = gsp_encoder_measurement_f;
-  using Measurement = gsp_measurement_f;
-  using Reference = gsp_reference_f;
-  using State = gsp_encoder_state_f;
-  static constexpr auto init = gsp_controller_init_legs_f;
-  static constexpr auto step = gsp_controller_step_legs_f;
-};
+using Steps = firmware_cases::CAbi<real>;
 
 // The encoder step over the recording's first `ticks` ticks, from the
 // plates' exact leg lengths; each tick's forces into `forces`.
@@ -96,16 +73,16 @@ void runOnLengths(const MainJobRecording& r, const EncoderCaseSettings& settings
   using S = Steps<real>;
   const auto config = cAbiConfig<typename S::Config>(dual(), r.law, r.gains);
   const auto encoders = cAbiEncoders<typename S::Encoders>(settings, std::is_same_v<real, float>);
-  const auto hold = cAbiLegs<typename S::Legs>(legLengthsOf(dual(), r.ticks[0].measurement));
+  const auto hold = cAbiLegs<typename S::EncoderMeasurement>(legLengthsOf(dual(), r.ticks[0].measurement));
   const auto guess = cAbiMeasurement<typename S::Measurement>(r.ticks[0].measurement);
-  auto state = std::make_unique<typename S::State>();
-  ASSERT_EQ(S::init(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
+  auto state = std::make_unique<typename S::EncoderState>();
+  ASSERT_EQ(S::init_legs(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
   forces.clear();
   for (int k = 1; k <= ticks; ++k) {
-    const auto legs = cAbiLegs<typename S::Legs>(legLengthsOf(dual(), r.ticks[k].measurement));
+    const auto legs = cAbiLegs<typename S::EncoderMeasurement>(legLengthsOf(dual(), r.ticks[k].measurement));
     const auto ref = cAbiReference<typename S::Reference>(r.ticks[k].reference1, r.goal2);
     Eigen::Matrix<real, 12, 1> U;
-    ASSERT_EQ(S::step(&config, &encoders, state.get(), &legs, &ref, U.data()), GSP_OK) << "tick " << k;
+    ASSERT_EQ(S::step_legs(&config, &encoders, state.get(), &legs, &ref, U.data()), GSP_OK) << "tick " << k;
     forces.push_back(U);
   }
 }
@@ -439,17 +416,17 @@ TEST(EncoderStep, OnTheDeckFloatFollowsDouble) {
     const auto encoders = cAbiEncoders<typename S::Encoders>(settings, std::is_same_v<real, float>);
     const auto measured = [&](int k) {
       const PlateMeasurement& meas = r.ticks[k].measurement;
-      return cAbiLegs<typename S::Legs>(legLengthsOf(m, meas), meas);
+      return cAbiLegs<typename S::EncoderMeasurement>(legLengthsOf(m, meas), meas);
     };
     const auto hold = measured(0);
     const auto guess = cAbiMeasurement<typename S::Measurement>(r.ticks[0].measurement);
-    auto state = std::make_unique<typename S::State>();
-    ASSERT_EQ(S::init(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
+    auto state = std::make_unique<typename S::EncoderState>();
+    ASSERT_EQ(S::init_legs(&config, &encoders, &hold, &guess, state.get()), GSP_OK);
     for (int k = 1; k < static_cast<int>(r.ticks.size()); ++k) {
       const auto legs = measured(k);
       const auto ref = cAbiReference<typename S::Reference>(r.ticks[k].reference1, r.goal2);
       Eigen::Matrix<real, 12, 1> U;
-      ASSERT_EQ(S::step(&config, &encoders, state.get(), &legs, &ref, U.data()), GSP_OK) << "tick " << k;
+      ASSERT_EQ(S::step_legs(&config, &encoders, state.get(), &legs, &ref, U.data()), GSP_OK) << "tick " << k;
       forces.push_back(U.template cast<double>());
     }
   };

@@ -3,6 +3,7 @@
 // that replay them (emulated_controller_test.cpp, step_instruction_count.cpp).
 #pragma once
 
+#include "c_abi_precision.h"
 #include "case_structs.h"
 #include "controller_cases.h"
 #include "encoder_cases.h"
@@ -12,31 +13,21 @@ namespace firmware_test {
 
 #if GSP_FIRMWARE_FLOAT
 using real = float;
-using Config = gsp_controller_config_f;
-using Measurement = gsp_measurement_f;
-using Reference = gsp_reference_f;
-using State = gsp_controller_state_f;
-using Encoders = gsp_encoder_config_f;
-using Legs = gsp_encoder_measurement_f;
-using EncoderState = gsp_encoder_state_f;
-constexpr auto init = gsp_controller_init_f;
-constexpr auto step = gsp_controller_step_f;
-constexpr auto init_legs = gsp_controller_init_legs_f;
-constexpr auto step_legs = gsp_controller_step_legs_f;
 #else
 using real = double;
-using Config = gsp_controller_config;
-using Measurement = gsp_measurement;
-using Reference = gsp_reference;
-using State = gsp_controller_state;
-using Encoders = gsp_encoder_config;
-using Legs = gsp_encoder_measurement;
-using EncoderState = gsp_encoder_state;
-constexpr auto init = gsp_controller_init;
-constexpr auto step = gsp_controller_step;
-constexpr auto init_legs = gsp_controller_init_legs;
-constexpr auto step_legs = gsp_controller_step_legs;
 #endif
+using Abi = firmware_cases::CAbi<real>;
+using Config = Abi::Config;
+using Measurement = Abi::Measurement;
+using Reference = Abi::Reference;
+using State = Abi::State;
+using Encoders = Abi::Encoders;
+using Legs = Abi::EncoderMeasurement;
+using EncoderState = Abi::EncoderState;
+constexpr auto init = Abi::init;
+constexpr auto step = Abi::step;
+constexpr auto init_legs = Abi::init_legs;
+constexpr auto step_legs = Abi::step_legs;
 
 using firmware_cases::put;
 
