@@ -22,6 +22,7 @@ add_library(gsp_app STATIC
   progress_bar.cpp
   provenance.cpp
   run_files.cpp
+  run_metrics.cpp
   run_plots.cpp
   scenario_file.cpp
   scenario_writer.cpp

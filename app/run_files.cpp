@@ -1,9 +1,9 @@
 #include "run_files.h"
 
 #include "printable_text.h"
+#include "run_metrics.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <iostream>
@@ -36,40 +36,6 @@ std::string time_series_header() {
         h += fmt::format(",{}{}_{}{}", what, stage, i, unit);
   }
   return h;
-}
-
-// On the deck there is no stage 1: its metrics are left out.
-nlohmann::ordered_json metrics_json(const SimulationResult& r, bool on_deck) {
-  nlohmann::ordered_json j;
-  // A run that reached a limit is a result: "not workable", with the first
-  // limit it reached (the means and maxima cover the ticks before it).
-  j["status"] = r.status.ok() ? "workable" : "not workable";
-  if (!r.status.ok()) {
-    const Status& s = r.status;
-    nlohmann::ordered_json limit = {{"time_s", r.failure_time}, {"cause", describe(s)}, {"code", toString(s.code)}};
-    if (s.stage > 0) limit["stage"] = s.stage;
-    if (s.leg >= 0) limit["leg"] = s.leg + 1;
-    if (s.value != 0 || s.limit != 0) {
-      limit["value"] = s.value;
-      limit["limit"] = s.limit;
-    }
-    j["limit"] = limit;
-  }
-  const char* const names[2] = {"stage1", "stage2"};
-  for (int s = on_deck ? 1 : 0; s < 2; ++s) {
-    const StageMetrics& m = r.stage[s];
-    j[names[s]] = {{"mean_position_error_m", m.mean_position_error},
-                   {"mean_orientation_error_rad", m.mean_angle_error},
-                   {"max_position_error_m", m.max_position_error},
-                   {"max_orientation_error_rad", m.max_angle_error},
-                   {"max_leg_force_N", m.max_leg_force},
-                   {"leg_force_noise_N", m.leg_force_noise}};
-  }
-  j["compensation_rate_position"] = r.compensation_position;
-  j["compensation_rate_orientation"] = r.compensation_angle;
-  j["saturated_commands"] = r.saturated_commands;
-  j["controller_faults"] = r.controller_faults;
-  return j;
 }
 
 std::string make_directory(const std::string& directory) {
@@ -110,7 +76,7 @@ std::vector<std::string> RunFiles::finish(const SimulationResult& r, const RunPl
   csv_.commit();
   std::vector<std::string> files{csv_path_};
   const std::string metrics = (fs::path(directory_) / "metrics.json").string();
-  writeFileAtomically(metrics, metrics_json(r, figures.on_deck).dump(2) + "\n");
+  writeFileAtomically(metrics, metricsJson(r, figures.on_deck).dump(2) + "\n");
   files.push_back(metrics);
   if (plots && rows_ > 0) {
     std::string problem;

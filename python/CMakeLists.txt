@@ -48,6 +48,7 @@ add_library(gsp_python_app OBJECT
   ${app}/operability_sweep.cpp
   ${app}/parallel_cases.cpp
   ${app}/printable_text.cpp
+  ${app}/run_metrics.cpp
   ${app}/scenario_file.cpp
   ${app}/ship_motion_flags.cpp
   ${app}/simulate_flags.cpp

@@ -7,6 +7,7 @@
 #include "warnings.h"
 
 #include "flag_checks.h"
+#include "run_metrics.h"
 #include "simulate_flags.h"
 #include "simulate_report.h"
 
@@ -60,41 +61,9 @@ py::dict series(const std::vector<SimulationSample>& rows) {
   return d;
 }
 
-// As run_files.cpp writes metrics.json: the same keys, the same values.
-py::dict metrics(const SimulationResult& r, bool on_deck) {
-  py::dict j;
-  j["status"] = r.status.ok() ? "workable" : "not workable";
-  if (!r.status.ok()) {
-    const Status& s = r.status;
-    py::dict limit;
-    limit["time_s"] = r.failure_time;
-    limit["cause"] = describe(s);
-    limit["code"] = toString(s.code);
-    if (s.stage > 0) limit["stage"] = s.stage;
-    if (s.leg >= 0) limit["leg"] = s.leg + 1;
-    if (s.value != 0 || s.limit != 0) {
-      limit["value"] = s.value;
-      limit["limit"] = s.limit;
-    }
-    j["limit"] = limit;
-  }
-  const char* const names[2] = {"stage1", "stage2"};
-  for (int k = on_deck ? 1 : 0; k < 2; ++k) {
-    const StageMetrics& m = r.stage[k];
-    py::dict stage;
-    stage["mean_position_error_m"] = m.mean_position_error;
-    stage["mean_orientation_error_rad"] = m.mean_angle_error;
-    stage["max_position_error_m"] = m.max_position_error;
-    stage["max_orientation_error_rad"] = m.max_angle_error;
-    stage["max_leg_force_N"] = m.max_leg_force;
-    stage["leg_force_noise_N"] = m.leg_force_noise;
-    j[names[k]] = stage;
-  }
-  j["compensation_rate_position"] = r.compensation_position;
-  j["compensation_rate_orientation"] = r.compensation_angle;
-  j["saturated_commands"] = r.saturated_commands;
-  j["controller_faults"] = r.controller_faults;
-  return j;
+// metrics.json's object, as the CLI writes it, parsed by Python's json.
+py::object metrics(const SimulationResult& r, bool on_deck) {
+  return py::module_::import("json").attr("loads")(app::metricsJson(r, on_deck).dump());
 }
 
 py::dict reference(const KeptSimulation& k) {
