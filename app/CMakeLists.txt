@@ -16,6 +16,7 @@ add_library(gsp_app STATIC
   operability_grid.cpp
   operability_mpi.cpp
   operability_report.cpp
+  operability_setup.cpp
   operability_sweep.cpp
   parallel_cases.cpp
   printable_text.cpp

@@ -4,6 +4,7 @@
 #include "operability_grid.h"
 #include "operability_mpi.h"
 #include "operability_report.h"
+#include "operability_setup.h"
 #include "operability_sweep.h"
 #include "printable_text.h"
 #include "scenario_file.h"
@@ -13,7 +14,6 @@
 #include "gsp/content_hash.h"
 #include "gsp/robot_file.h"
 #include "gsp/scatter_diagram.h"
-#include "gsp/units.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -21,14 +21,12 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
-#include <tuple>
 
 namespace gsp::app {
 
@@ -41,47 +39,6 @@ struct Override {
   CLI::Option* option;
   std::function<void(Options&, const Options&)> copy;
 };
-
-// Every number in its range, whether a flag or the grid file set it: throws
-// CLI::ValidationError naming the flag (and the grid file's key).
-void checkOptions(const Options& o) {
-  for (const auto& [values, flag, lo, hi] :
-       {std::tuple{&o.hs, "--hs (grid.hs)", 0.0, ShipOptionRanges::kMaxHs},
-        std::tuple{&o.tp, "--tp (grid.tp)", ShipOptionRanges::kMinTp, ShipOptionRanges::kMaxTp},
-        std::tuple{&o.headings, "--headings (grid.headings)", -360.0, 360.0}}) {
-    if (values->empty()) throw CLI::ValidationError(flag, "give at least one value");
-    for (double v : *values)
-      if (!(v >= lo && v <= hi) || (values == &o.hs && v == 0))
-        throw CLI::ValidationError(flag, fmt::format("{} is outside {:g}..{:g}", v, lo, hi));
-  }
-  const auto within = [](double v, double lo, double hi, const char* flag) {
-    if (!(v >= lo && v <= hi)) throw CLI::ValidationError(flag, fmt::format("{} is outside {:g}..{:g}", v, lo, hi));
-  };
-  within(o.duration, 0.01, 3600, "--duration (grid.duration)");
-  within(o.limits.stroke_margin, 0, 0.49, "--stroke-margin (limits.stroke_margin)");
-  within(o.limits.leg_speed, 1e-9, 1e3, "--max-leg-speed (limits.leg_speed)");
-  within(o.limits.leg_force, 1e-9, 1e8, "--max-leg-force (limits.leg_force)");
-  within(o.limits.condition, 1, 1e8, "--max-condition (limits.condition)");
-  within(o.limits.position_error, 1e-12, 100, "--max-position-error (limits.position_error)");
-  within(o.angle_error_deg, 1e-12, 180, "--max-angle-error (limits.angle_error)");
-  if (o.mounting != "lab" && o.mounting != "deck")
-    throw CLI::ValidationError("--mounting (case.mounting)", "expected lab or deck, got " + o.mounting);
-  if (o.lever_arm.size() != 3) throw CLI::ValidationError("--lever-arm (case.lever_arm)", "give x,y,z in metres");
-  for (double v : o.lever_arm)
-    within(v, -SimulateLimits::kMaxLeverArm, SimulateLimits::kMaxLeverArm, "--lever-arm (case.lever_arm)");
-  if (o.mounting != "deck") return;
-  // What only the lab has: said, not silently ignored.
-  if (o.law == "paper-decoupled")
-    throw CLI::ValidationError("--law (case.law)",
-                               "paper-decoupled puts stage 2 on a still base: on the deck the plant is the moving "
-                               "ship; use paper or computed-torque");
-  double t = NAN, r = NAN;
-  parseReferenceScale(o.scale, t, r);
-  if (t != 1 || r != 1)
-    throw CLI::ValidationError("--scale (case.scale)", "on the deck the ship's own motion moves the base: no scale");
-  if (o.lower != OperabilityOptions{}.lower)
-    throw CLI::ValidationError("--lower (case.lower)", "on the deck there is no lower stage");
-}
 
 // Bad input is 2 (a grid, robot or scatter file, a value out of range, a
 // journal that does not fit); an output that cannot be written is 3.
@@ -107,55 +64,10 @@ Options merged(const Options& flags, const std::vector<Override>& overrides) {
   return o;
 }
 
-OperabilitySetup make_setup(const Options& o) {
-  OperabilitySetup s;
-  s.duration = o.duration;
-  s.limits = o.limits;
-  s.limits.angle_error = o.angle_error_deg * kDegToRad;
-  if (o.law == "computed-torque") {
-    s.law = ControlLaw::computed_torque;
-    s.gains = ControllerGains::computedTorque();
-  } else {
-    s.law = ControlLaw::paper_pd;
-    s.gains = ControllerGains::paper();
-    s.coupled_plant = o.law == "paper";
-  }
-  double t = NAN, r = NAN;
-  parseReferenceScale(o.scale, t, r);
-  if (std::isnan(t) || std::isnan(r))
-    throw CLI::ValidationError("--scale", "an operability case runs at a set scale (a number, or two), not auto");
-  s.translation_scale = t;
-  s.rotation_scale = r;
-  s.crests = o.short_crested ? Crests::short_crested : Crests::long_crested;
-  s.components = o.components;
-  return s;
-}
-
-std::vector<SweepCase> make_cases(const Options& o) {
-  std::vector<SweepCase> cases;
-  for (double heading : o.headings)
-    for (double tp : o.tp)
-      for (double hs : o.hs)
-        for (int seed = 1; seed <= o.seeds; ++seed) {
-          SweepCase c;
-          c.sea = {hs, tp, heading, static_cast<std::uint64_t>(seed)};
-          cases.push_back(c);
-        }
-  return cases;
-}
-
 // "lab", or "deck at x, y, z m".
 std::string where_text(const Options& o) {
   if (o.mounting != "deck") return "lab";
   return fmt::format("deck at {:g}, {:g}, {:g} m", o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
-}
-
-DualStageModel make_model(const Options& o) {
-  const StageModel upper = makeStageModel(loadRobot(o.upper));
-  if (o.mounting != "deck") return makeDualStageModel(makeStageModel(loadRobot(o.lower)), upper);
-  Transform lever;
-  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
-  return makeDeckModel(upper, lever);
 }
 
 // What decides the results: a resumed sweep must have the same, or its
@@ -230,14 +142,17 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
 void run(const Options& o) {
   std::unique_ptr<MpiWorld> world;
   if (launchedByMpi()) world = std::make_unique<MpiWorld>();
-  const DualStageModel m = make_model(o);
-  OperabilitySetup setup = make_setup(o);
-  if (m.mounting == Mounting::deck) setup.plate2_goal = deckGoal(m);
-  std::vector<SweepCase> cases = make_cases(o);
+  std::vector<std::string> robot_warnings;
+  const DualStageModel m = operabilityModel(o, robot_warnings);
+  const OperabilitySetup setup = operabilitySetup(o, m);
+  std::vector<SweepCase> cases = sweepCases(o);
   if (world && world->size() > 1 && world->rank() != 0) {
     runSweepOverRanks(*world, m, setup, cases, {});
     return;
   }
+  // As gsp simulate says them; once, by rank 0.
+  for (const std::string& w : robot_warnings)
+    std::cerr << "warning: " << printable(w) << "\n";
   try {
     run_here(o, setup, m, cases, world.get());
   } catch (const std::exception& e) {
@@ -433,10 +348,12 @@ void addOperabilityCommand(CLI::App& app) {
   cmd->callback([o, table] {
     try {
       const Options merged_options = merged(*o, *table);
-      checkOptions(merged_options);
+      checkOperabilityOptions(merged_options);
       run(merged_options);
     } catch (const CLI::Error&) {
       throw;
+    } catch (const OptionError& e) {
+      throw CLI::ValidationError(e.flag(), e.problem());
     } catch (const std::exception& e) {
       std::cerr << "gsp operability: " << printable(e.what()) << "\n";
       throw CLI::RuntimeError(exitCodeOf(e));

@@ -9,11 +9,10 @@
 #include "operability_options.h"
 #include "warnings.h"
 
+#include "operability_setup.h"
 #include "operability_sweep.h"
 
-#include "gsp/robot_file.h"
 #include "gsp/scatter_diagram.h"
-#include "gsp/units.h"
 
 #include <pybind11/stl.h>
 
@@ -24,55 +23,8 @@ namespace gsp::python {
 
 namespace {
 
-OperabilitySetup makeSetup(const SweepOptions& o, const DualStageModel& m) {
-  OperabilitySetup s;
-  s.duration = o.duration;
-  s.limits = o.limits;
-  s.limits.angle_error = o.angle_error_deg * kDegToRad;
-  if (o.law == "computed-torque") {
-    s.law = ControlLaw::computed_torque;
-    s.gains = ControllerGains::computedTorque();
-  } else {
-    s.law = ControlLaw::paper_pd;
-    s.gains = ControllerGains::paper();
-    s.coupled_plant = o.law == "paper";
-  }
-  s.translation_scale = o.translation_scale;
-  s.rotation_scale = o.rotation_scale;
-  s.crests = o.short_crested ? Crests::short_crested : Crests::long_crested;
-  s.components = o.components;
-  if (m.mounting == Mounting::deck) s.plate2_goal = deckGoal(m);
-  return s;
-}
-
-DualStageModel makeModel(const SweepOptions& o, std::vector<std::string>& warnings) {
-  const auto stage = [&](const std::string& name) {
-    const RobotDescription r = loadRobot(name);
-    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-    return makeStageModel(r);
-  };
-  if (o.mounting != "deck") return makeDualStageModel(stage(o.lower), stage(o.upper));
-  Transform lever;
-  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
-  return makeDeckModel(stage(o.upper), lever);
-}
-
-// Heading, then Tp, then Hs, then seed: the CLI's order.
-std::vector<app::SweepCase> makeCases(const SweepOptions& o) {
-  std::vector<app::SweepCase> cases;
-  for (double heading : o.headings)
-    for (double tp : o.tp)
-      for (double hs : o.hs)
-        for (int seed = 1; seed <= o.seeds; ++seed) {
-          app::SweepCase c;
-          c.sea = {hs, tp, heading, static_cast<std::uint64_t>(seed)};
-          cases.push_back(c);
-        }
-  return cases;
-}
-
 // A sea state at a heading works when every seed does (operability_report.cpp).
-py::list workabilityByHeading(const SweepOptions& o, const ScatterDiagram& scatter,
+py::list workabilityByHeading(const app::OperabilityOptions& o, const ScatterDiagram& scatter,
                               const std::vector<app::SweepCase>& cases) {
   py::list out;
   size_t k = 0;
@@ -140,7 +92,7 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
                      py::handle scale, double stroke_margin, double max_leg_speed, double max_leg_force,
                      double max_condition, double max_position_error, double max_angle_error, std::string lower,
                      std::string upper, bool short_crested, int components, py::handle scatter, int jobs) {
-  SweepOptions o;
+  app::OperabilityOptions o;
   o.hs = std::move(hs);
   o.tp = std::move(tp);
   o.headings = std::move(headings);
@@ -160,14 +112,15 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
   o.jobs = jobs;
   checkOptions(o);
   std::vector<std::string> warnings;
-  std::vector<app::SweepCase> cases = makeCases(o);
+  std::vector<app::SweepCase> cases = app::sweepCases(o);
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    const DualStageModel m = makeModel(o, warnings);
+    const DualStageModel m = app::operabilityModel(o, warnings);
+    const OperabilitySetup setup = app::operabilitySetup(o, m);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    app::runSweep(m, makeSetup(o, m), cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
+    app::runSweep(m, setup, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
   }
   warnAboutRobot(warnings);
   py::dict out = outcomes(cases);

@@ -1,0 +1,49 @@
+// gsp operability's options as the runtime takes them: their checks, each
+// case's setup, the grid's cases in order and the model. The CLI
+// (operability_command.cpp) and the Python module (python/operability.cpp)
+// share them.
+#pragma once
+
+#include "operability_grid.h"
+#include "operability_sweep.h"
+
+#include "gsp/dual_stage.h"
+#include "gsp/operability.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gsp::app {
+
+// An option out of its range, naming its flag (and the grid file's key):
+// what() is "<flag>: <problem>".
+class OptionError : public std::invalid_argument {
+ public:
+  OptionError(const std::string& flag, const std::string& problem)
+      : std::invalid_argument(flag + ": " + problem), flag_(flag), problem_(problem) {}
+  const std::string& flag() const { return flag_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string flag_, problem_;
+};
+
+// Every number in its range, whether a flag or the grid file set it, and
+// nothing the deck has not (a decoupled plant, a scale, a lower stage).
+// Throws OptionError.
+void checkOperabilityOptions(const OperabilityOptions& o);
+
+// Each case's setup on `m`: the law and its gains, the limits, the scale
+// (a number or two, never "auto": OptionError), the sea's crests; on the
+// deck plate 2 holds deckGoal.
+OperabilitySetup operabilitySetup(const OperabilityOptions& o, const DualStageModel& m);
+
+// The grid's cases: heading, then Tp, then Hs, then seed.
+std::vector<SweepCase> sweepCases(const OperabilityOptions& o);
+
+// The lab's dual stage, or the upper stage alone on the deck at the lever
+// arm; the robot files' warnings are appended to `warnings`.
+DualStageModel operabilityModel(const OperabilityOptions& o, std::vector<std::string>& warnings);
+
+}  // namespace gsp::app
