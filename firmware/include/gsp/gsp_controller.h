@@ -124,9 +124,9 @@ enum {
      gains and limits and plate 1's reference are not used (zero them: they
      are still checked to be finite and valid), and its six forces are
      zero. In float, world positions round at 6e-8 of their size: with the
-     base 40 m from the unit's reference point the forces differ from
-     double's by up to 1 % (README.md, Firmware); a reference point near
-     the base serves float better. */
+     base 40 m from the unit's reference point the float pose step's forces
+     differ from double's by up to 1.1 % (3e-5 in the lab; README.md,
+     Firmware); a reference point near the base serves float better. */
   GSP_MOUNTING_DECK = 1
 };
 
@@ -222,11 +222,12 @@ gsp_status gsp_controller_step(const gsp_controller_config* config, gsp_controll
    latency, the law runs on. Plate coordinates: plate 1's pose in the world,
    plate 2's relative to stage 2's base (its mount on plate 1). On the deck
    plate 1 has no legs: its coordinates come from the ship's motion
-   reference unit (pose and rate each tick), filtered by the same
-   estimator with the unit's noise and latency and a slow corner. In float, forward kinematics
-   resolves the plates to a few um (the lengths round at 2.4e-7 m), which
-   the estimator's rates carry into the forces: up to 4 % of them against
-   double on the main job (README.md, Firmware). */
+   reference unit (pose and rate each tick), filtered by the same estimator
+   with the unit's noise and latency and a slow corner. In float, forward
+   kinematics resolves the plates to a few um (the lengths round at
+   2.4e-7 m), which the estimator's rates carry into the forces: up to 4 %
+   of them against double, in the lab and on the deck (README.md,
+   Firmware). */
 typedef struct gsp_encoder_config {
   double period;                 /* s between steps: the control tick (> 0), e.g. 1e-3 */
   double latency;                /* s: how old the lengths are when the step runs (>= 0); the estimate is
