@@ -4,6 +4,7 @@
 #include "arrays.h"
 #include "dynamics.h"
 #include "errors.h"
+#include "task_space_arrays.h"
 #include "workspace_check.h"
 
 #include "gsp/kinematics.h"
@@ -35,10 +36,7 @@ py::dict dualTaskSpaceModel(const DualStageModel& m, bool coupled, py::handle p,
   const StateArray P = stateArray(p, "p", 12, kMaxPose, "m, rad");
   const StateArray PD = stateArrayOrZeros(pd, "pd", 12, kMaxRate, "m/s, rad/s");
   const Batch b = commonBatch({&P, &PD});
-  py::array_t<double> Jd = outputArray(b, {12, 12}), Mbar = outputArray(b, {12, 12}), Cbar_pd = outputArray(b, {12}),
-                      Pbar = outputArray(b, {12}), Qbar = outputArray(b, {12});
-  double *o_Jd = Jd.mutable_data(), *o_Mbar = Mbar.mutable_data(), *o_C = Cbar_pd.mutable_data(),
-         *o_P = Pbar.mutable_data(), *o_Q = Qbar.mutable_data();
+  TaskSpaceArrays<12> out(b);
   {
     py::gil_scoped_release release;
     auto data = std::make_unique<DualStageData>();
@@ -51,20 +49,10 @@ py::dict dualTaskSpaceModel(const DualStageModel& m, bool coupled, py::handle p,
       const CoupledModel& c = data->model;
       J.topLeftCorner<6, 6>() = c.Jd1;
       J.bottomRightCorner<6, 6>() = c.Jd2;
-      writeRowMajor(J, o_Jd + 144 * r);
-      writeRowMajor(c.Mbar, o_Mbar + 144 * r);
-      Eigen::Map<Vector12d>(o_C + 12 * r) = c.Cbar_pd;
-      Eigen::Map<Vector12d>(o_P + 12 * r) = c.Pbar;
-      Eigen::Map<Vector12d>(o_Q + 12 * r) = c.Qbar;
+      out.write(r, J, c.Mbar, c.Cbar_pd, c.Pbar, c.Qbar);
     }
   }
-  py::dict out;
-  out["Jd"] = Jd;
-  out["Mbar"] = Mbar;
-  out["Cbar_pd"] = Cbar_pd;
-  out["Pbar"] = Pbar;
-  out["Qbar"] = Qbar;
-  return out;
+  return out.dict();
 }
 
 py::array_t<double> dualDynamics(const DualStageModel& m, bool coupled, Direction direction, py::handle p,

@@ -3,6 +3,7 @@
 #include "arrays.h"
 #include "dynamics.h"
 #include "errors.h"
+#include "task_space_arrays.h"
 #include "workspace_check.h"
 
 #include "gsp/stage_dynamics.h"
@@ -39,10 +40,7 @@ py::dict stageTaskSpaceModel(const StageModel& m, py::handle p, py::handle pd, p
                              bool check_workspace) {
   const StageInputs in = stageInputs(p, pd, Q_plate);
   const Batch& b = in.batch;
-  py::array_t<double> Jd = outputArray(b, {6, 6}), Mbar = outputArray(b, {6, 6}), Cbar_pd = outputArray(b, {6}),
-                      Pbar = outputArray(b, {6}), Qbar = outputArray(b, {6});
-  double *o_Jd = Jd.mutable_data(), *o_Mbar = Mbar.mutable_data(), *o_C = Cbar_pd.mutable_data(),
-         *o_P = Pbar.mutable_data(), *o_Q = Qbar.mutable_data();
+  TaskSpaceArrays<6> out(b);
   {
     py::gil_scoped_release release;
     auto data = std::make_unique<StageData>();
@@ -52,20 +50,10 @@ py::dict stageTaskSpaceModel(const StageModel& m, py::handle p, py::handle pd, p
       if (Status s = computeTaskSpaceModel(m, *data, pose, in.pd.vec<6>(r), in.Q.vec<6>(r)); !s.ok())
         fail(s, "the task-space model", b.row(r));
       const TaskSpaceModel& t = data->task;
-      writeRowMajor(t.Jd, o_Jd + 36 * r);
-      writeRowMajor(t.Mbar, o_Mbar + 36 * r);
-      Eigen::Map<Vector6d>(o_C + 6 * r) = t.Cbar_pd;
-      Eigen::Map<Vector6d>(o_P + 6 * r) = t.Pbar;
-      Eigen::Map<Vector6d>(o_Q + 6 * r) = t.Qbar;
+      out.write(r, t.Jd, t.Mbar, t.Cbar_pd, t.Pbar, t.Qbar);
     }
   }
-  py::dict out;
-  out["Jd"] = Jd;
-  out["Mbar"] = Mbar;
-  out["Cbar_pd"] = Cbar_pd;
-  out["Pbar"] = Pbar;
-  out["Qbar"] = Qbar;
-  return out;
+  return out.dict();
 }
 
 py::array_t<double> stageDynamics(const StageModel& m, Direction direction, py::handle p, py::handle pd,
