@@ -348,6 +348,45 @@ TEST(CAbi, OnTheDeckThePoseStepIsTheRuntimes) {
   }
 }
 
+// Why the deck's cases have their own tolerance: one ulp of every world
+// pose (plate 1 up, plate 2 down) moves the forces by far more on the
+// deck, whose poses lie 40 m from the unit's reference point, than in the
+// lab (2 m). Measured: deck 1.3e-12 (paper's law) and 1.8e-11 (computed
+// torque), lab 8.2e-15 and 1.3e-13, of max(|U|, 1 N), at every 50th tick of
+// half a second of each job.
+TEST(CAbi, OnTheDeckALastBitOfThePosesCostsMore) {
+  const PlateReference reference = mainJobReference(dual(), 0.5);
+  for (ControlLaw law : {ControlLaw::paper_pd, ControlLaw::computed_torque}) {
+    SCOPED_TRACE(law == ControlLaw::paper_pd ? "paper_pd" : "computed_torque");
+    double sensitivity[2] = {0, 0};  // lab, deck
+    for (int deck = 0; deck < 2; ++deck) {
+      const MainJobRecording r = deck ? recordDeckJob(law, 0.5) : recordMainJob(dual(), reference, law, 0.5);
+      const gsp_controller_config config =
+          cAbiConfig<gsp_controller_config>(deck ? deckJobModel() : dual(), law, r.gains);
+      const gsp_measurement hold = cAbiMeasurement<gsp_measurement>(r.start);
+      for (size_t k = 1; k < r.ticks.size(); k += 50) {
+        gsp_measurement meas = cAbiMeasurement<gsp_measurement>(r.ticks[k].measurement);
+        const gsp_reference ref = cAbiReference<gsp_reference>(r.ticks[k].reference1, r.goal2);
+        gsp_controller_state a, b;
+        ASSERT_EQ(gsp_controller_init(&config, &hold, &a), GSP_OK);
+        ASSERT_EQ(gsp_controller_init(&config, &hold, &b), GSP_OK);
+        Vector12d U, V;
+        ASSERT_EQ(gsp_controller_step(&config, &a, &meas, &ref, U.data()), GSP_OK);
+        for (int i = 0; i < 6; ++i) {
+          meas.p1[i] = std::nextafter(meas.p1[i], INFINITY);
+          meas.p2[i] = std::nextafter(meas.p2[i], -INFINITY);
+        }
+        ASSERT_EQ(gsp_controller_step(&config, &b, &meas, &ref, V.data()), GSP_OK);
+        sensitivity[deck] = std::max(sensitivity[deck], relativeDifference(V, U));
+      }
+    }
+    EXPECT_GT(sensitivity[1], 10 * sensitivity[0]);
+    EXPECT_LT(sensitivity[1], 1e-10 / 4) << "the deck's tolerance keeps a few ulps of room";
+    std::cout << "[ info ] one ulp of the poses: lab " << sensitivity[0] << ", deck " << sensitivity[1]
+              << " of max(|U|, 1 N)\n";
+  }
+}
+
 // On the deck the acceleration is a measurement like the poses; the lower
 // stage's parameters are not read; a state prepared on the deck is not
 // stepped in the lab, and a mounting other than the two is refused.
@@ -419,9 +458,14 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     const gsp_measurement hold = measurementFromArray(seq.hold);
     gsp_controller_state state;
     ASSERT_EQ(gsp_controller_init(&config, &hold, &state), seq.init_status);
-    // Same code on the same kind of host: only libm's last bits may differ.
+    // Same code on the same kind of host: only libm's last bits and another
+    // compiler's contractions may differ (the sanitizer build is clang's).
+    // On the deck, 40 m from the unit, a pose's last bit costs some 140
+    // times the lab's (CAbi.OnTheDeckALastBitOfThePosesCostsMore; clang
+    // measured 1.4e-12): 1e-10 there, as on the target.
+    const double tolerance = seq.mounting == GSP_MOUNTING_DECK ? 1e-10 : 1e-12;
     EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(state.safe_output),
-                                Eigen::Map<const Vector12d>(seq.init_forces), 1e-12, "init"));
+                                Eigen::Map<const Vector12d>(seq.init_forces), tolerance, "init"));
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const gsp_measurement m = measurementFromArray(kSteps[i].measurement);
       const gsp_reference ref = referenceFromArray(kSteps[i].reference);
@@ -430,7 +474,7 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
       EXPECT_EQ(state.fault.stage, kSteps[i].fault_stage) << "step " << i;
       EXPECT_EQ(state.fault.leg, kSteps[i].fault_leg) << "step " << i;
       EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(U), Eigen::Map<const Vector12d>(kSteps[i].leg_forces),
-                                  1e-12, "step " + std::to_string(i)));
+                                  tolerance, "step " + std::to_string(i)));
     }
   }
 #endif

@@ -16,11 +16,12 @@
 // On the deck (the deck's job: stage 2 alone, its base 40 m from the
 // unit's reference point) the world poses are 20 times larger and their
 // last bits cost more: one ulp of each pose moves the forces by 1.3e-12
-// (paper's law) and 1.8e-11 (computed torque) on the host, against 8.5e-15
-// and 1.3e-13 in the lab. Tolerances: double 1e-10 (measured: 3.7e-11),
-// float 3e-2, the host's bound for float against double on the deck
-// (controller_core_test, CAbi.OnTheDeckThePoseStepIsTheRuntimes, measured
-// 1.1e-2).
+// (paper's law) and 1.8e-11 (computed torque) on the host, against 8.2e-15
+// and 1.3e-13 in the lab (controller_core_test,
+// CAbi.OnTheDeckALastBitOfThePosesCostsMore). Tolerances: double 1e-10
+// (measured: 3.7e-11), float 3e-2, the host's bound for float against
+// double on the deck (controller_core_test,
+// CAbi.OnTheDeckThePoseStepIsTheRuntimes, measured 1.1e-2).
 // A float image skips the steps whose inputs lie beyond float's range
 // (double_only: a plate 1e200 m away, a rate of 1e306 m/s), which trip
 // GSP_SINGULAR, GSP_UNREACHABLE and GSP_NOT_FINITE in double.
