@@ -12,6 +12,7 @@ add_library(gsp_app STATIC
   gnuplot_figures.cpp
   json_input.cpp
   kinematics_commands.cpp
+  named_model.cpp
   operability_command.cpp
   operability_grid.cpp
   operability_mpi.cpp

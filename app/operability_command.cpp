@@ -1,6 +1,7 @@
 #include "operability_command.h"
 
 #include "atomic_file.h"
+#include "named_model.h"
 #include "operability_grid.h"
 #include "operability_mpi.h"
 #include "operability_report.h"
@@ -143,7 +144,7 @@ void run(const Options& o) {
   std::unique_ptr<MpiWorld> world;
   if (launchedByMpi()) world = std::make_unique<MpiWorld>();
   std::vector<std::string> robot_warnings;
-  const DualStageModel m = operabilityModel(o, robot_warnings);
+  const DualStageModel m = namedModel(o.mounting, o.lower, o.upper, o.lever_arm, robot_warnings);
   const OperabilitySetup setup = operabilitySetup(o, m);
   std::vector<SweepCase> cases = sweepCases(o);
   if (world && world->size() > 1 && world->rank() != 0) {

@@ -2,7 +2,6 @@
 
 #include "scenario_file.h"
 
-#include "gsp/robot_file.h"
 #include "gsp/ship_motion.h"
 #include "gsp/units.h"
 
@@ -93,18 +92,6 @@ std::vector<SweepCase> sweepCases(const OperabilityOptions& o) {
           cases.push_back(c);
         }
   return cases;
-}
-
-DualStageModel operabilityModel(const OperabilityOptions& o, std::vector<std::string>& warnings) {
-  const auto stage = [&](const std::string& name) {
-    const RobotDescription r = loadRobot(name);
-    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-    return makeStageModel(r);
-  };
-  if (o.mounting != "deck") return makeDualStageModel(stage(o.lower), stage(o.upper));
-  Transform lever;
-  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
-  return makeDeckModel(stage(o.upper), lever);
 }
 
 }  // namespace gsp::app

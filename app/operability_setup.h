@@ -1,5 +1,5 @@
 // gsp operability's options as the runtime takes them: their checks, each
-// case's setup, the grid's cases in order and the model. The CLI
+// case's setup and the grid's cases in order. The CLI
 // (operability_command.cpp) and the Python module (python/operability.cpp)
 // share them.
 #pragma once
@@ -41,9 +41,5 @@ OperabilitySetup operabilitySetup(const OperabilityOptions& o, const DualStageMo
 
 // The grid's cases: heading, then Tp, then Hs, then seed.
 std::vector<SweepCase> sweepCases(const OperabilityOptions& o);
-
-// The lab's dual stage, or the upper stage alone on the deck at the lever
-// arm; the robot files' warnings are appended to `warnings`.
-DualStageModel operabilityModel(const OperabilityOptions& o, std::vector<std::string>& warnings);
 
 }  // namespace gsp::app

@@ -1,6 +1,7 @@
 #include "simulate_run.h"
 
 #include "atomic_file.h"
+#include "named_model.h"
 #include "printable_text.h"
 #include "progress_bar.h"
 #include "provenance.h"
@@ -10,7 +11,6 @@
 #include "simulate_report.h"
 #include "simulate_setup.h"
 
-#include "gsp/robot_file.h"
 #include "gsp/scenario.h"
 #include "gsp/ship_motion.h"
 
@@ -27,13 +27,6 @@
 namespace gsp::app {
 
 namespace {
-
-StageModel load_stage(const std::string& name) {
-  const RobotDescription r = loadRobot(name);
-  for (const std::string& w : r.warnings)
-    std::cerr << "warning: " << w << "\n";
-  return makeStageModel(r);
-}
 
 SimulateRun make_run(const std::string& key, const SimulateOptions& o) {
   SimulateRun r;
@@ -76,12 +69,13 @@ RunPlotContext plot_context(const SimulateRun& r, const DualStageModel& m, const
   return c;
 }
 
-// The lab's two stages, or the upper one on the deck at the lever arm.
+// The named robots, their files' warnings said first.
 DualStageModel make_model(const SimulateOptions& o) {
-  if (o.mounting != "deck") return makeDualStageModel(load_stage(o.lower), load_stage(o.upper));
-  Transform lever;
-  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
-  return makeDeckModel(load_stage(o.upper), lever);
+  std::vector<std::string> warnings;
+  DualStageModel m = namedModel(o.mounting, o.lower, o.upper, o.lever_arm, warnings);
+  for (const std::string& w : warnings)
+    std::cerr << "warning: " << w << "\n";
+  return m;
 }
 
 }  // namespace

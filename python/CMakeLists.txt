@@ -45,6 +45,7 @@ find_package(tomlplusplus REQUIRED)
 set(app ${PROJECT_SOURCE_DIR}/app)
 add_library(gsp_python_app OBJECT
   ${app}/flag_checks.cpp
+  ${app}/named_model.cpp
   ${app}/operability_setup.cpp
   ${app}/operability_sweep.cpp
   ${app}/parallel_cases.cpp

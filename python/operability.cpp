@@ -9,6 +9,7 @@
 #include "operability_options.h"
 #include "warnings.h"
 
+#include "named_model.h"
 #include "operability_setup.h"
 #include "operability_sweep.h"
 
@@ -116,7 +117,7 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    const DualStageModel m = app::operabilityModel(o, warnings);
+    const DualStageModel m = app::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, warnings);
     const OperabilitySetup setup = app::operabilitySetup(o, m);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

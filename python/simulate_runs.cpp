@@ -3,12 +3,12 @@
 #include "errors.h"
 #include "interrupts.h"
 
+#include "named_model.h"
 #include "simulate_motion.h"
 #include "simulate_report.h"
 #include "simulate_run.h"
 #include "simulate_setup.h"
 
-#include "gsp/robot_file.h"
 #include "gsp/units.h"
 
 #include <fmt/format.h>
@@ -21,21 +21,6 @@ namespace gsp::python {
 namespace {
 
 using app::SimulateOptions;
-
-StageModel loadStage(const std::string& name, std::vector<std::string>& warnings) {
-  const RobotDescription r = loadRobot(name);
-  for (const std::string& w : r.warnings)
-    warnings.push_back(w);
-  return makeStageModel(r);
-}
-
-// The lab's two stages, or the upper one on the deck at the lever arm.
-DualStageModel makeModel(const SimulateOptions& o, std::vector<std::string>& warnings) {
-  if (o.mounting != "deck") return makeDualStageModel(loadStage(o.lower, warnings), loadStage(o.upper, warnings));
-  Transform lever;
-  lever.t << o.lever_arm[0], o.lever_arm[1], o.lever_arm[2];
-  return makeDeckModel(loadStage(o.upper, warnings), lever);
-}
 
 // One run: a law on a plant, its options as gsp simulate sets them.
 KeptRun makeRun(const std::string& key, const SimulateOptions& o) {
@@ -72,7 +57,7 @@ bool handlePlanFailure(const SimulateOptions& o, const DualStageModel& m, const 
 
 KeptSimulation runSimulation(const SimulateOptions& asked) {
   KeptSimulation k;
-  DualStageModel m = makeModel(asked, k.robot_warnings);
+  DualStageModel m = app::namedModel(asked.mounting, asked.lower, asked.upper, asked.lever_arm, k.robot_warnings);
   m.lower.max_condition = m.upper.max_condition = asked.max_condition;
   SimulateOptions& o = k.options = asked;
   k.on_deck = m.mounting == Mounting::deck;

@@ -455,7 +455,7 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     gsp_controller_config config = cAbiConfig<gsp_controller_config>(
         seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(), ControlLaw::paper_pd, ControllerGains{});
     setSequence(config, seq);
-    const gsp_measurement hold = measurementFromArray(seq.hold);
+    const gsp_measurement hold = firmware_cases::measurementOf<gsp_measurement>(seq.hold);
     gsp_controller_state state;
     ASSERT_EQ(gsp_controller_init(&config, &hold, &state), seq.init_status);
     // Same code on the same kind of host: only libm's last bits and another
@@ -467,8 +467,8 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(state.safe_output),
                                 Eigen::Map<const Vector12d>(seq.init_forces), tolerance, "init"));
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
-      const gsp_measurement m = measurementFromArray(kSteps[i].measurement);
-      const gsp_reference ref = referenceFromArray(kSteps[i].reference);
+      const gsp_measurement m = firmware_cases::measurementOf<gsp_measurement>(kSteps[i].measurement);
+      const gsp_reference ref = firmware_cases::referenceOf<gsp_reference>(kSteps[i].reference);
       double U[GSP_LEG_FORCES];
       EXPECT_EQ(gsp_controller_step(&config, &state, &m, &ref, U), kSteps[i].status) << "step " << i;
       EXPECT_EQ(state.fault.stage, kSteps[i].fault_stage) << "step " << i;

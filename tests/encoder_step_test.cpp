@@ -525,7 +525,7 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
     setSequence(c, seq);
     const gsp_encoder_config e = encodersOf<gsp_encoder_config>(seq, false);
     const gsp_encoder_measurement hold = encoderMeasurementOf<gsp_encoder_measurement>(seq.hold, seq.hold + 12);
-    const gsp_measurement g0 = measurementFromArray(seq.guess);
+    const gsp_measurement g0 = firmware_cases::measurementOf<gsp_measurement>(seq.guess);
     auto s = std::make_unique<gsp_encoder_state>();
     ASSERT_EQ(gsp_controller_init_legs(&c, &e, &hold, &g0, s.get()), seq.init_status);
     EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(s->controller.safe_output),
@@ -533,7 +533,7 @@ TEST(EncoderReference, CommittedCasesMatchTheHost) {
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       const EncoderStep& step = kEncoderSteps[i];
       const auto legs = encoderMeasurementOf<gsp_encoder_measurement>(step.legs, step.deck);
-      const gsp_reference ref = referenceFromArray(step.reference);
+      const gsp_reference ref = firmware_cases::referenceOf<gsp_reference>(step.reference);
       double U[GSP_LEG_FORCES];
       EXPECT_EQ(gsp_controller_step_legs(&c, &e, s.get(), &legs, &ref, U), step.status) << "step " << i;
       EXPECT_EQ(s->controller.fault.stage, step.fault_stage) << "step " << i;

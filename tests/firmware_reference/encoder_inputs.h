@@ -4,12 +4,14 @@
 #pragma once
 
 #include "c_abi_inputs.h"
+#include "case_structs.h"
 
 #include "gsp/kinematics.h"
 #include "gsp/sensing.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,21 +43,20 @@ inline void setDeckUnit(const DualStageModel& m, const SensorModel& s, EncoderCa
   }
 }
 
+// The settings in an encoder sequence's arrays (encoder_case.h's layout),
+// which the reference cases record and replay.
+inline firmware_cases::EncoderSequence encoderArrays(const EncoderCaseSettings& e) {
+  firmware_cases::EncoderSequence s{};
+  const double encoders[7] = {e.period, e.latency, e.noise, e.noise, e.corner_hz, e.tolerance, e.tolerance_float};
+  std::copy(encoders, encoders + 7, s.encoders);
+  s.kinematics_iterations = e.iterations;
+  std::copy(e.deck_unit, e.deck_unit + 14, s.deck_unit);
+  return s;
+}
+
 template <class Encoders>
 Encoders cAbiEncoders(const EncoderCaseSettings& e, bool single_precision = false) {
-  using real = std::remove_reference_t<decltype(Encoders{}.period)>;
-  Encoders c{};
-  c.period = static_cast<real>(e.period);
-  c.latency = static_cast<real>(e.latency);
-  c.encoder_noise[0] = c.encoder_noise[1] = static_cast<real>(e.noise);
-  c.corner_hz = static_cast<real>(e.corner_hz);
-  c.kinematics_tolerance = static_cast<real>(single_precision ? e.tolerance_float : e.tolerance);
-  c.kinematics_iterations = e.iterations;
-  c.deck_latency = static_cast<real>(e.deck_unit[0]);
-  c.deck_corner_hz = static_cast<real>(e.deck_unit[1]);
-  fill(c.deck_noise, e.deck_unit + 2);
-  fill(c.deck_rate_noise, e.deck_unit + 8);
-  return c;
+  return firmware_cases::encodersOf<Encoders>(encoderArrays(e), single_precision);
 }
 
 // Both stages' leg lengths (lower, then upper) with the plates where `meas`

@@ -24,12 +24,6 @@
 
 namespace gsp::test {
 
-inline gsp_measurement measurementFromArray(const double* v) {
-  return firmware_cases::measurementOf<gsp_measurement>(v);
-}
-
-inline gsp_reference referenceFromArray(const double* v) { return firmware_cases::referenceOf<gsp_reference>(v); }
-
 inline std::vector<double> arrayOf(const PlateMeasurement& m) {
   std::vector<double> v;
   for (const Vector6d* x : {&m.p1, &m.p1d, &m.p2_world, &m.p2d_world, &m.p1dd})
@@ -70,7 +64,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
   const auto add_sequence = [&](gsp_controller_config config, const ControllerGains& g, const std::vector<double>& hold,
                                 const Steps& steps) {
     gsp_controller_state state;
-    const gsp_measurement hold_c = measurementFromArray(hold.data());
+    const gsp_measurement hold_c = firmware_cases::measurementOf<gsp_measurement>(hold.data());
     const gsp_status init_status = gsp_controller_init(&config, &hold_c, &state);
     double init_forces[GSP_LEG_FORCES];
     for (int k = 0; k < GSP_LEG_FORCES; ++k)
@@ -81,8 +75,8 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
       bool double_only = false;
       for (double v : meas)
         double_only = double_only || (std::isfinite(v) && std::abs(v) > 3.4e38);
-      const gsp_measurement mc = measurementFromArray(meas.data());
-      const gsp_reference rc = referenceFromArray(ref.data());
+      const gsp_measurement mc = firmware_cases::measurementOf<gsp_measurement>(meas.data());
+      const gsp_reference rc = firmware_cases::referenceOf<gsp_reference>(ref.data());
       double U[GSP_LEG_FORCES];
       const gsp_status s = gsp_controller_step(&config, &state, &mc, &rc, U);
       const gsp_fault& f = state.fault;

@@ -89,7 +89,7 @@ inline void addEncoderSequences(const DualStageModel& m, const std::vector<MainJ
     const std::vector<EncoderTick> ticks = encoderTicks(m, r, good_ticks);
     for (const EncoderTick& t : ticks) {
       const gsp_encoder_measurement legs_c = cAbiLegs<gsp_encoder_measurement>(t.legs, t.measured);
-      const gsp_reference ref_c = referenceFromArray(t.reference.data());
+      const gsp_reference ref_c = firmware_cases::referenceOf<gsp_reference>(t.reference.data());
       double U[GSP_LEG_FORCES];
       const gsp_status s = gsp_controller_step_legs(&config, &encoders, &state, &legs_c, &ref_c, U);
       const gsp_fault& f = state.controller.fault;
@@ -104,16 +104,16 @@ inline void addEncoderSequences(const DualStageModel& m, const std::vector<MainJ
     const gsp_stage_limits& l2 = config.upper_limits;
     const double limits[8] = {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
                               l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
-    const double enc[7] = {settings.period,    settings.latency,   settings.noise,          settings.noise,
-                           settings.corner_hz, settings.tolerance, settings.tolerance_float};
+    const firmware_cases::EncoderSequence arrays = encoderArrays(settings);
     std::vector<double> hold_all(hold.data(), hold.data() + 12);
     const std::vector<double> hold_deck = deck ? deckArray(at0) : std::vector<double>(18, 0.0);
     hold_all.insert(hold_all.end(), hold_deck.begin(), hold_deck.end());
     seq_text += "    {" + std::to_string(config.law) + ", " + std::to_string(config.mounting) + ", " + list(gains, 4) +
-                ", " + list(limits, 8) + ",\n     " + list(enc, 7) + ", " + std::to_string(settings.iterations) + ", " +
-                list(settings.deck_unit, 14) + ",\n     " + list(hold_all.data(), 30) + ",\n     " +
-                list(arrayOf(near).data(), 30) + ",\n     " + std::to_string(init_status) + ", " + init_forces + ", " +
-                std::to_string(first) + ", " + std::to_string(ticks.size()) + "},\n";
+                ", " + list(limits, 8) + ",\n     " + list(arrays.encoders, 7) + ", " +
+                std::to_string(arrays.kinematics_iterations) + ", " + list(arrays.deck_unit, 14) + ",\n     " +
+                list(hold_all.data(), 30) + ",\n     " + list(arrayOf(near).data(), 30) + ",\n     " +
+                std::to_string(init_status) + ", " + init_forces + ", " + std::to_string(first) + ", " +
+                std::to_string(ticks.size()) + "},\n";
     first += static_cast<int>(ticks.size());
   }
 }
