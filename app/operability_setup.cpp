@@ -30,6 +30,7 @@ void checkOperabilityOptions(const OperabilityOptions& o) {
       if (!(v >= lo && v <= hi) || (values == &o.hs && v == 0))
         throw OptionError(flag, fmt::format("{} is outside {:g}..{:g}", v, lo, hi));
   }
+  within(o.seeds, 1, 1000, "--seeds (grid.seeds)");
   within(o.duration, 0.01, 3600, "--duration (grid.duration)");
   within(o.limits.stroke_margin, 0, 0.49, "--stroke-margin (limits.stroke_margin)");
   within(o.limits.leg_speed, 1e-9, 1e3, "--max-leg-speed (limits.leg_speed)");
@@ -37,6 +38,10 @@ void checkOperabilityOptions(const OperabilityOptions& o) {
   within(o.limits.condition, 1, 1e8, "--max-condition (limits.condition)");
   within(o.limits.position_error, 1e-12, 100, "--max-position-error (limits.position_error)");
   within(o.angle_error_deg, 1e-12, 180, "--max-angle-error (limits.angle_error)");
+  within(o.components, 1, 100000, "--components (case.components)");
+  within(o.jobs, 0, 4096, "--jobs");
+  if (o.law != "computed-torque" && o.law != "paper" && o.law != "paper-decoupled")
+    throw OptionError("--law (case.law)", "expected computed-torque, paper or paper-decoupled, got " + o.law);
   if (o.mounting != "lab" && o.mounting != "deck")
     throw OptionError("--mounting (case.mounting)", "expected lab or deck, got " + o.mounting);
   if (o.lever_arm.size() != 3) throw OptionError("--lever-arm (case.lever_arm)", "give x,y,z in metres");

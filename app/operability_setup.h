@@ -29,9 +29,9 @@ class OptionError : public std::invalid_argument {
   std::string flag_, problem_;
 };
 
-// Every number in its range, whether a flag or the grid file set it, and
-// nothing the deck has not (a decoupled plant, a scale, a lower stage).
-// Throws OptionError.
+// Every number in its range and the law one of the three, whether a flag,
+// the grid file or a Python keyword set it, and nothing the deck has not
+// (a decoupled plant, a scale, a lower stage). Throws OptionError.
 void checkOperabilityOptions(const OperabilityOptions& o);
 
 // Each case's setup on `m`: the law and its gains, the limits, the scale

@@ -111,7 +111,7 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
   o.components = components;
   o.scatter = scatter.is_none() ? "" : py::str(scatter).cast<std::string>();
   o.jobs = jobs;
-  checkOptions(o);
+  app::checkOperabilityOptions(o);  // an app::OptionError is a ValueError, in the CLI's words
   std::vector<std::string> warnings;
   std::vector<app::SweepCase> cases = app::sweepCases(o);
   std::optional<ScatterDiagram> diagram;

@@ -13,9 +13,4 @@ namespace gsp::python {
 // takes it. Throws InputError.
 void readScale(pybind11::handle scale, app::OperabilityOptions& o);
 
-// Throws a ValueError naming the flag of the first option out of its
-// range: the CLI's checks, and those its flags' parser makes (seeds, law,
-// components, jobs).
-void checkOptions(const app::OperabilityOptions& o);
-
 }  // namespace gsp::python
