@@ -2,10 +2,8 @@
 
 #include "errors.h"
 
-#include "operability_setup.h"
 #include "scenario_file.h"
 
-#include <fmt/format.h>
 
 #include <cmath>
 
