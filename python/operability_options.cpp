@@ -4,7 +4,6 @@
 
 #include "scenario_file.h"
 
-
 #include <cmath>
 
 namespace gsp::python {
