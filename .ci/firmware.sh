@@ -6,7 +6,8 @@
 # stack depth per law and their instructions per step counted under QEMU
 # with the estimated time at a named part's clock, then runs the CTest tests
 # under qemu-system-arm (the host's reference cases on an MPS2 board for
-# both inputs, each limit and each refused length tripped, that a mismatch
+# both inputs, each limit and each refused length tripped, every status the
+# interface defines returned as the host returned it, that a mismatch
 # fails, no heap or C++ runtime in the image). Needs the firmware's
 # packages of tools/debian_packages.txt, not the host build. Under 2 minutes
 # on 2 cores.

@@ -208,9 +208,9 @@ TEST(CAbi, RefusedInputsHoldTheSafeOutput) {
 }
 
 // Overflow inside a step is refused in either precision at its own range:
-// the committed cases trip it in double with a plate 1e200 m away and a rate
-// of 1e306 m/s (infinite in float, so a float image skips them); in float
-// a plate 1e36 m away and a rate of 1e37 m/s do it, which double serves.
+// in double a plate 1e200 m away and a rate of 1e306 m/s (infinite in
+// float), in float a plate 1e36 m away and a rate of 1e37 m/s, which double
+// serves; the committed cases carry both, each for its own image.
 TEST(CAbi, FloatRefusesOverflowAtItsOwnRange) {
   const Vector12d home = dualHome(dual(), kGoal);
   const PlateMeasurement still = stillPlates(home.head<6>(), kGoal);
@@ -467,6 +467,20 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     EXPECT_TRUE(CompareMatrices(Eigen::Map<const Vector12d>(state.safe_output),
                                 Eigen::Map<const Vector12d>(seq.init_forces), tolerance, "init"));
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
+      if (kSteps[i].precision == kFloatOnly) {
+        // Float's overflow, which double computes: the float interface's verdict from the hold.
+        const gsp_controller_config_f config_f = floatConfig(config);
+        const gsp_measurement_f hold_f = firmware_cases::measurementOf<gsp_measurement_f>(seq.hold);
+        gsp_controller_state_f state_f;
+        ASSERT_EQ(gsp_controller_init_f(&config_f, &hold_f, &state_f), GSP_OK);
+        const gsp_measurement_f m = firmware_cases::measurementOf<gsp_measurement_f>(kSteps[i].measurement);
+        const gsp_reference_f ref = firmware_cases::referenceOf<gsp_reference_f>(kSteps[i].reference);
+        float U[GSP_LEG_FORCES];
+        EXPECT_EQ(gsp_controller_step_f(&config_f, &state_f, &m, &ref, U), kSteps[i].status) << "step " << i;
+        EXPECT_EQ(state_f.fault.stage, kSteps[i].fault_stage) << "step " << i;
+        EXPECT_EQ(state_f.fault.leg, kSteps[i].fault_leg) << "step " << i;
+        continue;
+      }
       const gsp_measurement m = firmware_cases::measurementOf<gsp_measurement>(kSteps[i].measurement);
       const gsp_reference ref = firmware_cases::referenceOf<gsp_reference>(kSteps[i].reference);
       double U[GSP_LEG_FORCES];

@@ -22,9 +22,11 @@
 // (measured: 3.7e-11), float 3e-2, the host's bound for float against
 // double on the deck (controller_core_test,
 // CAbi.OnTheDeckThePoseStepIsTheRuntimes, measured 1.1e-2).
-// A float image skips the steps whose inputs lie beyond float's range
-// (double_only: a plate 1e200 m away, a rate of 1e306 m/s), which trip
-// GSP_SINGULAR, GSP_UNREACHABLE and GSP_NOT_FINITE in double.
+// Each image replays the overflows at its own range: double a plate 1e200 m
+// away and a rate of 1e306 m/s (infinite in float), float 1e36 m and
+// 1e37 m/s (which double computes), whose status and fault are the host's
+// float interface's; with plate 2 in plate 1's plane they trip
+// GSP_SINGULAR, GSP_UNREACHABLE and GSP_NOT_FINITE in either precision.
 // Then the encoder-input cases (encoder_cases.h): per law 40 consecutive
 // ticks of the main job from the leg lengths, a NaN length, a length past
 // its stroke, a jump forward kinematics cannot follow in its two steps and
@@ -40,7 +42,9 @@
 // After each pose sequence, what the interface refuses by its own
 // definition (GSP_BAD_ARGUMENT: an unknown law, another mounting than
 // init's, a null measurement) must hold the host's last forces.
-// Also measures each law's deepest step stack by painting the stack first.
+// The run must return every status gsp_controller.h defines, each where the
+// host returned it. Also measures each law's deepest step stack by painting
+// the stack first.
 // With GSP_PERTURBED_STEP=<i> the host's forces of step i are nudged by ten
 // tolerances, so that step, and only it, must fail (CTest checks that).
 #include "case_inputs.h"
@@ -99,6 +103,10 @@ struct Tally {
   double worst = 0;  // relative difference
   long stack = 0;    // deepest step, bytes
 };
+
+// The statuses this image returned as the host did (bit s for status s):
+// the run must trip every one the interface defines.
+std::uint32_t statuses_matched = 0;
 
 const char* lawName(const firmware_cases::Sequence& s) {
   const bool paper = s.law == GSP_LAW_PAPER_PD;
@@ -165,6 +173,7 @@ void compare(Tally& t, const char* what, int index, int status, int expected_sta
   }
   ok = ok && worst <= tolerance;
   if (worst > t.worst) t.worst = worst;
+  if (ok) statuses_matched |= 1u << status;
   if (ok) return;
   ++t.failed;
   mps2::write("FAIL: ");
@@ -195,7 +204,7 @@ int main() {
     compare(t, "init of law", seq.law, s, seq.init_status, state.safe_output, seq.init_forces, true, tolerance);
 
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
-      if (GSP_FIRMWARE_FLOAT && kSteps[i].double_only) continue;  // infinite in float: a bad measurement
+      if (!replays(kSteps[i], GSP_FIRMWARE_FLOAT)) continue;  // an overflow at the other precision's range
       const Measurement meas = measurementOf(kSteps[i].measurement);
       const Reference ref = referenceOf(kSteps[i].reference);
       real U[GSP_LEG_FORCES];
@@ -264,6 +273,18 @@ int main() {
     if (t.stack > all.stack) all.stack = t.stack;
   }
   report(kName, all, 0);
-  mps2::write(all.failed ? "FAIL\n" : "PASS\n");
-  return all.failed ? 1 : 0;
+  // Every status of gsp_controller.h, each returned where the host's was.
+  mps2::write("statuses returned as the host's:");
+  bool every_status = true;
+  for (gsp_status k = GSP_OK; k <= GSP_NO_CONVERGENCE; ++k) {
+    const bool matched = (statuses_matched >> k) & 1u;
+    every_status = every_status && matched;
+    mps2::write(matched ? " " : " (not ");
+    mps2::write(gsp_status_name(k));
+    if (!matched) mps2::write(")");
+  }
+  mps2::write(every_status ? ": all\n" : ": FAIL, not every status tripped\n");
+  const bool pass = all.failed == 0 && every_status;
+  mps2::write(pass ? "PASS\n" : "FAIL\n");
+  return pass ? 0 : 1;
 }

@@ -134,7 +134,7 @@ int main() {
       continue;
     }
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
-      if (GSP_FIRMWARE_FLOAT && kSteps[i].double_only) continue;  // infinite in float
+      if (!replays(kSteps[i], GSP_FIRMWARE_FLOAT)) continue;  // an overflow at the other precision's range
       const Measurement meas = measurementOf(kSteps[i].measurement);
       const Reference ref = referenceOf(kSteps[i].reference);
       real U[GSP_LEG_FORCES];

@@ -20,8 +20,19 @@ struct Step {
   double leg_forces[12];       // N, what the host wrote (the safe output on a refused step)
   int fault_stage, fault_leg;  // the state's fault after the step (gsp_fault)
   double fault_value, fault_limit;
-  int double_only;  // 1: a measured value beyond float's range, which a float image skips
+  int precision;  // kBothPrecisions, kDoubleOnly or kFloatOnly: which images replay the step
 };
+
+// A measured value beyond float's range is infinite in a float image (a bad
+// measurement there), so only double replays it; a float-only step
+// overflows at float's range, and its status and fault are the host's float
+// interface's (its forces double's held ones: float refuses it too).
+constexpr int kBothPrecisions = 0, kDoubleOnly = 1, kFloatOnly = 2;
+
+// Whether an image in that precision replays the step.
+constexpr bool replays(const Step& s, bool single_precision) {
+  return s.precision == kBothPrecisions || (s.precision == kFloatOnly) == single_precision;
+}
 
 struct Sequence {
   int law;           // gsp_law

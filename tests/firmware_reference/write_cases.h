@@ -1,7 +1,9 @@
 // Writes controller_cases.h (layout in reference_case.h): per law, steps
 // every 4 s along the main job, then a NaN and an infinite measurement, a NaN
-// reference, a plate 1e200 m away, a rate of 1e306 m/s, plate 2 in plate 1's
-// plane, and a good step again; then per law the limit sequence of
+// reference, a plate 1e200 m away, a rate of 1e306 m/s (both double's only),
+// the same overflows at float's range (1e36 m, 1e37 m/s: float's only, whose
+// verdict the host's float interface gives), plate 2 in plate 1's plane, and
+// a good step again; then per law the limit sequence of
 // limit_cases.h under its limits; then per law on the deck (the deck's job,
 // deck_job_recording.h, under stage 2's strokes) steps every 0.25 s, a NaN
 // deck acceleration, plate 2 raised past a stroke, and a good step again. Each is replayed from gsp_controller_init
@@ -17,8 +19,10 @@
 #include "main_job_recording.h"
 #include "reference_case.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,14 +57,52 @@ inline std::string list(const double* v, int n) {
   return s + "}";
 }
 
+// Both stages' limits in the cases' order (reference_case.h's Sequence::limits).
+inline std::array<double, 8> limitsOf(const gsp_controller_config& c) {
+  const gsp_stage_limits& l1 = c.lower_limits;
+  const gsp_stage_limits& l2 = c.upper_limits;
+  return {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
+          l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
+}
+
+// The float interface's configuration: the same numbers, rounded.
+inline gsp_controller_config_f floatConfig(const gsp_controller_config& c) {
+  gsp_controller_config_f f{};
+  firmware_cases::put(f.lower_param, c.lower_param);
+  firmware_cases::put(f.upper_param, c.upper_param);
+  firmware_cases::put(f.gravity, c.gravity);
+  f.lower_leg_damping = static_cast<float>(c.lower_leg_damping);
+  f.upper_leg_damping = static_cast<float>(c.upper_leg_damping);
+  f.law = c.law;
+  f.mounting = c.mounting;
+  f.kp1 = static_cast<float>(c.kp1);
+  f.kd1 = static_cast<float>(c.kd1);
+  f.kp2 = static_cast<float>(c.kp2);
+  f.kd2 = static_cast<float>(c.kd2);
+  const std::array<double, 8> limits = limitsOf(c);
+  firmware_cases::setLimits(f.lower_limits, limits.data());
+  firmware_cases::setLimits(f.upper_limits, limits.data() + 4);
+  return f;
+}
+
+// One step's inputs; a float-only step is an overflow at float's range,
+// which double computes without one.
+struct StepInput {
+  std::vector<double> measurement, reference;
+  bool float_only = false;
+};
+
 // The header's text for the recordings' laws, in the lab and (`deck`) on
 // the deck.
 inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJobRecording>& recordings,
                                const std::vector<MainJobRecording>& deck) {
   std::string seq_text, step_text;
   int first = 0;
-  // One sequence: init on `hold`, then each step, the C ABI's outcomes written.
-  using Steps = std::vector<std::pair<std::vector<double>, std::vector<double>>>;
+  // One sequence: init on `hold`, then each step, the C ABI's outcomes
+  // written. A float-only step's status and fault are the host's float
+  // interface's on the same hold; it must refuse the step, so the forces
+  // are double's held ones, and double's state does not see it.
+  using Steps = std::vector<StepInput>;
   const auto add_sequence = [&](gsp_controller_config config, const ControllerGains& g, const std::vector<double>& hold,
                                 const Steps& steps) {
     gsp_controller_state state;
@@ -69,51 +111,75 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     double init_forces[GSP_LEG_FORCES];
     for (int k = 0; k < GSP_LEG_FORCES; ++k)
       init_forces[k] = state.safe_output[k];
-    for (const auto& [meas, ref] : steps) {
+    const gsp_controller_config_f config_f = floatConfig(config);
+    for (const StepInput& in : steps) {
       // A value beyond float's range is infinite in a float image: there
       // the step is a bad measurement, and the float image skips it.
       bool double_only = false;
-      for (double v : meas)
+      for (double v : in.measurement)
         double_only = double_only || (std::isfinite(v) && std::abs(v) > 3.4e38);
-      const gsp_measurement mc = firmware_cases::measurementOf<gsp_measurement>(meas.data());
-      const gsp_reference rc = firmware_cases::referenceOf<gsp_reference>(ref.data());
+      int precision = firmware_cases::kBothPrecisions;
+      if (double_only) precision = firmware_cases::kDoubleOnly;
+      if (in.float_only) precision = firmware_cases::kFloatOnly;
       double U[GSP_LEG_FORCES];
-      const gsp_status s = gsp_controller_step(&config, &state, &mc, &rc, U);
-      const gsp_fault& f = state.fault;
-      step_text += "    {" + list(meas.data(), 30) + ",\n     " + list(ref.data(), 24) + ",\n     " +
+      gsp_status s;
+      gsp_fault f;
+      if (in.float_only) {
+        gsp_controller_state_f state_f;
+        const gsp_measurement_f hold_f = firmware_cases::measurementOf<gsp_measurement_f>(hold.data());
+        if (gsp_controller_init_f(&config_f, &hold_f, &state_f) != GSP_OK)
+          throw std::runtime_error("a float-only step needs a hold float takes");
+        const gsp_measurement_f mf = firmware_cases::measurementOf<gsp_measurement_f>(in.measurement.data());
+        const gsp_reference_f rf = firmware_cases::referenceOf<gsp_reference_f>(in.reference.data());
+        float Uf[GSP_LEG_FORCES];
+        s = gsp_controller_step_f(&config_f, &state_f, &mf, &rf, Uf);
+        if (s == GSP_OK) throw std::runtime_error("a float-only step must be refused in float");
+        f = {s, state_f.fault.stage, state_f.fault.leg, state_f.fault.value, state_f.fault.limit};
+        for (int k = 0; k < GSP_LEG_FORCES; ++k)
+          U[k] = state.safe_output[k];
+      } else {
+        const gsp_measurement mc = firmware_cases::measurementOf<gsp_measurement>(in.measurement.data());
+        const gsp_reference rc = firmware_cases::referenceOf<gsp_reference>(in.reference.data());
+        s = gsp_controller_step(&config, &state, &mc, &rc, U);
+        f = state.fault;
+      }
+      step_text += "    {" + list(in.measurement.data(), 30) + ",\n     " + list(in.reference.data(), 24) + ",\n     " +
                    std::to_string(s) + ", " + list(U, GSP_LEG_FORCES) + ",\n     " + std::to_string(f.stage) + ", " +
                    std::to_string(f.leg) + ", " + number(f.value) + ", " + number(f.limit) + ", " +
-                   std::to_string(double_only ? 1 : 0) + "},\n";
+                   std::to_string(precision) + "},\n";
     }
     const double gains[4] = {g.kp1, g.kd1, g.kp2, g.kd2};
-    const gsp_stage_limits& l1 = config.lower_limits;
-    const gsp_stage_limits& l2 = config.upper_limits;
-    const double limits[8] = {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
-                              l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
+    const std::array<double, 8> limits = limitsOf(config);
     seq_text += "    {" + std::to_string(config.law) + ", " + std::to_string(config.mounting) + ", " + list(gains, 4) +
-                ", " + list(limits, 8) + ",\n     " + list(hold.data(), 30) + ",\n     " + std::to_string(init_status) +
-                ", " + list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " +
-                std::to_string(steps.size()) + "},\n";
+                ", " + list(limits.data(), 8) + ",\n     " + list(hold.data(), 30) + ",\n     " +
+                std::to_string(init_status) + ", " + list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) +
+                ", " + std::to_string(steps.size()) + "},\n";
     first += static_cast<int>(steps.size());
   };
   for (const MainJobRecording& r : recordings) {
     Steps steps;
     for (size_t k = 0; k < r.ticks.size(); k += 4000)
-      steps.emplace_back(arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2));
+      steps.push_back({arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2)});
     const auto good = steps.back();
     auto nan_measurement = good, inf_measurement = good, nan_reference = good, far = good, fast = good, planar = good;
-    nan_measurement.first[14] = firmware_cases::kNaN;     // plate 2's z
-    inf_measurement.first[3] = firmware_cases::kInf;      // plate 1's alpha
-    nan_reference.second[12 + 2] = firmware_cases::kNaN;  // plate 1's commanded z''
+    auto far_f = good, fast_f = good;
+    nan_measurement.measurement[14] = firmware_cases::kNaN;  // plate 2's z
+    inf_measurement.measurement[3] = firmware_cases::kInf;   // plate 1's alpha
+    nan_reference.reference[12 + 2] = firmware_cases::kNaN;  // plate 1's commanded z''
     // Overflow inside the step, and a J_d singular to the last bit.
-    far.first[12] = 1e200;  // plate 2 1e200 m away: the legs' directions are 0/0
-    fast.first[6] = 1e306;  // plate 1 at 1e306 m/s: the forces overflow
+    far.measurement[12] = 1e200;  // plate 2 1e200 m away: the legs' directions are 0/0
+    fast.measurement[6] = 1e306;  // plate 1 at 1e306 m/s: the forces overflow
+    // The same at float's range, which double computes without overflow.
+    far_f.measurement[12] = 1e36;
+    fast_f.measurement[6] = 1e37;
+    far_f.float_only = fast_f.float_only = true;
     // Both plates still at home, plate 2 lowered into plate 1's plane: no leg has a vertical component.
     const Vector12d home = dualHome(m, r.goal2);
     Vector6d lowered = r.goal2;
     lowered[2] = home[2];
-    planar.first = arrayOf(stillPlates(home.head<6>(), lowered));
-    steps.insert(steps.end(), {nan_measurement, inf_measurement, nan_reference, far, fast, planar, good});
+    planar.measurement = arrayOf(stillPlates(home.head<6>(), lowered));
+    steps.insert(steps.end(),
+                 {nan_measurement, inf_measurement, nan_reference, far, fast, far_f, fast_f, planar, good});
     add_sequence(cAbiConfig<gsp_controller_config>(m, r.law, r.gains), r.gains, arrayOf(r.start), steps);
   }
   for (const MainJobRecording& r : recordings) {
@@ -123,7 +189,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     config.upper_limits = cAbiLimits<gsp_stage_limits>(seq.model.upper);
     Steps steps;
     for (const LimitStep& step : seq.steps)
-      steps.emplace_back(arrayOf(step.measurement), arrayOf(step.reference1, step.goal2));
+      steps.push_back({arrayOf(step.measurement), arrayOf(step.reference1, step.goal2)});
     const Vector12d home = dualHome(seq.model, r.goal2);
     add_sequence(config, r.gains, arrayOf(stillPlates(home.head<6>(), r.goal2)), steps);
   }
@@ -133,11 +199,11 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     config.upper_limits = cAbiLimits<gsp_stage_limits>(on_deck.upper);
     Steps steps;
     for (size_t k = 0; k < r.ticks.size(); k += 250)
-      steps.emplace_back(arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2));
+      steps.push_back({arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2)});
     const auto good = steps.back();
     auto nan_accel = good, raised = good;
-    nan_accel.first[24 + 3] = firmware_cases::kNaN;  // the deck's roll acceleration
-    raised.first[12 + 2] += 0.3;                     // plate 2 0.3 m up: past the M600's strokes
+    nan_accel.measurement[24 + 3] = firmware_cases::kNaN;  // the deck's roll acceleration
+    raised.measurement[12 + 2] += 0.3;                     // plate 2 0.3 m up: past the M600's strokes
     steps.insert(steps.end(), {nan_accel, raised, good});
     add_sequence(config, r.gains, arrayOf(r.start), steps);
   }
