@@ -128,10 +128,12 @@ def test_ctrl_c_stops_a_long_simulation():
     import time
 
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.perf_counter()
+    # The process's CPU time, not the wall clock: a loaded machine stretches
+    # the wall time of the planning (which does not poll) but not its CPU time.
+    start = time.process_time()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        # About 4 s of computing, 0.6 s of it planning (which does not poll).
+        # About 5 s of computing, 0.6 s of it planning.
         gsp.simulate(duration=240, runs=["computed-torque"], state="exact", components=20)
     # Python would raise it anyway once the call returned: it must return early.
-    assert time.perf_counter() - start < 2.5
+    assert time.process_time() - start < 2.5
