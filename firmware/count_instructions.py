@@ -24,10 +24,13 @@ it prints the mean and maximum over the steps that computed forces
 with --m4-timings, the cycles per instruction that the Cortex-M4's published
 instruction timings give on the traced stream at zero wait states; and the
 worst step's time range at the named part's clock, instructions x cycles per
-instruction (--cpi, a range) / clock, with its share of the tick.
+instruction (--cpi, a range) / clock, with its share of the tick; with
+--profile N, the N functions that executed most of each law's instructions
+(their own, not their callees').
 Python 3 standard library only.
 """
 import argparse
+import bisect
 import collections
 import os
 import re
@@ -36,7 +39,7 @@ import sys
 import tempfile
 import threading
 
-FUNCTION = re.compile(r"^([0-9a-f]+) <([^>]+)>:$")
+FUNCTION = re.compile(r"^([0-9a-f]+) <(.+)>:$")  # a demangled name may hold ">"
 INSTRUCTION = re.compile(r"^\s*([0-9a-f]+):\s+([0-9a-f]{4}(?: [0-9a-f]{4})?)\s+(\S+)\s*(.*)$")
 CALIBRATION = {"gsp_count_calibration": ["push", "bl", "cmp", "ite", "moveq", "movne", "subs", "bne", "pop"],
                "gsp_count_calibration_leaf": ["bx"]}
@@ -82,7 +85,7 @@ def register_words(operands):
 
 def disassemble(objdump, elf):
     """({function: [(address, mnemonic, operands)]}, {address: Instruction})."""
-    listing = subprocess.run([objdump, "-d", elf], check=True, capture_output=True, text=True).stdout
+    listing = subprocess.run([objdump, "-d", "-C", elf], check=True, capture_output=True, text=True).stdout
     functions, instructions, current = {}, {}, None
     for line in listing.splitlines():
         if m := FUNCTION.match(line):
@@ -202,6 +205,31 @@ def m4_cycles(instructions, pairs):
     return low, high
 
 
+def profile(functions, pairs, top):
+    """The `top` functions that executed most of the instructions in pairs
+    (their own, not their callees'): [(name, share)]."""
+    starts = sorted((listing[0][0], name) for name, listing in functions.items() if listing)
+    addresses = [a for a, _ in starts]
+    own = collections.Counter()
+    for (pc, _), n in pairs.items():
+        own[starts[bisect.bisect_right(addresses, int(pc, 16)) - 1][1]] += n
+    total = sum(own.values())
+    return [(name, n / total) for name, n in own.most_common(top)]
+
+
+def readable(name):
+    """A demangled name without its template arguments, parameters and clone suffix."""
+    depth, out = 0, []
+    for c in name:
+        if c in "<([":
+            depth += 1
+        elif c in ">)]":
+            depth -= 1
+        elif depth == 0:
+            out.append(c)
+    return "".join(out).strip().split(" ")[-1] or name
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--qemu", required=True, help="qemu-system-arm")
@@ -217,6 +245,8 @@ def main():
                         help="cycles per instruction on that part, optimistic and pessimistic")
     parser.add_argument("--m4-timings", action="store_true", help="also print the Cortex-M4 timings' figure")
     parser.add_argument("--tick-us", type=float, default=1000)
+    parser.add_argument("--profile", type=int, default=0, metavar="N",
+                        help="also print each law's N functions that execute the most instructions (their own)")
     args = parser.parse_args()
 
     functions, instructions = disassemble(args.objdump, args.elf)
@@ -268,6 +298,9 @@ def main():
               f"per instruction: {low:.0f}-{high:.0f} us, {low / args.tick_us:.0%}-{high / args.tick_us:.0%} "
               f"of the {args.tick_us:g} us tick" + ("" if high <= args.tick_us else ": FAIL, over the tick"))
         failed |= high > args.tick_us
+        if args.profile:
+            print(f"{law}: most executed: " + ", ".join(
+                f"{readable(name)} {share:.0%}" for name, share in profile(functions, pairs, args.profile)))
     return 1 if failed else 0
 
 

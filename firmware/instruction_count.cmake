@@ -38,6 +38,6 @@ add_custom_target(gsp_firmware_instruction_count
           --objdump ${GSP_ARM_OBJDUMP} --elf $<TARGET_FILE:step_instruction_count> --entry gsp_controller_step${suffix}
           --legs-entry gsp_controller_step_legs${suffix}
           --title "${GSP_FIRMWARE_REAL} on ${count_core}" --part ${count_part} --clock-mhz ${count_clock_mhz}
-          --cpi ${count_cpi_low} ${count_cpi_high} ${instruction_count_part} --tick-us 1000
+          --cpi ${count_cpi_low} ${count_cpi_high} ${instruction_count_part} --tick-us 1000 --profile 5
   DEPENDS step_instruction_count ${count_script}
   VERBATIM)
