@@ -106,7 +106,7 @@ int runSimulate(const SimulateOptions& asked) {
   PlateReference reference;
   double failure_time = 0;
   const auto plan_reference = hold ? planPlateReference : fitPlateReference;
-  if (Status s = plan_reference(m, *motion, plan, reference, failure_time); !s.ok()) {
+  if (Status s = plan_reference(m, *motion, plan, reference, failure_time, {}); !s.ok()) {
     const std::string motion_time =
         plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", plan.start_time + failure_time) : "";
     // Both scales fitted fail only when plate 2's goal cannot be held over

@@ -79,7 +79,8 @@ KeptSimulation runSimulation(const SimulateOptions& asked) {
   bool hold = std::lround(plan.duration / plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
   double failure_time = 0;
   const auto plan_reference = hold ? planPlateReference : fitPlateReference;
-  if (Status s = plan_reference(m, *motion, plan, k.reference, failure_time); !s.ok())
+  // Planning a long run takes seconds: Ctrl-C stops it too.
+  if (Status s = plan_reference(m, *motion, plan, k.reference, failure_time, stopOnInterrupt); !s.ok())
     hold = handlePlanFailure(o, m, plan, s, failure_time, k.warnings);
   k.reference_description = app::describeReference(o, k.reference);
 

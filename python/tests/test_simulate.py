@@ -120,20 +120,22 @@ def test_operability_is_the_clis(tmp_path):
         assert (w["percent"], w["beyond_grid_percent"]) == (theirs["workable_percent"], theirs["beyond_grid_percent"])
 
 
-def test_ctrl_c_stops_a_long_simulation():
-    """The run polls for signals while it computes without the GIL."""
+@pytest.mark.parametrize("duration, after", [(3600, 0.5), (240, 2.0)], ids=["planning", "simulating"])
+def test_ctrl_c_stops_a_long_simulation(duration, after):
+    """The run polls for signals while it computes without the GIL: while it
+    plans an hour's reference (15 s of CPU uninterrupted) and while it
+    simulates (240 s: about 1 s of planning, then 4 s of simulation)."""
     import os
     import signal
     import threading
     import time
 
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer = threading.Timer(after, lambda: os.kill(os.getpid(), signal.SIGINT))
     # The process's CPU time, not the wall clock: a loaded machine stretches
-    # the wall time of the planning (which does not poll) but not its CPU time.
+    # the wall time of a step but not its CPU time.
     start = time.process_time()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        # About 5 s of computing, 0.6 s of it planning.
-        gsp.simulate(duration=240, runs=["computed-torque"], state="exact", components=20)
+        gsp.simulate(duration=duration, runs=["computed-torque"], state="exact", components=20, output_period=1)
     # Python would raise it anyway once the call returned: it must return early.
-    assert time.process_time() - start < 2.5
+    assert time.process_time() - start < after + 1.5

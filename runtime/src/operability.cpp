@@ -168,7 +168,7 @@ CaseOutcome evaluateCase(DualStageModel m, const OperabilitySetup& setup, const 
   PlateReference reference;
   double failure_time = 0;
   CaseOutcome out;
-  const Status planned = (hold ? planPlateReference : fitPlateReference)(m, sea, plan, reference, failure_time);
+  const Status planned = (hold ? planPlateReference : fitPlateReference)(m, sea, plan, reference, failure_time, {});
   if (!planned.ok()) {
     take_status(out, OperabilityLimit::reference, planned, failure_time);
     out.cause = "the commanded motion: " + out.cause;

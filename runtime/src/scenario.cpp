@@ -89,24 +89,33 @@ namespace {
 // more than the checks, and the fit passes over the samples several times);
 // a longer one samples again on each pass, so that a day-long plan needs no
 // more memory than a few minutes'.
+// Every pass over them calls poll(k) at each sample k, which calls the
+// caller's poll every kPollStride samples.
 class PlanSamples {
  public:
-  PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count)
-      : motion_(motion), plan_(plan), count_(count) {
+  PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count, const PlanPoll& poll)
+      : motion_(motion), plan_(plan), count_(count), poll_(poll) {
     if (count > kPlanSamplesHeld) return;
     held_.resize(count);
-    for (size_t k = 0; k < count; ++k)
+    for (size_t k = 0; k < count; ++k) {
+      this->poll(k);
       motion.sample(plan.start_time + k * plan.period, held_[k]);
+    }
   }
   size_t count() const { return count_; }
   const std::vector<MotionSample>& held() const { return held_; }
   const MotionSource& motion() const { return motion_; }
   const ReferencePlan& plan() const { return plan_; }
+  void poll(size_t k) const {
+    if (poll_ && k % kPollStride == 0) poll_();
+  }
 
  private:
+  static constexpr size_t kPollStride = 4096;  // a few ms of planning between polls
   const MotionSource& motion_;
   const ReferencePlan& plan_;
   size_t count_;
+  const PlanPoll& poll_;
   std::vector<MotionSample> held_;
 };
 
@@ -136,6 +145,7 @@ Check check_reference(const DualStageModel& m, const PlanSamples& motion, const 
   PlanCursor cursor(motion, stride);
   MotionSample sample;
   for (size_t k = 0; k < motion.count(); k += stride) {
+    motion.poll(k);
     cursor.next(k, sample);
     const PoseMotion r = reference_at(sample, home1, scale);
     const bool cond = conditioning && k % 10 == 0;
@@ -170,6 +180,7 @@ Vector6d motion_peak(const PlanSamples& samples) {
   PlanCursor cursor(samples, 1);
   MotionSample sample;
   for (size_t k = 0; k < samples.count(); ++k) {
+    samples.poll(k);
     cursor.next(k, sample);
     peak = peak.cwiseMax(sample.pose.cwiseAbs());
   }
@@ -225,9 +236,9 @@ Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferenceP
 }  // namespace
 
 Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
-                         PlateReference& reference, double& failure_time) {
+                         PlateReference& reference, double& failure_time, const PlanPoll& poll) {
   check_span(motion, plan);
-  return fit(m, PlanSamples(motion, plan, sample_count(plan)), plan, reference, failure_time);
+  return fit(m, PlanSamples(motion, plan, sample_count(plan), poll), plan, reference, failure_time);
 }
 
 PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& plan, const PlateReference& reference,
@@ -250,16 +261,18 @@ void PlateReferenceStream::next(PoseMotion& out) {
 }
 
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
-                          PlateReference& reference, double& failure_time) {
+                          PlateReference& reference, double& failure_time, const PlanPoll& poll) {
   check_span(motion, plan);
-  const PlanSamples samples(motion, plan, sample_count(plan));
+  const PlanSamples samples(motion, plan, sample_count(plan), poll);
   const Status s = fit(m, samples, plan, reference, failure_time);
   if (!s.ok()) return s;
   reference.samples.resize(samples.count());
-  for (size_t k = 0; k < samples.count(); ++k)
+  for (size_t k = 0; k < samples.count(); ++k) {
+    samples.poll(k);
     reference.samples[k] = samples.held().empty()
                                ? plateReferenceAt(motion, plan, reference, static_cast<long>(k))
                                : reference_at(samples.held()[k], reference.home1, scales_of(reference));
+  }
   return s;
 }
 

@@ -4,6 +4,7 @@
 
 #include "plate_sensing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -292,7 +293,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       note_saturation(result.first_saturated_row, row, limits);
       if (sink) sink(row);
     }
-    if (progress && (k % std::max(1, ticks / 100) == 0)) progress(static_cast<double>(k) / ticks);
+    // Each percent, and at least every 1000 ticks: a caller polls for Ctrl-C here.
+    if (progress && (k % std::clamp(ticks / 100, 1, 1000) == 0)) progress(static_cast<double>(k) / ticks);
     if (k == ticks) break;
 
     // Fixed-step RK4 with the leg forces held over the control period.

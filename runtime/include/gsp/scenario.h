@@ -9,6 +9,7 @@
 #include "gsp/simulation.h"
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -52,6 +53,11 @@ struct PlateReference {
   Vector6d motion_peak = Vector6d::Zero();
 };
 
+// Called every few thousand samples while a plan is fitted or sampled (a
+// day's plan takes minutes), so that a caller can stop it: whatever it
+// throws leaves the planning. Empty: not called.
+using PlanPoll = std::function<void()>;
+
 // Fails with the first leg outside its (margin-reduced) stroke or the first
 // ill-conditioned pose, naming the stage and the leg; `failure_time` is its
 // time. That is when the scales the plan sets are infeasible, or when even
@@ -59,7 +65,7 @@ struct PlateReference {
 // over plate 1's home). Throws std::invalid_argument when the motion does
 // not cover the plan.
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
-                          PlateReference& reference, double& failure_time);
+                          PlateReference& reference, double& failure_time, const PlanPoll& poll = {});
 
 // The same checks and fit (home1, the scales, the peaks) without the samples;
 // past kPlanSamplesHeld samples the motion is sampled again for each pass
@@ -67,7 +73,7 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
 // component's peak), so memory does not grow with the duration.
 // PlateReferenceStream then gives the samples as a run goes.
 Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
-                         PlateReference& reference, double& failure_time);
+                         PlateReference& reference, double& failure_time, const PlanPoll& poll = {});
 
 // Sample k of a fitted reference (t = k * plan.period), equal to what
 // planPlateReference stores as samples[k].

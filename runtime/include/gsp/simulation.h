@@ -131,7 +131,8 @@ using SampleSink = std::function<void(const SimulationSample& row)>;
 // `reference1` as the run goes, the rows go to `sink`, the metrics are kept
 // online (a failed run's means cover the ticks it ran). `home1` is the pose
 // the reference moves about (for the compensation rate). `progress` gets the
-// fraction done.
+// fraction done, each percent and at least every 1000 control ticks; what it
+// throws stops the run.
 Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Vector6d& home1,
                 const SimulationOptions& options, SimulationResult& result, const SampleSink& sink,
                 const std::function<void(double)>& progress = {});
