@@ -452,8 +452,8 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
         << "the M600's parameters on the deck changed; refresh the cases";
   for (const Sequence& seq : kSequences) {
     // The model's parameters, then the sequence's law, gains and limits.
-    gsp_controller_config config = cAbiConfig<gsp_controller_config>(
-        seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual(), ControlLaw::paper_pd, ControllerGains{});
+    const DualStageModel& model = seq.mounting == GSP_MOUNTING_DECK ? deckJobModel() : dual();
+    gsp_controller_config config = cAbiConfig<gsp_controller_config>(model, ControlLaw::paper_pd, ControllerGains{});
     setSequence(config, seq);
     const gsp_measurement hold = firmware_cases::measurementOf<gsp_measurement>(seq.hold);
     gsp_controller_state state;
@@ -469,7 +469,9 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
     for (int i = seq.first_step; i < seq.first_step + seq.step_count; ++i) {
       if (kSteps[i].precision == kFloatOnly) {
         // Float's overflow, which double computes: the float interface's verdict from the hold.
-        const gsp_controller_config_f config_f = floatConfig(config);
+        gsp_controller_config_f config_f =
+            cAbiConfig<gsp_controller_config_f>(model, ControlLaw::paper_pd, ControllerGains{});
+        setSequence(config_f, seq);
         const gsp_measurement_f hold_f = firmware_cases::measurementOf<gsp_measurement_f>(seq.hold);
         gsp_controller_state_f state_f;
         ASSERT_EQ(gsp_controller_init_f(&config_f, &hold_f, &state_f), GSP_OK);

@@ -173,8 +173,10 @@ void compare(Tally& t, const char* what, int index, int status, int expected_sta
   }
   ok = ok && worst <= tolerance;
   if (worst > t.worst) t.worst = worst;
-  if (ok) statuses_matched |= 1u << status;
-  if (ok) return;
+  if (ok) {
+    statuses_matched |= 1u << status;
+    return;
+  }
   ++t.failed;
   mps2::write("FAIL: ");
   mps2::write(what);

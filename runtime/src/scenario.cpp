@@ -89,8 +89,9 @@ namespace {
 // more than the checks, and the fit passes over the samples several times);
 // a longer one samples again on each pass, so that a day-long plan needs no
 // more memory than a few minutes'.
-// Every pass over them calls poll(k) at each sample k, which calls the
-// caller's poll every kPollStride samples.
+// Each pass over them (a PlanCursor, the constructor's, the final one of
+// planPlateReference) calls poll(k) at each sample k: the caller's poll
+// every kPollStride samples.
 class PlanSamples {
  public:
   PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count, const PlanPoll& poll)
@@ -129,6 +130,7 @@ class PlanCursor {
   }
   // The sample at k (the cursor's position), then on by the stride.
   void next(size_t k, MotionSample& out) {
+    samples_.poll(k);
     if (cursor_)
       cursor_->next(out);
     else
@@ -145,7 +147,6 @@ Check check_reference(const DualStageModel& m, const PlanSamples& motion, const 
   PlanCursor cursor(motion, stride);
   MotionSample sample;
   for (size_t k = 0; k < motion.count(); k += stride) {
-    motion.poll(k);
     cursor.next(k, sample);
     const PoseMotion r = reference_at(sample, home1, scale);
     const bool cond = conditioning && k % 10 == 0;
@@ -180,7 +181,6 @@ Vector6d motion_peak(const PlanSamples& samples) {
   PlanCursor cursor(samples, 1);
   MotionSample sample;
   for (size_t k = 0; k < samples.count(); ++k) {
-    samples.poll(k);
     cursor.next(k, sample);
     peak = peak.cwiseMax(sample.pose.cwiseAbs());
   }

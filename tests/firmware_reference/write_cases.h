@@ -19,7 +19,6 @@
 #include "main_job_recording.h"
 #include "reference_case.h"
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -57,34 +56,6 @@ inline std::string list(const double* v, int n) {
   return s + "}";
 }
 
-// Both stages' limits in the cases' order (reference_case.h's Sequence::limits).
-inline std::array<double, 8> limitsOf(const gsp_controller_config& c) {
-  const gsp_stage_limits& l1 = c.lower_limits;
-  const gsp_stage_limits& l2 = c.upper_limits;
-  return {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
-          l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
-}
-
-// The float interface's configuration: the same numbers, rounded.
-inline gsp_controller_config_f floatConfig(const gsp_controller_config& c) {
-  gsp_controller_config_f f{};
-  firmware_cases::put(f.lower_param, c.lower_param);
-  firmware_cases::put(f.upper_param, c.upper_param);
-  firmware_cases::put(f.gravity, c.gravity);
-  f.lower_leg_damping = static_cast<float>(c.lower_leg_damping);
-  f.upper_leg_damping = static_cast<float>(c.upper_leg_damping);
-  f.law = c.law;
-  f.mounting = c.mounting;
-  f.kp1 = static_cast<float>(c.kp1);
-  f.kd1 = static_cast<float>(c.kd1);
-  f.kp2 = static_cast<float>(c.kp2);
-  f.kd2 = static_cast<float>(c.kd2);
-  const std::array<double, 8> limits = limitsOf(c);
-  firmware_cases::setLimits(f.lower_limits, limits.data());
-  firmware_cases::setLimits(f.upper_limits, limits.data() + 4);
-  return f;
-}
-
 // One step's inputs; a float-only step is an overflow at float's range,
 // which double computes without one.
 struct StepInput {
@@ -99,19 +70,19 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
   std::string seq_text, step_text;
   int first = 0;
   // One sequence: init on `hold`, then each step, the C ABI's outcomes
-  // written. A float-only step's status and fault are the host's float
-  // interface's on the same hold; it must refuse the step, so the forces
-  // are double's held ones, and double's state does not see it.
+  // written. A float-only step's status and fault are the float interface's
+  // (on `config_f`, the same configuration in float) on the same hold; it
+  // must refuse the step, so the forces are double's held ones, and double's
+  // state does not see it.
   using Steps = std::vector<StepInput>;
   const auto add_sequence = [&](gsp_controller_config config, const ControllerGains& g, const std::vector<double>& hold,
-                                const Steps& steps) {
+                                const Steps& steps, const gsp_controller_config_f* config_f = nullptr) {
     gsp_controller_state state;
     const gsp_measurement hold_c = firmware_cases::measurementOf<gsp_measurement>(hold.data());
     const gsp_status init_status = gsp_controller_init(&config, &hold_c, &state);
     double init_forces[GSP_LEG_FORCES];
     for (int k = 0; k < GSP_LEG_FORCES; ++k)
       init_forces[k] = state.safe_output[k];
-    const gsp_controller_config_f config_f = floatConfig(config);
     for (const StepInput& in : steps) {
       // A value beyond float's range is infinite in a float image: there
       // the step is a bad measurement, and the float image skips it.
@@ -125,14 +96,15 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
       gsp_status s;
       gsp_fault f;
       if (in.float_only) {
+        if (!config_f) throw std::logic_error("a float-only step needs the sequence's float configuration");
         gsp_controller_state_f state_f;
         const gsp_measurement_f hold_f = firmware_cases::measurementOf<gsp_measurement_f>(hold.data());
-        if (gsp_controller_init_f(&config_f, &hold_f, &state_f) != GSP_OK)
+        if (gsp_controller_init_f(config_f, &hold_f, &state_f) != GSP_OK)
           throw std::runtime_error("a float-only step needs a hold float takes");
         const gsp_measurement_f mf = firmware_cases::measurementOf<gsp_measurement_f>(in.measurement.data());
         const gsp_reference_f rf = firmware_cases::referenceOf<gsp_reference_f>(in.reference.data());
         float Uf[GSP_LEG_FORCES];
-        s = gsp_controller_step_f(&config_f, &state_f, &mf, &rf, Uf);
+        s = gsp_controller_step_f(config_f, &state_f, &mf, &rf, Uf);
         if (s == GSP_OK) throw std::runtime_error("a float-only step must be refused in float");
         f = {s, state_f.fault.stage, state_f.fault.leg, state_f.fault.value, state_f.fault.limit};
         for (int k = 0; k < GSP_LEG_FORCES; ++k)
@@ -149,11 +121,14 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
                    std::to_string(precision) + "},\n";
     }
     const double gains[4] = {g.kp1, g.kd1, g.kp2, g.kd2};
-    const std::array<double, 8> limits = limitsOf(config);
+    const gsp_stage_limits& l1 = config.lower_limits;
+    const gsp_stage_limits& l2 = config.upper_limits;
+    const double limits[8] = {l1.leg_min, l1.leg_max, l1.force_limit, l1.max_condition,
+                              l2.leg_min, l2.leg_max, l2.force_limit, l2.max_condition};
     seq_text += "    {" + std::to_string(config.law) + ", " + std::to_string(config.mounting) + ", " + list(gains, 4) +
-                ", " + list(limits.data(), 8) + ",\n     " + list(hold.data(), 30) + ",\n     " +
-                std::to_string(init_status) + ", " + list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) +
-                ", " + std::to_string(steps.size()) + "},\n";
+                ", " + list(limits, 8) + ",\n     " + list(hold.data(), 30) + ",\n     " + std::to_string(init_status) +
+                ", " + list(init_forces, GSP_LEG_FORCES) + ", " + std::to_string(first) + ", " +
+                std::to_string(steps.size()) + "},\n";
     first += static_cast<int>(steps.size());
   };
   for (const MainJobRecording& r : recordings) {
@@ -180,7 +155,8 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     planar.measurement = arrayOf(stillPlates(home.head<6>(), lowered));
     steps.insert(steps.end(),
                  {nan_measurement, inf_measurement, nan_reference, far, fast, far_f, fast_f, planar, good});
-    add_sequence(cAbiConfig<gsp_controller_config>(m, r.law, r.gains), r.gains, arrayOf(r.start), steps);
+    const gsp_controller_config_f config_f = cAbiConfig<gsp_controller_config_f>(m, r.law, r.gains);
+    add_sequence(cAbiConfig<gsp_controller_config>(m, r.law, r.gains), r.gains, arrayOf(r.start), steps, &config_f);
   }
   for (const MainJobRecording& r : recordings) {
     const LimitSequence seq = limitSequence(m, r.law, r.gains, r.goal2);
