@@ -63,6 +63,23 @@ struct StepInput {
   bool float_only = false;
 };
 
+// A float-only step's status and fault (into `f`): the float interface's
+// on `in` from a state prepared on `hold`, which must refuse it.
+inline gsp_status floatOnlyVerdict(const gsp_controller_config_f& config, const std::vector<double>& hold,
+                                   const StepInput& in, gsp_fault& f) {
+  gsp_controller_state_f state;
+  const gsp_measurement_f hold_f = firmware_cases::measurementOf<gsp_measurement_f>(hold.data());
+  if (gsp_controller_init_f(&config, &hold_f, &state) != GSP_OK)
+    throw std::runtime_error("a float-only step needs a hold float takes");
+  const gsp_measurement_f m = firmware_cases::measurementOf<gsp_measurement_f>(in.measurement.data());
+  const gsp_reference_f r = firmware_cases::referenceOf<gsp_reference_f>(in.reference.data());
+  float U[GSP_LEG_FORCES];
+  const gsp_status s = gsp_controller_step_f(&config, &state, &m, &r, U);
+  if (s == GSP_OK) throw std::runtime_error("a float-only step must be refused in float");
+  f = {s, state.fault.stage, state.fault.leg, state.fault.value, state.fault.limit};
+  return s;
+}
+
 // The header's text for the recordings' laws, in the lab and (`deck`) on
 // the deck.
 inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJobRecording>& recordings,
@@ -97,16 +114,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
       gsp_fault f;
       if (in.float_only) {
         if (!config_f) throw std::logic_error("a float-only step needs the sequence's float configuration");
-        gsp_controller_state_f state_f;
-        const gsp_measurement_f hold_f = firmware_cases::measurementOf<gsp_measurement_f>(hold.data());
-        if (gsp_controller_init_f(config_f, &hold_f, &state_f) != GSP_OK)
-          throw std::runtime_error("a float-only step needs a hold float takes");
-        const gsp_measurement_f mf = firmware_cases::measurementOf<gsp_measurement_f>(in.measurement.data());
-        const gsp_reference_f rf = firmware_cases::referenceOf<gsp_reference_f>(in.reference.data());
-        float Uf[GSP_LEG_FORCES];
-        s = gsp_controller_step_f(config_f, &state_f, &mf, &rf, Uf);
-        if (s == GSP_OK) throw std::runtime_error("a float-only step must be refused in float");
-        f = {s, state_f.fault.stage, state_f.fault.leg, state_f.fault.value, state_f.fault.limit};
+        s = floatOnlyVerdict(*config_f, hold, in, f);
         for (int k = 0; k < GSP_LEG_FORCES; ++k)
           U[k] = state.safe_output[k];
       } else {
