@@ -16,6 +16,7 @@
 
 namespace gsp::app {
 
+
 namespace {
 
 RobotDescription load_robot(const std::string& key, const std::string& name) {

@@ -12,6 +12,8 @@
 
 namespace gsp::app {
 
+using studies::printable;
+
 std::string gnuplotString(std::string_view text) {
   std::string q = "'";
   for (const char c : printable(text))

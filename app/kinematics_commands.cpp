@@ -14,6 +14,7 @@
 
 namespace gsp::app {
 
+
 namespace {
 
 struct Options {

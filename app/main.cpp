@@ -42,7 +42,7 @@ int run(int argc, char** argv) {
       "Units are SI (m, kg, s, N, rad) unless a flag says deg. Frames: the world is inertial, z up,\n"
       "gravity (0, 0, -9.81); a plate pose is (x, y, z, alpha, beta, gamma) in its base frame with\n"
       "R = Rx(alpha) Ry(beta) Rz(gamma); stage 2's base is plate 1 (docs/model.md)."};
-  app.set_version_flag("--version", gsp::app::versionText());
+  app.set_version_flag("--version", gsp::studies::versionText());
   app.require_subcommand(0, 1);  // none given is answered below, with the list
   gsp::app::addSimulateCommand(app);
   gsp::app::addShipMotionCommand(app);

@@ -31,6 +31,10 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the sweep's options, setup and cases
+
+using studies::printable;
+
 namespace {
 
 using Options = OperabilityOptions;
@@ -67,7 +71,7 @@ Options merged(const Options& flags, const std::vector<Override>& overrides) {
 
 // "lab", or "deck at x, y, z m".
 std::string where_text(const Options& o) {
-  if (o.mounting != "deck") return "lab";
+  if (o.mounting != Mounting::deck) return "lab";
   return fmt::format("deck at {:g}, {:g}, {:g} m", o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
 }
 
@@ -79,7 +83,7 @@ std::string sweep_key(const Options& o, const DualStageModel& m) {
       "law {} | scale {} | margin {} speed {} force {} condition {} position {} angle {} | crests {} components {}",
       gspVersion(), kernelsInputsHash(), where_text(o), m.lower.robot.name, m.lower.robot.text_sha256,
       m.upper.robot.name, m.upper.robot.text_sha256, fmt::join(o.hs, " "), fmt::join(o.tp, " "),
-      fmt::join(o.headings, " "), o.seeds, o.duration, o.law, o.scale, o.limits.stroke_margin, o.limits.leg_speed,
+      fmt::join(o.headings, " "), o.seeds, o.duration, runKey(o.law), o.scale, o.limits.stroke_margin, o.limits.leg_speed,
       o.limits.leg_force, o.limits.condition, o.limits.position_error, o.angle_error_deg,
       o.short_crested ? "short" : "long", o.components);
 }
@@ -184,7 +188,7 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
     throw CLI::ValidationError("--out", journal + " holds an interrupted sweep: --resume goes on with it");
   }
   fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} on {} {}{}\n",
-             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o), o.law, jobs,
+             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o), runKey(o.law), jobs,
              ranks ? "MPI ranks (and a coordinating one)" : "threads",
              resumed ? fmt::format(", {} resumed from {}", resumed, printable(journal)) : "");
   std::fflush(stdout);
@@ -220,9 +224,9 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
     const std::string stages =
         m.mounting == Mounting::deck
             ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {}; {:g} s cases", m.upper.robot.name,
-                          o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], o.law, o.duration)
+                          o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law), o.duration)
             : fmt::format("{} below, {} above, {}; {:g} s cases at scale {}", m.lower.robot.name, m.upper.robot.name,
-                          o.law, o.duration, o.scale);
+                          runKey(o.law), o.duration, o.scale);
     const std::string title =
         stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
     const std::vector<std::string> pngs = plotOperability(report, o.out, title, problem);
@@ -267,14 +271,14 @@ void addOperabilityCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--mounting", o->mounting,
                   "lab: the E1500 below reproduces the ship's motion; deck: the upper stage alone on the ship")
-      ->check(CLI::IsMember({"lab", "deck"}))
-      ->capture_default_str();
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Mounting>{{"lab", Mounting::lab}, {"deck", Mounting::deck}}))
+      ->default_str("lab");
   cmd->add_option_function<std::string>(
          "--lever-arm",
          [o](const std::string& text) {
            try {
              o->lever_arm = parseLeverArm(text);
-           } catch (const std::invalid_argument& e) {
+           } catch (const OptionValueError& e) {
              throw CLI::ValidationError("--lever-arm", e.what());
            }
          },
@@ -282,8 +286,10 @@ void addOperabilityCommand(CLI::App& app) {
          "the waterline)")
       ->default_str("0,0,0");
   cmd->add_option("--law", o->law, "computed-torque, paper (coupled plant) or paper-decoupled")
-      ->check(CLI::IsMember({"computed-torque", "paper", "paper-decoupled"}))
-      ->capture_default_str();
+      ->transform(CLI::CheckedTransformer(std::map<std::string, RunKind>{{"computed-torque", RunKind::computed_torque},
+                                                                         {"paper", RunKind::paper},
+                                                                         {"paper-decoupled", RunKind::paper_decoupled}}))
+      ->default_str("computed-torque");
   cmd->add_option("--scale", o->scale, "the ship's motion in plate 1's reference: a number or TRANSLATIONS,ROTATIONS")
       ->capture_default_str();
   cmd->add_option("--stroke-margin", o->limits.stroke_margin, "fraction of each stroke kept free at both ends")
@@ -354,7 +360,7 @@ void addOperabilityCommand(CLI::App& app) {
     } catch (const CLI::Error&) {
       throw;
     } catch (const OptionError& e) {
-      throw CLI::ValidationError(e.flag(), e.problem());
+      throw CLI::ValidationError(e.source(), e.problem());
     } catch (const std::exception& e) {
       std::cerr << "gsp operability: " << printable(e.what()) << "\n";
       throw CLI::RuntimeError(exitCodeOf(e));

@@ -11,6 +11,8 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the studies this file renders
+
 bool launchedByMpi() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_SIZE");
 }

@@ -40,6 +40,6 @@ class MpiWorld {
 // finished(index) as each comes back. On the others: runs what rank 0 sends
 // until it says stop. Needs at least two ranks.
 void runSweepOverRanks(const MpiWorld& world, const DualStageModel& m, const OperabilitySetup& setup,
-                       std::vector<SweepCase>& cases, const std::function<void(size_t)>& finished);
+                       std::vector<studies::SweepCase>& cases, const std::function<void(size_t)>& finished);
 
 }  // namespace gsp::app

@@ -14,6 +14,10 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the studies this file renders
+
+using studies::printable;
+
 namespace {
 
 size_t index_of(const OperabilityReport& r, size_t heading, size_t tp, size_t hs, int seed) {

@@ -19,12 +19,12 @@ struct OperabilityReport {
   std::string sweep_key;     // what decided the results (operability_command.cpp)
   std::string scatter_path;  // empty: no scatter diagram
   std::optional<ScatterDiagram> scatter;
-  const std::vector<SweepCase>& cases;  // heading, then Tp, then Hs, then seed, as make_cases orders them
+  const std::vector<studies::SweepCase>& cases;  // heading, then Tp, then Hs, then seed, as make_cases orders them
 };
 
 // A sea state at a heading works when every seed of it does; the first
 // limit (in case order) of a seed that does not is its outcome.
-const SweepCase* limitingSeed(const OperabilityReport& r, size_t heading, size_t tp, size_t hs);
+const studies::SweepCase* limitingSeed(const OperabilityReport& r, size_t heading, size_t tp, size_t hs);
 
 // Workability at each heading (the scatter diagram's), in heading order.
 std::vector<Workability> workabilityByHeading(const OperabilityReport& r);

@@ -1,6 +1,7 @@
+#include "printable_text.h"
 #include "provenance.h"
 
-#include "scenario_writer.h"
+#include "scenario_file.h"
 #include "version.h"
 
 #include "gsp/motion_csv.h"
@@ -12,6 +13,13 @@
 #include <cmath>
 
 namespace gsp::app {
+
+using studies::gspVersion;
+using studies::kernelsGeneratorVersion;
+using studies::kernelsInputsHash;
+using studies::kernelsGinacVersion;
+using studies::referenceScaleText;
+using studies::scenarioJson;
 
 namespace {
 

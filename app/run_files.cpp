@@ -12,6 +12,8 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the studies this file renders
+
 namespace {
 
 constexpr const char* kPose[6] = {"x_m", "y_m", "z_m", "alpha_rad", "beta_rad", "gamma_rad"};

@@ -6,6 +6,7 @@
 
 namespace gsp::app {
 
+
 namespace {
 
 // 1-based CSV columns, matching the header run_files.cpp writes.

@@ -24,6 +24,10 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the studies this file renders
+
+using studies::printable;
+
 namespace {
 
 struct Options {

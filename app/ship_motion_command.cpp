@@ -18,6 +18,10 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the studies this file renders
+
+using studies::printable;
+
 namespace {
 
 // Running rms (about zero) and peak of each component.

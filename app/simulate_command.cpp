@@ -2,6 +2,7 @@
 
 #include "simulate_flags.h"
 #include "simulate_run.h"
+#include "simulate_description.h"
 
 #include "gsp/motion_csv.h"
 #include "gsp/robot_file.h"
@@ -20,7 +21,7 @@ namespace {
 // The errors that are bad input (exit 2): the flags, the scenario, robot and
 // motion files, and what only shows once the robots and the motion are known.
 bool is_bad_input(const std::exception& e) {
-  return dynamic_cast<const ScenarioFileError*>(&e) || dynamic_cast<const RunInputError*>(&e) ||
+  return dynamic_cast<const studies::ScenarioFileError*>(&e) || dynamic_cast<const studies::RunInputError*>(&e) ||
          dynamic_cast<const RobotFileError*>(&e) || dynamic_cast<const MotionFileError*>(&e) ||
          dynamic_cast<const std::invalid_argument*>(&e);
 }

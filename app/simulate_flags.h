@@ -1,42 +1,31 @@
-// gsp simulate's command-line flags. Each option flag overrides one scenario
-// key: the defaults, then the scenario file (--scenario), then the flags
-// given.
+// gsp simulate's command-line flags: one per row of the options' table
+// (studies/simulate_options.cpp), and --scenario. The defaults, then the
+// scenario file, then the flags given.
 #pragma once
 
+#include "option_flags.h"
 #include "scenario_file.h"
 
-#include <functional>
+#include <memory>
 #include <string>
-#include <vector>
-
-namespace CLI {
-class App;
-class Option;
-}  // namespace CLI
 
 namespace gsp::app {
 
-// A flag and the scenario key it overrides.
-struct FlagOverride {
-  CLI::Option* option;
-  std::string key;
-  std::function<void(SimulateOptions&, const SimulateOptions&)> copy;  // the flag's field, from the parsed flags
-};
+using studies::SimulateOptions;
 
 // What the flags parse into; it must outlive the parse.
 struct SimulateFlags {
-  SimulateOptions given;  // the flags' values (the defaults where not given)
-  std::string scenario;   // --scenario, empty when not given
-  std::vector<FlagOverride> overrides;
+  std::string scenario;  // --scenario, empty when not given
+  std::unique_ptr<OptionFlags<SimulateOptions>> options;
 };
 
 // Adds every flag of gsp simulate to `command`, parsing into `flags`.
 void addSimulateFlags(CLI::App& command, SimulateFlags& flags);
 
-// The merged options, checked once merged: throws ScenarioFileError naming
-// the file line, or std::invalid_argument naming the flag, that set the
-// offending value.
-SimulateOptions mergedOptions(const SimulateFlags& flags);
+// The merged options, checked once merged: throws studies::ScenarioFileError
+// naming the file line, or studies::OptionError naming the flag, that set
+// the offending value.
+SimulateOptions mergedOptions(SimulateFlags& flags);
 
 // --out as a usable directory before anything runs: created when missing;
 // std::invalid_argument naming --out, the path and the OS's reason when it

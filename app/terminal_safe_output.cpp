@@ -8,6 +8,9 @@
 
 namespace gsp::app {
 
+using studies::appendPrintable;
+using studies::isPrintable;
+
 // Forwards to the stream's own buffer, escaping as it goes. A trailing
 // 0xC2 (maybe a C1 control's lead byte) is held until the next write shows
 // what it starts.

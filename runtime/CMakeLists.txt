@@ -13,6 +13,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(gsp_runtime STATIC
+  src/closest_names.cpp
   src/content_hash.cpp
   src/input_file.cpp
   src/robot_file.cpp

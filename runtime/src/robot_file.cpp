@@ -4,7 +4,7 @@
 
 #include "embedded_robots.h"
 #include "robot_validation.h"
-#include "toml_table_reader.h"
+#include "gsp/toml_table_reader.h"
 
 #include "gsp/input_file.h"
 #include "gsp/units.h"

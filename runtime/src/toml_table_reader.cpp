@@ -1,4 +1,6 @@
-#include "toml_table_reader.h"
+#include "gsp/toml_table_reader.h"
+
+#include "gsp/closest_names.h"
 
 #include <cmath>
 #include <sstream>
@@ -158,8 +160,11 @@ std::optional<TomlTableReader> TomlTableReader::optionalTable(const std::string&
 }
 
 void TomlTableReader::noUnknownKeys() const {
+  // The keys looked up are the ones the table knows: the closest are suggested.
+  const std::vector<std::string> known(used_.begin(), used_.end());
   for (auto&& [k, v] : table_)
-    if (!used_.count(std::string(k.str()))) failAt(k.source(), std::string(k.str()), "unknown key");
+    if (!used_.count(std::string(k.str())))
+      failAt(k.source(), std::string(k.str()), "unknown key" + suggestion(std::string(k.str()), known));
 }
 
 std::string TomlTableReader::dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -1,7 +1,7 @@
 #include "operability_grid.h"
 
 #include "scenario_file.h"
-#include "toml_table_reader.h"
+#include "gsp/toml_table_reader.h"
 
 #include "gsp/input_file.h"
 
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <optional>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 namespace {
 
@@ -36,15 +36,17 @@ void read(TomlTableReader& top, const std::string& directory, OperabilityOptions
   }
   if (auto t = top.optionalTable("case")) {
     if (const toml::node* n = t->find("mounting")) {
-      o.mounting = t->string("mounting");
-      if (o.mounting != "lab" && o.mounting != "deck")
-        t->fail(n, "mounting", "expected \"lab\" or \"deck\", got \"" + o.mounting + "\"");
+      const std::string mounting = t->string("mounting");
+      if (mounting != "lab" && mounting != "deck")
+        t->fail(n, "mounting", "expected \"lab\" or \"deck\", got \"" + mounting + "\"");
+      o.mounting = mounting == "deck" ? Mounting::deck : Mounting::lab;
     }
     if (const toml::node* n = t->find("lever_arm")) o.lever_arm = t->numbers(*n, "lever_arm", {3});
     if (const toml::node* n = t->find("law")) {
-      o.law = t->string("law");
-      if (o.law != "computed-torque" && o.law != "paper" && o.law != "paper-decoupled")
-        t->fail(n, "law", "expected \"computed-torque\", \"paper\" or \"paper-decoupled\", got \"" + o.law + "\"");
+      const std::string law = t->string("law");
+      const std::optional<RunKind> run = runOfKey(law);
+      if (!run) t->fail(n, "law", "expected \"computed-torque\", \"paper\" or \"paper-decoupled\", got \"" + law + "\"");
+      o.law = *run;
     }
     if (const toml::node* n = t->find("scale")) {
       if (n->is_number())
@@ -91,4 +93,4 @@ OperabilityOptions readGridFile(const std::string& path, const OperabilityOption
   return o;
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& description) {
   if (!o.motion_file.empty()) {
@@ -23,7 +23,7 @@ std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& 
   if (!std::isnan(o.hs)) s.significant_height = o.hs;
   if (!std::isnan(o.tp)) s.peak_period = o.tp;
   s.heading = o.heading_deg * kDegToRad;
-  s.crests = o.short_crested ? Crests::short_crested : Crests::long_crested;
+  s.crests = o.crests;
   s.spreading_exponent = o.spreading;
   s.components = o.components;
   s.seed = o.seed;
@@ -31,10 +31,10 @@ std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& 
   description = fmt::format(
       "sea state {} (Hs {:.2f} m, Tp {:.1f} s, Bretschneider), {}, waves at {:.0f} deg "
       "({}), seed {}; ship {:.0f} x {:.0f} m",
-      s.sea_state, ship->significantHeight(), ship->peakPeriod(), o.short_crested ? "short-crested" : "long-crested",
+      s.sea_state, ship->significantHeight(), ship->peakPeriod(), o.crests == Crests::short_crested ? "short-crested" : "long-crested",
       o.heading_deg, std::abs(o.heading_deg - 180) < 1e-9 ? "head seas" : "180 = head seas", o.seed, s.ship.length,
       s.ship.beam);
   return ship;
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

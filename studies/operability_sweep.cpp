@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 namespace {
 
@@ -114,4 +114,4 @@ void runSweep(const DualStageModel& m, const OperabilitySetup& setup, std::vecto
   });
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -2,7 +2,7 @@
 
 #include <gsp_kernels.h>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 const char* gspVersion() { return GSP_VERSION; }
 const char* kernelsInputsHash() { return gsp::gen::kGeneratorInputsHash; }
@@ -14,4 +14,4 @@ std::string versionText() {
          kernelsGeneratorVersion() + ", GiNaC " + kernelsGinacVersion() + ")";
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -2,19 +2,19 @@
 
 #include "gsp/robot_file.h"
 
-namespace gsp::app {
+namespace gsp::studies {
 
-DualStageModel namedModel(const std::string& mounting, const std::string& lower, const std::string& upper,
+DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
                           const std::vector<double>& lever_arm, std::vector<std::string>& warnings) {
   const auto stage = [&](const std::string& name) {
     const RobotDescription r = loadRobot(name);
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
     return makeStageModel(r);
   };
-  if (mounting != "deck") return makeDualStageModel(stage(lower), stage(upper));
+  if (mounting != Mounting::deck) return makeDualStageModel(stage(lower), stage(upper));
   Transform lever;
   lever.t << lever_arm[0], lever_arm[1], lever_arm[2];
   return makeDeckModel(stage(upper), lever);
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 nlohmann::ordered_json metricsJson(const SimulationResult& r, bool on_deck);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -27,23 +27,25 @@
 //   scatter = "north_atlantic_iacs34.csv"   # relative to the grid file   --scatter
 #pragma once
 
+#include "simulate_options.h"
+
 #include "gsp/operability.h"
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 struct OperabilityOptions {
   std::vector<double> hs{1, 2, 3, 4, 5}, tp{6, 8, 10, 12}, headings{180, 150, 120, 90};
   int seeds = 1;
   double duration = 60;
-  std::string mounting = "lab";  // or "deck"
+  Mounting mounting = Mounting::lab;
   // Deck: stage 2's base in the ship frame (m; x forward, y to port, z up
   // from the motion reference point, midships at the waterline).
   std::vector<double> lever_arm{0, 0, 0};
-  std::string law = "computed-torque";
+  RunKind law = RunKind::computed_torque;  // the law on its plant
   std::string scale = "1";
   OperabilityLimits limits;
   double angle_error_deg = 0.5;
@@ -67,4 +69,4 @@ class GridFileError : public std::runtime_error {
 // The grid file at `path` read on top of `base`; throws GridFileError.
 OperabilityOptions readGridFile(const std::string& path, const OperabilityOptions& base);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

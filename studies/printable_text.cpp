@@ -1,6 +1,6 @@
 #include "printable_text.h"
 
-namespace gsp::app {
+namespace gsp::studies {
 
 namespace {
 
@@ -49,4 +49,4 @@ bool isPrintable(std::string_view text, bool keep_layout) {
   return true;
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -1,9 +1,9 @@
 // The one reader of TOML tables behind robot files (robot_file.cpp) and
-// scenario files (app/scenario_file.cpp): type, size and finiteness checks,
-// and every problem reported as "file:line:column: dotted.key: problem".
-// Every key read is marked, so that the keys left over are reported as
-// unknown. Not installed: the app reaches it through its build's include
-// path.
+// the studies' option files (studies/option_file.h): type, size and
+// finiteness checks, and every problem reported as
+// "file:line:column: dotted.key: problem". Every key read is marked, so that
+// the keys left over are reported as unknown. Installed with the runtime;
+// whoever includes it needs toml++ (Debian's libtomlplusplus-dev).
 #pragma once
 
 #include <toml++/toml.h>

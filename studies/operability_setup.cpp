@@ -1,6 +1,6 @@
 #include "operability_setup.h"
 
-#include "scenario_file.h"
+#include "simulate_options.h"
 
 #include "gsp/ship_motion.h"
 #include "gsp/units.h"
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <tuple>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 namespace {
 
@@ -40,16 +40,12 @@ void checkOperabilityOptions(const OperabilityOptions& o) {
   within(o.angle_error_deg, 1e-12, 180, "--max-angle-error (limits.angle_error)");
   within(o.components, 1, 100000, "--components (case.components)");
   within(o.jobs, 0, 4096, "--jobs");
-  if (o.law != "computed-torque" && o.law != "paper" && o.law != "paper-decoupled")
-    throw OptionError("--law (case.law)", "expected computed-torque, paper or paper-decoupled, got " + o.law);
-  if (o.mounting != "lab" && o.mounting != "deck")
-    throw OptionError("--mounting (case.mounting)", "expected lab or deck, got " + o.mounting);
   if (o.lever_arm.size() != 3) throw OptionError("--lever-arm (case.lever_arm)", "give x,y,z in metres");
   for (double v : o.lever_arm)
     within(v, -SimulateLimits::kMaxLeverArm, SimulateLimits::kMaxLeverArm, "--lever-arm (case.lever_arm)");
-  if (o.mounting != "deck") return;
+  if (o.mounting != Mounting::deck) return;
   // What only the lab has: said, not silently ignored.
-  if (o.law == "paper-decoupled")
+  if (o.law == RunKind::paper_decoupled)
     throw OptionError("--law (case.law)",
                       "paper-decoupled puts stage 2 on a still base: on the deck the plant is the moving ship; use "
                       "paper or computed-torque");
@@ -66,13 +62,13 @@ OperabilitySetup operabilitySetup(const OperabilityOptions& o, const DualStageMo
   s.duration = o.duration;
   s.limits = o.limits;
   s.limits.angle_error = o.angle_error_deg * kDegToRad;
-  if (o.law == "computed-torque") {
+  if (o.law == RunKind::computed_torque) {
     s.law = ControlLaw::computed_torque;
     s.gains = ControllerGains::computedTorque();
   } else {
     s.law = ControlLaw::paper_pd;
     s.gains = ControllerGains::paper();
-    s.coupled_plant = o.law == "paper";
+    s.coupled_plant = o.law == RunKind::paper;
   }
   double t = NAN, r = NAN;
   parseReferenceScale(o.scale, t, r);
@@ -99,4 +95,4 @@ std::vector<SweepCase> sweepCases(const OperabilityOptions& o) {
   return cases;
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

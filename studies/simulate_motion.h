@@ -2,17 +2,17 @@
 // recorded motion file.
 #pragma once
 
-#include "scenario_file.h"
+#include "simulate_options.h"
 
 #include "gsp/motion_source.h"
 
 #include <memory>
 #include <string>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 // The motion the options name, and a line that describes it for the report.
 // Throws MotionFileError for a bad recorded motion.
 std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& description);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

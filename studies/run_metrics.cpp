@@ -1,6 +1,6 @@
 #include "run_metrics.h"
 
-namespace gsp::app {
+namespace gsp::studies {
 
 nlohmann::ordered_json metricsJson(const SimulationResult& r, bool on_deck) {
   nlohmann::ordered_json j;
@@ -35,4 +35,4 @@ nlohmann::ordered_json metricsJson(const SimulationResult& r, bool on_deck) {
   return j;
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -6,6 +6,7 @@
 
 #include "operability_grid.h"
 #include "operability_sweep.h"
+#include "option_table.h"
 
 #include "gsp/dual_stage.h"
 #include "gsp/operability.h"
@@ -14,20 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace gsp::app {
-
-// An option out of its range, naming its flag (and the grid file's key):
-// what() is "<flag>: <problem>".
-class OptionError : public std::invalid_argument {
- public:
-  OptionError(const std::string& flag, const std::string& problem)
-      : std::invalid_argument(flag + ": " + problem), flag_(flag), problem_(problem) {}
-  const std::string& flag() const { return flag_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string flag_, problem_;
-};
+namespace gsp::studies {
 
 // Every number in its range and the law one of the three, whether a flag,
 // the grid file or a Python keyword set it, and nothing the deck has not
@@ -42,4 +30,4 @@ OperabilitySetup operabilitySetup(const OperabilityOptions& o, const DualStageMo
 // The grid's cases: heading, then Tp, then Hs, then seed.
 std::vector<SweepCase> sweepCases(const OperabilityOptions& o);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

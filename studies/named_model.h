@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-namespace gsp::app {
+namespace gsp::studies {
 
-// `mounting` is "lab" or "deck"; names are shipped robots or robot files.
+// Names are shipped robots or robot files.
 // The robot files' warnings are appended to `warnings`; a bad file throws
 // RobotFileError.
-DualStageModel namedModel(const std::string& mounting, const std::string& lower, const std::string& upper,
+DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
                           const std::vector<double>& lever_arm, std::vector<std::string>& warnings);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 void forEachInParallel(std::size_t count, int jobs, const std::function<void(std::size_t)>& body) {
   std::atomic<std::size_t> next{0};
@@ -33,4 +33,4 @@ void forEachInParallel(std::size_t count, int jobs, const std::function<void(std
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 struct SweepCase {
   OperabilityCase sea;
@@ -31,4 +31,4 @@ void readCaseRow(const std::string& row, size_t& index, SweepCase& c);
 void runSweep(const DualStageModel& m, const OperabilitySetup& setup, std::vector<SweepCase>& cases, int jobs,
               const std::function<void(size_t)>& finished);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

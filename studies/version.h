@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 const char* gspVersion();         // the release, e.g. "0.9.0"
 const char* kernelsInputsHash();  // the generator's inputs hash of the kernels, "fnv1a64:..."
@@ -14,4 +14,4 @@ const char* kernelsGinacVersion();
 // "gsp <release>\nkernels: <hash> (gsp-generator <version>, GiNaC <version>)"
 std::string versionText();
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

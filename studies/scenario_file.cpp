@@ -1,0 +1,98 @@
+#include "scenario_file.h"
+
+#include "option_file.h"
+
+#include "gsp/input_file.h"
+
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+namespace gsp::studies {
+
+namespace {
+
+// A recorded motion replaces the generated sea: a file giving both is
+// refused at its motion.file.
+void refuse_sea_with_a_record(const OptionSources& where) {
+  const auto file = where.find("motion.file");
+  if (file == where.end()) return;
+  for (const auto& [key, place] : where)
+    if (key.rfind("sea.", 0) == 0)
+      throw ScenarioFileError(file->second +
+                              ": motion.file: a recorded motion replaces the generated sea: give [sea] or "
+                              "motion.file, not both");
+}
+
+// The message for a problem, blamed on the first of its keys that was set
+// (a file line, a flag or a keyword); the defaults are valid.
+[[noreturn]] void blame(const OptionProblem& p, const OptionSources& where, const std::string& fallback_source) {
+  for (const std::string& key : p.keys)
+    if (const auto w = where.find(key); w != where.end()) {
+      // A file's place is "file:line:column"; a front end's source is its flag or keyword.
+      const bool from_file = w->second.find(':') != std::string::npos && w->second.rfind("--", 0) != 0;
+      if (from_file) throw ScenarioFileError(w->second + ": " + key + ": " + p.problem);
+      throw OptionError(w->second, p.problem);
+    }
+  if (fallback_source.empty()) throw OptionError(p.keys.front(), p.problem);
+  throw ScenarioFileError(fallback_source + ": " + p.keys.front() + ": " + p.problem);
+}
+
+}  // namespace
+
+Scenario parseScenarioText(std::string_view text, const std::string& source_name, const SimulateOptions& base,
+                           const std::string& base_directory) {
+  Scenario s;
+  s.options = base;
+  readTomlText<ScenarioFileError>(
+      text, source_name,
+      [&](TomlTableReader& top) { readOptionFile(simulateOptionTable(), top, {base_directory}, s.options); },
+      &s.where);
+  refuse_sea_with_a_record(s.where);
+  applyMountingDefaults(s.options, s.where);
+  if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) blame(*p, s.where, source_name);
+  return s;
+}
+
+Scenario readScenarioFile(const std::string& path) {
+  std::string problem;
+  const std::optional<std::string> text = readInputFile(path, kMaxTextFileBytes, problem);
+  if (!text) throw ScenarioFileError(path + ": cannot read the scenario file: " + problem);
+  return parseScenarioText(*text, path, {}, std::filesystem::path(path).parent_path().string());
+}
+
+SimulateOptions mergedOptions(const std::string& scenario_path, const SimulateOptions& given,
+                              const std::vector<GivenOption>& given_rows) {
+  SimulateOptions o;
+  OptionSources where;
+  if (!scenario_path.empty()) {
+    Scenario s = readScenarioFile(scenario_path);
+    o = std::move(s.options);
+    where = std::move(s.where);
+  }
+  for (const GivenOption& g : given_rows) {
+    g.row->copy(given, o);
+    if (!g.row->key.empty()) where[g.row->key] = g.source;
+  }
+  applyMountingDefaults(o, where);
+  if (const std::optional<OptionProblem> p = findOptionProblem(o)) blame(*p, where, "");
+  return o;
+}
+
+std::string scenarioText(const SimulateOptions& o, const std::string& header) {
+  std::ostringstream os;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);)
+    os << "# " << line << "\n";
+  if (!header.empty()) os << "\n";
+  os << toml::toml_formatter(optionFileTable(simulateOptionTable(), o), toml::format_flags::none) << "\n";
+  return os.str();
+}
+
+std::string scenarioJson(const SimulateOptions& o) {
+  std::ostringstream os;
+  os << toml::json_formatter(optionFileTable(simulateOptionTable(), o));
+  return os.str();
+}
+
+}  // namespace gsp::studies

@@ -1,0 +1,120 @@
+#include "simulate_description.h"
+
+#include "simulate_motion.h"
+
+#include "gsp/units.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace gsp::studies {
+
+std::string runLabel(RunKind run, const SimulateOptions& o) {
+  const bool deck = o.mounting == Mounting::deck;
+  if (run == RunKind::computed_torque) return deck ? "computed torque, on the deck" : "computed torque, coupled plant";
+  return deck                    ? "paper's law, on the deck"
+         : run == RunKind::paper ? "paper's law, coupled plant"
+                                 : "paper's law, decoupled plant";
+}
+
+std::string describeMeasurement(const SimulateOptions& o) {
+  if (o.state == StateSource::exact) {
+    const bool noisy = o.noise_position > 0 || o.noise_angle_deg > 0 || o.noise_velocity > 0 || o.noise_rate_deg > 0;
+    return fmt::format("the controllers see the exact state{}{}", noisy ? ", with white noise" : "",
+                       o.delay > 0 ? fmt::format(", {:g} ms late", o.delay * 1e3) : "");
+  }
+  const auto um = [](double m) { return fmt::format("{:g}", m * 1e6); };
+  if (o.mounting == Mounting::deck)
+    return fmt::format(
+        "the controllers see stage 2's leg encoders (count {} um, noise {} um) through forward kinematics and the "
+        "estimator ({:g} Hz corner), {:g} ms late and predicted;\nthe deck's motion from its motion reference unit "
+        "(angles {:g} deg rms wandering over {:g} s, gyros {:g} deg/s noise and {:g} deg/s bias, heave from "
+        "accelerometers of {:g} m/s^2 noise through a {:g} s high-pass), {:g} ms late, estimated at {:g} Hz",
+        um(o.encoder_resolution[1]), um(o.encoder_noise[1]), o.estimator_corner, o.latency * 1e3, o.mru_angle_noise_deg,
+        o.mru_angle_noise_time, o.mru_rate_noise_deg, o.mru_rate_bias_deg, o.mru_acceleration_noise, o.mru_heave_period,
+        o.mru_latency * 1e3, o.deck_estimator_corner);
+  return fmt::format(
+      "the controllers see the leg encoders (count {} / {} um, noise {} / {} um) through forward kinematics and the "
+      "estimator ({:g} Hz corner), {:g} ms late and predicted",
+      um(o.encoder_resolution[0]), um(o.encoder_resolution[1]), um(o.encoder_noise[0]), um(o.encoder_noise[1]),
+      o.estimator_corner, o.latency * 1e3);
+}
+
+std::string describeReference(const SimulateOptions& o, const PlateReference& reference) {
+  const Vector6d& peak = reference.motion_peak;
+  std::string text = fmt::format(
+      "the motion's peaks: surge {:.3f} m, sway {:.3f} m, heave {:.3f} m, roll {:.2f} deg, pitch {:.2f} deg, yaw "
+      "{:.2f} deg\n",
+      peak[0], peak[1], peak[2], peak[3] * kRadToDeg, peak[4] * kRadToDeg, peak[5] * kRadToDeg);
+  if (o.mounting == Mounting::deck)
+    return text + fmt::format(
+                      "the deck moves with the ship's motion at full scale; each stroke kept {:.0f} % clear "
+                      "at both ends in the check of that motion",
+                      100 * o.margin);
+  const double ts = reference.translation_scale, rs = reference.rotation_scale;
+  text += ts == 1 && rs == 1 ? std::string("plate 1's reference: the motion at full scale")
+                             : fmt::format("plate 1's reference: translations x {:.4f}, rotations x {:.4f}", ts, rs);
+  const bool fitted = std::isnan(o.translation_scale) || std::isnan(o.rotation_scale);
+  if (fitted && !reference.full_scale_limit.ok())
+    text += fmt::format(", the largest feasible (at full scale, at t = {:.3f} s: {})", reference.full_scale_limit_time,
+                        describe(reference.full_scale_limit));
+  else if (!fitted)
+    text += " (--scale)";
+  text += fmt::format("; each stroke kept {:.0f} % clear at both ends", 100 * o.margin);
+  return text;
+}
+
+std::string runOutcome(const SimulationResult& r) {
+  if (r.status.ok()) return "workable";
+  return fmt::format("not workable: {} at t = {:.3f} s", describe(r.status), r.failure_time);
+}
+
+bool isPapersScenario(const SimulateOptions& o) {
+  const SimulateOptions paper;
+  return o.mounting == paper.mounting && o.lower == paper.lower && o.upper == paper.upper && o.motion_file.empty() &&
+         o.sea_state == paper.sea_state && std::isnan(o.hs) && std::isnan(o.tp) && o.heading_deg == paper.heading_deg &&
+         o.crests == paper.crests && o.components == paper.components && o.seed == paper.seed &&
+         o.duration == paper.duration && o.goal == paper.goal;
+}
+
+ReferencePlan referencePlan(const SimulateOptions& o, const MotionSource& motion) {
+  ReferencePlan plan;
+  plan.duration = o.duration;
+  plan.period = 1.0 / o.control_rate;
+  plan.start_time = std::isfinite(motion.startTime()) ? motion.startTime() : 0.0;
+  plan.plate2_goal = goalPose(o);
+  if (!std::isnan(o.translation_scale)) plan.translation_scale = o.translation_scale;
+  if (!std::isnan(o.rotation_scale)) plan.rotation_scale = o.rotation_scale;
+  plan.stroke_margin = o.margin;
+  return plan;
+}
+
+// A recorded motion must cover the whole run; the span check of
+// fitPlateReference would otherwise stop it with a less helpful message.
+void checkMotionSpan(const SimulateOptions& o, const MotionSource& motion, const ReferencePlan& plan) {
+  if (o.motion_file.empty()) return;
+  const double needed = std::lround(plan.duration / plan.period) * plan.period;
+  const double end = plan.start_time + needed;
+  if (motion.endTime() < end)
+    throw RunInputError(fmt::format(
+        "the recorded motion {} ends at t = {:.3f} s ({:.3f} s after its start at {:.3f} s); the run needs {:.3f} s, "
+        "to t = {:.3f} s: shorten the run (--duration, time.duration) or record more",
+        o.motion_file, motion.endTime(), motion.endTime() - plan.start_time, plan.start_time, needed, end));
+}
+
+std::string workspaceHint(const SimulateOptions& o, const Status& s) {
+  if (s.code == StatusCode::near_singularity) return " (the limit is --max-condition, limits.max_condition)";
+  if (s.code != StatusCode::leg_too_short && s.code != StatusCode::leg_too_long) return "";
+  if (o.mounting == Mounting::deck)
+    return fmt::format(
+        " (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin; the ship's motion at the mount: "
+        "--lever-arm, a calmer sea)",
+        100 * o.margin);
+  return fmt::format(
+      " (each stroke kept {:.0f} % clear at both ends: --margin, motion.margin; the scale {}: --scale, "
+      "motion.scale)",
+      100 * o.margin, referenceScaleText(o.translation_scale, o.rotation_scale));
+}
+
+}  // namespace gsp::studies

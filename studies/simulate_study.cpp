@@ -1,0 +1,106 @@
+#include "simulate_study.h"
+
+#include "named_model.h"
+#include "simulate_motion.h"
+
+#include "gsp/units.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace gsp::studies {
+
+namespace {
+
+// A reference the plan refuses: bad input (a goal that cannot be held), a
+// WorkspaceError in the lab, a warning on the deck (the runs go on, the
+// reference then sampled as they go).
+void handle_plan_failure(const ScenarioPlan& p, const Status& s, double failure_time, ScenarioObserver& observer) {
+  const SimulateOptions& o = p.options;
+  const std::string motion_time =
+      p.plan.start_time != 0 ? fmt::format(" (motion time {:.3f} s)", p.plan.start_time + failure_time) : "";
+  // Both scales fitted fail only when plate 2's goal cannot be held over
+  // plate 1's home: the goal (or the robots) is the bad input.
+  if (!p.plan.translation_scale && !p.plan.rotation_scale && p.model.mounting == Mounting::lab)
+    throw RunInputError(
+        fmt::format("plate 2's goal cannot be held even with plate 1 at its home: {}{} (--goal, goal.plate2)",
+                    describe(s), workspaceHint(o, s)));
+  if (p.model.mounting == Mounting::lab)
+    throw WorkspaceError(fmt::format("the commanded motion leaves the workspace at t = {:.3f} s{}: {}{}", failure_time,
+                                     motion_time, describe(s), workspaceHint(o, s)),
+                         s);
+  // On the deck nothing can scale the ship's motion down: each run goes to
+  // the limit it reaches, its own result.
+  observer.warning(fmt::format("on the deck the ship's motion asks more than stage 2's strokes at t = {:.3f} s{}: "
+                               "{}{}; the runs go on to the limit they reach",
+                               failure_time, motion_time, describe(s), workspaceHint(o, s)),
+                   false);
+}
+
+}  // namespace
+
+ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& observer) {
+  ScenarioOutcome out;
+  ScenarioPlan& p = out.plan;
+  std::vector<std::string> robot_warnings;
+  p.model = namedModel(asked.mounting, asked.lower, asked.upper, asked.lever_arm, robot_warnings);
+  for (const std::string& w : robot_warnings)
+    observer.warning(w, true);
+  DualStageModel& m = p.model;
+  m.lower.max_condition = m.upper.max_condition = asked.max_condition;
+  SimulateOptions& o = p.options = asked;
+  if (o.goal.empty()) {  // on the deck a goal not given is over the mount
+    const Vector6d g = deckGoal(m);
+    for (int k = 0; k < 6; ++k)
+      o.goal.push_back(g[k] * (k < 3 ? 1 : kRadToDeg) + 0.0);  // + 0.0: no "-0" in the scenario written
+  }
+  if (o.force_limits)
+    for (const StageModel* s : {&m.lower, &m.upper})
+      if (!std::isfinite(s->force_limit))
+        observer.warning("--force-limits: " + s->robot.name +
+                             "'s robot file sets no legs.force_limit, so its leg forces are not limited",
+                         false);
+  p.motion = makeMotion(o, p.motion_description);
+  for (RunKind run : o.runs) {
+    ScenarioRun r;
+    r.run = run;
+    r.label = runLabel(run, o);
+    r.options = simulationOptions(run, o);
+    out.runs.push_back(std::move(r));
+  }
+  p.plan = referencePlan(o, *p.motion);
+  checkMotionSpan(o, *p.motion, p.plan);
+  // A short run holds its reference, planned once for all runs; a longer
+  // one (past kPlanSamplesHeld) samples it from the motion as each run goes.
+  bool hold = std::lround(p.plan.duration / p.plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
+  double failure_time = 0;
+  const auto plan_reference = hold ? planPlateReference : fitPlateReference;
+  if (Status s = plan_reference(m, *p.motion, p.plan, p.reference, failure_time, [&] { observer.planning(); });
+      !s.ok()) {
+    handle_plan_failure(p, s, failure_time, observer);
+    hold = false;
+  }
+  observer.planned(p);
+
+  // Each row goes to the observer as it is made: nothing held grows with the duration.
+  for (ScenarioRun& r : out.runs) {
+    PlateReferenceStream stream(*p.motion, p.plan, p.reference);
+    const ReferenceAt reference_at = [&](long k, PoseMotion& pose) {
+      if (hold)
+        pose = p.reference.samples[static_cast<size_t>(k)];
+      else
+        stream.next(pose);  // simulate() asks for k = 0, 1, ... in order
+    };
+    observer.runStarts(r);
+    simulate(
+        m, reference_at, p.reference.home1, r.options, r.result,
+        [&](const SimulationSample& row) { observer.sample(r, row); },
+        [&](double fraction) { observer.progress(r, fraction); });
+    observer.runEnds(r);
+  }
+  p.reference.samples = {};
+  return out;
+}
+
+}  // namespace gsp::studies
