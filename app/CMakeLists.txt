@@ -25,8 +25,7 @@ add_library(gsp_app STATIC
   simulate_flags.cpp
   simulate_report.cpp
   simulate_run.cpp
-  terminal_safe_output.cpp
-  text_output.cpp)
+  terminal_safe_output.cpp)
 target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # gsp operability over MPI ranks when Debian's OpenMPI is there (libopenmpi-dev).
 # The C API from C++: no C language, no C++ bindings.

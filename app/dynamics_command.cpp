@@ -16,6 +16,8 @@
 
 namespace gsp::app {
 
+using namespace gsp::studies;  // the words of poses and matrices
+
 
 namespace {
 

@@ -34,36 +34,15 @@ if(NOT pybind11_FOUND)
                       "Debian's); Python3_EXECUTABLE: ${Python3_EXECUTABLE}")
 endif()
 
-# The CLI's option parsing, checks and messages (simulate, ship motion, the
-# operability sweep), compiled again as position-independent code for the
-# module: the app's own library is not, and is the app's to decide.
-# (Imported targets are per directory: found here again.)
+# gsp.ship_motion still parses its keywords through the CLI's ship-motion
+# flags (app/ship_motion_flags.cpp), compiled again as position-independent
+# code for the module, until ship-motion has its option table as simulate has.
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(tomlplusplus REQUIRED)
 set(app ${PROJECT_SOURCE_DIR}/app)
-add_library(gsp_python_app OBJECT
-  ${app}/flag_checks.cpp
-  ${app}/named_model.cpp
-  ${app}/operability_setup.cpp
-  ${app}/operability_sweep.cpp
-  ${app}/parallel_cases.cpp
-  ${app}/printable_text.cpp
-  ${app}/run_metrics.cpp
-  ${app}/scenario_file.cpp
-  ${app}/ship_motion_flags.cpp
-  ${app}/simulate_flags.cpp
-  ${app}/simulate_motion.cpp
-  ${app}/simulate_report.cpp
-  ${app}/simulate_setup.cpp
-  ${app}/text_output.cpp
-  ${app}/version.cpp)
-set_target_properties(gsp_python_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
-set_source_files_properties(${app}/version.cpp PROPERTIES COMPILE_DEFINITIONS GSP_VERSION="${PROJECT_VERSION}")
-target_include_directories(gsp_python_app PUBLIC ${app} PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
-target_link_libraries(gsp_python_app PUBLIC gsp::runtime CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE tomlplusplus::tomlplusplus)
+add_library(gsp_python_ship_motion_flags OBJECT ${app}/flag_checks.cpp ${app}/ship_motion_flags.cpp)
+set_target_properties(gsp_python_ship_motion_flags PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(gsp_python_ship_motion_flags PUBLIC ${app})
+target_link_libraries(gsp_python_ship_motion_flags PUBLIC gsp::studies CLI11::CLI11)
 
 # NO_EXTRAS: no link-time optimisation, so the module calls the runtime's
 # compiled functions as every C++ caller does (the same results, bit for bit).
@@ -79,6 +58,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   module.cpp
   operability.cpp
   operability_options.cpp
+  option_keywords.cpp
   robots.cpp
   ship_motion.cpp
   simulate.cpp
@@ -89,9 +69,8 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   workspace_check.cpp)
 set_target_properties(gsp_python PROPERTIES OUTPUT_NAME gsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                             CXX_VISIBILITY_PRESET hidden)
-# embedded_robots.h: the shipped robots' names.
-target_include_directories(gsp_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/runtime/src)
-target_link_libraries(gsp_python PRIVATE gsp_python_app)
+target_include_directories(gsp_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gsp_python PRIVATE gsp::studies gsp_python_ship_motion_flags)
 target_compile_options(gsp_python PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 # Where `cmake --install` puts it: the interpreter's platlib (Debian's

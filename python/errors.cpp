@@ -3,7 +3,7 @@
 #include "bindings.h"
 
 #include "scenario_file.h"
-#include "simulate_run.h"
+#include "simulate_study.h"
 
 #include "gsp/motion_csv.h"
 #include "gsp/robot_file.h"
@@ -42,20 +42,24 @@ void bindErrors(py::module_& m) {
       "'near_singularity', 'unreachable', 'not_finite', 'no_convergence', 'singular_matrix', ...), stage (1, 2 or "
       "None), leg (1-based, or None), value and limit (the offending number and its bound, m or the condition "
       "number), row (the batch row, or None for one state).";
+  static const auto raise_workspace_error = [](const char* message, const Status& s, long row) {
+    py::object error = py::handle(workspace_error.ptr())(message);  // an instance, to carry the attributes
+    error.attr("code") = toString(s.code);
+    error.attr("stage") = optionalInt(s.stage > 0, s.stage);
+    error.attr("leg") = optionalInt(s.leg >= 0, s.leg + 1);
+    error.attr("value") = s.value;
+    error.attr("limit") = s.limit;
+    error.attr("row") = optionalInt(row >= 0, row);
+    PyErr_SetObject(workspace_error.ptr(), error.ptr());
+  };
   // By value: pybind11's translator type takes it so.
   py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const WorkspaceFailure& e) {
-      const Status& s = e.status();
-      py::object error = py::handle(workspace_error.ptr())(e.what());  // an instance, to carry the attributes
-      error.attr("code") = toString(s.code);
-      error.attr("stage") = optionalInt(s.stage > 0, s.stage);
-      error.attr("leg") = optionalInt(s.leg >= 0, s.leg + 1);
-      error.attr("value") = s.value;
-      error.attr("limit") = s.limit;
-      error.attr("row") = optionalInt(e.row() >= 0, e.row());
-      PyErr_SetObject(workspace_error.ptr(), error.ptr());
+      raise_workspace_error(e.what(), e.status(), e.row());
+    } catch (const studies::WorkspaceError& e) {
+      raise_workspace_error(e.what(), e.status(), -1);
     } catch (const RobotFileError& e) {
       // The files and options a caller gives: bad input, as the CLI's exit 2.
       PyErr_SetString(PyExc_ValueError, e.what());
@@ -63,9 +67,9 @@ void bindErrors(py::module_& m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const ScatterFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const app::ScenarioFileError& e) {
+    } catch (const studies::ScenarioFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const app::RunInputError& e) {
+    } catch (const studies::RunInputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const CLI::Error& e) {
       PyErr_SetString(PyExc_ValueError, e.what());

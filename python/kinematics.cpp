@@ -42,10 +42,10 @@ py::dict inverseKinematics(py::handle system, py::handle p, py::handle pd, bool 
     for (long r = 0; r < b.rows; ++r) {
       const Vector6d pose = P.vec<6>(r);
       if (Status st = inverseKinematics(m, pose, PD.vec<6>(r), k); !st.ok())
-        fail(st, fmt::format("{} inverse kinematics at the pose {}", m.robot.name, app::poseText(pose)), b.row(r));
+        fail(st, fmt::format("{} inverse kinematics at the pose {}", m.robot.name, studies::poseText(pose)), b.row(r));
       if (check_workspace)
         if (Status st = checkWorkspaceQuickly(m, pose); !st.ok())
-          fail(st, fmt::format("the pose {} is outside {}'s workspace", app::poseText(pose), m.robot.name), b.row(r));
+          fail(st, fmt::format("the pose {} is outside {}'s workspace", studies::poseText(pose), m.robot.name), b.row(r));
       Eigen::Map<Vector6d>(o_lengths + 6 * r) = k.lengths;
       Eigen::Map<Vector18d>(o_q + 18 * r) = k.q;
       Eigen::Map<Vector18d>(o_qd + 18 * r) = k.qd;
@@ -89,7 +89,7 @@ py::object forwardKinematics(py::handle system, py::handle lengths, py::handle s
       if (Status st = gsp::forwardKinematics(m, d, start, result, options); !st.ok())
         fail(st,
              fmt::format("{} forward kinematics of the leg lengths ({:.6g}) from the seed {}", m.robot.name,
-                         fmt::join(d.data(), d.data() + 6, ", "), app::poseText(start)),
+                         fmt::join(d.data(), d.data() + 6, ", "), studies::poseText(start)),
              b.row(r));
       Eigen::Map<Vector6d>(o_p + 6 * r) = result.p;
       o_residual[r] = result.residual;

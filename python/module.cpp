@@ -33,8 +33,8 @@ CLI's message; a state outside the workspace is gsp.WorkspaceError (a ValueError
 PYBIND11_MODULE(gsp, m) {
   using namespace gsp::python;
   m.doc() = kModuleDoc;
-  m.attr("__version__") = gsp::app::gspVersion();
-  m.attr("version_text") = gsp::app::versionText();  // as gsp --version prints it
+  m.attr("__version__") = gsp::studies::gspVersion();
+  m.attr("version_text") = gsp::studies::versionText();  // as gsp --version prints it
   bindErrors(m);
   bindWarnings(m);
   bindRobots(m);

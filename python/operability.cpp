@@ -25,8 +25,8 @@ namespace gsp::python {
 namespace {
 
 // A sea state at a heading works when every seed does (operability_report.cpp).
-py::list workabilityByHeading(const app::OperabilityOptions& o, const ScatterDiagram& scatter,
-                              const std::vector<app::SweepCase>& cases) {
+py::list workabilityByHeading(const studies::OperabilityOptions& o, const ScatterDiagram& scatter,
+                              const std::vector<studies::SweepCase>& cases) {
   py::list out;
   size_t k = 0;
   for (double heading : o.headings) {
@@ -49,14 +49,14 @@ py::list workabilityByHeading(const app::OperabilityOptions& o, const ScatterDia
 }
 
 template <class Field>
-py::array_t<double> caseColumn(const std::vector<app::SweepCase>& cases, Field field) {
+py::array_t<double> caseColumn(const std::vector<studies::SweepCase>& cases, Field field) {
   py::array_t<double> a(static_cast<py::ssize_t>(cases.size()));
   std::transform(cases.begin(), cases.end(), a.mutable_data(), field);
   return a;
 }
 
-py::dict outcomes(const std::vector<app::SweepCase>& cases) {
-  using C = app::SweepCase;
+py::dict outcomes(const std::vector<studies::SweepCase>& cases) {
+  using C = studies::SweepCase;
   py::dict d;
   d["hs"] = caseColumn(cases, [](const C& c) { return c.sea.hs; });
   d["tp"] = caseColumn(cases, [](const C& c) { return c.sea.tp; });
@@ -93,15 +93,20 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
                      py::handle scale, double stroke_margin, double max_leg_speed, double max_leg_force,
                      double max_condition, double max_position_error, double max_angle_error, std::string lower,
                      std::string upper, bool short_crested, int components, py::handle scatter, int jobs) {
-  app::OperabilityOptions o;
+  studies::OperabilityOptions o;
   o.hs = std::move(hs);
   o.tp = std::move(tp);
   o.headings = std::move(headings);
   o.seeds = seeds;
   o.duration = duration;
-  o.mounting = std::move(mounting);
+  const std::optional<Mounting> where = studies::mountingOfName(mounting);
+  if (!where) throw studies::OptionError("--mounting (case.mounting)", "expected lab or deck, got " + mounting);
+  o.mounting = *where;
   o.lever_arm = std::move(lever_arm);
-  o.law = std::move(law);
+  const std::optional<studies::RunKind> run = studies::runOfKey(law);
+  if (!run)
+    throw studies::OptionError("--law (case.law)", "expected computed-torque, paper or paper-decoupled, got " + law);
+  o.law = *run;
   readScale(scale, o);
   o.limits = {stroke_margin, max_leg_speed, max_leg_force, max_condition, max_position_error, 0};
   o.angle_error_deg = max_angle_error;
@@ -111,17 +116,17 @@ py::dict operability(std::vector<double> hs, std::vector<double> tp, std::vector
   o.components = components;
   o.scatter = scatter.is_none() ? "" : py::str(scatter).cast<std::string>();
   o.jobs = jobs;
-  app::checkOperabilityOptions(o);  // an app::OptionError is a ValueError, in the CLI's words
+  studies::checkOperabilityOptions(o);  // an studies::OptionError is a ValueError, in the CLI's words
   std::vector<std::string> warnings;
-  std::vector<app::SweepCase> cases = app::sweepCases(o);
+  std::vector<studies::SweepCase> cases = studies::sweepCases(o);
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    const DualStageModel m = app::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, warnings);
-    const OperabilitySetup setup = app::operabilitySetup(o, m);
+    const DualStageModel m = studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, warnings);
+    const OperabilitySetup setup = studies::operabilitySetup(o, m);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    app::runSweep(m, setup, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
+    studies::runSweep(m, setup, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
   }
   warnAboutRobot(warnings);
   py::dict out = outcomes(cases);

@@ -10,7 +10,7 @@ namespace gsp::python {
 
 namespace py = pybind11;
 
-void readScale(py::handle scale, app::OperabilityOptions& o) {
+void readScale(py::handle scale, studies::OperabilityOptions& o) {
   std::string text;
   if (py::isinstance<py::sequence>(scale) && !py::isinstance<py::str>(scale)) {
     for (py::handle v : scale)
@@ -20,7 +20,7 @@ void readScale(py::handle scale, app::OperabilityOptions& o) {
   }
   double t = NAN, r = NAN;
   try {
-    app::parseReferenceScale(text, t, r);
+    studies::parseReferenceScale(text, t, r);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--scale: ") + e.what());
   }

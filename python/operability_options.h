@@ -1,6 +1,6 @@
 // gsp.operability's options: the sweep's grid, case and limits as
-// `gsp operability` takes them (app::OperabilityOptions), checked with its
-// checks and in its words (app/operability_setup.h), naming its flags.
+// `gsp operability` takes them (studies::OperabilityOptions), checked with its
+// checks and in its words (studies/operability_setup.h), naming its flags.
 #pragma once
 
 #include "operability_grid.h"
@@ -11,6 +11,6 @@ namespace gsp::python {
 
 // A number, or (translations, rotations), into o.scale as the CLI's --scale
 // takes it. Throws InputError.
-void readScale(pybind11::handle scale, app::OperabilityOptions& o);
+void readScale(pybind11::handle scale, studies::OperabilityOptions& o);
 
 }  // namespace gsp::python

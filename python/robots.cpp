@@ -4,7 +4,6 @@
 #include "bindings.h"
 #include "warnings.h"
 
-#include "embedded_robots.h"
 
 #include "gsp/robot_file.h"
 
@@ -113,10 +112,7 @@ void bindRobots(py::module_& m) {
   m.def(
       "robot_names",
       [] {
-        std::vector<std::string> names;
-        for (const EmbeddedRobot& e : embeddedRobots())
-          names.emplace_back(e.name);
-        return names;
+        return shippedRobotNames();
       },
       "The robots shipped with gsp, by the names Robot(), Stage() and DualStage() take.");
 }

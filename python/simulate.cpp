@@ -2,16 +2,13 @@
 // as NumPy arrays and their metrics as the CLI's metrics.json holds them.
 #include "arrays.h"
 #include "bindings.h"
-#include "cli_options.h"
+#include "option_keywords.h"
 #include "simulate_runs.h"
 #include "warnings.h"
 
-#include "flag_checks.h"
 #include "run_metrics.h"
-#include "simulate_flags.h"
-#include "simulate_report.h"
-
-#include <CLI/CLI.hpp>
+#include "scenario_file.h"
+#include "simulate_description.h"
 
 #include <functional>
 
@@ -20,12 +17,6 @@ namespace gsp::python {
 namespace {
 
 const std::vector<std::string> kRefused{"out", "no_plots"};  // the CLI's files: the arrays are returned
-
-void command(CLI::App& cmd, app::SimulateFlags& flags) {
-  cmd.set_help_flag();
-  app::addSimulateFlags(cmd, flags);
-  app::checkNumericFlags(cmd);
-}
 
 // One column of the time series: (N,) or (N, width) from each row.
 py::array_t<double> column(const std::vector<SimulationSample>& rows, int width,
@@ -63,11 +54,11 @@ py::dict series(const std::vector<SimulationSample>& rows) {
 
 // metrics.json's object, as the CLI writes it, parsed by Python's json.
 py::object metrics(const SimulationResult& r, bool on_deck) {
-  return py::module_::import("json").attr("loads")(app::metricsJson(r, on_deck).dump());
+  return py::module_::import("json").attr("loads")(studies::metricsJson(r, on_deck).dump());
 }
 
-py::dict reference(const KeptSimulation& k) {
-  const PlateReference& r = k.reference;
+py::dict reference(const studies::ScenarioPlan& p) {
+  const PlateReference& r = p.reference;
   py::dict d;
   d["translation_scale"] = r.translation_scale;
   d["rotation_scale"] = r.rotation_scale;
@@ -75,16 +66,15 @@ py::dict reference(const KeptSimulation& k) {
   d["motion_peak"] = vectorArray(r.motion_peak.data(), 6);
   d["full_scale_limit"] = r.full_scale_limit.ok() ? py::object(py::none()) : py::str(describe(r.full_scale_limit));
   d["full_scale_limit_time"] = r.full_scale_limit_time;
-  d["description"] = k.reference_description;
+  d["description"] = studies::describeReference(p.options, r);
   return d;
 }
 
 py::dict simulateRuns(const py::kwargs& kwargs) {
-  CLI::App cmd{"gsp simulate"};
-  app::SimulateFlags flags;
-  command(cmd, flags);
-  parseKeywordsAsFlags(cmd, kwargs, "simulate", kRefused);
-  const app::SimulateOptions options = app::mergedOptions(flags);
+  studies::SimulateOptions given;
+  std::vector<studies::GivenOption> rows;
+  readKeywords("simulate", studies::simulateOptionTable(), kwargs, kRefused, given, rows);
+  const studies::SimulateOptions options = studies::mergedOptions("", given, rows);
   KeptSimulation k;
   {
     py::gil_scoped_release release;
@@ -92,19 +82,22 @@ py::dict simulateRuns(const py::kwargs& kwargs) {
   }
   warnAboutRobot(k.robot_warnings);
   warnAll(k.warnings);
+  const studies::ScenarioPlan& p = k.outcome.plan;
+  const bool on_deck = p.model.mounting == Mounting::deck;
   py::dict runs;
-  for (const KeptRun& r : k.runs) {
+  for (size_t i = 0; i < k.outcome.runs.size(); ++i) {
+    const studies::ScenarioRun& r = k.outcome.runs[i];
     py::dict run;
     run["label"] = r.label;
-    run["outcome"] = app::runOutcome(r.result);
-    run["metrics"] = metrics(r.result, k.on_deck);
-    run["series"] = series(r.rows);
-    runs[py::str(r.key)] = run;
+    run["outcome"] = studies::runOutcome(r.result);
+    run["metrics"] = metrics(r.result, on_deck);
+    run["series"] = series(k.rows[i]);
+    runs[py::str(studies::runKey(r.run))] = run;
   }
   py::dict out;
-  out["motion"] = k.motion;
-  out["goal"] = vectorArray(k.options.goal.data(), 6);
-  out["reference"] = reference(k);
+  out["motion"] = p.motion_description;
+  out["goal"] = vectorArray(p.options.goal.data(), 6);
+  out["reference"] = reference(p);
   out["runs"] = runs;
   return out;
 }
@@ -112,9 +105,10 @@ py::dict simulateRuns(const py::kwargs& kwargs) {
 }  // namespace
 
 void bindSimulate(py::module_& m) {
-  CLI::App cmd{"gsp simulate"};
-  app::SimulateFlags flags;
-  command(cmd, flags);
+  std::vector<std::string> names;
+  std::vector<py::object> defaults;
+  std::string keywords;
+  keywordsOf(studies::simulateOptionTable(), kRefused, names, defaults, keywords);
   const std::string doc = R"(The closed-loop dual stage at sea: `gsp simulate` without its files.
 
 The paper's scenario by default (docs/model.md sections 6-8): 60 s of sea state 6 in head seas, plate 1
@@ -140,12 +134,12 @@ Returns a dict:
                error1_position, error2_position (m), error1_angle, error2_angle (rad) (N,); legs (m),
                leg_rates (m/s), leg_accelerations (m/s^2), U (N) (N, 12), stage 1's six first;
                estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state).
-Bad options are ValueError with the CLI's message (naming its flag); a reference at a set scale that leaves
+A value of the wrong type is TypeError, a bad one ValueError, each naming the keyword; a reference at a set scale that leaves
 the workspace is gsp.WorkspaceError. Warnings are UserWarning (the robots' gsp.RobotWarning). Runs without the GIL.
 
-Keywords (the CLI's flags; a value of None keeps the default):
-)" + keywordDocumentation(cmd, kRefused);
-  m.def("simulate", &simulateRuns, doc.c_str());
+Keywords (the CLI's flags, in their units; a value of None keeps the default):
+)" + keywords;
+  m.attr("simulate") = withSignature(py::cpp_function(&simulateRuns), "simulate", names, defaults, doc);
 }
 
 }  // namespace gsp::python

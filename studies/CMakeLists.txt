@@ -20,6 +20,7 @@ add_library(gsp_studies STATIC
   simulate_motion.cpp
   simulate_options.cpp
   simulate_study.cpp
+  text_output.cpp
   version.cpp)
 add_library(gsp::studies ALIAS gsp_studies)
 # Position-independent: the Python module links it.

@@ -224,6 +224,12 @@ const char* runKey(RunKind r) {
   return "?";
 }
 
+std::optional<Mounting> mountingOfName(const std::string& name) {
+  if (name == "lab") return Mounting::lab;
+  if (name == "deck") return Mounting::deck;
+  return std::nullopt;
+}
+
 std::optional<RunKind> runOfKey(const std::string& key) {
   for (const auto& [name, run] : run_words())
     if (name == key) return run;

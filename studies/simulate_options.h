@@ -44,6 +44,9 @@ enum class RunKind { paper_decoupled, paper, computed_torque };
 // "paper-decoupled", "paper", "computed-torque": the run's key and folder.
 const char* runKey(RunKind r);
 
+// The mounting of a name ("lab", "deck"), or none.
+std::optional<Mounting> mountingOfName(const std::string& name);
+
 // The run of a key, or none.
 std::optional<RunKind> runOfKey(const std::string& key);
 

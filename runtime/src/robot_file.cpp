@@ -1,5 +1,6 @@
 #include "gsp/robot_file.h"
 
+#include "gsp/closest_names.h"
 #include "gsp/content_hash.h"
 
 #include "embedded_robots.h"
@@ -10,6 +11,7 @@
 #include "gsp/units.h"
 
 #include <cmath>
+#include <filesystem>
 
 namespace gsp {
 
@@ -134,9 +136,25 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
   return parseRobotText(*text, path, options);
 }
 
+std::vector<std::string> shippedRobotNames() {
+  std::vector<std::string> names;
+  for (const EmbeddedRobot& e : embeddedRobots())
+    names.emplace_back(e.name);
+  return names;
+}
+
 RobotDescription loadRobot(const std::string& name_or_path, const RobotFileOptions& options) {
   for (const EmbeddedRobot& e : embeddedRobots())
     if (name_or_path == e.name) return parseRobotText(e.text, std::string(e.name) + ".toml (built in)", options);
+  const std::string& s = name_or_path;
+  const bool a_path = s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
+  if (!a_path && !std::filesystem::exists(s)) {
+    std::string names;
+    for (const std::string& n : shippedRobotNames())
+      names += (names.empty() ? "" : ", ") + n;
+    throw RobotFileError("no robot named \"" + s + "\": the shipped robots are " + names +
+                         " (or give a robot file, a path ending in .toml)" + suggestion(s, shippedRobotNames()));
+  }
   return readRobotFile(name_or_path, options);
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gsp {
 
@@ -25,7 +26,12 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
 RobotDescription parseRobotText(std::string_view text, const std::string& source_name,
                                 const RobotFileOptions& options = {});
 
+// The names of the robots shipped with gsp ("E1500", "M600").
+std::vector<std::string> shippedRobotNames();
+
 // The robots shipped with gsp ("E1500", "M600"), or a path to a robot file.
+// A name that is neither (no '/', no ".toml", no such file) is refused with
+// the shipped names and the closest of them.
 RobotDescription loadRobot(const std::string& name_or_path, const RobotFileOptions& options = {});
 
 }  // namespace gsp

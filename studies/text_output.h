@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
 // Rows as arrays (row-major).
@@ -20,4 +20,4 @@ std::string legForceText(const std::string& title, const Eigen::Ref<const Eigen:
 std::string legLengthText(const std::string& title, const Eigen::Ref<const Eigen::VectorXd>& d, double min, double max);
 std::string matrixText(const std::string& title, const Eigen::Ref<const Eigen::MatrixXd>& m);
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace gsp::app {
+namespace gsp::studies {
 
 nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
   nlohmann::json a = nlohmann::json::array();
@@ -66,4 +66,4 @@ std::string matrixText(const std::string& title, const Eigen::Ref<const Eigen::M
   return s;
 }
 
-}  // namespace gsp::app
+}  // namespace gsp::studies

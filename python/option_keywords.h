@@ -1,0 +1,95 @@
+// An option table's rows as Python keywords: each row with a flag is the
+// keyword of the same name (--control-rate: control_rate), its Python value
+// checked for its type (TypeError naming the keyword) and parsed by the row
+// as the CLI's text would be (ValueError "simulate(): duration: must be in
+// (0, 864000] s, got -5"). The signature (inspect.signature) and the
+// keywords' lines of the docstring come from the same rows.
+#pragma once
+
+#include "option_table.h"
+
+#include <pybind11/eval.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+namespace gsp::python {
+
+namespace py = pybind11;
+
+// The tokens of one keyword's value; TypeError when its type is not the
+// row's.
+std::vector<std::string> keywordTokens(const std::string& function, const std::string& keyword,
+                                       studies::ValueType type, bool a_switch, py::handle value);
+
+// TypeError for a keyword no row has, with the closest ones.
+[[noreturn]] void unknownKeyword(const std::string& function, const std::string& keyword,
+                                 const std::vector<std::string>& keywords);
+
+// A row's default as a Python value: None where it is decided later.
+py::object keywordDefault(studies::ValueType type, const std::string& switch_on, bool list,
+                          const std::vector<std::string>& default_tokens, bool unset);
+
+// "  name: help (unit, range; default ...)" for a docstring.
+std::string keywordLine(const std::string& keyword, const std::string& help, const std::string& unit,
+                        const std::string& range, const std::string& default_text);
+
+// `function` wrapped in a Python function of keyword-only parameters
+// `names` with `defaults`, its __doc__ `doc` and its __signature__ real.
+py::object withSignature(py::object function, const std::string& name, const std::vector<std::string>& names,
+                         const std::vector<py::object>& defaults, const std::string& doc);
+
+// Reads `kwargs` through `table` into `values`; `given` gets each row set
+// with its keyword. `refused` keywords (the CLI's own) are unknown here.
+template <class Options, class Given>
+void readKeywords(const std::string& function, const studies::OptionTable<Options>& table, const py::kwargs& kwargs,
+                  const std::vector<std::string>& refused, Options& values, std::vector<Given>& given) {
+  std::vector<std::string> keywords;
+  for (const auto& row : table)
+    if (!row.flag.empty()) keywords.push_back(row.keyword());
+  for (const auto& [key, value] : kwargs) {
+    const std::string keyword = py::str(key).cast<std::string>();
+    const studies::OptionRow<Options>* row = nullptr;
+    for (const auto& r : table)
+      if (!r.flag.empty() && r.keyword() == keyword) row = &r;
+    bool is_refused = false;
+    for (const std::string& k : refused)
+      is_refused = is_refused || k == keyword;
+    if (!row || is_refused) unknownKeyword(function, keyword, keywords);
+    if (value.is_none()) continue;
+    const std::vector<std::string> tokens = keywordTokens(function, keyword, row->type, row->isSwitch(), value);
+    try {
+      row->parse(row->isSwitch() ? std::vector<std::string>{tokens[0] == "true" ? row->switch_on : row->switch_off}
+                                 : tokens,
+                 values, {});
+    } catch (const studies::OptionValueError& e) {
+      throw studies::OptionError(function + "(): " + keyword, e.what());
+    }
+    given.push_back({row, function + "(): " + keyword});
+  }
+}
+
+// The signature's names and defaults, and the docstring's lines, of a table.
+template <class Options>
+void keywordsOf(const studies::OptionTable<Options>& table, const std::vector<std::string>& refused,
+                std::vector<std::string>& names, std::vector<py::object>& defaults, std::string& doc) {
+  const Options o;
+  for (const auto& row : table) {
+    if (row.flag.empty()) continue;
+    bool is_refused = false;
+    for (const std::string& k : refused)
+      is_refused = is_refused || k == row.keyword();
+    if (is_refused) continue;
+    const std::vector<std::string> tokens = row.format(o);
+    names.push_back(row.keyword());
+    defaults.push_back(keywordDefault(row.type, row.switch_on, row.max_tokens > 1, tokens, tokens.empty()));
+    std::string shown = row.default_words;
+    if (shown.empty())
+      for (const std::string& t : tokens)
+        shown += (shown.empty() ? "" : ", ") + t;
+    doc += keywordLine(row.keyword(), row.help, row.unit, row.range, shown);
+  }
+}
+
+}  // namespace gsp::python
