@@ -185,6 +185,18 @@ TEST(HostileScenario, AKeyOutOfItsRangeNamesTheFileLineAndKey) {
   EXPECT_MESSAGE(o, 2, "gains.toml:2:1: control.paper.kp1: must be in (0, 1e+08]");
 }
 
+// --- Motion files: bytes and values no recorded sea holds. ---
+
+const std::string kMotionHeader = "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n";
+
+TEST(HostileMotion, ANulInANumberIsShownEscapedNotCut) {
+  const std::string file =
+      write_file("nul.csv", kMotionHeader + "0,0,0,0,0,0,0\n0.1,0" + '\0' + "5,0,0,0,0,0\n0.2,0,0,0,0,0,0\n");
+  const Outcome o = gsp({"simulate", "--motion", file, "--duration", "0.2", "--out", scratch() + "/out", "--no-plots"});
+  EXPECT_MESSAGE(o, 2, "/nul.csv:3: column 2 (x_m): \"0\\x005\" is not a number");
+  EXPECT_EQ(o.output.find('\0'), std::string::npos) << o.output;
+}
+
 // --- gsp dynamics: ranges, duplicate keys, results that would not be finite. ---
 
 TEST(HostileDynamics, AHugeLegForceIsOutOfRange) {

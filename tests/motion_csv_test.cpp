@@ -141,6 +141,23 @@ TEST(MotionCsv, EachMalformedInputNamesItsLine) {
   }
 }
 
+TEST(MotionCsv, ControlBytesInAFieldAreEscapedNotCut) {
+  // A NUL used to end the message there (what() is a C string): the user saw
+  // `column 2 (x_m): "0` and nothing after.
+  const std::string row1 = "0,0,0,0,0,0,0\n";
+  EXPECT_EQ(message_of(kHeader + row1 + "0.1,0" + '\0' + "5,0,0,0,0,0\n"),
+            "ship.csv:3: column 2 (x_m): \"0\\x005\" is not a number");
+  EXPECT_EQ(message_of(kHeader + row1 + "0.1,0,0,0,0,0,1\x1b[31m\n"),
+            "ship.csv:3: column 7 (yaw_rad): \"1\\x1b[31m\" is not a number");
+  EXPECT_EQ(message_of(kHeader + row1 +
+                       "0.1,0,0,0,\xc2\x9b"
+                       "1,0,0\n"),
+            "ship.csv:3: column 5 (roll_rad): \"\\xc2\\x9b1\" is not a number");
+  EXPECT_EQ(message_of(std::string("time_s,x_m") + '\0' + ",y_m,z_m,roll_rad,pitch_rad,yaw_rad\n" + row1),
+            "ship.csv:1: header column 2 is \"x_m\\x00\", expected x_m (the header is "
+            "time_s,x_m,y_m,z_m,roll_rad|roll_deg,pitch_rad|pitch_deg,yaw_rad|yaw_deg)");
+}
+
 TEST(RecordedMotion, InterpolationHitsTheSamplesExactly) {
   const MotionRecord r = generatedRecord();
   const RecordedMotion m(r);

@@ -26,6 +26,33 @@ constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m
   throw MotionFileError(source + ":" + std::to_string(line) + ": " + problem);
 }
 
+// `text` in double quotes for a message, each control byte as \xNN (C0, DEL
+// and the UTF-8 C1 pairs C2 80..9F, as the app's printable text writes
+// them): a NUL would end the message there (what() is a C string) and an
+// escape would reach the user's terminal.
+std::string quoted(std::string_view text) {
+  static const char* const hex = "0123456789abcdef";
+  std::string out = "\"";
+  const auto escape = [&](unsigned char c) {
+    out += "\\x";
+    out += hex[c >> 4];
+    out += hex[c & 15];
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const bool c1 = c == 0xc2 && i + 1 < text.size() && (static_cast<unsigned char>(text[i + 1]) & 0xe0) == 0x80;
+    if (c1) {
+      escape(c);
+      escape(static_cast<unsigned char>(text[++i]));
+    } else if (c < 0x20 || c == 0x7f) {
+      escape(c);
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
+}
+
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
   while (!s.empty() && space(s.front()))
@@ -63,7 +90,7 @@ Header parse_header(const std::vector<std::string_view>& fields, const std::stri
     const bool ok = c < 4 ? name == fixed : (name == fixed + "_rad" || name == fixed + "_deg");
     if (!ok)
       fail(source, line,
-           "header column " + std::to_string(c + 1) + " is \"" + name + "\", expected " +
+           "header column " + std::to_string(c + 1) + " is " + quoted(name) + ", expected " +
                (c < 4 ? fixed : fixed + "_rad or " + fixed + "_deg") + " (the header is " + kExpectedHeader + ")");
     h.degrees[c] = c >= 4 && name == fixed + "_deg";
   }
@@ -80,7 +107,7 @@ struct FieldPlace {
   [[noreturn]] void fail(std::string_view field, const char* problem) const {
     const std::string where = "column " + std::to_string(column + 1) + " (" + header.names[column] + ")";
     if (field.empty()) gsp::fail(source, line, where + " is empty");
-    gsp::fail(source, line, where + ": \"" + std::string(field) + "\" " + problem);
+    gsp::fail(source, line, where + ": " + quoted(field) + " " + problem);
   }
 };
 
