@@ -197,6 +197,14 @@ TEST(HostileMotion, ANulInANumberIsShownEscapedNotCut) {
   EXPECT_EQ(o.output.find('\0'), std::string::npos) << o.output;
 }
 
+TEST(HostileMotion, AnAbsurdTranslationIsRefusedByTheReaderNotBlamedOnTheGoal) {
+  const std::string file =
+      write_file("far.csv", kMotionHeader + "0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n0.2,1e308,0,0,0,0,0\n0.3,0,0,0,0,0,0\n");
+  const Outcome o = gsp({"simulate", "--motion", file, "--duration", "0.2", "--out", scratch() + "/out", "--no-plots"});
+  EXPECT_MESSAGE(o, 2, "/far.csv:4: column 2 (x_m): 1e+308 is outside -1000..1000 m");
+  EXPECT_EQ(o.output.find("goal.plate2"), std::string::npos) << o.output;
+}
+
 // --- gsp dynamics: ranges, duplicate keys, results that would not be finite. ---
 
 TEST(HostileDynamics, AHugeLegForceIsOutOfRange) {

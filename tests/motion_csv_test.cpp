@@ -158,6 +158,41 @@ TEST(MotionCsv, ControlBytesInAFieldAreEscapedNotCut) {
             "time_s,x_m,y_m,z_m,roll_rad|roll_deg,pitch_rad|pitch_deg,yaw_rad|yaw_deg)");
 }
 
+TEST(MotionCsv, ValuesBeyondAPhysicalBoundNameTheColumnUnitAndBound) {
+  const std::string row1 = "0,0,0,0,0,0,0\n", row2 = "0.1,0,0,0,0,0,0\n";
+  const std::string deg_header = "time_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg\n";
+  struct Case {
+    std::string what, text, message;
+  };
+  const std::vector<Case> cases = {
+      // Used to pass the reader and be blamed later on plate 2's goal.
+      {"x of 1e308", kHeader + row1 + row2 + "0.2,1e308,0,0,0,0,0\n",
+       "ship.csv:4: column 2 (x_m): 1e+308 is outside -1000..1000 m"},
+      {"z below", kHeader + row1 + "0.1,0,0,-1000.5,0,0,0\n",
+       "ship.csv:3: column 4 (z_m): -1000.5 is outside -1000..1000 m"},
+      {"roll in rad", kHeader + row1 + "0.1,0,0,0,7,0,0\n",
+       "ship.csv:3: column 5 (roll_rad): 7 is outside -2 pi..2 pi rad"},
+      {"yaw in deg", deg_header + row1 + "0.1,0,0,0,0,0,-400\n",
+       "ship.csv:3: column 7 (yaw_deg): -400 is outside -360..360 deg"},
+      {"pitch of 1e300 deg", deg_header + row1 + "0.1,0,0,0,0,1e300,0\n",
+       "ship.csv:3: column 6 (pitch_deg): 1e+300 is outside -360..360 deg"},
+      {"time", kHeader + row1 + "2e10,0,0,0,0,0,0\n",
+       "ship.csv:3: column 1 (time_s): 2e+10 is outside -1e+10..1e+10 s"},
+      {"time before", kHeader + "-1e300,0,0,0,0,0,0\n" + row1,
+       "ship.csv:2: column 1 (time_s): -1e+300 is outside -1e+10..1e+10 s"},
+  };
+  for (const Case& c : cases)
+    EXPECT_EQ(message_of(c.text), c.message) << c.what;
+  // The bounds themselves are in range, and so are Unix-time stamps.
+  const MotionRecord r = parseMotionCsv(
+      kHeader + "1.7e9,1000,-1000,1000,6.283185307179586,-6.283185307179586,0\n" + "1700000000.1,0,0,0,0,0,0\n",
+      "edges.csv");
+  EXPECT_EQ(r.pose[0][0], 1000);
+  const MotionRecord d =
+      parseMotionCsv(deg_header + "0,0,0,0,360,-360,359.9\n1e10,0,0,0,0,0,0\n", "edges in degrees.csv");
+  EXPECT_NEAR(d.pose[0][3], 2 * kPi, 1e-15);
+}
+
 TEST(RecordedMotion, InterpolationHitsTheSamplesExactly) {
   const MotionRecord r = generatedRecord();
   const RecordedMotion m(r);

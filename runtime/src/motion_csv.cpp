@@ -109,7 +109,34 @@ struct FieldPlace {
     if (field.empty()) gsp::fail(source, line, where + " is empty");
     gsp::fail(source, line, where + ": " + quoted(field) + " " + problem);
   }
+
+  // "1e+308 is outside -1000..1000 m".
+  [[noreturn]] void failBound(double value, const char* bound) const {
+    char number[32];
+    const auto [end, ec] = std::to_chars(number, number + sizeof number, value);
+    gsp::fail(source, line,
+              "column " + std::to_string(column + 1) + " (" + header.names[column] + "): " + std::string(number, end) +
+                  " is outside " + bound);
+  }
 };
+
+// Each column's bound in the file's own unit, far beyond any ship's motion
+// yet refusing a corrupt value (1e308) that would otherwise pass the reader
+// and fail later in someone else's name.
+struct Bound {
+  double max_abs;
+  const char* text;
+};
+constexpr Bound kTimeBound{1e10, "-1e+10..1e+10 s"};        // 317 years: Unix-time stamps (1.7e9 s today) pass
+constexpr Bound kTranslationBound{1000, "-1000..1000 m"};   // ships heave metres and surge tens of metres, not a km
+constexpr Bound kDegreesBound{360, "-360..360 deg"};        // an angle past a full turn is no roll, pitch or yaw
+constexpr Bound kRadiansBound{2 * kPi, "-2 pi..2 pi rad"};  // the same full turn in rad
+
+const Bound& bound_of(int column, const Header& header) {
+  if (column == 0) return kTimeBound;
+  if (column < 4) return kTranslationBound;
+  return header.degrees[column] ? kDegreesBound : kRadiansBound;
+}
 
 // A whole field as a finite double (std::from_chars: C locale, no leading
 // whitespace; a leading '+' is allowed here).
@@ -180,7 +207,10 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
       fail(source_name, line_no, "expected 7 columns, got " + std::to_string(fields.size()));
     double v[kColumns];
     for (int c = 0; c < kColumns; ++c) {
-      v[c] = parse_number(fields[c], FieldPlace{source_name, line_no, c, header});
+      const FieldPlace place{source_name, line_no, c, header};
+      v[c] = parse_number(fields[c], place);
+      const Bound& bound = bound_of(c, header);
+      if (!(std::abs(v[c]) <= bound.max_abs)) place.failBound(v[c], bound.text);
       if (header.degrees[c]) v[c] *= kDegToRad;
     }
     if (!r.time.empty() && !(v[0] > r.time.back())) {

@@ -10,8 +10,10 @@
 // angle may be given in degrees instead: roll_deg, pitch_deg, yaw_deg. Fields
 // are separated by commas, may carry spaces around them, and are decimal
 // numbers (C locale: 1.5, -2e-3, +4; no thousands separators). Lines end in
-// LF or CRLF. Times strictly increase; at least two data rows. The axes and
-// signs are the ship frame of ship_motion.h.
+// LF or CRLF. Times strictly increase; at least two data rows. Each value
+// lies within a physical bound in its column's unit: time +-1e10 s,
+// translations +-1000 m, angles +-360 deg (+-2 pi rad). The axes and signs
+// are the ship frame of ship_motion.h.
 #pragma once
 
 #include "gsp/motion_source.h"
