@@ -2,6 +2,7 @@
 
 #include "dynamics_evaluation.h"
 #include "json_input.h"
+#include "printable_text.h"
 #include "text_output.h"
 
 #include "gsp/input_file.h"
@@ -19,6 +20,10 @@ namespace gsp::app {
 namespace {
 
 RobotDescription load_robot(const std::string& key, const std::string& name) {
+  // The file system would read the name only up to the NUL, another file's
+  // name, and a message quoting it would end there.
+  if (name.find('\0') != std::string::npos)
+    throw InputError("\"" + key + "\": \"" + printable(name) + "\": the name holds a NUL byte");
   try {
     return loadRobot(name);
   } catch (const RobotFileError& e) {

@@ -127,6 +127,23 @@ TEST(DynamicsCommand, BadRequestsNameTheKeyAndExitWithTwo) {
   }
 }
 
+TEST(DynamicsCommand, ARobotNameHoldingANulSaysSoAndExitsWithTwo) {
+  // The name reached the file system and the message stopped at the NUL:
+  // `"system": E1500` and nothing after.
+  const std::string nul_name = std::string("E1500") + '\0' + "x";
+  const json stage = {
+      {"system", nul_name}, {"mode", "inverse"}, {"p", poseJson(e1500().home)}, {"pd", zeros(6)}, {"pdd", zeros(6)}};
+  app::CommandResult r = app::runDynamics(stage.dump(), false);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "gsp dynamics: \"system\": \"E1500\\x00x\": the name holds a NUL byte\n");
+  const json dual_request = {{"system", "dual"}, {"mode", "inverse"}, {"p", dualHome()},  {"pd", zeros(12)},
+                             {"pdd", zeros(12)}, {"lower", "E1500"},  {"upper", nul_name}};
+  r = app::runDynamics(dual_request.dump(), true);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "gsp dynamics: \"upper\": \"E1500\\x00x\": the name holds a NUL byte\n");
+  EXPECT_EQ(json::parse(r.out)["error"], r.err);
+}
+
 TEST(DynamicsCommand, APoseOutsideTheWorkspaceNamesTheStageAndExitsWithThree) {
   json p = dualHome();
   p[8] = 0.95;  // plate 2 far above the M600's stroke

@@ -207,6 +207,18 @@ TEST(HostileMotion, AnAbsurdTranslationIsRefusedByTheReaderNotBlamedOnTheGoal) {
 
 // --- gsp dynamics: ranges, duplicate keys, results that would not be finite. ---
 
+TEST(HostileDynamics, ANulInTheSystemNameIsNamedNotCut) {
+  // It used to print `"system": E1500` and nothing about what was wrong.
+  const std::string request =
+      write_file("nul_system.json", R"({"system": "E1500\u0000x", "mode": "inverse", "p": [0, 0, 1.3, 0, 0, 0],
+                             "pd": [0, 0, 0, 0, 0, 0], "pdd": [0, 0, 0, 0, 0, 0]})");
+  const Outcome o = gsp({"dynamics"}, request);
+  EXPECT_MESSAGE(o, 2, "gsp dynamics: \"system\": \"E1500\\x00x\": the name holds a NUL byte\n");
+  EXPECT_EQ(o.output.find('\0'), std::string::npos) << o.output;
+  const Outcome json = gsp({"dynamics", "--json"}, request);
+  EXPECT_MESSAGE(json, 2, R"({"error":"gsp dynamics: \"system\": \"E1500\\x00x\": the name holds a NUL byte\n"})");
+}
+
 TEST(HostileDynamics, AHugeLegForceIsOutOfRange) {
   const std::string request = write_file(
       "huge_u.json", R"({"system": "E1500", "mode": "forward", "p": [0, 0, 1.3, 0, 0, 0], "pd": [0, 0, 0, 0, 0, 0],
