@@ -69,7 +69,7 @@ void requireFinite(const DynamicsResult& r, const Request& q) {
 Request parseMode(const nlohmann::json& j) {
   const std::string mode = requireString(j, "mode");
   if (mode != "forward" && mode != "inverse")
-    throw InputError("\"mode\" must be \"forward\" or \"inverse\", got \"" + mode + "\"");
+    throw InputError("\"mode\" must be \"forward\" or \"inverse\", got \"" + printable(mode) + "\"");
   Request r;
   r.mode = mode == "forward" ? DynamicsMode::kForward : DynamicsMode::kInverse;
   r.given_key = mode == "forward" ? "U" : "pdd";
@@ -118,7 +118,7 @@ std::string runDual(const nlohmann::json& j, const Request& q, bool json) {
   rejectUnknownKeys(j, {"system", "lower", "upper", "model", "mode", "p", "pd", q.given_key.c_str()});
   const std::string model = optionalString(j, "model", "coupled");
   if (model != "coupled" && model != "decoupled")
-    throw InputError("\"model\" must be \"coupled\" or \"decoupled\", got \"" + model + "\"");
+    throw InputError("\"model\" must be \"coupled\" or \"decoupled\", got \"" + printable(model) + "\"");
   const StageModel lower = makeStageModel(load_robot("lower", optionalString(j, "lower", "E1500")));
   const StageModel upper = makeStageModel(load_robot("upper", optionalString(j, "upper", "M600")));
   DualStageModel m;

@@ -116,7 +116,7 @@ Eigen::VectorXd requireVector(const nlohmann::json& j, const std::string& key, i
 void rejectUnknownKeys(const nlohmann::json& j, std::initializer_list<const char*> allowed) {
   const std::set<std::string> ok(allowed.begin(), allowed.end());
   for (const auto& item : j.items())
-    if (!ok.count(item.key())) throw InputError("unknown key \"" + item.key() + "\"");
+    if (!ok.count(item.key())) throw InputError("unknown key \"" + printable(item.key()) + "\"");
 }
 
 }  // namespace gsp::app

@@ -144,6 +144,27 @@ TEST(DynamicsCommand, ARobotNameHoldingANulSaysSoAndExitsWithTwo) {
   EXPECT_EQ(json::parse(r.out)["error"], r.err);
 }
 
+TEST(DynamicsCommand, OtherQuotedStringsShowTheirNulToo) {
+  const std::string nul = std::string(1, '\0');
+  struct Case {
+    json request;
+    std::string err;
+  };
+  const std::vector<Case> cases = {
+      {{{"system", "E1500"}, {"mode", "inverse" + nul + "z"}},
+       "gsp dynamics: \"mode\" must be \"forward\" or \"inverse\", got \"inverse\\x00z\"\n"},
+      {{{"system", "dual"}, {"mode", "inverse"}, {"model", "cou" + nul + "pled"}},
+       "gsp dynamics: \"model\" must be \"coupled\" or \"decoupled\", got \"cou\\x00pled\"\n"},
+      {{{"system", "E1500"}, {"mode", "inverse"}, {"ex" + nul + "tra", 1}},
+       "gsp dynamics: unknown key \"ex\\x00tra\"\n"},
+  };
+  for (const Case& c : cases) {
+    const app::CommandResult r = app::runDynamics(c.request.dump(), false);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, c.err);
+  }
+}
+
 TEST(DynamicsCommand, APoseOutsideTheWorkspaceNamesTheStageAndExitsWithThree) {
   json p = dualHome();
   p[8] = 0.95;  // plate 2 far above the M600's stroke
