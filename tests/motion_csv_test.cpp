@@ -84,6 +84,24 @@ TEST(MotionCsv, ReadsAFileFromDisk) {
   }
 }
 
+TEST(MotionCsv, APathHoldingANulIsRefusedNotReadUpToTheNul) {
+  // The OS takes a path up to its NUL: "sea.csv\0junk" (from a scenario's
+  // TOML string) used to read sea.csv, a file the user never named.
+  const std::string path = ::testing::TempDir() + "gsp_motion_csv_nul_test.csv";
+  {
+    std::ofstream out(path);
+    writeMotionCsv(out, generatedRecord(0.5, 10));
+  }
+  const std::string named = path + '\0' + "junk";
+  try {
+    readMotionCsv(named);
+    ADD_FAILURE() << "read " << path << " for a name holding a NUL";
+  } catch (const MotionFileError& e) {
+    EXPECT_EQ(std::string(e.what()), path + "\\x00junk: cannot read the motion file: the path holds a NUL byte");
+  }
+  std::remove(path.c_str());
+}
+
 TEST(MotionCsv, AcceptsCommentsBlankLinesSpacesCrlfAndDegrees) {
   const std::string text =
       "\xEF\xBB\xBF# recorded on the trials\r\n"

@@ -37,6 +37,11 @@ std::string byteSizeText(std::size_t bytes) {
 }
 
 std::optional<std::string> readInputFile(const std::string& path, std::size_t max_bytes, std::string& problem) {
+  // The OS would take the path only up to the NUL: another file than named.
+  if (path.find('\0') != std::string::npos) {
+    problem = "the path holds a NUL byte";
+    return std::nullopt;
+  }
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
   // The kind is taken from the open descriptor, so it is the file read.
   const Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};

@@ -26,13 +26,13 @@ constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m
   throw MotionFileError(source + ":" + std::to_string(line) + ": " + problem);
 }
 
-// `text` in double quotes for a message, each control byte as \xNN (C0, DEL
-// and the UTF-8 C1 pairs C2 80..9F, as the app's printable text writes
-// them): a NUL would end the message there (what() is a C string) and an
-// escape would reach the user's terminal.
-std::string quoted(std::string_view text) {
+// `text` for a message, each control byte as \xNN (C0, DEL and the UTF-8 C1
+// pairs C2 80..9F, as the app's printable text writes them): a NUL would
+// end the message there (what() is a C string) and an escape would reach
+// the user's terminal.
+std::string escaped(std::string_view text) {
   static const char* const hex = "0123456789abcdef";
-  std::string out = "\"";
+  std::string out;
   const auto escape = [&](unsigned char c) {
     out += "\\x";
     out += hex[c >> 4];
@@ -50,8 +50,10 @@ std::string quoted(std::string_view text) {
       out += static_cast<char>(c);
     }
   }
-  return out + "\"";
+  return out;
 }
+
+std::string quoted(std::string_view text) { return "\"" + escaped(text) + "\""; }
 
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
@@ -233,7 +235,7 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
 MotionRecord readMotionCsv(const std::string& path) {
   std::string problem;
   const std::optional<std::string> text = readInputFile(path, kMaxMotionFileBytes, problem);
-  if (!text) throw MotionFileError(path + ": cannot read the motion file: " + problem);
+  if (!text) throw MotionFileError(escaped(path) + ": cannot read the motion file: " + problem);
   return parseMotionCsv(*text, path);
 }
 

@@ -15,7 +15,8 @@ constexpr std::size_t kMaxMotionFileBytes = std::size_t(1024) << 20;  // a recor
 
 // The content of `path` when it is a regular file of at most `max_bytes`;
 // otherwise nullopt and `problem` says why ("is a FIFO, not a regular file",
-// "is 2.1 GB, more than the 1 GB limit", the OS's reason for open or read).
+// "is 2.1 GB, more than the 1 GB limit", "the path holds a NUL byte", the
+// OS's reason for open or read).
 std::optional<std::string> readInputFile(const std::string& path, std::size_t max_bytes, std::string& problem);
 
 // All of `in` up to `max_bytes`; nullopt with `problem` set when there is
