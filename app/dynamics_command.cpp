@@ -2,6 +2,7 @@
 
 #include "dynamics_evaluation.h"
 #include "json_input.h"
+#include "printable_text.h"
 #include "text_output.h"
 
 #include "gsp/input_file.h"
@@ -22,6 +23,10 @@ using namespace gsp::studies;  // the words of poses and matrices
 namespace {
 
 RobotDescription load_robot(const std::string& key, const std::string& name) {
+  // The file system would read the name only up to the NUL, another file's
+  // name, and a message quoting it would end there.
+  if (name.find('\0') != std::string::npos)
+    throw InputError("\"" + key + "\": \"" + printable(name) + "\": the name holds a NUL byte");
   try {
     return loadRobot(name);
   } catch (const RobotFileError& e) {
@@ -67,7 +72,7 @@ void requireFinite(const DynamicsResult& r, const Request& q) {
 Request parseMode(const nlohmann::json& j) {
   const std::string mode = requireString(j, "mode");
   if (mode != "forward" && mode != "inverse")
-    throw InputError("\"mode\" must be \"forward\" or \"inverse\", got \"" + mode + "\"");
+    throw InputError("\"mode\" must be \"forward\" or \"inverse\", got \"" + printable(mode) + "\"");
   Request r;
   r.mode = mode == "forward" ? DynamicsMode::kForward : DynamicsMode::kInverse;
   r.given_key = mode == "forward" ? "U" : "pdd";
@@ -116,7 +121,7 @@ std::string runDual(const nlohmann::json& j, const Request& q, bool json) {
   rejectUnknownKeys(j, {"system", "lower", "upper", "model", "mode", "p", "pd", q.given_key.c_str()});
   const std::string model = optionalString(j, "model", "coupled");
   if (model != "coupled" && model != "decoupled")
-    throw InputError("\"model\" must be \"coupled\" or \"decoupled\", got \"" + model + "\"");
+    throw InputError("\"model\" must be \"coupled\" or \"decoupled\", got \"" + printable(model) + "\"");
   const StageModel lower = makeStageModel(load_robot("lower", optionalString(j, "lower", "E1500")));
   const StageModel upper = makeStageModel(load_robot("upper", optionalString(j, "upper", "M600")));
   DualStageModel m;

@@ -185,7 +185,39 @@ TEST(HostileScenario, AKeyOutOfItsRangeNamesTheFileLineAndKey) {
   EXPECT_MESSAGE(o, 2, "gains.toml:2:1: control.paper.kp1: must be in (0, 1e+08]");
 }
 
+// --- Motion files: bytes and values no recorded sea holds. ---
+
+const std::string kMotionHeader = "time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n";
+
+TEST(HostileMotion, ANulInANumberIsShownEscapedNotCut) {
+  const std::string file =
+      write_file("nul.csv", kMotionHeader + "0,0,0,0,0,0,0\n0.1,0" + '\0' + "5,0,0,0,0,0\n0.2,0,0,0,0,0,0\n");
+  const Outcome o = gsp({"simulate", "--motion", file, "--duration", "0.2", "--out", scratch() + "/out", "--no-plots"});
+  EXPECT_MESSAGE(o, 2, "/nul.csv:3: column 2 (x_m): \"0\\x005\" is not a number");
+  EXPECT_EQ(o.output.find('\0'), std::string::npos) << o.output;
+}
+
+TEST(HostileMotion, AnAbsurdTranslationIsRefusedByTheReaderNotBlamedOnTheGoal) {
+  const std::string file =
+      write_file("far.csv", kMotionHeader + "0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n0.2,1e308,0,0,0,0,0\n0.3,0,0,0,0,0,0\n");
+  const Outcome o = gsp({"simulate", "--motion", file, "--duration", "0.2", "--out", scratch() + "/out", "--no-plots"});
+  EXPECT_MESSAGE(o, 2, "/far.csv:4: column 2 (x_m): 1e+308 is outside -1000..1000 m");
+  EXPECT_EQ(o.output.find("goal.plate2"), std::string::npos) << o.output;
+}
+
 // --- gsp dynamics: ranges, duplicate keys, results that would not be finite. ---
+
+TEST(HostileDynamics, ANulInTheSystemNameIsNamedNotCut) {
+  // It used to print `"system": E1500` and nothing about what was wrong.
+  const std::string request =
+      write_file("nul_system.json", R"({"system": "E1500\u0000x", "mode": "inverse", "p": [0, 0, 1.3, 0, 0, 0],
+                             "pd": [0, 0, 0, 0, 0, 0], "pdd": [0, 0, 0, 0, 0, 0]})");
+  const Outcome o = gsp({"dynamics"}, request);
+  EXPECT_MESSAGE(o, 2, "gsp dynamics: \"system\": \"E1500\\x00x\": the name holds a NUL byte\n");
+  EXPECT_EQ(o.output.find('\0'), std::string::npos) << o.output;
+  const Outcome json = gsp({"dynamics", "--json"}, request);
+  EXPECT_MESSAGE(json, 2, R"({"error":"gsp dynamics: \"system\": \"E1500\\x00x\": the name holds a NUL byte\n"})");
+}
 
 TEST(HostileDynamics, AHugeLegForceIsOutOfRange) {
   const std::string request = write_file(

@@ -26,6 +26,35 @@ constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m
   throw MotionFileError(source + ":" + std::to_string(line) + ": " + problem);
 }
 
+// `text` for a message, each control byte as \xNN (C0, DEL and the UTF-8 C1
+// pairs C2 80..9F, as the app's printable text writes them): a NUL would
+// end the message there (what() is a C string) and an escape would reach
+// the user's terminal.
+std::string escaped(std::string_view text) {
+  static const char* const hex = "0123456789abcdef";
+  std::string out;
+  const auto escape = [&](unsigned char c) {
+    out += "\\x";
+    out += hex[c >> 4];
+    out += hex[c & 15];
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const bool c1 = c == 0xc2 && i + 1 < text.size() && (static_cast<unsigned char>(text[i + 1]) & 0xe0) == 0x80;
+    if (c1) {
+      escape(c);
+      escape(static_cast<unsigned char>(text[++i]));
+    } else if (c < 0x20 || c == 0x7f) {
+      escape(c);
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+std::string quoted(std::string_view text) { return "\"" + escaped(text) + "\""; }
+
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
   while (!s.empty() && space(s.front()))
@@ -63,7 +92,7 @@ Header parse_header(const std::vector<std::string_view>& fields, const std::stri
     const bool ok = c < 4 ? name == fixed : (name == fixed + "_rad" || name == fixed + "_deg");
     if (!ok)
       fail(source, line,
-           "header column " + std::to_string(c + 1) + " is \"" + name + "\", expected " +
+           "header column " + std::to_string(c + 1) + " is " + quoted(name) + ", expected " +
                (c < 4 ? fixed : fixed + "_rad or " + fixed + "_deg") + " (the header is " + kExpectedHeader + ")");
     h.degrees[c] = c >= 4 && name == fixed + "_deg";
   }
@@ -80,9 +109,36 @@ struct FieldPlace {
   [[noreturn]] void fail(std::string_view field, const char* problem) const {
     const std::string where = "column " + std::to_string(column + 1) + " (" + header.names[column] + ")";
     if (field.empty()) gsp::fail(source, line, where + " is empty");
-    gsp::fail(source, line, where + ": \"" + std::string(field) + "\" " + problem);
+    gsp::fail(source, line, where + ": " + quoted(field) + " " + problem);
+  }
+
+  // "1e+308 is outside -1000..1000 m".
+  [[noreturn]] void failBound(double value, const char* bound) const {
+    char number[32];
+    const auto [end, ec] = std::to_chars(number, number + sizeof number, value);
+    gsp::fail(source, line,
+              "column " + std::to_string(column + 1) + " (" + header.names[column] + "): " + std::string(number, end) +
+                  " is outside " + bound);
   }
 };
+
+// Each column's bound in the file's own unit, far beyond any ship's motion
+// yet refusing a corrupt value (1e308) that would otherwise pass the reader
+// and fail later in someone else's name.
+struct Bound {
+  double max_abs;
+  const char* text;
+};
+constexpr Bound kTimeBound{1e10, "-1e+10..1e+10 s"};        // 317 years: Unix-time stamps (1.7e9 s today) pass
+constexpr Bound kTranslationBound{1000, "-1000..1000 m"};   // ships heave metres and surge tens of metres, not a km
+constexpr Bound kDegreesBound{360, "-360..360 deg"};        // an angle past a full turn is no roll, pitch or yaw
+constexpr Bound kRadiansBound{2 * kPi, "-2 pi..2 pi rad"};  // the same full turn in rad
+
+const Bound& bound_of(int column, const Header& header) {
+  if (column == 0) return kTimeBound;
+  if (column < 4) return kTranslationBound;
+  return header.degrees[column] ? kDegreesBound : kRadiansBound;
+}
 
 // A whole field as a finite double (std::from_chars: C locale, no leading
 // whitespace; a leading '+' is allowed here).
@@ -153,7 +209,10 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
       fail(source_name, line_no, "expected 7 columns, got " + std::to_string(fields.size()));
     double v[kColumns];
     for (int c = 0; c < kColumns; ++c) {
-      v[c] = parse_number(fields[c], FieldPlace{source_name, line_no, c, header});
+      const FieldPlace place{source_name, line_no, c, header};
+      v[c] = parse_number(fields[c], place);
+      const Bound& bound = bound_of(c, header);
+      if (!(std::abs(v[c]) <= bound.max_abs)) place.failBound(v[c], bound.text);
       if (header.degrees[c]) v[c] *= kDegToRad;
     }
     if (!r.time.empty() && !(v[0] > r.time.back())) {
@@ -176,7 +235,7 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
 MotionRecord readMotionCsv(const std::string& path) {
   std::string problem;
   const std::optional<std::string> text = readInputFile(path, kMaxMotionFileBytes, problem);
-  if (!text) throw MotionFileError(path + ": cannot read the motion file: " + problem);
+  if (!text) throw MotionFileError(escaped(path) + ": cannot read the motion file: " + problem);
   return parseMotionCsv(*text, path);
 }
 
