@@ -29,12 +29,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   gsp::app::checkNumericFlags(app);
   try {
     gsp::fuzz::parseArguments(app, args);
-    const gsp::app::SimulateOptions o = gsp::app::mergedOptions(flags);
-    if (gsp::app::findOptionProblem(o)) std::abort();  // merged options must be valid
-    if (!(o.duration / o.dt <= gsp::app::SimulateLimits::kMaxPlantSteps)) std::abort();
+    const gsp::studies::SimulateOptions o = gsp::app::mergedOptions(flags);
+    if (gsp::studies::findOptionProblem(o)) std::abort();  // merged options must be valid
+    if (!(o.duration / o.dt <= gsp::studies::SimulateLimits::kMaxPlantSteps)) std::abort();
   } catch (const CLI::ParseError&) {
   } catch (const std::invalid_argument&) {
-  } catch (const gsp::app::ScenarioFileError&) {
+  } catch (const gsp::studies::ScenarioFileError&) {
   }
   return 0;
 }

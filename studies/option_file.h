@@ -19,6 +19,18 @@ namespace gsp::studies {
 
 namespace detail {
 
+inline std::string typeOf(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
 // The TOML node as the row's tokens, its type checked against the row's.
 inline std::vector<std::string> tokensOfNode(TomlTableReader& t, const toml::node& n, const std::string& leaf,
                                              ValueType type) {
@@ -27,19 +39,19 @@ inline std::vector<std::string> tokensOfNode(TomlTableReader& t, const toml::nod
       case ValueType::number:
       case ValueType::numbers: return fmt::format("{}", t.number(v, leaf));
       case ValueType::integer:
-        if (!v.is_integer()) t.fail(&v, leaf, "expected a whole number");
+        if (!v.is_integer()) t.fail(&v, leaf, "expected an integer, got " + typeOf(v));
         return fmt::format("{}", *v.value<std::int64_t>());
       case ValueType::flag:
-        if (!v.is_boolean()) t.fail(&v, leaf, "expected true or false");
+        if (!v.is_boolean()) t.fail(&v, leaf, "expected true or false, got " + typeOf(v));
         return *v.value<bool>() ? "true" : "false";
       case ValueType::number_or_text:
         if (const auto* word = v.as_string()) return std::string(word->get());
-        if (!v.is_number()) t.fail(&v, leaf, "expected \"auto\" or a number");
+        if (!v.is_number()) t.fail(&v, leaf, "expected \"auto\" or a number, got " + typeOf(v));
         return fmt::format("{}", t.number(v, leaf));
       case ValueType::text:
       case ValueType::texts:
         if (const auto* word = v.as_string()) return std::string(word->get());
-        t.fail(&v, leaf, "expected a string");
+        t.fail(&v, leaf, "expected a string, got " + typeOf(v));
     }
     return "";
   };
@@ -118,7 +130,7 @@ void readTable(const OptionTable<Options>& rows, TomlTableReader& t, const std::
     try {
       r.parse(tokensOfNode(t, *n, leaf, r.type), o, at);
     } catch (const OptionValueError& e) {
-      t.fail(n, leaf, e.what());
+      t.failAtKey(leaf, e.what());
     }
   }
   for (const std::string& child : childTables(rows, path))

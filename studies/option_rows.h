@@ -108,7 +108,7 @@ OptionRow<O> numberRow(std::string key, std::string flag, double O::*field, Rang
     expectTokens(t, 1, 1, "one number");
     o.*field = parseNumberIn(t[0], r, u);
   };
-  row.format = [field](const O& o) { return std::vector<std::string>{numberWords(o.*field)}; };
+  row.format = [field](const O& o) { return std::vector<std::string>{exactNumber(o.*field)}; };
   row.copy = copyOf(field);
   return row;
 }
@@ -120,7 +120,7 @@ OptionRow<O> optionalNumberRow(std::string key, std::string flag, double O::*fie
   OptionRow<O> row = numberRow(std::move(key), std::move(flag), field, r, std::move(unit), std::move(help));
   row.default_words = std::move(unset_words);
   row.format = [field](const O& o) {
-    return std::isnan(o.*field) ? std::vector<std::string>{} : std::vector<std::string>{numberWords(o.*field)};
+    return std::isnan(o.*field) ? std::vector<std::string>{} : std::vector<std::string>{exactNumber(o.*field)};
   };
   return row;
 }
@@ -168,7 +168,7 @@ OptionRow<O> numbersRow(std::string key, std::string flag, std::vector<double> O
   row.format = [field](const O& o) {
     std::vector<std::string> t;
     for (double v : o.*field)
-      t.push_back(numberWords(v));
+      t.push_back(exactNumber(v));
     return t;
   };
   row.copy = copyOf(field);
@@ -184,19 +184,21 @@ OptionRow<O> choiceRow(std::string key, std::string flag, E O::*field, std::vect
   row.flag = std::move(flag);
   row.type = ValueType::text;
   std::vector<std::string> names;
-  for (const auto& w : words)
-    names.push_back(w.first);
+  std::string quoted;
+  for (size_t k = 0; k < words.size(); ++k) {
+    names.push_back(words[k].first);
+    quoted += (k == 0 ? "" : k + 1 == words.size() ? " or " : ", ") + quotedToken(words[k].first);
+  }
   row.range = fmt::format("{}", fmt::join(names, ", "));
   row.help = std::move(help);
-  row.parse = [field, words, names](const std::vector<std::string>& t, O& o, const ParseContext&) {
-    expectTokens(t, 1, 1, "one of " + fmt::format("{}", fmt::join(names, ", ")));
+  row.parse = [field, words, names, quoted](const std::vector<std::string>& t, O& o, const ParseContext&) {
+    expectTokens(t, 1, 1, "one of " + quoted);
     for (const auto& [name, value] : words)
       if (t[0] == name) {
         o.*field = value;
         return;
       }
-    throw OptionValueError("expected " + fmt::format("{}", fmt::join(names, ", ")) + ", got " + quotedToken(t[0]) +
-                           suggestion(t[0], names));
+    throw OptionValueError("expected " + quoted + ", got " + quotedToken(t[0]) + suggestion(t[0], names));
   };
   row.format = [field, words](const O& o) {
     for (const auto& [name, value] : words)
@@ -287,7 +289,8 @@ OptionRow<O> textRow(std::string key, std::string flag, std::string O::*field, s
     if (text.find('\0') != std::string::npos)
       throw OptionValueError(quotedToken(text) + ": the name holds a NUL byte");
     const std::string value = resolve ? resolve(at.directory, text) : text;
-    if (must_exist && !std::filesystem::is_regular_file(value))
+    // What exists but is no regular file (a FIFO) is the reader's to refuse.
+    if (must_exist && !std::filesystem::exists(value))
       throw OptionValueError("no such file: " + printable(value));
     o.*field = value;
   };

@@ -13,7 +13,9 @@ std::string keywordOfFlag(const std::string& flag) {
   return k;
 }
 
-std::string numberWords(double v) { return fmt::format("{}", v); }
+std::string numberWords(double v) { return fmt::format("{:g}", v); }
+
+std::string exactNumber(double v) { return fmt::format("{}", v); }
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> parts;

@@ -105,8 +105,11 @@ using OptionSources = std::map<std::string, std::string>;
 // "--duration" -> "duration", "--short-crested" -> "short_crested".
 std::string keywordOfFlag(const std::string& flag);
 
-// A number as a user reads it: shortest exact form, no 309 digits ("1e+308", "0.001").
+// A number as a message shows it: six digits at most ("1e+308", "0.001").
 std::string numberWords(double v);
+
+// A number as a token: the shortest text that reads back as the same double.
+std::string exactNumber(double v);
 
 // One text of tokens split at commas and blanks ("0,0,2.4" and "0 0 2.4"
 // alike); empty parts are dropped.

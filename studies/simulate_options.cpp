@@ -88,6 +88,16 @@ OptionRow<O> crests_row() {
   return row;
 }
 
+// --out: any text; whether it can be a directory is the run's to say (its path and the OS's reason).
+OptionRow<O> out_row() {
+  OptionRow<O> row = textRow<O>("", "--out", &O::out, "output directory");
+  row.parse = [](const std::vector<std::string>& t, O& o, const ParseContext&) {
+    expectTokens(t, 1, 1, "one directory");
+    o.out = t[0];
+  };
+  return row;
+}
+
 OptionTable<O> make_table() {
   using S = ShipOptionRanges;
   using L = SimulateLimits;
@@ -192,7 +202,7 @@ OptionTable<O> make_table() {
                  "reported (stderr, metrics.json)"),
       numberRow<O>("limits.max_condition", "--max-condition", &O::max_condition, closed(1, 1e8), "",
                    "refuse commanded poses whose cond(J_d) exceeds this (either stage)"),
-      textRow<O>("", "--out", &O::out, "output directory"),
+      out_row(),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the PNG plots"),
   };
   for (OptionRow<O>& row : t) {

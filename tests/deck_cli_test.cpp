@@ -85,8 +85,8 @@ TEST(DeckCli, WhatOnlyTheLabHasIsRefused) {
   refused({"--runs", "paper-decoupled"}, "--runs: paper-decoupled puts stage 2 on a still base");
   refused({"--scale", "0.5"}, "--scale: on the deck the ship's own motion moves the base: no scale");
   refused({"--lower", "M600"}, "--lower: on the deck there is no lower stage");
-  refused({"--lever-arm", "0,0,600"}, "--lever-arm: 600 is outside -500..500 m");
-  refused({"--lever-arm", "0,0"}, "--lever-arm: expected X,Y,Z in metres, got \"0,0\"");
+  refused({"--lever-arm", "0,0,600"}, "--lever-arm: must be in [-500, 500] m, got 600");
+  refused({"--lever-arm", "0,0"}, "--lever-arm: expected 3 numbers, x,y,z (m), got 2 values");
 
   std::ofstream(dir + "/deck.toml") << "[robots]\nmounting = \"deck\"\n[control]\nruns = [\"paper-decoupled\"]\n";
   const GspOutcome file = runGsp(GSP_EXE, {"simulate", "--scenario", dir + "/deck.toml", "--out", dir + "/out"});

@@ -129,7 +129,7 @@ TEST(HostileFiles, AFullDiskUnderStdoutIsAFailure) {
 
 TEST(HostilePlans, AStepBelowItsRangeIsRefused) {
   const Outcome o = gsp({"simulate", "--dt", "1e-12", "--out", scratch() + "/out"});
-  EXPECT_MESSAGE(o, 2, "--dt: must be in [1e-06, 0.01] (s), got 1e-12");
+  EXPECT_MESSAGE(o, 2, "--dt: must be in [1e-06, 0.01] s, got 1e-12");
 }
 
 TEST(HostilePlans, TooManyStepsAreRefusedWithTheirCount) {
@@ -161,10 +161,10 @@ TEST_P(HostileFlags, AreBadInputNamingTheFlag) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, HostileFlags,
     ::testing::Values(
-        FlagCase{"simulate_hs_nan", {"simulate", "--hs", "nan"}, "--hs: must be a finite number, got nan"},
-        FlagCase{"simulate_kp_inf", {"simulate", "--kp", "inf"}, "--kp: must be a finite number, got inf"},
-        FlagCase{"simulate_seed_negative", {"simulate", "--seed", "-1"}, "--seed: must be an integer >= 0, got -1"},
-        FlagCase{"simulate_kp_huge", {"simulate", "--kp", "1e12"}, "--kp: must be in (0, 1e+08] (N/m), got 1e+12"},
+        FlagCase{"simulate_hs_nan", {"simulate", "--hs", "nan"}, "--hs: must be a number in [0, 20] m, got \"nan\""},
+        FlagCase{"simulate_kp_inf", {"simulate", "--kp", "inf"}, "--kp: must be a number in (0, 1e+08] N/m, got \"inf\""},
+        FlagCase{"simulate_seed_negative", {"simulate", "--seed", "-1"}, "--seed: must be a whole number in 0..9223372036854775807, got -1"},
+        FlagCase{"simulate_kp_huge", {"simulate", "--kp", "1e12"}, "--kp: must be in (0, 1e+08] N/m, got 1e+12"},
         FlagCase{"simulate_noise_huge", {"simulate", "--noise-angle", "1e5"}, "--noise-angle: must be in [0, 10]"},
         FlagCase{"simulate_goal_far", {"simulate", "--goal", "0", "0", "1e9", "0", "0", "0"}, "--goal: entry 3"},
         FlagCase{"simulate_heading_huge", {"simulate", "--heading", "1e300"}, "--heading: must be in [-360, 360]"},
@@ -182,7 +182,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(HostileScenario, AKeyOutOfItsRangeNamesTheFileLineAndKey) {
   const std::string file = write_file("gains.toml", "[control.paper]\nkp1 = 1e12\n");
   const Outcome o = gsp({"simulate", "--scenario", file, "--out", scratch() + "/out"});
-  EXPECT_MESSAGE(o, 2, "gains.toml:2:1: control.paper.kp1: must be in (0, 1e+08]");
+  EXPECT_MESSAGE(o, 2, "gains.toml:2:1: control.paper.kp1: must be in (0, 1e+08] N/m, got 1e+12");
 }
 
 // --- Motion files: bytes and values no recorded sea holds. ---

@@ -227,8 +227,8 @@ TEST(OperabilityCli, TheUpperStageOnTheDeck) {
   refused({"--law", "paper-decoupled"}, "--law (case.law): paper-decoupled puts stage 2 on a still base");
   refused({"--scale", "0.5"}, "--scale (case.scale): on the deck the ship's own motion moves the base");
   refused({"--lower", "M600"}, "--lower (case.lower): on the deck there is no lower stage");
-  refused({"--lever-arm", "0,0,900"}, "--lever-arm: 900 is outside -500..500 m");
-  refused({"--lever-arm", "0,0"}, "--lever-arm: expected X,Y,Z in metres, got \"0,0\"");
+  refused({"--lever-arm", "0,0,900"}, "--lever-arm: must be in [-500, 500] m, got 900");
+  refused({"--lever-arm", "0,0"}, "--lever-arm: expected 3 numbers, x,y,z (m), got 2 values");
   std::ofstream(dir + "/far.toml") << "[case]\nmounting = \"deck\"\nlever_arm = [0, 0, 900]\n";
   const GspOutcome far = runGsp(GSP_EXE, {"operability", "--grid", dir + "/far.toml", "--out", dir + "/far"});
   EXPECT_EQ(far.exit_code, 2) << far.output;

@@ -1,8 +1,7 @@
-// Scenario files (app/scenario_file.h): the documented example reproduces
+// Scenario files (studies/scenario_file.h): the documented example reproduces
 // the defaults, every key reaches its option, and each kind of bad input is
 // refused with a message naming the file, the line, the key and the problem.
 #include "scenario_file.h"
-#include "scenario_writer.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace gsp::app {
+namespace gsp::studies {
 namespace {
 
 std::string error_of(const std::string& text, const SimulateOptions& base = {}) {
@@ -42,7 +41,7 @@ void expect_same_options(const SimulateOptions& a, const SimulateOptions& b) {
   }
   EXPECT_EQ(a.heading_deg, b.heading_deg);
   EXPECT_EQ(a.spreading, b.spreading);
-  EXPECT_EQ(a.short_crested, b.short_crested);
+  EXPECT_EQ(a.crests, b.crests);
   EXPECT_EQ(a.components, b.components);
   EXPECT_EQ(a.seed, b.seed);
   EXPECT_EQ(a.motion_file, b.motion_file);
@@ -151,14 +150,14 @@ output_period = 0.02
   expected.hs = 1.5;
   expected.tp = 7.5;
   expected.heading_deg = 135;
-  expected.short_crested = true;
+  expected.crests = Crests::short_crested;
   expected.spreading = 3;
   expected.components = 50;
   expected.seed = 9;
   expected.translation_scale = 0.25;
   expected.margin = 0.2;
   expected.goal = {0.1, 0, 1.5, 1, 2, 3};
-  expected.runs = {"computed-torque"};
+  expected.runs = {RunKind::computed_torque};
   expected.control_rate = 500;
   expected.kp1 = 1;
   expected.kd1 = 2;
@@ -166,7 +165,7 @@ output_period = 0.02
   expected.kd2 = 4;
   expected.ct_kp = 5;
   expected.ct_kd = 6;
-  expected.state = "exact";
+  expected.state = StateSource::exact;
   expected.encoder_resolution = {2e-8, 3e-8};
   expected.encoder_noise = {4e-8, 4e-8};
   expected.latency = 0.002;
@@ -200,12 +199,12 @@ TEST(ScenarioFile, AWrittenScenarioReadsBackIntoTheSameOptions) {
   o.upper = dir + "/../gsp_scenario_writer_test/mine.toml";
   o.motion_file = motion;
   o.goal = {0.1, -0.2, 1.9, 1.5, -2, 0.3};
-  o.runs = {"computed-torque", "paper"};
+  o.runs = {RunKind::computed_torque, RunKind::paper};
   o.control_rate = 500;
   o.kp1 = 1.0 / 3;
   o.kd2 = 0.1;
   o.ct_kp = 1e4;
-  o.state = "exact";
+  o.state = StateSource::exact;
   o.noise_position = 1e-4;
   o.noise_rate_deg = 0.07;
   o.delay = 0.004;
@@ -224,16 +223,16 @@ TEST(ScenarioFile, AWrittenScenarioReadsBackIntoTheSameOptions) {
   SimulateOptions sea;
   sea.hs = 2.5;
   sea.tp = 8.25;
-  sea.short_crested = true;
+  sea.crests = Crests::short_crested;
   sea.spreading = 3.5;
   sea.seed = 123456789012345ULL;
   sea.translation_scale = sea.rotation_scale = 0.125;
   EXPECT_NO_FATAL_FAILURE(expect_same_options(parseScenarioText(scenarioText(sea), "w.toml").options, sea));
 
   SimulateOptions deck;
-  deck.mounting = "deck";
+  deck.mounting = Mounting::deck;
   deck.lever_arm = {-40, 2.5, 6};
-  deck.runs = {"computed-torque"};
+  deck.runs = {RunKind::computed_torque};
   deck.goal = {-40, 2.5, 6.62, 0, 0, 0};
   deck.mru_angle_noise_deg = 0.05;
   deck.mru_angle_noise_time = 3;
@@ -291,33 +290,33 @@ const BadCase kBadCases[] = {
      "run.toml:2:", "sea.sea_state: expected an integer, got a number"},
     {"string for a boolean", "[limits]\nforce_limits = \"yes\"\n",
      "run.toml:2:", "limits.force_limits: expected true or false, got a string"},
-    {"sea state out of range", "[sea]\nsea_state = 9\n", "run.toml:2:", "sea.sea_state: must be in 0..8, got 9"},
-    {"negative seed", "[sea]\nseed = -1\n", "run.toml:2:", "sea.seed: must be in 0.."},
-    {"zero components", "[sea]\ncomponents = 0\n", "run.toml:2:", "sea.components: must be in 1..100000, got 0"},
+    {"sea state out of range", "[sea]\nsea_state = 9\n", "run.toml:2:", "sea.sea_state: must be a whole number in 0..8, got 9"},
+    {"negative seed", "[sea]\nseed = -1\n", "run.toml:2:", "sea.seed: must be a whole number in 0.."},
+    {"zero components", "[sea]\ncomponents = 0\n", "run.toml:2:", "sea.components: must be a whole number in 1..100000, got 0"},
     {"unknown crests", "[sea]\ncrests = \"wavy\"\n", "run.toml:2:", "sea.crests: expected \"long\" or \"short\""},
     {"negative duration", "[time]\nduration = -5\n",
-     "run.toml:2:", "time.duration: must be in (0, 864000] (s), got -5"},
-    {"zero dt", "[time]\ndt = 0\n", "run.toml:2:", "time.dt: must be in [1e-06, 0.01] (s), got 0"},
+     "run.toml:2:", "time.duration: must be in (0, 864000] s, got -5"},
+    {"zero dt", "[time]\ndt = 0\n", "run.toml:2:", "time.dt: must be in [1e-06, 0.01] s, got 0"},
     {"infinite duration", "[time]\nduration = inf\n", "run.toml:2:", "time.duration: must be finite"},
     {"NaN gain", "[control.paper]\nkp1 = nan\n", "run.toml:2:", "control.paper.kp1: must be finite"},
     {"negative Hs", "[sea]\nsignificant_height = -1\n",
-     "run.toml:2:", "sea.significant_height: must be in [0, 20] (m)"},
-    {"zero Tp", "[sea]\npeak_period = 0\n", "run.toml:2:", "sea.peak_period: must be in [0.5, 40] (s)"},
+     "run.toml:2:", "sea.significant_height: must be in [0, 20] m"},
+    {"zero Tp", "[sea]\npeak_period = 0\n", "run.toml:2:", "sea.peak_period: must be in [0.5, 40] s"},
     {"spreading too large", "[sea]\nspreading = 101\n", "run.toml:2:", "sea.spreading: must be in (0, 100]"},
     {"negative noise", "[measurement]\nnoise_angle = -0.1\n",
-     "run.toml:2:", "measurement.noise_angle: must be in [0, 10] (deg)"},
+     "run.toml:2:", "measurement.noise_angle: must be in [0, 10] deg"},
     {"margin of half the stroke", "[motion]\nmargin = 0.5\n", "run.toml:2:", "motion.margin: must be in [0, 0.5)"},
     {"condition limit below 1", "[limits]\nmax_condition = 0.5\n",
      "run.toml:2:", "limits.max_condition: must be in [1, 1e+08]"},
     {"zero gain", "[control.computed_torque]\nkp = 0\n",
-     "run.toml:2:", "control.computed_torque.kp: must be in (0, 1e+06] (1/s^2)"},
-    {"short goal", "[goal]\nplate2 = [0, 0, 2.4]\n", "run.toml:2:", "goal.plate2: expected 6 numbers, got 3"},
+     "run.toml:2:", "control.computed_torque.kp: must be in (0, 1e+06] 1/s^2"},
+    {"short goal", "[goal]\nplate2 = [0, 0, 2.4]\n", "run.toml:2:", "goal.plate2: expected 6 numbers, x,y,z (m),alpha,beta,gamma (deg), got 3 values"},
     {"text in the goal", "[goal]\nplate2 = [0, 0, \"z\", 0, 0, 0]\n",
-     "run.toml:2:", "goal.plate2[2]: expected a number, got a string"},
-    {"unknown run", "[control]\nruns = [\"paper\", \"lqr\"]\n", "run.toml:2:", "control.runs: unknown run \"lqr\""},
+     "run.toml:2:", "goal.plate2: expected a number, got a string"},
+    {"unknown run", "[control]\nruns = [\"paper\", \"lqr\"]\n", "run.toml:2:", "control.runs: unknown \"lqr\" (expected paper-decoupled, paper, computed-torque)"},
     {"run listed twice", "[control]\nruns = [\"paper\", \"paper\"]\n",
      "run.toml:2:", "control.runs: \"paper\" is listed twice"},
-    {"no runs", "[control]\nruns = []\n", "run.toml:2:", "control.runs: must name at least one run"},
+    {"no runs", "[control]\nruns = []\n", "run.toml:2:", "control.runs: must name at least one of paper-decoupled, paper, computed-torque"},
     {"control period not a multiple of dt", "[control]\nrate = 300\n",
      "run.toml:2:", "control.rate: the control period 1/300 = 0.00333333 s is not a whole multiple of dt = 0.001 s"},
     {"dt that does not divide the control period", "[time]\ndt = 0.0007\n",
@@ -331,9 +330,9 @@ const BadCase kBadCases[] = {
     {"an unknown state source", "[measurement]\nstate = \"perfect\"\n",
      "run.toml:2:", "measurement.state: expected \"estimated\" or \"exact\", got \"perfect\""},
     {"three encoder counts", "[measurement]\nencoder_resolution = [1e-8, 1e-8, 1e-8]\n",
-     "run.toml:2:", "measurement.encoder_resolution: expected 2 numbers"},
+     "run.toml:2:", "measurement.encoder_resolution: expected one number, or stage 1,stage 2, got 3 values"},
     {"a negative latency", "[measurement]\nlatency = -0.001\n",
-     "run.toml:2:", "measurement.latency: must be in [0, 1] (s), got -0.001"},
+     "run.toml:2:", "measurement.latency: must be in [0, 1] s, got -0.001"},
     {"missing motion file", "[motion]\nfile = \"no/such.csv\"\n",
      "run.toml:2:", "motion.file: no such file: no/such.csv"},
     {"empty robot name", "[robots]\nupper = \"\"\n", "run.toml:2:", "robots.upper: must not be empty"},
@@ -382,4 +381,4 @@ TEST(ScenarioFile, AMissingFileIsNamed) {
 TEST(ScenarioFile, DefaultOptionsHaveNoProblem) { EXPECT_FALSE(findOptionProblem(SimulateOptions{}).has_value()); }
 
 }  // namespace
-}  // namespace gsp::app
+}  // namespace gsp::studies

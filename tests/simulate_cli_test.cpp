@@ -124,7 +124,7 @@ TEST(SimulateCli, TheReferenceScaleIsPrintedWithWhatStopsFullScale) {
   EXPECT_OUTPUT_HAS(set, "plate 1's reference: translations x 0.0500, rotations x ");
   const Outcome bad = gsp_simulate("bad_scale", quick(2) + " --scale 0.5,big");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_OUTPUT_HAS(bad, "the rotation scale must be \"auto\" or a number, got \"big\"");
+  EXPECT_OUTPUT_HAS(bad, "--scale: the rotation scale must be a number in [0, 10], got \"big\": not a number (or auto)");
 }
 
 TEST(SimulateCli, APoseTooCloseToASingularityIsRefusedUnderTheConditionLimit) {
@@ -184,7 +184,7 @@ TEST(SimulateCli, AScenarioErrorNamesTheFileLineAndKey) {
   // --duration 1 (in kQuick) overrides the file's value, which is still refused
   // where it is written: the file must be valid on its own.
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_OUTPUT_HAS(o, file + ":3:1: time.duration: must be in (0, 864000] (s), got -5");
+  EXPECT_OUTPUT_HAS(o, file + ":3:1: time.duration: must be in (0, 864000] s, got -5");
 }
 
 TEST(SimulateCli, FlagsOverrideTheScenarioFile) {

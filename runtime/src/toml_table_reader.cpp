@@ -62,6 +62,11 @@ void TomlTableReader::failAt(const toml::source_region& region, const std::strin
   throw TomlInputError(location(file_, region) + ": " + dotted(key) + ": " + problem);
 }
 
+void TomlTableReader::failAtKey(const std::string& key, const std::string& problem) const {
+  const auto it = table_.find(key);
+  failAt(it == table_.end() ? table_.source() : it->first.source(), key, problem);
+}
+
 const toml::node* TomlTableReader::find(const std::string& key) {
   used_.insert(key);
   const auto it = table_.find(key);

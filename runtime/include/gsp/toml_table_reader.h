@@ -42,6 +42,8 @@ class TomlTableReader {
 
   // At the node, or at the table when null.
   [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& problem) const;
+  // At the key's own place (its line and first column), or at the table.
+  [[noreturn]] void failAtKey(const std::string& key, const std::string& problem) const;
 
   const toml::node* find(const std::string& key);     // null when absent
   const toml::node& require(const std::string& key);  // "missing" when absent
