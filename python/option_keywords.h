@@ -66,7 +66,7 @@ void readKeywords(const std::string& function, const studies::OptionTable<Option
     } catch (const studies::OptionValueError& e) {
       throw studies::OptionError(function + "(): " + keyword, e.what());
     }
-    given.push_back({row, function + "(): " + keyword});
+    given.push_back({row, keyword});  // a problem found once merged: simulateRuns names the function
   }
 }
 

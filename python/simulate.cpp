@@ -71,10 +71,22 @@ py::dict reference(const studies::ScenarioPlan& p) {
 }
 
 py::dict simulateRuns(const py::kwargs& kwargs) {
+  // scenario=: a scenario file under the keywords, as --scenario under the flags.
+  py::kwargs options_given = kwargs;
+  std::string scenario;
+  if (options_given.contains("scenario")) {
+    const py::object file = options_given.attr("pop")("scenario");
+    if (!file.is_none()) scenario = py::str(py::module_::import("os").attr("fspath")(file)).cast<std::string>();
+  }
   studies::SimulateOptions given;
   std::vector<studies::GivenOption> rows;
-  readKeywords("simulate", studies::simulateOptionTable(), kwargs, kRefused, given, rows);
-  const studies::SimulateOptions options = studies::mergedOptions("", given, rows);
+  readKeywords("simulate", studies::simulateOptionTable(), options_given, kRefused, given, rows);
+  studies::SimulateOptions options;
+  try {
+    options = studies::mergedOptions(scenario, given, rows);
+  } catch (const studies::OptionError& e) {
+    throw studies::OptionError("simulate(): " + e.source(), e.problem());
+  }
   KeptSimulation k;
   {
     py::gil_scoped_release release;
@@ -108,6 +120,9 @@ void bindSimulate(py::module_& m) {
   std::vector<std::string> names;
   std::vector<py::object> defaults;
   std::string keywords;
+  names.emplace_back("scenario");
+  defaults.push_back(py::none());
+  keywords = "  scenario: a scenario file (TOML, see scenarios/paper.toml); the other keywords override it\n";
   keywordsOf(studies::simulateOptionTable(), kRefused, names, defaults, keywords);
   const std::string doc = R"(The closed-loop dual stage at sea: `gsp simulate` without its files.
 

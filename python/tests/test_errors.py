@@ -165,7 +165,9 @@ def test_bad_simulate_options_have_the_clis_message(tmp_path, flags, keywords):
     assert code == 2
     with pytest.raises(ValueError) as e:
         gsp.simulate(**keywords)
-    assert str(e.value) == expected
+    # The same problem, the keyword named where the CLI names its flag.
+    keyword = next(iter(keywords))
+    assert str(e.value) == expected.replace(flags[0] + ": ", "simulate(): " + keyword + ": ", 1)
 
 
 def test_unknown_and_mistyped_keywords_are_type_errors():
@@ -173,8 +175,24 @@ def test_unknown_and_mistyped_keywords_are_type_errors():
         gsp.simulate(durations=1)
     with pytest.raises(TypeError, match="unexpected keyword argument 'out'"):
         gsp.simulate(out="results")  # the CLI's files: simulate returns arrays
-    with pytest.raises(TypeError, match="--force-limits is a flag"):
+    with pytest.raises(TypeError, match="simulate\\(\\): force_limits must be True or False, not str"):
         gsp.simulate(force_limits="yes")
+    with pytest.raises(TypeError, match="simulate\\(\\): duration must be a number, not str"):
+        gsp.simulate(duration="10")
+    with pytest.raises(TypeError, match="did you mean duration"):
+        gsp.simulate(durration=10)
+
+
+def test_simulate_has_a_real_signature_from_the_option_table():
+    import inspect
+    parameters = inspect.signature(gsp.simulate).parameters
+    assert parameters["duration"].default == 60.0
+    assert parameters["duration"].kind is inspect.Parameter.KEYWORD_ONLY
+    assert parameters["mru_heave_period"].default > 0
+    assert parameters["hs"].default is None  # the sea state's
+    assert parameters["short_crested"].default is False
+    assert "out" not in parameters and "no_plots" not in parameters
+    assert "mru_heave_period:" in gsp.simulate.__doc__
 
 
 def test_bad_ship_motion_options_have_the_clis_message():
