@@ -19,7 +19,6 @@ namespace gsp::app {
 
 using namespace gsp::studies;  // the words of poses and matrices
 
-
 namespace {
 
 RobotDescription load_robot(const std::string& key, const std::string& name) {

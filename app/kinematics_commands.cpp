@@ -16,7 +16,6 @@ namespace gsp::app {
 
 using namespace gsp::studies;  // the words of poses and matrices
 
-
 namespace {
 
 struct Options {

@@ -83,8 +83,8 @@ std::string sweep_key(const Options& o, const DualStageModel& m) {
       "law {} | scale {} | margin {} speed {} force {} condition {} position {} angle {} | crests {} components {}",
       gspVersion(), kernelsInputsHash(), where_text(o), m.lower.robot.name, m.lower.robot.text_sha256,
       m.upper.robot.name, m.upper.robot.text_sha256, fmt::join(o.hs, " "), fmt::join(o.tp, " "),
-      fmt::join(o.headings, " "), o.seeds, o.duration, runKey(o.law), o.scale, o.limits.stroke_margin, o.limits.leg_speed,
-      o.limits.leg_force, o.limits.condition, o.limits.position_error, o.angle_error_deg,
+      fmt::join(o.headings, " "), o.seeds, o.duration, runKey(o.law), o.scale, o.limits.stroke_margin,
+      o.limits.leg_speed, o.limits.leg_force, o.limits.condition, o.limits.position_error, o.angle_error_deg,
       o.short_crested ? "short" : "long", o.components);
 }
 
@@ -188,8 +188,8 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
     throw CLI::ValidationError("--out", journal + " holds an interrupted sweep: --resume goes on with it");
   }
   fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} on {} {}{}\n",
-             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o), runKey(o.law), jobs,
-             ranks ? "MPI ranks (and a coordinating one)" : "threads",
+             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o),
+             runKey(o.law), jobs, ranks ? "MPI ranks (and a coordinating one)" : "threads",
              resumed ? fmt::format(", {} resumed from {}", resumed, printable(journal)) : "");
   std::fflush(stdout);
 
@@ -271,7 +271,8 @@ void addOperabilityCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--mounting", o->mounting,
                   "lab: the E1500 below reproduces the ship's motion; deck: the upper stage alone on the ship")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, Mounting>{{"lab", Mounting::lab}, {"deck", Mounting::deck}}))
+      ->transform(
+          CLI::CheckedTransformer(std::map<std::string, Mounting>{{"lab", Mounting::lab}, {"deck", Mounting::deck}}))
       ->default_str("lab");
   cmd->add_option_function<std::string>(
          "--lever-arm",
@@ -286,9 +287,10 @@ void addOperabilityCommand(CLI::App& app) {
          "the waterline)")
       ->default_str("0,0,0");
   cmd->add_option("--law", o->law, "computed-torque, paper (coupled plant) or paper-decoupled")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, RunKind>{{"computed-torque", RunKind::computed_torque},
-                                                                         {"paper", RunKind::paper},
-                                                                         {"paper-decoupled", RunKind::paper_decoupled}}))
+      ->transform(
+          CLI::CheckedTransformer(std::map<std::string, RunKind>{{"computed-torque", RunKind::computed_torque},
+                                                                 {"paper", RunKind::paper},
+                                                                 {"paper-decoupled", RunKind::paper_decoupled}}))
       ->default_str("computed-torque");
   cmd->add_option("--scale", o->scale, "the ship's motion in plate 1's reference: a number or TRANSLATIONS,ROTATIONS")
       ->capture_default_str();

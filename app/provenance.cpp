@@ -16,8 +16,8 @@ namespace gsp::app {
 
 using studies::gspVersion;
 using studies::kernelsGeneratorVersion;
-using studies::kernelsInputsHash;
 using studies::kernelsGinacVersion;
+using studies::kernelsInputsHash;
 using studies::referenceScaleText;
 using studies::scenarioJson;
 

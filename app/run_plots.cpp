@@ -6,7 +6,6 @@
 
 namespace gsp::app {
 
-
 namespace {
 
 // 1-based CSV columns, matching the header run_files.cpp writes.

@@ -23,8 +23,7 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
 
 SimulateOptions mergedOptions(SimulateFlags& flags) {
   const SimulateOptions& given = flags.options->values();
-  SimulateOptions o =
-      studies::mergedOptions(flags.scenario, given, flags.options->given<studies::GivenOption>());
+  SimulateOptions o = studies::mergedOptions(flags.scenario, given, flags.options->given<studies::GivenOption>());
   // The command line's own: no scenario key.
   o.out = given.out;
   o.no_plots = given.no_plots;

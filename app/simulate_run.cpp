@@ -95,8 +95,8 @@ class Renderer : public studies::ScenarioObserver {
     reportRunProblems(r);
     const ScenarioPlan& p = *plan_;
     const SimulateOptions& o = p.options;
-    r.files = files_->finish(r.result, plot_context(r, p.model, p.plan, p.reference, setting(o, *p.motion, p.reference)),
-                             !o.no_plots);
+    r.files = files_->finish(
+        r.result, plot_context(r, p.model, p.plan, p.reference, setting(o, *p.motion, p.reference)), !o.no_plots);
     const std::string provenance = (out_ / r.key / "provenance.json").string();
     writeFileAtomically(provenance, provenanceJson(o, p.model, *p.motion, p.reference, r));
     r.files.push_back(provenance);

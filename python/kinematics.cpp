@@ -45,7 +45,8 @@ py::dict inverseKinematics(py::handle system, py::handle p, py::handle pd, bool 
         fail(st, fmt::format("{} inverse kinematics at the pose {}", m.robot.name, studies::poseText(pose)), b.row(r));
       if (check_workspace)
         if (Status st = checkWorkspaceQuickly(m, pose); !st.ok())
-          fail(st, fmt::format("the pose {} is outside {}'s workspace", studies::poseText(pose), m.robot.name), b.row(r));
+          fail(st, fmt::format("the pose {} is outside {}'s workspace", studies::poseText(pose), m.robot.name),
+               b.row(r));
       Eigen::Map<Vector6d>(o_lengths + 6 * r) = k.lengths;
       Eigen::Map<Vector18d>(o_q + 18 * r) = k.q;
       Eigen::Map<Vector18d>(o_qd + 18 * r) = k.qd;

@@ -29,8 +29,8 @@ std::string numberToken(py::handle v) { return py::repr(v).cast<std::string>(); 
 
 }  // namespace
 
-std::vector<std::string> keywordTokens(const std::string& function, const std::string& keyword,
-                                       studies::ValueType type, bool a_switch, py::handle value) {
+std::vector<std::string> keywordTokens(const std::string& function, const std::string& keyword, studies::ValueType type,
+                                       bool a_switch, py::handle value) {
   using T = studies::ValueType;
   if (a_switch) {
     if (!py::isinstance<py::bool_>(value)) wrongType(function, keyword, "True or False", value);
@@ -71,8 +71,7 @@ std::vector<std::string> keywordTokens(const std::string& function, const std::s
   return {one(value, type)};
 }
 
-void unknownKeyword(const std::string& function, const std::string& keyword,
-                    const std::vector<std::string>& keywords) {
+void unknownKeyword(const std::string& function, const std::string& keyword, const std::vector<std::string>& keywords) {
   throw py::type_error(function + "() got an unexpected keyword argument '" + keyword + "'" +
                        suggestion(keyword, keywords));
 }

@@ -20,8 +20,8 @@ namespace py = pybind11;
 
 // The tokens of one keyword's value; TypeError when its type is not the
 // row's.
-std::vector<std::string> keywordTokens(const std::string& function, const std::string& keyword,
-                                       studies::ValueType type, bool a_switch, py::handle value);
+std::vector<std::string> keywordTokens(const std::string& function, const std::string& keyword, studies::ValueType type,
+                                       bool a_switch, py::handle value);
 
 // TypeError for a keyword no row has, with the closest ones.
 [[noreturn]] void unknownKeyword(const std::string& function, const std::string& keyword,
@@ -60,9 +60,9 @@ void readKeywords(const std::string& function, const studies::OptionTable<Option
     if (value.is_none()) continue;
     const std::vector<std::string> tokens = keywordTokens(function, keyword, row->type, row->isSwitch(), value);
     try {
-      row->parse(row->isSwitch() ? std::vector<std::string>{tokens[0] == "true" ? row->switch_on : row->switch_off}
-                                 : tokens,
-                 values, {});
+      row->parse(
+          row->isSwitch() ? std::vector<std::string>{tokens[0] == "true" ? row->switch_on : row->switch_off} : tokens,
+          values, {});
     } catch (const studies::OptionValueError& e) {
       throw studies::OptionError(function + "(): " + keyword, e.what());
     }

@@ -4,7 +4,6 @@
 #include "bindings.h"
 #include "warnings.h"
 
-
 #include "gsp/robot_file.h"
 
 #include <pybind11/eigen.h>
@@ -110,10 +109,7 @@ void bindRobots(py::module_& m) {
       .def("__repr__", [](const RobotDescription& r) { return "<gsp.Robot " + r.name + " from " + r.source + ">"; });
 
   m.def(
-      "robot_names",
-      [] {
-        return shippedRobotNames();
-      },
+      "robot_names", [] { return shippedRobotNames(); },
       "The robots shipped with gsp, by the names Robot(), Stage() and DualStage() take.");
 }
 

@@ -16,8 +16,7 @@ class Keeper : public studies::ScenarioObserver {
   }
   void planning() override { stopOnInterrupt(); }  // planning a long run takes seconds
   void runStarts(const studies::ScenarioRun& r) override {
-    k_.rows.emplace_back().reserve(static_cast<size_t>(std::lround(r.options.duration / r.options.output_period)) +
-                                   1);
+    k_.rows.emplace_back().reserve(static_cast<size_t>(std::lround(r.options.duration / r.options.output_period)) + 1);
   }
   void sample(const studies::ScenarioRun&, const SimulationSample& row) override { k_.rows.back().push_back(row); }
   void progress(const studies::ScenarioRun&, double) override { stopOnInterrupt(); }

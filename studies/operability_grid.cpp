@@ -45,7 +45,8 @@ void read(TomlTableReader& top, const std::string& directory, OperabilityOptions
     if (const toml::node* n = t->find("law")) {
       const std::string law = t->string("law");
       const std::optional<RunKind> run = runOfKey(law);
-      if (!run) t->fail(n, "law", "expected \"computed-torque\", \"paper\" or \"paper-decoupled\", got \"" + law + "\"");
+      if (!run)
+        t->fail(n, "law", "expected \"computed-torque\", \"paper\" or \"paper-decoupled\", got \"" + law + "\"");
       o.law = *run;
     }
     if (const toml::node* n = t->find("scale")) {

@@ -25,9 +25,7 @@ struct Range {
   double lo, hi;
   bool lo_open = false, hi_open = false;
   bool holds(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
-  std::string words() const {
-    return fmt::format("{}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
-  }
+  std::string words() const { return fmt::format("{}{:g}, {:g}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"); }
 };
 inline Range closed(double lo, double hi) { return {lo, hi}; }
 inline Range openLow(double lo, double hi) { return {lo, hi, true, false}; }
@@ -84,7 +82,8 @@ inline double parseNumberIn(const std::string& token, const Range& r, const std:
 inline void expectTokens(const std::vector<std::string>& tokens, std::size_t lo, std::size_t hi,
                          const std::string& what) {
   if (tokens.size() >= lo && tokens.size() <= hi) return;
-  throw OptionValueError(fmt::format("expected {}, got {} value{}", what, tokens.size(), tokens.size() == 1 ? "" : "s"));
+  throw OptionValueError(
+      fmt::format("expected {}, got {} value{}", what, tokens.size(), tokens.size() == 1 ? "" : "s"));
 }
 
 template <class O, class T>
@@ -260,8 +259,7 @@ OptionRow<O> flagRow(std::string key, std::string flag, bool O::*field, std::str
   row.help = std::move(help);
   row.parse = [field](const std::vector<std::string>& t, O& o, const ParseContext&) {
     expectTokens(t, 1, 1, "true or false");
-    if (t[0] != "true" && t[0] != "false")
-      throw OptionValueError("expected true or false, got " + quotedToken(t[0]));
+    if (t[0] != "true" && t[0] != "false") throw OptionValueError("expected true or false, got " + quotedToken(t[0]));
     o.*field = t[0] == "true";
   };
   row.format = [field](const O& o) { return std::vector<std::string>{o.*field ? "true" : "false"}; };
@@ -286,12 +284,10 @@ OptionRow<O> textRow(std::string key, std::string flag, std::string O::*field, s
     expectTokens(t, 1, 1, "one name");
     const std::string& text = t[0];
     if (text.empty()) throw OptionValueError("must not be empty");
-    if (text.find('\0') != std::string::npos)
-      throw OptionValueError(quotedToken(text) + ": the name holds a NUL byte");
+    if (text.find('\0') != std::string::npos) throw OptionValueError(quotedToken(text) + ": the name holds a NUL byte");
     const std::string value = resolve ? resolve(at.directory, text) : text;
     // What exists but is no regular file (a FIFO) is the reader's to refuse.
-    if (must_exist && !std::filesystem::exists(value))
-      throw OptionValueError("no such file: " + printable(value));
+    if (must_exist && !std::filesystem::exists(value)) throw OptionValueError("no such file: " + printable(value));
     o.*field = value;
   };
   row.format = [field](const O& o) {

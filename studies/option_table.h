@@ -51,13 +51,13 @@ class OptionError : public std::invalid_argument {
 // How a row's value is written in a scenario file, and so what a TOML node
 // or a Python object must be.
 enum class ValueType {
-  number,        // a finite number (m, s, ...)
-  integer,       // a whole number
-  text,          // a string (a name, a path, one of a few words)
-  flag,          // true or false: a flag without a value on the command line
-  numbers,       // several numbers (a list)
-  texts,         // several strings (a list)
-  number_or_text // numbers or words, one or several (a reference scale: 0.5, "auto", [0.2, "auto"])
+  number,         // a finite number (m, s, ...)
+  integer,        // a whole number
+  text,           // a string (a name, a path, one of a few words)
+  flag,           // true or false: a flag without a value on the command line
+  numbers,        // several numbers (a list)
+  texts,          // several strings (a list)
+  number_or_text  // numbers or words, one or several (a reference scale: 0.5, "auto", [0.2, "auto"])
 };
 
 // What a row's parse knows of where its tokens come from.
@@ -67,12 +67,12 @@ struct ParseContext {
 
 template <class Options>
 struct OptionRow {
-  std::string key;      // the scenario file's dotted key: "measurement.mru_heave_period"; "": no file key
-  std::string flag;     // "--mru-heave-period"; "": no flag
+  std::string key;   // the scenario file's dotted key: "measurement.mru_heave_period"; "": no file key
+  std::string flag;  // "--mru-heave-period"; "": no flag
   ValueType type = ValueType::number;
   std::size_t min_tokens = 1, max_tokens = 1;
-  std::string unit;     // "s", "deg", "" for none
-  std::string range;    // in words, as the help says it: "(0, 864000]", "lab or deck"
+  std::string unit;   // "s", "deg", "" for none
+  std::string range;  // in words, as the help says it: "(0, 864000]", "lab or deck"
   std::string help;
   // A default in words when the value itself does not say it ("the sea
   // state's"); empty: the default's tokens.
@@ -131,8 +131,7 @@ const OptionRow<Options>* findRow(const OptionTable<Options>& table, const std::
 // Every row's value in its range again (options set in code, not parsed):
 // the first key whose value its own row refuses, with the problem.
 template <class Options>
-std::optional<std::pair<std::string, std::string>> findRowProblem(const OptionTable<Options>& table,
-                                                                  const Options& o) {
+std::optional<std::pair<std::string, std::string>> findRowProblem(const OptionTable<Options>& table, const Options& o) {
   for (const OptionRow<Options>& r : table) {
     const std::vector<std::string> tokens = r.format(o);
     if (tokens.empty()) continue;

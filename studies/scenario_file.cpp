@@ -46,8 +46,7 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
   s.options = base;
   readTomlText<ScenarioFileError>(
       text, source_name,
-      [&](TomlTableReader& top) { readOptionFile(simulateOptionTable(), top, {base_directory}, s.options); },
-      &s.where);
+      [&](TomlTableReader& top) { readOptionFile(simulateOptionTable(), top, {base_directory}, s.options); }, &s.where);
   refuse_sea_with_a_record(s.where);
   applyMountingDefaults(s.options, s.where);
   if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) blame(*p, s.where, source_name);

@@ -31,9 +31,9 @@ std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& 
   description = fmt::format(
       "sea state {} (Hs {:.2f} m, Tp {:.1f} s, Bretschneider), {}, waves at {:.0f} deg "
       "({}), seed {}; ship {:.0f} x {:.0f} m",
-      s.sea_state, ship->significantHeight(), ship->peakPeriod(), o.crests == Crests::short_crested ? "short-crested" : "long-crested",
-      o.heading_deg, std::abs(o.heading_deg - 180) < 1e-9 ? "head seas" : "180 = head seas", o.seed, s.ship.length,
-      s.ship.beam);
+      s.sea_state, ship->significantHeight(), ship->peakPeriod(),
+      o.crests == Crests::short_crested ? "short-crested" : "long-crested", o.heading_deg,
+      std::abs(o.heading_deg - 180) < 1e-9 ? "head seas" : "180 = head seas", o.seed, s.ship.length, s.ship.beam);
   return ship;
 }
 

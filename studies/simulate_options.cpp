@@ -145,7 +145,8 @@ OptionTable<O> make_table() {
       choicesRow<O, RunKind>("control.runs", "--runs", &O::runs, run_words(),
                              "which runs: paper-decoupled, paper, computed-torque (on the deck by default paper, "
                              "computed-torque)"),
-      numberRow<O>("control.paper.kp1", "--kp", &O::kp1, openLow(0, 1e8), "N/m", "paper's law K_P, stage 1 (and N m/rad)"),
+      numberRow<O>("control.paper.kp1", "--kp", &O::kp1, openLow(0, 1e8), "N/m",
+                   "paper's law K_P, stage 1 (and N m/rad)"),
       numberRow<O>("control.paper.kd1", "--kd", &O::kd1, closed(0, 1e7), "N s/m",
                    "paper's law K_D, stage 1 (and N m s/rad)"),
       numberRow<O>("control.paper.kp2", "--kp2", &O::kp2, openLow(0, 1e8), "N/m", "paper's law K_P, stage 2"),
@@ -179,8 +180,7 @@ OptionTable<O> make_table() {
       mru("measurement.mru_rate_bias", "--mru-rate-bias", &O::mru_rate_bias_deg,
           closed(-L::kMaxNoiseRate, L::kMaxNoiseRate), "deg/s", "deck: its gyros' bias"),
       mru("measurement.mru_acceleration_noise", "--mru-acceleration-noise", &O::mru_acceleration_noise,
-          closed(0, L::kMaxAccelerationNoise), "m/s^2",
-          "deck: its accelerometers' white noise, standard deviation"),
+          closed(0, L::kMaxAccelerationNoise), "m/s^2", "deck: its accelerometers' white noise, standard deviation"),
       mru("measurement.mru_heave_period", "--mru-heave-period", &O::mru_heave_period, closed(1, 1e5), "s",
           "deck: the corner period of its heave integration's high-pass"),
       mru("measurement.mru_latency", "--mru-latency", &O::mru_latency, closed(0, L::kMaxDelay), "s",
@@ -189,12 +189,12 @@ OptionTable<O> make_table() {
           closed(0.01, L::kMaxCorner), "Hz", "deck: the estimator's corner for the deck's motion"),
       numberRow<O>("measurement.noise_position", "--noise-position", &O::noise_position, closed(0, 0.1), "m",
                    "exact state: measurement noise std, positions"),
-      numberRow<O>("measurement.noise_angle", "--noise-angle", &O::noise_angle_deg, closed(0, L::kMaxNoiseAngle),
-                   "deg", "exact state: measurement noise std, angles"),
+      numberRow<O>("measurement.noise_angle", "--noise-angle", &O::noise_angle_deg, closed(0, L::kMaxNoiseAngle), "deg",
+                   "exact state: measurement noise std, angles"),
       numberRow<O>("measurement.noise_velocity", "--noise-velocity", &O::noise_velocity, closed(0, 1), "m/s",
                    "exact state: measurement noise std, velocities"),
-      numberRow<O>("measurement.noise_rate", "--noise-rate", &O::noise_rate_deg, closed(0, L::kMaxNoiseRate),
-                   "deg/s", "exact state: measurement noise std, angle rates"),
+      numberRow<O>("measurement.noise_rate", "--noise-rate", &O::noise_rate_deg, closed(0, L::kMaxNoiseRate), "deg/s",
+                   "exact state: measurement noise std, angle rates"),
       numberRow<O>("measurement.delay", "--delay", &O::delay, closed(0, L::kMaxDelay), "s",
                    "exact state: measurement delay, any time"),
       flagRow<O>("limits.force_limits", "--force-limits", &O::force_limits,
@@ -381,9 +381,9 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
                    fmt::format("the control period 1/{:g} = {:g} s is not a whole multiple of dt = {:g} s",
                                o.control_rate, period, o.dt));
   if (!whole_ratio(o.duration, period))
-    return problem({"time.duration", "control.rate"},
-                   fmt::format("the duration {:g} s is not a whole number of control periods ({:g} s)", o.duration,
-                               period));
+    return problem(
+        {"time.duration", "control.rate"},
+        fmt::format("the duration {:g} s is not a whole number of control periods ({:g} s)", o.duration, period));
   if (!whole_ratio(o.output_period, period))
     return problem({"time.output_period", "control.rate"},
                    fmt::format("the output period {:g} s is not a whole multiple of the control period {:g} s",

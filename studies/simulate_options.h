@@ -25,17 +25,17 @@ namespace gsp::studies {
 // between options share: wide enough for any machine of this kind, narrow
 // enough that no value in them overflows the model or plans a run of days.
 struct SimulateLimits {
-  static constexpr double kMaxDuration = 864000;     // s (10 days)
-  static constexpr double kMaxPlantSteps = 3e8;      // RK4 steps per run: about an hour of computing
-  static constexpr double kMaxGoalOffset = 10;       // m, plate 2's goal from the world origin (deck: + lever arm)
-  static constexpr double kMaxScale = 10;            // of the motion in plate 1's reference
-  static constexpr double kMaxLeverArm = 500;        // m from the ship's motion reference point
-  static constexpr double kMaxDelay = 1;             // s, the largest delay or latency
-  static constexpr double kMaxEncoder = 1e-3;        // m, an encoder's count or noise
+  static constexpr double kMaxDuration = 864000;  // s (10 days)
+  static constexpr double kMaxPlantSteps = 3e8;   // RK4 steps per run: about an hour of computing
+  static constexpr double kMaxGoalOffset = 10;    // m, plate 2's goal from the world origin (deck: + lever arm)
+  static constexpr double kMaxScale = 10;         // of the motion in plate 1's reference
+  static constexpr double kMaxLeverArm = 500;     // m from the ship's motion reference point
+  static constexpr double kMaxDelay = 1;          // s, the largest delay or latency
+  static constexpr double kMaxEncoder = 1e-3;     // m, an encoder's count or noise
   static constexpr double kMinCorner = 0.1, kMaxCorner = 1e4;  // Hz, the estimator's
-  static constexpr double kMaxNoiseAngle = 10;       // deg
-  static constexpr double kMaxNoiseRate = 100;       // deg/s
-  static constexpr double kMaxAccelerationNoise = 10;  // m/s^2, the motion reference unit's
+  static constexpr double kMaxNoiseAngle = 10;                 // deg
+  static constexpr double kMaxNoiseRate = 100;                 // deg/s
+  static constexpr double kMaxAccelerationNoise = 10;          // m/s^2, the motion reference unit's
 };
 
 // A run of `gsp simulate`: a law on a plant.

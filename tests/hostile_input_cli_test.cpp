@@ -162,8 +162,11 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, HostileFlags,
     ::testing::Values(
         FlagCase{"simulate_hs_nan", {"simulate", "--hs", "nan"}, "--hs: must be a number in [0, 20] m, got \"nan\""},
-        FlagCase{"simulate_kp_inf", {"simulate", "--kp", "inf"}, "--kp: must be a number in (0, 1e+08] N/m, got \"inf\""},
-        FlagCase{"simulate_seed_negative", {"simulate", "--seed", "-1"}, "--seed: must be a whole number in 0..9223372036854775807, got -1"},
+        FlagCase{
+            "simulate_kp_inf", {"simulate", "--kp", "inf"}, "--kp: must be a number in (0, 1e+08] N/m, got \"inf\""},
+        FlagCase{"simulate_seed_negative",
+                 {"simulate", "--seed", "-1"},
+                 "--seed: must be a whole number in 0..9223372036854775807, got -1"},
         FlagCase{"simulate_kp_huge", {"simulate", "--kp", "1e12"}, "--kp: must be in (0, 1e+08] N/m, got 1e+12"},
         FlagCase{"simulate_noise_huge", {"simulate", "--noise-angle", "1e5"}, "--noise-angle: must be in [0, 10]"},
         FlagCase{"simulate_goal_far", {"simulate", "--goal", "0", "0", "1e9", "0", "0", "0"}, "--goal: entry 3"},
