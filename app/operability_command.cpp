@@ -26,6 +26,7 @@
 #include <functional>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -67,6 +68,12 @@ Options merged(const Options& flags, const std::vector<Override>& overrides) {
   o.resume = flags.resume;
   o.no_plots = flags.no_plots;
   return o;
+}
+
+// A mode's words as CLI11's transformer takes them.
+template <class E>
+std::map<std::string, E> word_map(const Words<E>& words) {
+  return {words.begin(), words.end()};
 }
 
 // "lab", or "deck at x, y, z m".
@@ -271,8 +278,7 @@ void addOperabilityCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--mounting", o->mounting,
                   "lab: the E1500 below reproduces the ship's motion; deck: the upper stage alone on the ship")
-      ->transform(
-          CLI::CheckedTransformer(std::map<std::string, Mounting>{{"lab", Mounting::lab}, {"deck", Mounting::deck}}))
+      ->transform(CLI::CheckedTransformer(word_map(mountingWords())))
       ->default_str("lab");
   cmd->add_option_function<std::string>(
          "--lever-arm",
@@ -287,10 +293,7 @@ void addOperabilityCommand(CLI::App& app) {
          "the waterline)")
       ->default_str("0,0,0");
   cmd->add_option("--law", o->law, "computed-torque, paper (coupled plant) or paper-decoupled")
-      ->transform(
-          CLI::CheckedTransformer(std::map<std::string, RunKind>{{"computed-torque", RunKind::computed_torque},
-                                                                 {"paper", RunKind::paper},
-                                                                 {"paper-decoupled", RunKind::paper_decoupled}}))
+      ->transform(CLI::CheckedTransformer(word_map(runWords())))
       ->default_str("computed-torque");
   cmd->add_option("--scale", o->scale, "the ship's motion in plate 1's reference: a number or TRANSLATIONS,ROTATIONS")
       ->capture_default_str();
@@ -304,7 +307,7 @@ void addOperabilityCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--max-condition", o->limits.condition, "largest cond(J_d) of either stage")
-      ->check(CLI::Range(1.0, 1e8))
+      ->check(CLI::Range(1.0, SimulateLimits::kMaxCondition))
       ->capture_default_str();
   cmd->add_option("--max-position-error", o->limits.position_error, "plate 2's largest distance from its goal (m)")
       ->check(CLI::PositiveNumber)

@@ -91,7 +91,7 @@ std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, co
                       {"kernels", kernelsInputsHash()},
                       {"generator", kernelsGeneratorVersion()},
                       {"ginac", kernelsGinacVersion()}};
-  j["run"] = {{"key", run.key}, {"label", run.label}};
+  j["run"] = {{"key", studies::runKey(run.run)}, {"label", run.label}};
   if (m.mounting == Mounting::deck)
     j["robots"] = {{"upper", robot_json(m.upper.robot)},
                    {"mounting", "deck"},

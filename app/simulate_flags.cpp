@@ -22,12 +22,8 @@ void addSimulateFlags(CLI::App& command, SimulateFlags& flags) {
 }
 
 SimulateOptions mergedOptions(SimulateFlags& flags) {
-  const SimulateOptions& given = flags.options->values();
-  SimulateOptions o = studies::mergedOptions(flags.scenario, given, flags.options->given<studies::GivenOption>());
-  // The command line's own: no scenario key.
-  o.out = given.out;
-  o.no_plots = given.no_plots;
-  return o;
+  // --out and --no-plots have no scenario key: their rows are copied as any given.
+  return studies::mergedOptions(flags.scenario, flags.options->values(), flags.options->given<studies::GivenOption>());
 }
 
 void prepareOutputDirectory(const std::string& out) {

@@ -88,16 +88,13 @@ class Renderer : public studies::ScenarioObserver {
 
   void runEnds(const ScenarioRun& s) override {
     SimulateRun& r = runs_.emplace_back();
-    r.key = studies::runKey(s.run);
-    r.label = s.label;
-    r.options = s.options;
-    r.result = s.result;
+    static_cast<ScenarioRun&>(r) = s;
     reportRunProblems(r);
     const ScenarioPlan& p = *plan_;
     const SimulateOptions& o = p.options;
     r.files = files_->finish(
         r.result, plot_context(r, p.model, p.plan, p.reference, setting(o, *p.motion, p.reference)), !o.no_plots);
-    const std::string provenance = (out_ / r.key / "provenance.json").string();
+    const std::string provenance = (out_ / studies::runKey(r.run) / "provenance.json").string();
     writeFileAtomically(provenance, provenanceJson(o, p.model, *p.motion, p.reference, r));
     r.files.push_back(provenance);
     files_.reset();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "simulate_options.h"
+#include "simulate_study.h"
 
 #include "gsp/simulation.h"
 
@@ -14,12 +15,9 @@ namespace gsp::app {
 
 using studies::SimulateOptions;
 
-// One run as the report and the files see it.
-struct SimulateRun {
-  std::string key, label;  // "computed-torque", "computed torque, coupled plant"
-  SimulationOptions options;
-  SimulationResult result;
-  std::vector<std::string> files;  // written under SimulateOptions::out/key
+// One run of the study and the files it wrote, under SimulateOptions::out/<its runKey>.
+struct SimulateRun : studies::ScenarioRun {
+  std::vector<std::string> files;
 };
 
 // Runs the scenario and prints its report. Returns 0, or 3 when the motion

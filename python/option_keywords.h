@@ -11,6 +11,7 @@
 #include <pybind11/eval.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -40,33 +41,42 @@ std::string keywordLine(const std::string& keyword, const std::string& help, con
 py::object withSignature(py::object function, const std::string& name, const std::vector<std::string>& names,
                          const std::vector<py::object>& defaults, const std::string& doc);
 
-// Reads `kwargs` through `table` into `values`; `given` gets each row set
-// with its keyword. `refused` keywords (the CLI's own) are unknown here.
+// The rows that are keywords: those with a flag, but for `refused` (the CLI's own).
+template <class Options>
+std::vector<const studies::OptionRow<Options>*> keywordRows(const studies::OptionTable<Options>& table,
+                                                            const std::vector<std::string>& refused) {
+  std::vector<const studies::OptionRow<Options>*> rows;
+  for (const auto& row : table)
+    if (!row.flag.empty() && std::find(refused.begin(), refused.end(), row.keyword()) == refused.end())
+      rows.push_back(&row);
+  return rows;
+}
+
+// Reads `kwargs` through the keyword rows of `table` into `values`; `given`
+// gets each row set with its keyword.
 template <class Options, class Given>
 void readKeywords(const std::string& function, const studies::OptionTable<Options>& table, const py::kwargs& kwargs,
                   const std::vector<std::string>& refused, Options& values, std::vector<Given>& given) {
-  std::vector<std::string> keywords;
-  for (const auto& row : table)
-    if (!row.flag.empty()) keywords.push_back(row.keyword());
+  const std::vector<const studies::OptionRow<Options>*> rows = keywordRows(table, refused);
   for (const auto& [key, value] : kwargs) {
     const std::string keyword = py::str(key).cast<std::string>();
-    const studies::OptionRow<Options>* row = nullptr;
-    for (const auto& r : table)
-      if (!r.flag.empty() && r.keyword() == keyword) row = &r;
-    bool is_refused = false;
-    for (const std::string& k : refused)
-      is_refused = is_refused || k == keyword;
-    if (!row || is_refused) unknownKeyword(function, keyword, keywords);
+    const auto row = std::find_if(rows.begin(), rows.end(), [&](const auto* r) { return r->keyword() == keyword; });
+    if (row == rows.end()) {
+      std::vector<std::string> keywords;
+      for (const auto* r : rows)
+        keywords.push_back(r->keyword());
+      unknownKeyword(function, keyword, keywords);
+    }
     if (value.is_none()) continue;
-    const std::vector<std::string> tokens = keywordTokens(function, keyword, row->type, row->isSwitch(), value);
+    const studies::OptionRow<Options>& r = **row;
+    const std::vector<std::string> tokens = keywordTokens(function, keyword, r.type, r.isSwitch(), value);
     try {
-      row->parse(
-          row->isSwitch() ? std::vector<std::string>{tokens[0] == "true" ? row->switch_on : row->switch_off} : tokens,
-          values, {});
+      r.parse(r.isSwitch() ? std::vector<std::string>{tokens[0] == "true" ? r.switch_on : r.switch_off} : tokens,
+              values, {});
     } catch (const studies::OptionValueError& e) {
       throw studies::OptionError(function + "(): " + keyword, e.what());
     }
-    given.push_back({row, keyword});  // a problem found once merged: simulateRuns names the function
+    given.push_back({&r, keyword});  // a problem found once merged: simulateRuns names the function
   }
 }
 
@@ -75,20 +85,15 @@ template <class Options>
 void keywordsOf(const studies::OptionTable<Options>& table, const std::vector<std::string>& refused,
                 std::vector<std::string>& names, std::vector<py::object>& defaults, std::string& doc) {
   const Options o;
-  for (const auto& row : table) {
-    if (row.flag.empty()) continue;
-    bool is_refused = false;
-    for (const std::string& k : refused)
-      is_refused = is_refused || k == row.keyword();
-    if (is_refused) continue;
-    const std::vector<std::string> tokens = row.format(o);
-    names.push_back(row.keyword());
-    defaults.push_back(keywordDefault(row.type, row.switch_on, row.max_tokens > 1, tokens, tokens.empty()));
-    std::string shown = row.default_words;
+  for (const auto* row : keywordRows(table, refused)) {
+    const std::vector<std::string> tokens = row->format(o);
+    names.push_back(row->keyword());
+    defaults.push_back(keywordDefault(row->type, row->switch_on, row->max_tokens > 1, tokens, tokens.empty()));
+    std::string shown = row->default_words;
     if (shown.empty())
       for (const std::string& t : tokens)
         shown += (shown.empty() ? "" : ", ") + t;
-    doc += keywordLine(row.keyword(), row.help, row.unit, row.range, shown);
+    doc += keywordLine(row->keyword(), row->help, row->unit, row->range, shown);
   }
 }
 

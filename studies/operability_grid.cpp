@@ -37,9 +37,9 @@ void read(TomlTableReader& top, const std::string& directory, OperabilityOptions
   if (auto t = top.optionalTable("case")) {
     if (const toml::node* n = t->find("mounting")) {
       const std::string mounting = t->string("mounting");
-      if (mounting != "lab" && mounting != "deck")
-        t->fail(n, "mounting", "expected \"lab\" or \"deck\", got \"" + mounting + "\"");
-      o.mounting = mounting == "deck" ? Mounting::deck : Mounting::lab;
+      const std::optional<Mounting> where = mountingOfName(mounting);
+      if (!where) t->fail(n, "mounting", "expected \"lab\" or \"deck\", got \"" + mounting + "\"");
+      o.mounting = *where;
     }
     if (const toml::node* n = t->find("lever_arm")) o.lever_arm = t->numbers(*n, "lever_arm", {3});
     if (const toml::node* n = t->find("law")) {

@@ -35,7 +35,7 @@ void checkOperabilityOptions(const OperabilityOptions& o) {
   within(o.limits.stroke_margin, 0, 0.49, "--stroke-margin (limits.stroke_margin)");
   within(o.limits.leg_speed, 1e-9, 1e3, "--max-leg-speed (limits.leg_speed)");
   within(o.limits.leg_force, 1e-9, 1e8, "--max-leg-force (limits.leg_force)");
-  within(o.limits.condition, 1, 1e8, "--max-condition (limits.condition)");
+  within(o.limits.condition, 1, SimulateLimits::kMaxCondition, "--max-condition (limits.condition)");
   within(o.limits.position_error, 1e-12, 100, "--max-position-error (limits.position_error)");
   within(o.angle_error_deg, 1e-12, 180, "--max-angle-error (limits.angle_error)");
   within(o.components, 1, 100000, "--components (case.components)");

@@ -8,8 +8,6 @@
 
 #include "gsp/toml_table_reader.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <set>
 #include <string>
@@ -19,39 +17,18 @@ namespace gsp::studies {
 
 namespace detail {
 
-inline std::string typeOf(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
-  }
-}
-
 // The TOML node as the row's tokens, its type checked against the row's.
 inline std::vector<std::string> tokensOfNode(TomlTableReader& t, const toml::node& n, const std::string& leaf,
                                              ValueType type) {
   const auto one = [&](const toml::node& v, ValueType want) -> std::string {
     switch (want) {
       case ValueType::number:
-      case ValueType::numbers: return fmt::format("{}", t.number(v, leaf));
-      case ValueType::integer:
-        if (!v.is_integer()) t.fail(&v, leaf, "expected an integer, got " + typeOf(v));
-        return fmt::format("{}", *v.value<std::int64_t>());
-      case ValueType::flag:
-        if (!v.is_boolean()) t.fail(&v, leaf, "expected true or false, got " + typeOf(v));
-        return *v.value<bool>() ? "true" : "false";
-      case ValueType::number_or_text:
-        if (const auto* word = v.as_string()) return std::string(word->get());
-        if (!v.is_number()) t.fail(&v, leaf, "expected \"auto\" or a number, got " + typeOf(v));
-        return fmt::format("{}", t.number(v, leaf));
+      case ValueType::numbers: return exactNumber(t.number(v, leaf));
+      case ValueType::integer: return std::to_string(t.integer(v, leaf));
+      case ValueType::flag: return t.boolean(v, leaf) ? "true" : "false";
+      case ValueType::number_or_text: return v.is_string() ? t.string(v, leaf) : exactNumber(t.number(v, leaf));
       case ValueType::text:
-      case ValueType::texts:
-        if (const auto* word = v.as_string()) return std::string(word->get());
-        t.fail(&v, leaf, "expected a string, got " + typeOf(v));
+      case ValueType::texts: return t.string(v, leaf);
     }
     return "";
   };

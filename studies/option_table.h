@@ -22,6 +22,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gsp::studies {
@@ -114,6 +115,25 @@ std::string exactNumber(double v);
 // One text of tokens split at commas and blanks ("0,0,2.4" and "0 0 2.4"
 // alike); empty parts are dropped.
 std::vector<std::string> splitList(const std::string& text);
+
+// A mode's words: the text at the parse boundary, the enum below it.
+template <class E>
+using Words = std::vector<std::pair<std::string, E>>;
+
+template <class E>
+std::optional<E> valueOfWord(const Words<E>& words, const std::string& word) {
+  for (const auto& [w, value] : words)
+    if (w == word) return value;
+  return std::nullopt;
+}
+
+template <class E>
+const std::string& wordOf(const Words<E>& words, E value) {
+  for (const auto& [w, v] : words)
+    if (v == value) return w;
+  static const std::string none = "?";
+  return none;
+}
 
 template <class Options>
 std::string OptionRow<Options>::keyword() const {

@@ -24,18 +24,19 @@ void refuse_sea_with_a_record(const OptionSources& where) {
                               "motion.file, not both");
 }
 
-// The message for a problem, blamed on the first of its keys that was set
-// (a file line, a flag or a keyword); the defaults are valid.
-[[noreturn]] void blame(const OptionProblem& p, const OptionSources& where, const std::string& fallback_source) {
-  for (const std::string& key : p.keys)
-    if (const auto w = where.find(key); w != where.end()) {
-      // A file's place is "file:line:column"; a front end's source is its flag or keyword.
-      const bool from_file = w->second.find(':') != std::string::npos && w->second.rfind("--", 0) != 0;
-      if (from_file) throw ScenarioFileError(w->second + ": " + key + ": " + p.problem);
-      throw OptionError(w->second, p.problem);
-    }
-  if (fallback_source.empty()) throw OptionError(p.keys.front(), p.problem);
-  throw ScenarioFileError(fallback_source + ": " + p.keys.front() + ": " + p.problem);
+// The message for a problem, blamed on the first of its keys that was set:
+// by a front end (its flag or keyword, `given`), else by a file line
+// (`file`); the defaults are valid, so an unset key is blamed on
+// `fallback_file`, or on the key alone when there is no file.
+[[noreturn]] void blame(const OptionProblem& p, const OptionSources& given, const OptionSources& file,
+                        const std::string& fallback_file) {
+  for (const std::string& key : p.keys) {
+    if (const auto g = given.find(key); g != given.end()) throw OptionError(g->second, p.problem);
+    if (const auto f = file.find(key); f != file.end())
+      throw ScenarioFileError(f->second + ": " + key + ": " + p.problem);
+  }
+  if (fallback_file.empty()) throw OptionError(p.keys.front(), p.problem);
+  throw ScenarioFileError(fallback_file + ": " + p.keys.front() + ": " + p.problem);
 }
 
 }  // namespace
@@ -49,7 +50,7 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
       [&](TomlTableReader& top) { readOptionFile(simulateOptionTable(), top, {base_directory}, s.options); }, &s.where);
   refuse_sea_with_a_record(s.where);
   applyMountingDefaults(s.options, s.where);
-  if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) blame(*p, s.where, source_name);
+  if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) blame(*p, {}, s.where, source_name);
   return s;
 }
 
@@ -63,18 +64,20 @@ Scenario readScenarioFile(const std::string& path) {
 SimulateOptions mergedOptions(const std::string& scenario_path, const SimulateOptions& given,
                               const std::vector<GivenOption>& given_rows) {
   SimulateOptions o;
-  OptionSources where;
+  OptionSources file;
   if (!scenario_path.empty()) {
     Scenario s = readScenarioFile(scenario_path);
     o = std::move(s.options);
-    where = std::move(s.where);
+    file = std::move(s.where);
   }
+  OptionSources sources, set = file;  // who gave each key, and every key set
   for (const GivenOption& g : given_rows) {
     g.row->copy(given, o);
-    if (!g.row->key.empty()) where[g.row->key] = g.source;
+    if (g.row->key.empty()) continue;
+    sources[g.row->key] = set[g.row->key] = g.source;
   }
-  applyMountingDefaults(o, where);
-  if (const std::optional<OptionProblem> p = findOptionProblem(o)) blame(*p, where, "");
+  applyMountingDefaults(o, set);
+  if (const std::optional<OptionProblem> p = findOptionProblem(o)) blame(*p, sources, file, "");
   return o;
 }
 

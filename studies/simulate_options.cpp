@@ -2,6 +2,8 @@
 
 #include "option_rows.h"
 
+#include "gsp/robot_file.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -22,19 +24,39 @@ long whole_ratio(double a, double b) {
   return std::abs(r - static_cast<double>(n)) <= 1e-9 * r ? n : 0;
 }
 
-const std::vector<std::pair<std::string, RunKind>>& run_words() {
-  static const std::vector<std::pair<std::string, RunKind>> words{{"paper-decoupled", RunKind::paper_decoupled},
-                                                                  {"paper", RunKind::paper},
-                                                                  {"computed-torque", RunKind::computed_torque}};
-  return words;
+// A written scenario reads the same from anywhere: the files it names as absolute paths.
+std::string absolute_path(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
 }
 
-std::string robot_path(const std::string& directory, const std::string& text) {
-  return pathFromInputFile(directory, text, true);
+// A robot: a shipped name, or a file relative to the scenario file that names it.
+OptionRow<O> robot_row(const char* key, const char* flag, std::string O::*field, const char* help) {
+  OptionRow<O> row = textRow<O>(key, flag, field, help, [](const std::string& directory, const std::string& text) {
+    return pathFromInputFile(directory, text, true);
+  });
+  row.format = [field](const O& o) {
+    return std::vector<std::string>{namesARobotFile(o.*field) ? absolute_path(o.*field) : o.*field};
+  };
+  return row;
 }
 
-std::string file_path(const std::string& directory, const std::string& text) {
-  return pathFromInputFile(directory, text, false);
+// motion.file, --motion: a recorded motion instead of the sea.
+OptionRow<O> motion_file_row() {
+  OptionRow<O> row = textRow<O>(
+      "motion.file", "--motion", &O::motion_file,
+      "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw; at most 1 GiB); it must cover the whole run",
+      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
+      true);
+  row.format = [](const O& o) {
+    return o.motion_file.empty() ? std::vector<std::string>{} : std::vector<std::string>{absolute_path(o.motion_file)};
+  };
+  return row;
+}
+
+// A key of the generated sea: not written when a recorded motion replaces it.
+OptionRow<O> sea(OptionRow<O> row) {
+  row.applies = [](const O& o) { return o.motion_file.empty(); };
+  return row;
 }
 
 // motion.scale, --scale: "auto", a number, or translations and rotations.
@@ -101,14 +123,10 @@ OptionRow<O> out_row() {
 OptionTable<O> make_table() {
   using S = ShipOptionRanges;
   using L = SimulateLimits;
-  const auto mru = [](const char* key, const char* flag, double O::*field, Range r, const char* unit,
-                      const char* help) { return numberRow<O>(key, flag, field, r, unit, help); };
   OptionTable<O> t{
-      textRow<O>("robots.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)",
-                 robot_path),
-      textRow<O>("robots.upper", "--upper", &O::upper, "upper stage", robot_path),
-      choiceRow<O, Mounting>("robots.mounting", "--mounting", &O::mounting,
-                             {{"lab", Mounting::lab}, {"deck", Mounting::deck}},
+      robot_row("robots.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)"),
+      robot_row("robots.upper", "--upper", &O::upper, "upper stage"),
+      choiceRow<O, Mounting>("robots.mounting", "--mounting", &O::mounting, mountingWords(),
                              "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage "
                              "alone on the ship at --lever-arm (runs paper and computed-torque)"),
       numbersRow<O>("robots.lever_arm", "--lever-arm", &O::lever_arm, 3, false,
@@ -121,28 +139,25 @@ OptionTable<O> make_table() {
                    "controller rate; 1/rate a multiple of dt"),
       numberRow<O>("time.output_period", "--output-period", &O::output_period, openLow(0, L::kMaxDuration), "s",
                    "time-series spacing"),
-      integerRow<O, int>("sea.sea_state", "--sea-state", &O::sea_state, 0, 8, "WMO sea state"),
-      optionalNumberRow<O>("sea.significant_height", "--hs", &O::hs, closed(0, S::kMaxHs), "m",
-                           "significant wave height", "the sea state's"),
-      optionalNumberRow<O>("sea.peak_period", "--tp", &O::tp, closed(S::kMinTp, S::kMaxTp), "s", "peak period",
-                           "fully developed sea"),
-      numberRow<O>("sea.heading", "--heading", &O::heading_deg, closed(-360, 360), "deg",
-                   "wave heading in the ship frame; 180 = head seas"),
-      crests_row(),
-      numberRow<O>("sea.spreading", "--spreading", &O::spreading, openLow(0, 100), "", "spreading exponent s"),
-      integerRow<O, int>("sea.components", "--components", &O::components, 1, 100000, "wave components"),
-      integerRow<O, std::uint64_t>("sea.seed", "--seed", &O::seed, 0,
-                                   static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
-                                   "random seed of the sea and the noise"),
-      textRow<O>("motion.file", "--motion", &O::motion_file,
-                 "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw; at most 1 GiB); it must cover the "
-                 "whole run",
-                 file_path, true),
+      sea(integerRow<O, int>("sea.sea_state", "--sea-state", &O::sea_state, 0, 8, "WMO sea state")),
+      sea(optionalNumberRow<O>("sea.significant_height", "--hs", &O::hs, closed(0, S::kMaxHs), "m",
+                               "significant wave height", "the sea state's")),
+      sea(optionalNumberRow<O>("sea.peak_period", "--tp", &O::tp, closed(S::kMinTp, S::kMaxTp), "s", "peak period",
+                               "fully developed sea")),
+      sea(numberRow<O>("sea.heading", "--heading", &O::heading_deg, closed(-360, 360), "deg",
+                       "wave heading in the ship frame; 180 = head seas")),
+      sea(crests_row()),
+      sea(numberRow<O>("sea.spreading", "--spreading", &O::spreading, openLow(0, 100), "", "spreading exponent s")),
+      sea(integerRow<O, int>("sea.components", "--components", &O::components, 1, 100000, "wave components")),
+      sea(integerRow<O, std::uint64_t>("sea.seed", "--seed", &O::seed, 0,
+                                       static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                                       "random seed of the sea and the noise")),
+      motion_file_row(),
       scale_row(),
       numberRow<O>("motion.margin", "--margin", &O::margin, openHigh(0, 0.5), "",
                    "fraction of each stroke the reference keeps free at both ends"),
       goal_row(),
-      choicesRow<O, RunKind>("control.runs", "--runs", &O::runs, run_words(),
+      choicesRow<O, RunKind>("control.runs", "--runs", &O::runs, runWords(),
                              "which runs: paper-decoupled, paper, computed-torque (on the deck by default paper, "
                              "computed-torque)"),
       numberRow<O>("control.paper.kp1", "--kp", &O::kp1, openLow(0, 1e8), "N/m",
@@ -171,22 +186,23 @@ OptionTable<O> make_table() {
                    closed(L::kMinCorner, L::kMaxCorner), "Hz",
                    "the estimator's corner: faster follows better, slower passes less noise"),
       // The deck's motion reference unit (gsp/sensing.h, MruModel).
-      mru("measurement.mru_angle_noise", "--mru-angle-noise", &O::mru_angle_noise_deg, closed(0, L::kMaxNoiseAngle),
-          "deg", "deck: the motion reference unit's angle error, rms"),
-      mru("measurement.mru_angle_noise_time", "--mru-angle-time", &O::mru_angle_noise_time, closed(0, 1e4), "s",
-          "deck: that error's correlation time (0: white)"),
-      mru("measurement.mru_rate_noise", "--mru-rate-noise", &O::mru_rate_noise_deg, closed(0, L::kMaxNoiseRate),
-          "deg/s", "deck: its gyros' white noise, standard deviation"),
-      mru("measurement.mru_rate_bias", "--mru-rate-bias", &O::mru_rate_bias_deg,
-          closed(-L::kMaxNoiseRate, L::kMaxNoiseRate), "deg/s", "deck: its gyros' bias"),
-      mru("measurement.mru_acceleration_noise", "--mru-acceleration-noise", &O::mru_acceleration_noise,
-          closed(0, L::kMaxAccelerationNoise), "m/s^2", "deck: its accelerometers' white noise, standard deviation"),
-      mru("measurement.mru_heave_period", "--mru-heave-period", &O::mru_heave_period, closed(1, 1e5), "s",
-          "deck: the corner period of its heave integration's high-pass"),
-      mru("measurement.mru_latency", "--mru-latency", &O::mru_latency, closed(0, L::kMaxDelay), "s",
-          "deck: the age of its outputs when the controller reads them"),
-      mru("measurement.deck_estimator_corner", "--deck-estimator-corner", &O::deck_estimator_corner,
-          closed(0.01, L::kMaxCorner), "Hz", "deck: the estimator's corner for the deck's motion"),
+      numberRow<O>("measurement.mru_angle_noise", "--mru-angle-noise", &O::mru_angle_noise_deg,
+                   closed(0, L::kMaxNoiseAngle), "deg", "deck: the motion reference unit's angle error, rms"),
+      numberRow<O>("measurement.mru_angle_noise_time", "--mru-angle-time", &O::mru_angle_noise_time, closed(0, 1e4),
+                   "s", "deck: that error's correlation time (0: white)"),
+      numberRow<O>("measurement.mru_rate_noise", "--mru-rate-noise", &O::mru_rate_noise_deg,
+                   closed(0, L::kMaxNoiseRate), "deg/s", "deck: its gyros' white noise, standard deviation"),
+      numberRow<O>("measurement.mru_rate_bias", "--mru-rate-bias", &O::mru_rate_bias_deg,
+                   closed(-L::kMaxNoiseRate, L::kMaxNoiseRate), "deg/s", "deck: its gyros' bias"),
+      numberRow<O>("measurement.mru_acceleration_noise", "--mru-acceleration-noise", &O::mru_acceleration_noise,
+                   closed(0, L::kMaxAccelerationNoise), "m/s^2",
+                   "deck: its accelerometers' white noise, standard deviation"),
+      numberRow<O>("measurement.mru_heave_period", "--mru-heave-period", &O::mru_heave_period, closed(1, 1e5), "s",
+                   "deck: the corner period of its heave integration's high-pass"),
+      numberRow<O>("measurement.mru_latency", "--mru-latency", &O::mru_latency, closed(0, L::kMaxDelay), "s",
+                   "deck: the age of its outputs when the controller reads them"),
+      numberRow<O>("measurement.deck_estimator_corner", "--deck-estimator-corner", &O::deck_estimator_corner,
+                   closed(0.01, L::kMaxCorner), "Hz", "deck: the estimator's corner for the deck's motion"),
       numberRow<O>("measurement.noise_position", "--noise-position", &O::noise_position, closed(0, 0.1), "m",
                    "exact state: measurement noise std, positions"),
       numberRow<O>("measurement.noise_angle", "--noise-angle", &O::noise_angle_deg, closed(0, L::kMaxNoiseAngle), "deg",
@@ -200,65 +216,47 @@ OptionTable<O> make_table() {
       flagRow<O>("limits.force_limits", "--force-limits", &O::force_limits,
                  "saturate leg forces at the robot files' legs.force_limit; the saturated commands are counted and "
                  "reported (stderr, metrics.json)"),
-      numberRow<O>("limits.max_condition", "--max-condition", &O::max_condition, closed(1, 1e8), "",
+      numberRow<O>("limits.max_condition", "--max-condition", &O::max_condition, closed(1, L::kMaxCondition), "",
                    "refuse commanded poses whose cond(J_d) exceeds this (either stage)"),
       out_row(),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the PNG plots"),
   };
-  for (OptionRow<O>& row : t) {
-    // A recorded motion replaces the sea: its keys are not written then.
-    if (row.key.rfind("sea.", 0) == 0) row.applies = [](const O& o) { return o.motion_file.empty(); };
-    // Files as absolute paths, so a written scenario reads the same from anywhere.
-    if (row.key == "robots.lower" || row.key == "robots.upper" || row.key == "motion.file") {
-      const auto format = row.format;
-      const bool a_robot = row.key != "motion.file";
-      row.format = [format, a_robot](const O& o) {
-        std::vector<std::string> tokens = format(o);
-        for (std::string& path : tokens)
-          if (!a_robot || namesARobotFile(path)) path = std::filesystem::absolute(path).lexically_normal().string();
-        return tokens;
-      };
-    }
-  }
   return t;
 }
 
 }  // namespace
 
-const char* runKey(RunKind r) {
-  switch (r) {
-    case RunKind::paper_decoupled: return "paper-decoupled";
-    case RunKind::paper: return "paper";
-    case RunKind::computed_torque: return "computed-torque";
-  }
-  return "?";
+const Words<Mounting>& mountingWords() {
+  static const Words<Mounting> words{{"lab", Mounting::lab}, {"deck", Mounting::deck}};
+  return words;
 }
 
-std::optional<Mounting> mountingOfName(const std::string& name) {
-  if (name == "lab") return Mounting::lab;
-  if (name == "deck") return Mounting::deck;
-  return std::nullopt;
+const Words<RunKind>& runWords() {
+  static const Words<RunKind> words{{"paper-decoupled", RunKind::paper_decoupled},
+                                    {"paper", RunKind::paper},
+                                    {"computed-torque", RunKind::computed_torque}};
+  return words;
 }
 
-std::optional<RunKind> runOfKey(const std::string& key) {
-  for (const auto& [name, run] : run_words())
-    if (name == key) return run;
-  return std::nullopt;
-}
+const char* runKey(RunKind r) { return wordOf(runWords(), r).c_str(); }
+
+std::optional<Mounting> mountingOfName(const std::string& name) { return valueOfWord(mountingWords(), name); }
+
+std::optional<RunKind> runOfKey(const std::string& key) { return valueOfWord(runWords(), key); }
 
 const std::vector<RunKind>& allRuns() {
-  static const std::vector<RunKind> runs{RunKind::paper_decoupled, RunKind::paper, RunKind::computed_torque};
+  static const std::vector<RunKind> runs = [] {
+    std::vector<RunKind> all;
+    for (const auto& [name, run] : runWords())
+      all.push_back(run);
+    return all;
+  }();
   return runs;
 }
 
 const OptionTable<SimulateOptions>& simulateOptionTable() {
   static const OptionTable<SimulateOptions> table = make_table();
   return table;
-}
-
-bool namesARobotFile(const std::string& name_or_path) {
-  const std::string& s = name_or_path;
-  return s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
 }
 
 std::string pathFromInputFile(const std::string& directory, const std::string& path, bool may_be_a_robot_name) {
@@ -272,9 +270,11 @@ void parseReferenceScale(const std::string& text, double& translations, double& 
     if (part == "auto") return double(NAN);
     const Range r = closed(0, SimulateLimits::kMaxScale);
     try {
-      return parseNumberIn(part, r, "");
+      const double v = parseNumber(part, "auto or a number in " + r.words());
+      if (!r.holds(v)) throw OptionValueError("must be in " + r.words() + ", got " + numberWords(v));
+      return v;
     } catch (const OptionValueError& e) {
-      throw OptionValueError(fmt::format("the {} scale {}", what, e.what()) + " (or auto)");
+      throw OptionValueError(fmt::format("the {} scale {}", what, e.what()));
     }
   };
   const size_t comma = text.find(',');

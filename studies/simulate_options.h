@@ -36,6 +36,7 @@ struct SimulateLimits {
   static constexpr double kMaxNoiseAngle = 10;                 // deg
   static constexpr double kMaxNoiseRate = 100;                 // deg/s
   static constexpr double kMaxAccelerationNoise = 10;          // m/s^2, the motion reference unit's
+  static constexpr double kMaxCondition = 1e8;                 // cond(J_d), the condition limit of every study
 };
 
 // A run of `gsp simulate`: a law on a plant.
@@ -43,6 +44,12 @@ enum class RunKind { paper_decoupled, paper, computed_torque };
 
 // "paper-decoupled", "paper", "computed-torque": the run's key and folder.
 const char* runKey(RunKind r);
+
+// The words of the mountings ("lab", "deck") and of the runs
+// ("paper-decoupled", "paper", "computed-torque"): the options' rows, the
+// grid file and the flags of other studies read modes from these alone.
+const Words<Mounting>& mountingWords();
+const Words<RunKind>& runWords();
 
 // The mounting of a name ("lab", "deck"), or none.
 std::optional<Mounting> mountingOfName(const std::string& name);
@@ -112,10 +119,6 @@ struct SimulateOptions {
 
 // Every option of `gsp simulate`, one row each (simulate_options.cpp).
 const OptionTable<SimulateOptions>& simulateOptionTable();
-
-// Whether a robot given as `name_or_path` is a robot file (it holds a '/'
-// or ends in ".toml"), not a shipped robot's name ("E1500").
-bool namesARobotFile(const std::string& name_or_path);
 
 // A path written in an input file (a scenario, a grid), found from that
 // file's directory; a shipped robot's name passes through when

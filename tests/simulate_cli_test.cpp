@@ -124,8 +124,7 @@ TEST(SimulateCli, TheReferenceScaleIsPrintedWithWhatStopsFullScale) {
   EXPECT_OUTPUT_HAS(set, "plate 1's reference: translations x 0.0500, rotations x ");
   const Outcome bad = gsp_simulate("bad_scale", quick(2) + " --scale 0.5,big");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_OUTPUT_HAS(bad,
-                    "--scale: the rotation scale must be a number in [0, 10], got \"big\": not a number (or auto)");
+  EXPECT_OUTPUT_HAS(bad, "--scale: the rotation scale must be auto or a number in [0, 10], got \"big\": not a number");
 }
 
 TEST(SimulateCli, APoseTooCloseToASingularityIsRefusedUnderTheConditionLimit) {

@@ -136,6 +136,11 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
   return parseRobotText(*text, path, options);
 }
 
+bool namesARobotFile(const std::string& name_or_path) {
+  const std::string& s = name_or_path;
+  return s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
+}
+
 std::vector<std::string> shippedRobotNames() {
   std::vector<std::string> names;
   for (const EmbeddedRobot& e : embeddedRobots())
@@ -147,8 +152,7 @@ RobotDescription loadRobot(const std::string& name_or_path, const RobotFileOptio
   for (const EmbeddedRobot& e : embeddedRobots())
     if (name_or_path == e.name) return parseRobotText(e.text, std::string(e.name) + ".toml (built in)", options);
   const std::string& s = name_or_path;
-  const bool a_path = s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
-  if (!a_path && !std::filesystem::exists(s)) {
+  if (!namesARobotFile(s) && !std::filesystem::exists(s)) {
     std::string names;
     for (const std::string& n : shippedRobotNames())
       names += (names.empty() ? "" : ", ") + n;

@@ -115,12 +115,21 @@ Eigen::Vector3d TomlTableReader::vector3(const toml::node& node, const std::stri
   return {v[0], v[1], v[2]};
 }
 
+std::int64_t TomlTableReader::integer(const toml::node& node, const std::string& key) const {
+  if (!node.is_integer()) fail(&node, key, std::string("expected an integer, got ") + type_name(node));
+  return *node.value<std::int64_t>();
+}
+
+bool TomlTableReader::boolean(const toml::node& node, const std::string& key) const {
+  if (!node.is_boolean()) fail(&node, key, std::string("expected true or false, got ") + type_name(node));
+  return *node.value<bool>();
+}
+
 std::int64_t TomlTableReader::integerOr(const std::string& key, std::int64_t lo, std::int64_t hi,
                                         std::int64_t fallback) {
   const toml::node* n = find(key);
   if (!n) return fallback;
-  if (!n->is_integer()) fail(n, key, std::string("expected an integer, got ") + type_name(*n));
-  const std::int64_t v = *n->value<std::int64_t>();
+  const std::int64_t v = integer(*n, key);
   if (v < lo || v > hi)
     fail(n, key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + std::to_string(v));
   return v;
@@ -129,8 +138,7 @@ std::int64_t TomlTableReader::integerOr(const std::string& key, std::int64_t lo,
 bool TomlTableReader::booleanOr(const std::string& key, bool fallback) {
   const toml::node* n = find(key);
   if (!n) return fallback;
-  if (!n->is_boolean()) fail(n, key, std::string("expected true or false, got ") + type_name(*n));
-  return *n->value<bool>();
+  return boolean(*n, key);
 }
 
 std::string TomlTableReader::string(const toml::node& node, const std::string& key) const {

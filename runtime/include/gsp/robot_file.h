@@ -26,11 +26,15 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
 RobotDescription parseRobotText(std::string_view text, const std::string& source_name,
                                 const RobotFileOptions& options = {});
 
+// Whether a robot given as `name_or_path` is a robot file (it holds a '/'
+// or ends in ".toml"), not a shipped robot's name ("E1500").
+bool namesARobotFile(const std::string& name_or_path);
+
 // The names of the robots shipped with gsp ("E1500", "M600").
 std::vector<std::string> shippedRobotNames();
 
 // The robots shipped with gsp ("E1500", "M600"), or a path to a robot file.
-// A name that is neither (no '/', no ".toml", no such file) is refused with
+// A name that is neither (not namesARobotFile, no such file) is refused with
 // the shipped names and the closest of them.
 RobotDescription loadRobot(const std::string& name_or_path, const RobotFileOptions& options = {});
 

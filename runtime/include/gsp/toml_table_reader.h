@@ -56,6 +56,10 @@ class TomlTableReader {
   std::vector<double> numbers(const toml::node& node, const std::string& key,
                               std::initializer_list<size_t> sizes) const;
   Eigen::Vector3d vector3(const toml::node& node, const std::string& key) const;
+  // An integer, a boolean, a string at a node (the option files' rows read each value so).
+  std::int64_t integer(const toml::node& node, const std::string& key) const;
+  bool boolean(const toml::node& node, const std::string& key) const;
+  std::string string(const toml::node& node, const std::string& key) const;
   // An integer in lo..hi.
   std::int64_t integerOr(const std::string& key, std::int64_t lo, std::int64_t hi, std::int64_t fallback);
   bool booleanOr(const std::string& key, bool fallback);
@@ -71,7 +75,6 @@ class TomlTableReader {
  private:
   [[noreturn]] void failAt(const toml::source_region& region, const std::string& key, const std::string& problem) const;
   std::string dotted(const std::string& key) const;
-  std::string string(const toml::node& node, const std::string& key) const;
   TomlTableReader table(const toml::node& node, const std::string& key);
 
   const toml::table& table_;
