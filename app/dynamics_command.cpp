@@ -2,7 +2,7 @@
 
 #include "dynamics_evaluation.h"
 #include "json_input.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "text_output.h"
 
 #include "gsp/input_file.h"

@@ -2,7 +2,7 @@
 
 #include "atomic_file.h"
 #include "external_program.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 
 #include <fmt/format.h>
 
@@ -11,8 +11,6 @@
 #include <filesystem>
 
 namespace gsp::app {
-
-using studies::printable;
 
 std::string gnuplotString(std::string_view text) {
   std::string q = "'";

@@ -7,7 +7,7 @@
 #include "operability_report.h"
 #include "operability_setup.h"
 #include "operability_sweep.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "scenario_file.h"
 #include "simulate_flags.h"
 #include "version.h"
@@ -33,8 +33,6 @@
 namespace gsp::app {
 
 using namespace gsp::studies;  // the sweep's options, setup and cases
-
-using studies::printable;
 
 namespace {
 

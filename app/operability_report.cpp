@@ -2,7 +2,7 @@
 
 #include "atomic_file.h"
 #include "gnuplot_figures.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "version.h"
 
 #include "gsp/units.h"
@@ -15,8 +15,6 @@
 namespace gsp::app {
 
 using namespace gsp::studies;  // the studies this file renders
-
-using studies::printable;
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "provenance.h"
 
 #include "scenario_file.h"

@@ -1,6 +1,6 @@
 #include "run_files.h"
 
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "run_metrics.h"
 
 #include <fmt/format.h>

@@ -3,7 +3,7 @@
 #include "atomic_file.h"
 #include "gnuplot_figures.h"
 #include "parallel_cases.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "scenario_file.h"
 #include "simulate_flags.h"
 
@@ -25,8 +25,6 @@
 namespace gsp::app {
 
 using namespace gsp::studies;  // the studies this file renders
-
-using studies::printable;
 
 namespace {
 

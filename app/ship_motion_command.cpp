@@ -1,7 +1,7 @@
 #include "ship_motion_command.h"
 
 #include "atomic_file.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "ship_motion_flags.h"
 
 #include "gsp/motion_csv.h"
@@ -17,10 +17,6 @@
 #include <sstream>
 
 namespace gsp::app {
-
-using namespace gsp::studies;  // the studies this file renders
-
-using studies::printable;
 
 namespace {
 

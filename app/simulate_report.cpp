@@ -1,6 +1,6 @@
 #include "simulate_report.h"
 
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 
 #include "gsp/units.h"
 
@@ -15,7 +15,6 @@ using namespace gsp::studies;  // the studies this file renders
 
 using studies::describeMeasurement;
 using studies::describeReference;
-using studies::printable;
 using studies::runOutcome;
 
 namespace {

@@ -1,7 +1,7 @@
 #include "simulate_run.h"
 
 #include "atomic_file.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "progress_bar.h"
 #include "provenance.h"
 #include "run_files.h"
@@ -20,8 +20,6 @@
 #include <memory>
 
 namespace gsp::app {
-
-using studies::printable;
 
 namespace {
 
@@ -125,7 +123,7 @@ int runSimulate(const SimulateOptions& o) {
     return 3;
   } catch (const OutputFileError& e) {
     // A file that could not be written is never listed as written.
-    std::cerr << "gsp simulate: " << studies::printable(e.what()) << "\n";
+    std::cerr << "gsp simulate: " << gsp::printable(e.what()) << "\n";
     return 3;
   }
   printResults(renderer.runs(), outcome.plan.model, studies::isPapersScenario(outcome.plan.options));

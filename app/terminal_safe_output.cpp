@@ -1,15 +1,12 @@
 #include "terminal_safe_output.h"
 
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 
 #include <iostream>
 #include <string>
 #include <string_view>
 
 namespace gsp::app {
-
-using studies::appendPrintable;
-using studies::isPrintable;
 
 // Forwards to the stream's own buffer, escaping as it goes. A trailing
 // 0xC2 (maybe a C1 control's lead byte) is held until the next write shows

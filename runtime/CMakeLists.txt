@@ -25,6 +25,7 @@ add_library(gsp_runtime STATIC
   src/stage_dynamics.cpp
   src/kkt_check.cpp
   src/plate_sensing.cpp
+  src/printable_text.cpp
   src/sensing.cpp
   src/simulation.cpp
   src/stage_model.cpp

@@ -13,7 +13,6 @@ add_library(gsp_studies STATIC
   operability_sweep.cpp
   option_table.cpp
   parallel_cases.cpp
-  printable_text.cpp
   run_metrics.cpp
   scenario_file.cpp
   simulate_description.cpp

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "option_table.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 
 #include <fmt/format.h>
 

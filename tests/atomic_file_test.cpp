@@ -4,7 +4,7 @@
 // safe for a terminal (printable_text.h).
 #include "atomic_file.h"
 #include "external_program.h"
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 #include "run_plots.h"
 
 #include <gtest/gtest.h>
@@ -108,9 +108,9 @@ TEST(GnuplotText, FileNamePartsKeepOnlySafeBytes) {
 }
 
 TEST(PrintableText, ControlBytesBecomeEscapes) {
-  EXPECT_EQ(studies::printable("plain text/with punctuation"), "plain text/with punctuation");
-  EXPECT_EQ(studies::printable("\x1b[31mred\r\n\x7f"), "\\x1b[31mred\\x0d\\x0a\\x7f");
-  EXPECT_EQ(studies::printable("caf\xc3\xa9\xc2\x9b"), "caf\xc3\xa9\\xc2\\x9b");  // C1 escaped, other UTF-8 kept
+  EXPECT_EQ(gsp::printable("plain text/with punctuation"), "plain text/with punctuation");
+  EXPECT_EQ(gsp::printable("\x1b[31mred\r\n\x7f"), "\\x1b[31mred\\x0d\\x0a\\x7f");
+  EXPECT_EQ(gsp::printable("caf\xc3\xa9\xc2\x9b"), "caf\xc3\xa9\\xc2\\x9b");  // C1 escaped, other UTF-8 kept
 }
 
 TEST(ExternalProgram, ArgumentsReachTheProgramUnexpanded) {

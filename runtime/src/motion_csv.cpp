@@ -3,6 +3,7 @@
 #include "gsp/content_hash.h"
 
 #include "gsp/input_file.h"
+#include "gsp/printable_text.h"
 
 #include "gsp/units.h"
 
@@ -26,34 +27,9 @@ constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m
   throw MotionFileError(source + ":" + std::to_string(line) + ": " + problem);
 }
 
-// `text` for a message, each control byte as \xNN (C0, DEL and the UTF-8 C1
-// pairs C2 80..9F, as the app's printable text writes them): a NUL would
-// end the message there (what() is a C string) and an escape would reach
-// the user's terminal.
-std::string escaped(std::string_view text) {
-  static const char* const hex = "0123456789abcdef";
-  std::string out;
-  const auto escape = [&](unsigned char c) {
-    out += "\\x";
-    out += hex[c >> 4];
-    out += hex[c & 15];
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const bool c1 = c == 0xc2 && i + 1 < text.size() && (static_cast<unsigned char>(text[i + 1]) & 0xe0) == 0x80;
-    if (c1) {
-      escape(c);
-      escape(static_cast<unsigned char>(text[++i]));
-    } else if (c < 0x20 || c == 0x7f) {
-      escape(c);
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
-
-std::string quoted(std::string_view text) { return "\"" + escaped(text) + "\""; }
+// `text` for a message, quoted, each control byte as \xNN: a NUL would end
+// the message there (what() is a C string) and an escape would reach the terminal.
+std::string quoted(std::string_view text) { return "\"" + printable(text) + "\""; }
 
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
@@ -235,7 +211,7 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
 MotionRecord readMotionCsv(const std::string& path) {
   std::string problem;
   const std::optional<std::string> text = readInputFile(path, kMaxMotionFileBytes, problem);
-  if (!text) throw MotionFileError(escaped(path) + ": cannot read the motion file: " + problem);
+  if (!text) throw MotionFileError(printable(path) + ": cannot read the motion file: " + problem);
   return parseMotionCsv(*text, path);
 }
 

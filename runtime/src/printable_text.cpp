@@ -1,6 +1,6 @@
-#include "printable_text.h"
+#include "gsp/printable_text.h"
 
-namespace gsp::studies {
+namespace gsp {
 
 namespace {
 
@@ -49,4 +49,4 @@ bool isPrintable(std::string_view text, bool keep_layout) {
   return true;
 }
 
-}  // namespace gsp::studies
+}  // namespace gsp

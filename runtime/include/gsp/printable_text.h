@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace gsp::studies {
+namespace gsp {
 
 // `text` with every control as \xNN, tab and newline included.
 std::string printable(std::string_view text);
@@ -21,4 +21,4 @@ void appendPrintable(std::string& out, std::string_view text, bool keep_layout);
 // as a change (the next byte decides it).
 bool isPrintable(std::string_view text, bool keep_layout);
 
-}  // namespace gsp::studies
+}  // namespace gsp
