@@ -9,6 +9,7 @@
 #include "operability_sweep.h"
 #include "gsp/printable_text.h"
 #include "scenario_file.h"
+#include "option_flags.h"
 #include "simulate_flags.h"
 #include "version.h"
 
@@ -23,10 +24,8 @@
 
 #include <chrono>
 #include <filesystem>
-#include <functional>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <thread>
 
@@ -38,12 +37,6 @@ namespace {
 
 using Options = OperabilityOptions;
 
-// A flag and how it overrides the grid file's value.
-struct Override {
-  CLI::Option* option;
-  std::function<void(Options&, const Options&)> copy;
-};
-
 // Bad input is 2 (a grid, robot or scatter file, a value out of range, a
 // journal that does not fit); an output that cannot be written is 3.
 int exitCodeOf(const std::exception& e) {
@@ -54,43 +47,24 @@ int exitCodeOf(const std::exception& e) {
   return output ? 3 : input ? 2 : 3;
 }
 
-// The defaults, then the grid file, then the flags given.
-Options merged(const Options& flags, const std::vector<Override>& overrides) {
-  if (flags.grid.empty()) return flags;
-  Options o = readGridFile(flags.grid, Options{});
-  for (const Override& f : overrides)
-    if (f.option->count()) f.copy(o, flags);
-  o.grid = flags.grid;
-  o.out = flags.out;
-  o.jobs = flags.jobs;
-  o.resume = flags.resume;
-  o.no_plots = flags.no_plots;
-  return o;
-}
-
-// A mode's words as CLI11's transformer takes them.
-template <class E>
-std::map<std::string, E> word_map(const Words<E>& words) {
-  return {words.begin(), words.end()};
-}
-
 // "lab", or "deck at x, y, z m".
 std::string where_text(const Options& o) {
   if (o.mounting != Mounting::deck) return "lab";
   return fmt::format("deck at {:g}, {:g}, {:g} m", o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
 }
 
+// The reference's scale: "1", or "0.5,1" (translations, rotations).
+std::string scale_text(const Options& o) {
+  if (o.translation_scale == o.rotation_scale) return fmt::format("{:g}", o.translation_scale);
+  return fmt::format("{:g},{:g}", o.translation_scale, o.rotation_scale);
+}
+
 // What decides the results: a resumed sweep must have the same, or its
 // journal is refused. Also recorded in the outputs' provenance.
 std::string sweep_key(const Options& o, const DualStageModel& m) {
-  return fmt::format(
-      "gsp {} kernels {} | {} | lower {} {} | upper {} {} | hs {} | tp {} | headings {} | seeds {} | duration {} | "
-      "law {} | scale {} | margin {} speed {} force {} condition {} position {} angle {} | crests {} components {}",
-      gspVersion(), kernelsInputsHash(), where_text(o), m.lower.robot.name, m.lower.robot.text_sha256,
-      m.upper.robot.name, m.upper.robot.text_sha256, fmt::join(o.hs, " "), fmt::join(o.tp, " "),
-      fmt::join(o.headings, " "), o.seeds, o.duration, runKey(o.law), o.scale, o.limits.stroke_margin,
-      o.limits.leg_speed, o.limits.leg_force, o.limits.condition, o.limits.position_error, o.angle_error_deg,
-      o.short_crested ? "short" : "long", o.components);
+  return fmt::format("gsp {} kernels {} | lower {} {} | upper {} {} | {}", gspVersion(), kernelsInputsHash(),
+                     m.lower.robot.name, m.lower.robot.text_sha256, m.upper.robot.name, m.upper.robot.text_sha256,
+                     operabilityOptionsText(o));
 }
 
 // Reads the journal of an earlier run of the same sweep into `cases`.
@@ -221,7 +195,7 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
   out.close();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  OperabilityReport report{o.hs, o.tp, o.headings, o.seeds, key, o.scatter, scatter, cases};
+  OperabilityReport report{o, key, scatter, cases};
   printOperabilityTable(report);
   std::vector<std::string> files = writeOperabilityFiles(report, o.out);
   if (!o.no_plots) {
@@ -231,7 +205,7 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
             ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {}; {:g} s cases", m.upper.robot.name,
                           o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law), o.duration)
             : fmt::format("{} below, {} above, {}; {:g} s cases at scale {}", m.lower.robot.name, m.upper.robot.name,
-                          runKey(o.law), o.duration, o.scale);
+                          runKey(o.law), o.duration, scale_text(o));
     const std::string title =
         stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
     const std::vector<std::string> pngs = plotOperability(report, o.out, title, problem);
@@ -249,9 +223,11 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
 }  // namespace
 
 void addOperabilityCommand(CLI::App& app) {
-  auto o = std::make_shared<Options>();
-  auto table = std::make_shared<std::vector<Override>>();
-  std::vector<Override>& t = *table;
+  struct Flags {
+    std::string grid;
+    std::unique_ptr<OptionFlags<Options>> options;
+  };
+  auto flags = std::make_shared<Flags>();
   auto* cmd = app.add_subcommand(
       "operability",
       "Operability of the dual stage at sea: for each sea state (Hs, Tp), heading and seed of a grid, the E1500\n"
@@ -260,106 +236,17 @@ void addOperabilityCommand(CLI::App& app) {
       "holds plate 2 above that point. A case is workable when it reaches no limit for its whole duration, else\n"
       "its outcome is the first limit reached. With a wave scatter diagram (--scatter), the share of time the\n"
       "system works at each heading. Writes cases.csv and cases.json under --out; an interrupted sweep resumes\n"
-      "with --resume. Exit codes: 0 done (whatever the outcomes), 2 bad input, 3 an output cannot be written.");
-  cmd->add_option("--hs", o->hs, "significant wave heights (m), comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--tp", o->tp, "peak periods (s)")->delimiter(',')->capture_default_str();
-  cmd->add_option("--headings", o->headings, "wave headings in the ship frame (deg); 180 = head seas")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--seeds", o->seeds, "seeds per sea state (1..N); a sea state works only if every seed does")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  cmd->add_option("--duration", o->duration, "simulated time per case (s)")
-      ->check(CLI::Range(0.01, 3600.0))
-      ->capture_default_str();
-  cmd->add_option("--mounting", o->mounting,
-                  "lab: the E1500 below reproduces the ship's motion; deck: the upper stage alone on the ship")
-      ->transform(CLI::CheckedTransformer(word_map(mountingWords())))
-      ->default_str("lab");
-  cmd->add_option_function<std::string>(
-         "--lever-arm",
-         [o](const std::string& text) {
-           try {
-             o->lever_arm = parseLeverArm(text);
-           } catch (const OptionValueError& e) {
-             throw CLI::ValidationError("--lever-arm", e.what());
-           }
-         },
-         "deck: the upper stage's base in the ship frame, X,Y,Z (m; x forward, y to port, z up, from midships at "
-         "the waterline)")
-      ->default_str("0,0,0");
-  cmd->add_option("--law", o->law, "computed-torque, paper (coupled plant) or paper-decoupled")
-      ->transform(CLI::CheckedTransformer(word_map(runWords())))
-      ->default_str("computed-torque");
-  cmd->add_option("--scale", o->scale, "the ship's motion in plate 1's reference: a number or TRANSLATIONS,ROTATIONS")
-      ->capture_default_str();
-  cmd->add_option("--stroke-margin", o->limits.stroke_margin, "fraction of each stroke kept free at both ends")
-      ->check(CLI::Range(0.0, 0.49))
-      ->capture_default_str();
-  cmd->add_option("--max-leg-speed", o->limits.leg_speed, "largest |leg rate| of either stage (m/s)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--max-leg-force", o->limits.leg_force, "largest |leg force| of either stage (N)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--max-condition", o->limits.condition, "largest cond(J_d) of either stage")
-      ->check(CLI::Range(1.0, SimulateLimits::kMaxCondition))
-      ->capture_default_str();
-  cmd->add_option("--max-position-error", o->limits.position_error, "plate 2's largest distance from its goal (m)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--max-angle-error", o->angle_error_deg, "plate 2's largest rotation from its goal (deg)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--lower", o->lower, "lower stage: E1500, M600 or a robot file")->capture_default_str();
-  cmd->add_option("--upper", o->upper, "upper stage")->capture_default_str();
-  cmd->add_flag("--short-crested", o->short_crested, "short-crested waves (cos^2s spreading, s = 2)");
-  cmd->add_option("--components", o->components, "wave components per sea")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  cmd->add_option("--scatter", o->scatter,
-                  "wave scatter diagram (CSV: hs_m/tz_s or hs_m/tp_s header, a row per Hs bin; e.g. "
-                  "scatter/north_atlantic_iacs34.csv)");
-  cmd->add_option("--jobs", o->jobs, "threads; default: every core")->check(CLI::Range(0, 4096));
-  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-  cmd->add_flag("--no-plots", o->no_plots, "skip the figures (PNG)");
-  cmd->add_flag("--resume", o->resume, "go on with the interrupted sweep in --out (its cases.journal.csv)");
-  cmd->add_option("--grid", o->grid,
+      "with --resume. Lists take commas or spaces (--hs 1,2,3). Exit codes: 0 done (whatever the outcomes),\n"
+      "2 bad input, 3 an output cannot be written.");
+  cmd->add_option("--grid", flags->grid,
                   "read the grid, the case, the limits and the scatter diagram from a TOML file "
-                  "(operability_grid.h; scenarios/operability_north_atlantic.toml); flags given override it")
+                  "(scenarios/operability_north_atlantic.toml); flags given override it")
       ->check(CLI::ExistingFile);
-  const auto over = [&](const char* flag, std::function<void(Options&, const Options&)> copy) {
-    t.push_back({cmd->get_option(flag), std::move(copy)});
-  };
-  over("--hs", [](Options& to, const Options& from) { to.hs = from.hs; });
-  over("--tp", [](Options& to, const Options& from) { to.tp = from.tp; });
-  over("--headings", [](Options& to, const Options& from) { to.headings = from.headings; });
-  over("--seeds", [](Options& to, const Options& from) { to.seeds = from.seeds; });
-  over("--duration", [](Options& to, const Options& from) { to.duration = from.duration; });
-  over("--mounting", [](Options& to, const Options& from) { to.mounting = from.mounting; });
-  over("--lever-arm", [](Options& to, const Options& from) { to.lever_arm = from.lever_arm; });
-  over("--law", [](Options& to, const Options& from) { to.law = from.law; });
-  over("--scale", [](Options& to, const Options& from) { to.scale = from.scale; });
-  over("--stroke-margin",
-       [](Options& to, const Options& from) { to.limits.stroke_margin = from.limits.stroke_margin; });
-  over("--max-leg-speed", [](Options& to, const Options& from) { to.limits.leg_speed = from.limits.leg_speed; });
-  over("--max-leg-force", [](Options& to, const Options& from) { to.limits.leg_force = from.limits.leg_force; });
-  over("--max-condition", [](Options& to, const Options& from) { to.limits.condition = from.limits.condition; });
-  over("--max-position-error",
-       [](Options& to, const Options& from) { to.limits.position_error = from.limits.position_error; });
-  over("--max-angle-error", [](Options& to, const Options& from) { to.angle_error_deg = from.angle_error_deg; });
-  over("--lower", [](Options& to, const Options& from) { to.lower = from.lower; });
-  over("--upper", [](Options& to, const Options& from) { to.upper = from.upper; });
-  over("--short-crested", [](Options& to, const Options& from) { to.short_crested = from.short_crested; });
-  over("--components", [](Options& to, const Options& from) { to.components = from.components; });
-  over("--scatter", [](Options& to, const Options& from) { to.scatter = from.scatter; });
-  cmd->callback([o, table] {
+  flags->options = std::make_unique<OptionFlags<Options>>(*cmd, operabilityOptionTable());
+  cmd->callback([flags] {
     try {
-      const Options merged_options = merged(*o, *table);
-      checkOperabilityOptions(merged_options);
-      run(merged_options);
+      run(mergedOperabilityOptions(flags->grid, flags->options->values(),
+                                   flags->options->given<GivenOperabilityOption>()));
     } catch (const CLI::Error&) {
       throw;
     } catch (const OptionError& e) {

@@ -1,5 +1,8 @@
 #include "operability_report.h"
 
+#include "operability_columns.h"
+#include "operability_workability.h"
+
 #include "atomic_file.h"
 #include "gnuplot_figures.h"
 #include "gsp/printable_text.h"
@@ -17,10 +20,6 @@ namespace gsp::app {
 using namespace gsp::studies;  // the studies this file renders
 
 namespace {
-
-size_t index_of(const OperabilityReport& r, size_t heading, size_t tp, size_t hs, int seed) {
-  return ((heading * r.tp.size() + tp) * r.hs.size() + hs) * static_cast<size_t>(r.seeds) + static_cast<size_t>(seed);
-}
 
 // Four letters a cell of the table holds.
 const char* short_name(OperabilityLimit l) {
@@ -56,85 +55,68 @@ int colour(const SweepCase* limiting) {
 // sea_states.csv: one row per sea state and heading, the table's cells.
 std::string sea_states_csv(const OperabilityReport& r) {
   std::string csv = "heading_index,heading_deg,hs_m,tp_s,outcome,colour\n";
-  for (size_t h = 0; h < r.headings.size(); ++h)
-    for (size_t t = 0; t < r.tp.size(); ++t)
-      for (size_t i = 0; i < r.hs.size(); ++i) {
-        const SweepCase* c = limitingSeed(r, h, t, i);
-        csv += fmt::format("{},{},{},{},{},{}\n", h, r.headings[h], r.hs[i], r.tp[t],
+  for (size_t h = 0; h < r.options.headings.size(); ++h)
+    for (size_t t = 0; t < r.options.tp.size(); ++t)
+      for (size_t i = 0; i < r.options.hs.size(); ++i) {
+        const SweepCase* c = limitingSeed(r.options, r.cases, h, t, i);
+        csv += fmt::format("{},{},{},{},{},{}\n", h, r.options.headings[h], r.options.hs[i], r.options.tp[t],
                            c ? short_name(c->outcome.limit) : "ok", colour(c));
       }
   return csv;
 }
 
+// The workability per heading, empty without a scatter diagram.
+std::vector<Workability> workability_of(const OperabilityReport& r) {
+  if (!r.scatter) return {};
+  return workabilityByHeading(r.options, *r.scatter, r.cases);
+}
+
 }  // namespace
 
-const SweepCase* limitingSeed(const OperabilityReport& r, size_t heading, size_t tp, size_t hs) {
-  for (int s = 0; s < r.seeds; ++s) {
-    const SweepCase& c = r.cases[index_of(r, heading, tp, hs, s)];
-    if (!c.outcome.workable()) return &c;
-  }
-  return nullptr;
-}
-
-std::vector<Workability> workabilityByHeading(const OperabilityReport& r) {
-  std::vector<Workability> out;
-  if (!r.scatter) return out;
-  for (size_t h = 0; h < r.headings.size(); ++h) {
-    std::vector<GridPoint> points;
-    for (size_t t = 0; t < r.tp.size(); ++t)
-      for (size_t i = 0; i < r.hs.size(); ++i)
-        points.push_back({r.hs[i], r.tp[t], limitingSeed(r, h, t, i) == nullptr});
-    out.push_back(workability(*r.scatter, points));
-  }
-  return out;
-}
-
 void printOperabilityTable(const OperabilityReport& r) {
-  const std::vector<Workability> w = workabilityByHeading(r);
+  const std::vector<Workability> w = workability_of(r);
   fmt::print(
       "\noutcome per sea state (ok = workable; else the first limit: ref = the commanded motion leaves a\n"
       "stroke, strk = a leg's stroke, spd = leg speed, frc = leg force, cond = cond(J_d), pos / ang = plate\n"
       "2's position / angle from its goal, flt = a fault)\n");
-  for (size_t h = 0; h < r.headings.size(); ++h) {
-    fmt::print("\nheading {:g} deg{}\n", r.headings[h],
+  for (size_t h = 0; h < r.options.headings.size(); ++h) {
+    fmt::print("\nheading {:g} deg{}\n", r.options.headings[h],
                w.empty() ? std::string()
                          : fmt::format(": workable {:.1f} % of the time ({:.1f} % of it beyond the grid's Hs)",
                                        w[h].percent, w[h].beyond_grid_percent));
     fmt::print("  {:>8}", "Hs \\ Tp");
-    for (double tp : r.tp)
+    for (double tp : r.options.tp)
       fmt::print(" {:>6g}", tp);
     fmt::print("\n");
-    for (size_t i = 0; i < r.hs.size(); ++i) {
-      fmt::print("  {:>8g}", r.hs[i]);
-      for (size_t t = 0; t < r.tp.size(); ++t) {
-        const SweepCase* c = limitingSeed(r, h, t, i);
+    for (size_t i = 0; i < r.options.hs.size(); ++i) {
+      fmt::print("  {:>8g}", r.options.hs[i]);
+      for (size_t t = 0; t < r.options.tp.size(); ++t) {
+        const SweepCase* c = limitingSeed(r.options, r.cases, h, t, i);
         fmt::print(" {:>6}", c ? short_name(c->outcome.limit) : "ok");
       }
       fmt::print("\n");
     }
   }
-  if (r.scatter) fmt::print("\nscatter diagram: {}\n", printable(r.scatter_path));
+  if (r.scatter) fmt::print("\nscatter diagram: {}\n", printable(r.options.scatter));
 }
 
 std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const std::string& out) {
   namespace fs = std::filesystem;
   const std::string csv_path = (fs::path(out) / "cases.csv").string();
-  std::string csv = caseHeader() + "\n";
-  for (size_t k = 0; k < r.cases.size(); ++k)
-    csv += caseRow(k, r.cases[k]) + "\n";
-  writeFileAtomically(csv_path, csv);
+  writeFileAtomically(csv_path, casesCsv(r.cases));
 
   nlohmann::ordered_json j;
   j["produced_by"] = {{"gsp", gspVersion()}, {"kernels", kernelsInputsHash()}, {"sweep", r.sweep_key}};
-  j["grid"] = {{"hs_m", r.hs}, {"tp_s", r.tp}, {"headings_deg", r.headings}, {"seeds", r.seeds}};
+  j["grid"] = {
+      {"hs_m", r.options.hs}, {"tp_s", r.options.tp}, {"headings_deg", r.options.headings}, {"seeds", r.options.seeds}};
   if (r.scatter) {
-    const std::vector<Workability> w = workabilityByHeading(r);
+    const std::vector<Workability> w = workability_of(r);
     nlohmann::ordered_json per_heading = nlohmann::ordered_json::array();
-    for (size_t h = 0; h < r.headings.size(); ++h)
-      per_heading.push_back({{"heading_deg", r.headings[h]},
+    for (size_t h = 0; h < r.options.headings.size(); ++h)
+      per_heading.push_back({{"heading_deg", r.options.headings[h]},
                              {"workable_percent", w[h].percent},
                              {"beyond_grid_percent", w[h].beyond_grid_percent}});
-    j["workability"] = {{"scatter_diagram", r.scatter_path},
+    j["workability"] = {{"scatter_diagram", r.options.scatter},
                         {"period", r.scatter->zero_crossing ? "Tz, converted to Tp = 1.4077 Tz" : "Tp"},
                         {"source", r.scatter->source},
                         {"per_heading", per_heading}};
@@ -148,8 +130,13 @@ std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const
                                 {"seed", c.sea.seed},
                                 {"outcome", o.workable() ? "workable" : "not workable"}};
     if (!o.workable()) {
-      e["limit"] = {
-          {"kind", toString(o.limit)}, {"cause", o.cause}, {"time_s", o.time}, {"value", o.value}, {"bound", o.bound}};
+      // The value and bound in the limit's unit, as cases.csv has them (the angle in degrees).
+      const double unit = o.limit == OperabilityLimit::plate2_angle ? kRadToDeg : 1;
+      e["limit"] = {{"kind", toString(o.limit)},
+                    {"cause", o.cause},
+                    {"time_s", o.time},
+                    {"value", o.value * unit},
+                    {"bound", o.bound * unit}};
       if (o.stage) e["limit"]["stage"] = o.stage;
       if (o.leg) e["limit"]["leg"] = o.leg;
     }
@@ -167,10 +154,10 @@ std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const
   writeFileAtomically(states_path, sea_states_csv(r));
   std::vector<std::string> files{csv_path, json_path, states_path};
   if (r.scatter) {
-    const std::vector<Workability> w = workabilityByHeading(r);
+    const std::vector<Workability> w = workability_of(r);
     std::string text = "heading_deg,workable_percent,beyond_grid_percent\n";
-    for (size_t h = 0; h < r.headings.size(); ++h)
-      text += fmt::format("{},{},{}\n", r.headings[h], w[h].percent, w[h].beyond_grid_percent);
+    for (size_t h = 0; h < r.options.headings.size(); ++h)
+      text += fmt::format("{},{},{}\n", r.options.headings[h], w[h].percent, w[h].beyond_grid_percent);
     files.push_back((fs::path(out) / "workability.csv").string());
     writeFileAtomically(files.back(), text);
   }
@@ -183,11 +170,11 @@ std::vector<std::string> plotOperability(const OperabilityReport& r, const std::
       "set datafile separator ','\nset terminal pngcairo size 1000,760 font ',10' noenhanced\nset grid\n"
       "set key off\nset bmargin 5\n" +
       fmt::format("set label 1 {} at screen 0.5, 0.02 center\n", gnuplotString(title)));
-  const std::vector<Workability> w = workabilityByHeading(r);
-  for (size_t h = 0; h < r.headings.size(); ++h) {
-    const std::string heading = fmt::format("heading {:g} deg", r.headings[h]);
+  const std::vector<Workability> w = workability_of(r);
+  for (size_t h = 0; h < r.options.headings.size(); ++h) {
+    const std::string heading = fmt::format("heading {:g} deg", r.options.headings[h]);
     const std::string share = w.empty() ? "" : fmt::format(": workable {:.1f} % of the time", w[h].percent);
-    gp.figure(fmt::format("outcome_heading_{}", fileNamePart(fmt::format("{:g}", r.headings[h]))),
+    gp.figure(fmt::format("outcome_heading_{}", fileNamePart(fmt::format("{:g}", r.options.headings[h]))),
               fmt::format("set title {}\nset xlabel 'Tp (s)'\nset ylabel 'Hs (m)'\nset offsets 1, 1, 0.5, 0.5\n"
                           "plot 'sea_states.csv' using ($1 == {} ? $4 : 1/0):3:6 with points pt 5 ps 7 lc rgb "
                           "variable, '' using ($1 == {} ? $4 : 1/0):3:5 with labels font ',9'\n",

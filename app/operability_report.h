@@ -3,6 +3,7 @@
 // cases as CSV and JSON (with what produced them).
 #pragma once
 
+#include "operability_options.h"
 #include "operability_sweep.h"
 
 #include "gsp/scatter_diagram.h"
@@ -14,20 +15,11 @@
 namespace gsp::app {
 
 struct OperabilityReport {
-  std::vector<double> hs, tp, headings;
-  int seeds = 1;
-  std::string sweep_key;     // what decided the results (operability_command.cpp)
-  std::string scatter_path;  // empty: no scatter diagram
+  const studies::OperabilityOptions& options;  // the grid, the scatter diagram's path (empty: none)
+  std::string sweep_key;                       // what decided the results (operability_command.cpp)
   std::optional<ScatterDiagram> scatter;
-  const std::vector<studies::SweepCase>& cases;  // heading, then Tp, then Hs, then seed, as make_cases orders them
+  const std::vector<studies::SweepCase>& cases;  // in sweepCases' order: heading, then Tp, then Hs, then seed
 };
-
-// A sea state at a heading works when every seed of it does; the first
-// limit (in case order) of a seed that does not is its outcome.
-const studies::SweepCase* limitingSeed(const OperabilityReport& r, size_t heading, size_t tp, size_t hs);
-
-// Workability at each heading (the scatter diagram's), in heading order.
-std::vector<Workability> workabilityByHeading(const OperabilityReport& r);
 
 void printOperabilityTable(const OperabilityReport& r);
 

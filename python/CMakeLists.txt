@@ -57,7 +57,6 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   models.cpp
   module.cpp
   operability.cpp
-  operability_options.cpp
   option_keywords.cpp
   robots.cpp
   ship_motion.cpp

@@ -8,9 +8,12 @@ find_package(tomlplusplus REQUIRED)
 
 add_library(gsp_studies STATIC
   named_model.cpp
+  operability_columns.cpp
   operability_grid.cpp
+  operability_options.cpp
   operability_setup.cpp
   operability_sweep.cpp
+  operability_workability.cpp
   option_table.cpp
   parallel_cases.cpp
   run_metrics.cpp

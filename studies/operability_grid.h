@@ -1,7 +1,8 @@
-// What `gsp operability` is told, from its flags or a grid file (TOML), the
-// flags given overriding the file:
+// What `gsp operability` is told, from its flags, keywords or a grid file
+// (TOML), the flags given overriding the file. Every key is a row of
+// operabilityOptionTable (operability_options.cpp); the defaults shown:
 //
-//   [grid]                      # every key optional; the defaults shown
+//   [grid]                      # every key optional
 //   hs = [1, 2, 3, 4, 5]        # m                                   --hs
 //   tp = [6, 8, 10, 12]         # s                                   --tp
 //   headings = [180, 150, 120, 90]  # deg, 180 = head seas             --headings
@@ -27,9 +28,8 @@
 //   scatter = "north_atlantic_iacs34.csv"   # relative to the grid file   --scatter
 #pragma once
 
-#include "simulate_options.h"
-
-#include "gsp/operability.h"
+#include "operability_options.h"
+#include "option_merge.h"
 
 #include <stdexcept>
 #include <string>
@@ -37,36 +37,19 @@
 
 namespace gsp::studies {
 
-struct OperabilityOptions {
-  std::vector<double> hs{1, 2, 3, 4, 5}, tp{6, 8, 10, 12}, headings{180, 150, 120, 90};
-  int seeds = 1;
-  double duration = 60;
-  Mounting mounting = Mounting::lab;
-  // Deck: stage 2's base in the ship frame (m; x forward, y to port, z up
-  // from the motion reference point, midships at the waterline).
-  std::vector<double> lever_arm{0, 0, 0};
-  RunKind law = RunKind::computed_torque;  // the law on its plant
-  std::string scale = "1";
-  OperabilityLimits limits;
-  double angle_error_deg = 0.5;
-  std::string lower = "E1500", upper = "M600";
-  bool short_crested = false;
-  int components = 200;
-  std::string scatter;
-  // Command line only:
-  std::string grid;  // the grid file, empty when none
-  std::string out = "gsp-operability";
-  int jobs = 0;
-  bool resume = false, no_plots = false;
-};
-
 // "file:line:column: key: problem".
 class GridFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// The grid file at `path` read on top of `base`; throws GridFileError.
-OperabilityOptions readGridFile(const std::string& path, const OperabilityOptions& base);
+using GivenOperabilityOption = GivenRow<OperabilityOptions>;
+
+// The defaults, then the grid file (when `grid_path` is not empty), then the
+// given options (each row's field from `given`); checked once merged.
+// Throws GridFileError naming the file's line, or OptionError naming the
+// flag or keyword, that set the offending value.
+OperabilityOptions mergedOperabilityOptions(const std::string& grid_path, const OperabilityOptions& given,
+                                            const std::vector<GivenOperabilityOption>& given_rows);
 
 }  // namespace gsp::studies

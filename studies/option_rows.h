@@ -174,6 +174,24 @@ OptionRow<O> numbersRow(std::string key, std::string flag, std::vector<double> O
   return row;
 }
 
+// A list of 1 to `max_count` numbers, each in a range (a grid's values).
+template <class O>
+OptionRow<O> numberListRow(std::string key, std::string flag, std::vector<double> O::*field, std::size_t max_count,
+                           Range r, std::string unit, std::string help) {
+  OptionRow<O> row =
+      numbersRow<O>(std::move(key), std::move(flag), field, max_count, false, r, std::move(unit), "", std::move(help));
+  row.min_tokens = 1;
+  const std::string u = row.unit;
+  row.parse = [=](const std::vector<std::string>& t, O& o, const ParseContext&) {
+    expectTokens(t, 1, max_count, fmt::format("1 to {} numbers", max_count));
+    std::vector<double> v;
+    for (const std::string& token : t)
+      v.push_back(parseNumberIn(token, r, u));
+    o.*field = v;
+  };
+  return row;
+}
+
 // One of a few words, held as an enum.
 template <class O, class E>
 OptionRow<O> choiceRow(std::string key, std::string flag, E O::*field, std::vector<std::pair<std::string, E>> words,

@@ -103,6 +103,13 @@ using OptionTable = std::vector<OptionRow<Options>>;
 // "--flag" or "keyword=" (Python), by scenario key.
 using OptionSources = std::map<std::string, std::string>;
 
+// A problem with a set of options: the keys involved (the first one is the
+// key to blame when several could be) and what is wrong.
+struct OptionProblem {
+  std::vector<std::string> keys;
+  std::string problem;
+};
+
 // "--duration" -> "duration", "--short-crested" -> "short_crested".
 std::string keywordOfFlag(const std::string& flag);
 

@@ -1,6 +1,7 @@
 #include "scenario_file.h"
 
 #include "option_file.h"
+#include "option_merge.h"
 
 #include "gsp/input_file.h"
 
@@ -24,21 +25,6 @@ void refuse_sea_with_a_record(const OptionSources& where) {
                               "motion.file, not both");
 }
 
-// The message for a problem, blamed on the first of its keys that was set:
-// by a front end (its flag or keyword, `given`), else by a file line
-// (`file`); the defaults are valid, so an unset key is blamed on
-// `fallback_file`, or on the key alone when there is no file.
-[[noreturn]] void blame(const OptionProblem& p, const OptionSources& given, const OptionSources& file,
-                        const std::string& fallback_file) {
-  for (const std::string& key : p.keys) {
-    if (const auto g = given.find(key); g != given.end()) throw OptionError(g->second, p.problem);
-    if (const auto f = file.find(key); f != file.end())
-      throw ScenarioFileError(f->second + ": " + key + ": " + p.problem);
-  }
-  if (fallback_file.empty()) throw OptionError(p.keys.front(), p.problem);
-  throw ScenarioFileError(fallback_file + ": " + p.keys.front() + ": " + p.problem);
-}
-
 }  // namespace
 
 Scenario parseScenarioText(std::string_view text, const std::string& source_name, const SimulateOptions& base,
@@ -50,7 +36,8 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
       [&](TomlTableReader& top) { readOptionFile(simulateOptionTable(), top, {base_directory}, s.options); }, &s.where);
   refuse_sea_with_a_record(s.where);
   applyMountingDefaults(s.options, s.where);
-  if (const std::optional<OptionProblem> p = findOptionProblem(s.options)) blame(*p, {}, s.where, source_name);
+  if (const std::optional<OptionProblem> p = findOptionProblem(s.options))
+    blameProblem<ScenarioFileError>(*p, {}, s.where, source_name);
   return s;
 }
 
@@ -71,13 +58,10 @@ SimulateOptions mergedOptions(const std::string& scenario_path, const SimulateOp
     file = std::move(s.where);
   }
   OptionSources sources, set = file;  // who gave each key, and every key set
-  for (const GivenOption& g : given_rows) {
-    g.row->copy(given, o);
-    if (g.row->key.empty()) continue;
-    sources[g.row->key] = set[g.row->key] = g.source;
-  }
+  applyGiven(given, given_rows, o, sources, set);
   applyMountingDefaults(o, set);
-  if (const std::optional<OptionProblem> p = findOptionProblem(o)) blame(*p, sources, file, "");
+  if (const std::optional<OptionProblem> p = findOptionProblem(o))
+    blameProblem<ScenarioFileError>(*p, sources, file, "");
   return o;
 }
 

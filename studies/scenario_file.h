@@ -6,6 +6,7 @@
 // flag or keyword that set the value.
 #pragma once
 
+#include "option_merge.h"
 #include "simulate_options.h"
 
 #include <stdexcept>
@@ -37,12 +38,8 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
                            const std::string& base_directory = "");
 Scenario readScenarioFile(const std::string& path);
 
-// One option a front end gave: its row, and how the user named it
-// ("--duration", "duration").
-struct GivenOption {
-  const OptionRow<SimulateOptions>* row;
-  std::string source;
-};
+// One option a front end gave: its row, and how the user named it.
+using GivenOption = GivenRow<SimulateOptions>;
 
 // The defaults, then the scenario file (when `scenario_path` is not empty),
 // then the given options (each row's field from `given`); checked once

@@ -1,6 +1,7 @@
 #include "simulate_options.h"
 
 #include "option_rows.h"
+#include "study_rows.h"
 
 #include "gsp/robot_file.h"
 
@@ -24,22 +25,6 @@ long whole_ratio(double a, double b) {
   return std::abs(r - static_cast<double>(n)) <= 1e-9 * r ? n : 0;
 }
 
-// A written scenario reads the same from anywhere: the files it names as absolute paths.
-std::string absolute_path(const std::string& path) {
-  return std::filesystem::absolute(path).lexically_normal().string();
-}
-
-// A robot: a shipped name, or a file relative to the scenario file that names it.
-OptionRow<O> robot_row(const char* key, const char* flag, std::string O::*field, const char* help) {
-  OptionRow<O> row = textRow<O>(key, flag, field, help, [](const std::string& directory, const std::string& text) {
-    return pathFromInputFile(directory, text, true);
-  });
-  row.format = [field](const O& o) {
-    return std::vector<std::string>{namesARobotFile(o.*field) ? absolute_path(o.*field) : o.*field};
-  };
-  return row;
-}
-
 // motion.file, --motion: a recorded motion instead of the sea.
 OptionRow<O> motion_file_row() {
   OptionRow<O> row = textRow<O>(
@@ -48,7 +33,7 @@ OptionRow<O> motion_file_row() {
       [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
       true);
   row.format = [](const O& o) {
-    return o.motion_file.empty() ? std::vector<std::string>{} : std::vector<std::string>{absolute_path(o.motion_file)};
+    return o.motion_file.empty() ? std::vector<std::string>{} : std::vector<std::string>{absolutePath(o.motion_file)};
   };
   return row;
 }
@@ -99,17 +84,6 @@ OptionRow<O> goal_row() {
   return row;
 }
 
-// sea.crests ("long", "short"), --short-crested.
-OptionRow<O> crests_row() {
-  OptionRow<O> row = choiceRow<O, Crests>("sea.crests", "--short-crested", &O::crests,
-                                          {{"long", Crests::long_crested}, {"short", Crests::short_crested}},
-                                          "short-crested waves (cos^2s spreading); the file's crests = \"long\" "
-                                          "or \"short\"");
-  row.switch_on = "short";
-  row.switch_off = "long";
-  return row;
-}
-
 // --out: any text; whether it can be a directory is the run's to say (its path and the OS's reason).
 OptionRow<O> out_row() {
   OptionRow<O> row = textRow<O>("", "--out", &O::out, "output directory");
@@ -124,15 +98,12 @@ OptionTable<O> make_table() {
   using S = ShipOptionRanges;
   using L = SimulateLimits;
   OptionTable<O> t{
-      robot_row("robots.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)"),
-      robot_row("robots.upper", "--upper", &O::upper, "upper stage"),
-      choiceRow<O, Mounting>("robots.mounting", "--mounting", &O::mounting, mountingWords(),
-                             "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage "
-                             "alone on the ship at --lever-arm (runs paper and computed-torque)"),
-      numbersRow<O>("robots.lever_arm", "--lever-arm", &O::lever_arm, 3, false,
-                    closed(-L::kMaxLeverArm, L::kMaxLeverArm), "m", "3 numbers, x,y,z (m)",
-                    "deck: the upper stage's base in the ship frame, x,y,z (m; x forward, y to port, z up, from "
-                    "midships at the waterline)"),
+      robotRow<O>("robots.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)"),
+      robotRow<O>("robots.upper", "--upper", &O::upper, "upper stage"),
+      mountingRow<O>("robots.mounting", &O::mounting,
+                     "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage alone on "
+                     "the ship at --lever-arm (runs paper and computed-torque)"),
+      leverArmRow<O>("robots.lever_arm", &O::lever_arm),
       numberRow<O>("time.duration", "--duration", &O::duration, openLow(0, L::kMaxDuration), "s", "simulated time"),
       numberRow<O>("time.dt", "--dt", &O::dt, closed(1e-6, 0.01), "s", "RK4 step"),
       numberRow<O>("control.rate", "--control-rate", &O::control_rate, closed(1, 1e5), "Hz",
@@ -146,7 +117,8 @@ OptionTable<O> make_table() {
                                "fully developed sea")),
       sea(numberRow<O>("sea.heading", "--heading", &O::heading_deg, closed(-360, 360), "deg",
                        "wave heading in the ship frame; 180 = head seas")),
-      sea(crests_row()),
+      sea(crestsRow<O>("sea.crests", &O::crests,
+                       "short-crested waves (cos^2s spreading); the file's crests = \"long\" or \"short\"")),
       sea(numberRow<O>("sea.spreading", "--spreading", &O::spreading, openLow(0, 100), "", "spreading exponent s")),
       sea(integerRow<O, int>("sea.components", "--components", &O::components, 1, 100000, "wave components")),
       sea(integerRow<O, std::uint64_t>("sea.seed", "--seed", &O::seed, 0,

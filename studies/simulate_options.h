@@ -147,13 +147,6 @@ std::vector<RunKind> defaultRuns(Mounting mounting);
 // set once the robot is known).
 void applyMountingDefaults(SimulateOptions& o, const OptionSources& sources);
 
-// A problem with a set of options: the scenario keys involved (the first
-// one is the key to blame when several could be) and what is wrong.
-struct OptionProblem {
-  std::vector<std::string> keys;
-  std::string problem;
-};
-
 // Every row's range (for options set in code), then the checks between
 // options (the control period a whole number of steps, the duration,
 // output period and delay whole numbers of control periods, what applies

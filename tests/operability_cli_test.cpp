@@ -167,7 +167,7 @@ TEST(OperabilityCli, AGridFileIsTheFlagsWrittenDown) {
   std::ofstream(dir + "/range.toml") << "[limits]\nstroke_margin = 0.7\n";
   const GspOutcome range = runGsp(GSP_EXE, {"operability", "--grid", dir + "/range.toml", "--out", dir + "/range"});
   EXPECT_EQ(range.exit_code, 2);
-  EXPECT_NE(range.output.find("--stroke-margin (limits.stroke_margin): 0.7 is outside 0..0.49"), std::string::npos)
+  EXPECT_NE(range.output.find("range.toml:2:1: limits.stroke_margin: must be in [0, 0.49], got 0.7"), std::string::npos)
       << range.output;
 }
 
@@ -180,12 +180,26 @@ TEST(OperabilityCli, BadInputNamesTheFlag) {
   };
   const GspOutcome hs = run({"--hs", "1,25"});
   EXPECT_EQ(hs.exit_code, 2);
-  EXPECT_NE(hs.output.find("--hs (grid.hs): 25 is outside 0..20"), std::string::npos) << hs.output;
+  EXPECT_NE(hs.output.find("--hs: must be in (0, 20] m, got 25"), std::string::npos) << hs.output;
   const GspOutcome tp = run({"--tp", "nan"});
   EXPECT_EQ(tp.exit_code, 2) << tp.output;
   const GspOutcome scale = run({"--scale", "auto"});
   EXPECT_EQ(scale.exit_code, 2);
   EXPECT_NE(scale.output.find("a set scale"), std::string::npos) << scale.output;
+  // The grid's size is refused by its count, before a case is made.
+  std::string many = "0.5";
+  for (int k = 1; k < 1000; ++k)
+    many += ",0.5";
+  const GspOutcome huge = run({"--hs", many, "--tp", many});
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.output.find("--hs: the grid is 1000 Hs x 1000 Tp x 4 headings x 1 seeds = 4000000 cases, more "
+                             "than the limit of 100000"),
+            std::string::npos)
+      << huge.output;
+  const GspOutcome too_long = run({"--hs", many + ",1"});
+  EXPECT_EQ(too_long.exit_code, 2);
+  EXPECT_NE(too_long.output.find("--hs: expected 1 to 1000 numbers, got 1001 values"), std::string::npos)
+      << too_long.output;
   std::ofstream(dir + "/bad.csv") << "hs_m/tz_s,5\n1,x\n";
   const GspOutcome scatter = run({"--scatter", dir + "/bad.csv", "--hs", "1", "--tp", "8", "--headings", "180"});
   EXPECT_EQ(scatter.exit_code, 2);
@@ -224,15 +238,24 @@ TEST(OperabilityCli, TheUpperStageOnTheDeck) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
   };
-  refused({"--law", "paper-decoupled"}, "--law (case.law): paper-decoupled puts stage 2 on a still base");
-  refused({"--scale", "0.5"}, "--scale (case.scale): on the deck the ship's own motion moves the base");
-  refused({"--lower", "M600"}, "--lower (case.lower): on the deck there is no lower stage");
+  refused({"--law", "paper-decoupled"}, "--law: paper-decoupled puts stage 2 on a still base");
+  refused({"--scale", "0.5"}, "--scale: on the deck the ship's own motion moves the base");
+  refused({"--lower", "M600"}, "--lower: on the deck there is no lower stage");
   refused({"--lever-arm", "0,0,900"}, "--lever-arm: must be in [-500, 500] m, got 900");
   refused({"--lever-arm", "0,0"}, "--lever-arm: expected 3 numbers, x,y,z (m), got 2 values");
   std::ofstream(dir + "/far.toml") << "[case]\nmounting = \"deck\"\nlever_arm = [0, 0, 900]\n";
   const GspOutcome far = runGsp(GSP_EXE, {"operability", "--grid", dir + "/far.toml", "--out", dir + "/far"});
   EXPECT_EQ(far.exit_code, 2) << far.output;
-  EXPECT_NE(far.output.find("--lever-arm (case.lever_arm): 900 is outside -500..500"), std::string::npos) << far.output;
+  EXPECT_NE(far.output.find("far.toml:3:1: case.lever_arm: must be in [-500, 500] m, got 900"), std::string::npos)
+      << far.output;
+  // What only the lab has, written in a grid file: blamed at its line.
+  std::ofstream(dir + "/decoupled.toml") << "[case]\nmounting = \"deck\"\nlaw = \"paper-decoupled\"\n";
+  const GspOutcome decoupled =
+      runGsp(GSP_EXE, {"operability", "--grid", dir + "/decoupled.toml", "--out", dir + "/decoupled"});
+  EXPECT_EQ(decoupled.exit_code, 2) << decoupled.output;
+  EXPECT_NE(decoupled.output.find("decoupled.toml:3:1: case.law: paper-decoupled puts stage 2 on a still base"),
+            std::string::npos)
+      << decoupled.output;
 }
 
 }  // namespace

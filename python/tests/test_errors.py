@@ -207,10 +207,18 @@ def test_bad_ship_motion_options_have_the_clis_message():
         gsp.ship_motion([0.0, np.nan])
 
 
-def test_bad_operability_options_name_the_clis_flag():
-    with pytest.raises(ValueError, match=r"--hs \(grid.hs\): 25 is outside 0..20"):
+def test_bad_operability_options_name_the_keyword():
+    with pytest.raises(ValueError, match=r"^operability\(\): hs: must be in \(0, 20\] m, got 25$"):
         gsp.operability(hs=[25])
-    with pytest.raises(ValueError, match="--scale: an operability case runs at a set scale"):
+    with pytest.raises(ValueError, match=r"operability\(\): scale: an operability case runs at a set scale"):
         gsp.operability(scale="auto")
-    with pytest.raises(ValueError, match="--lower \\(case.lower\\): on the deck there is no lower stage"):
+    with pytest.raises(ValueError, match=r"operability\(\): lower: on the deck there is no lower stage"):
         gsp.operability(mounting="deck", lower="M600")
+    with pytest.raises(TypeError, match=r"operability\(\): seeds must be"):
+        gsp.operability(seeds=1.5)
+    with pytest.raises(TypeError, match="max_leg_sped"):
+        gsp.operability(max_leg_sped=1)
+    # The grid is bounded by its count before a case is made.
+    with pytest.raises(ValueError, match=r"1000 Hs x 1000 Tp x 4 headings x 1 seeds = 4000000 cases, more than the "
+                                         r"limit of 100000"):
+        gsp.operability(hs=[1] * 1000, tp=[6] * 1000)

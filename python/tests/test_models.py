@@ -106,7 +106,7 @@ def test_help_is_enough_to_call_them():
                             (gsp.inverse_kinematics, ["(18, 6)", "base frame"]),
                             (gsp.simulate, ["control_rate", "p2_world", "(N, 12)", "metrics.json"]),
                             (gsp.ship_motion, ["heave", "sea_state", "port"]),
-                            (gsp.operability, ["max_leg_speed (m/s)", "workability"])]:
+                            (gsp.operability, ["max_leg_speed: largest |leg rate|", "(0, 1000] m/s", "workability", "max_angle_error_deg"])]:
         doc = function.__doc__
         for word in words:
             assert word in doc, (function.__name__, word)

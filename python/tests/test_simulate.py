@@ -102,22 +102,20 @@ def test_operability_is_the_clis(tmp_path):
     ours = gsp.operability(hs=[0.5, 3], tp=[6, 10], headings=[180, 120], duration=2, jobs=2, scatter=str(scatter))
     with open(tmp_path / "cases.csv") as f:
         cli = list(csv.DictReader(f))
-    assert len(cli) == len(ours["hs"]) == 8
-    columns = {"hs_m": "hs", "tp_s": "tp", "heading_deg": "heading", "seed": "seed", "time_s": "time", "stage": "stage",
-               "leg": "leg", "value": "value", "bound": "bound", "max_position_error_m": "max_position_error",
-               "max_angle_error_rad": "max_angle_error", "rms_position_error_m": "rms_position_error",
-               "rms_angle_error_rad": "rms_angle_error", "max_leg_speed_m_s": "max_leg_speed",
-               "max_leg_force_N": "max_leg_force", "max_stroke_use": "max_stroke_use", "simulated_s": "simulated"}
+    assert len(cli) == len(ours["hs_m"]) == 8
+    assert list(cli[0]) == [name for name in ours if name not in ("workable", "workability")]
     for k, row in enumerate(cli):
-        for theirs, mine in columns.items():
-            assert float(row[theirs]) == ours[mine][k], (k, theirs)
-        assert row["limit"] == ours["limit"][k] and row["cause"] == ours["cause"][k]
+        for name, value in row.items():
+            if name in ("outcome", "limit", "cause"):
+                assert value == ours[name][k], (k, name)
+            else:
+                assert float(value) == ours[name][k], (k, name)
         assert (row["outcome"] == "workable") == ours["workable"][k]
     with open(tmp_path / "cases.json") as f:
         workability = json.load(f)["workability"]
-    assert [w["heading"] for w in ours["workability"]] == [180, 120]
+    assert [w["heading_deg"] for w in ours["workability"]] == [180, 120]
     for w, theirs in zip(ours["workability"], workability["per_heading"]):
-        assert (w["percent"], w["beyond_grid_percent"]) == (theirs["workable_percent"], theirs["beyond_grid_percent"])
+        assert w == theirs
 
 
 @pytest.mark.parametrize("duration, after", [(3600, 0.5), (240, 2.0)], ids=["planning", "simulating"])

@@ -1,0 +1,71 @@
+// Everything `gsp operability`, `gsp.operability` and a grid file can say,
+// and its one table (operabilityOptionTable): each option's grid-file key,
+// flag, unit, range, default and help. The grid file's format is
+// documented by example in scenarios/operability_north_atlantic.toml and
+// in operability_grid.h.
+#pragma once
+
+#include "option_table.h"
+#include "simulate_options.h"
+
+#include "gsp/operability.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gsp::studies {
+
+// The bounds of a sweep: each list and the whole grid refused by its count
+// before a case is made.
+struct OperabilityBounds {
+  static constexpr std::size_t kMaxListValues = 1000;  // Hs, Tp or headings
+  static constexpr int kMaxSeeds = 1000;
+  static constexpr std::size_t kMaxCases = 100000;                   // about 3 core-days of 60 s cases
+  static constexpr double kMinDuration = 0.01, kMaxDuration = 3600;  // s per case
+};
+
+struct OperabilityOptions {
+  std::vector<double> hs{1, 2, 3, 4, 5}, tp{6, 8, 10, 12}, headings{180, 150, 120, 90};  // m, s, deg
+  int seeds = 1;
+  double duration = 60;  // s per case
+  Mounting mounting = Mounting::lab;
+  // Deck: stage 2's base in the ship frame (m; x forward, y to port, z up
+  // from the motion reference point, midships at the waterline).
+  std::vector<double> lever_arm{0, 0, 0};
+  RunKind law = RunKind::computed_torque;  // the law on its plant
+  // Plate 1's reference: the ship's translations and rotations times these.
+  double translation_scale = 1, rotation_scale = 1;
+  std::string lower = "E1500", upper = "M600";
+  Crests crests = Crests::long_crested;
+  int components = 200;
+  // The limits, in the flags' units (the angle in degrees).
+  double stroke_margin = OperabilityLimits{}.stroke_margin;
+  double max_leg_speed = OperabilityLimits{}.leg_speed;            // m/s
+  double max_leg_force = OperabilityLimits{}.leg_force;            // N
+  double max_condition = OperabilityLimits{}.condition;            // cond(J_d)
+  double max_position_error = OperabilityLimits{}.position_error;  // m
+  double max_angle_error_deg = 0.5;
+  std::string scatter;  // a wave scatter diagram, empty when none
+  // The command line's own (no grid key):
+  std::string out = "gsp-operability";
+  int jobs = 0;  // threads, 0: every core
+  bool resume = false, no_plots = false;
+};
+
+// Every option of `gsp operability`, one row each (operability_options.cpp).
+const OptionTable<OperabilityOptions>& operabilityOptionTable();
+
+// Every row's range (options set in code), the grid's size, then what only
+// the lab has (a decoupled plant, a scale, a lower stage) refused on the deck.
+std::optional<OptionProblem> findOperabilityProblem(const OperabilityOptions& o);
+
+// The limits as a case checks them (the angle in radians).
+OperabilityLimits operabilityLimits(const OperabilityOptions& o);
+
+// Every grid-file key and its value, "grid.hs=1,2,3 | ...": what decides
+// the results, for the sweep's journal and provenance.
+std::string operabilityOptionsText(const OperabilityOptions& o);
+
+}  // namespace gsp::studies

@@ -1,0 +1,60 @@
+// Rows that several studies' tables share (simulate, operability,
+// sensitivity): a robot, the crests of the sea, the mounting, the lever arm
+// and the law, each one definition of its words, unit and range.
+#pragma once
+
+#include "option_rows.h"
+#include "simulate_options.h"
+
+#include "gsp/robot_file.h"
+
+#include <filesystem>
+#include <string>
+
+namespace gsp::studies {
+
+// A written file reads the same from anywhere: the files it names as absolute paths.
+inline std::string absolutePath(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+// A robot: a shipped name, or a file relative to the file that names it.
+template <class O>
+OptionRow<O> robotRow(std::string key, std::string flag, std::string O::*field, std::string help) {
+  OptionRow<O> row = textRow<O>(
+      std::move(key), std::move(flag), field, std::move(help),
+      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, true); });
+  row.format = [field](const O& o) {
+    return std::vector<std::string>{namesARobotFile(o.*field) ? absolutePath(o.*field) : o.*field};
+  };
+  return row;
+}
+
+// The crests ("long", "short"), --short-crested.
+template <class O>
+OptionRow<O> crestsRow(std::string key, Crests O::*field, std::string help) {
+  OptionRow<O> row =
+      choiceRow<O, Crests>(std::move(key), "--short-crested", field,
+                           {{"long", Crests::long_crested}, {"short", Crests::short_crested}}, std::move(help));
+  row.switch_on = "short";
+  row.switch_off = "long";
+  return row;
+}
+
+// lab or deck, --mounting.
+template <class O>
+OptionRow<O> mountingRow(std::string key, Mounting O::*field, std::string help) {
+  return choiceRow<O, Mounting>(std::move(key), "--mounting", field, mountingWords(), std::move(help));
+}
+
+// The deck's lever arm, x,y,z (m), --lever-arm.
+template <class O>
+OptionRow<O> leverArmRow(std::string key, std::vector<double> O::*field) {
+  using L = SimulateLimits;
+  return numbersRow<O>(std::move(key), "--lever-arm", field, 3, false, closed(-L::kMaxLeverArm, L::kMaxLeverArm), "m",
+                       "3 numbers, x,y,z (m)",
+                       "deck: the upper stage's base in the ship frame, x,y,z (m; x forward, y to port, z up, from "
+                       "midships at the waterline)");
+}
+
+}  // namespace gsp::studies
