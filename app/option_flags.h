@@ -62,13 +62,16 @@ class OptionFlags {
   void add(CLI::App& command, const studies::OptionRow<Options>& row, const Options& defaults) {
     Flag& f = flags_.emplace_back();
     f.row = &row;
+    std::string names = row.flag;
+    for (const std::string& alias : row.flag_aliases)
+      names += "," + alias;
     if (row.isSwitch()) {
-      f.option = command.add_flag(row.flag, f.on, help_of(row));
+      f.option = command.add_flag(names, f.on, help_of(row));
       return;
     }
     const bool list = row.max_tokens > 1;
     f.option = command.add_option_function<std::vector<std::string>>(
-        row.flag,
+        names,
         [this, &row, list](const std::vector<std::string>& args) {
           std::vector<std::string> tokens;
           for (const std::string& a : args)

@@ -32,7 +32,7 @@ struct Statistics {
   Vector6d rms() const { return (sum_squares / static_cast<double>(count)).cwiseSqrt(); }
 };
 
-std::string summary(const ShipMotion& m, const ShipMotionFlags& o, long long samples, const Statistics& s) {
+std::string summary(const ShipMotion& m, const ShipMotionRecordOptions& o, long long samples, const Statistics& s) {
   const ShipMotionOptions& mo = m.options();
   const ShipParticulars& ship = mo.ship;
   std::string text =
@@ -57,8 +57,9 @@ std::string summary(const ShipMotion& m, const ShipMotionFlags& o, long long sam
   return text;
 }
 
-void run(const ShipMotionFlags& o) {
-  const ShipMotionRequest request = checkedShipMotionRequest(o);
+void run(const ShipMotionFlags& flags) {
+  const ShipMotionRequest request = checkedShipMotionRequest(flags);
+  const ShipMotionRecordOptions& o = request.options;
   const ShipMotionOptions& mo = request.motion;
   auto motion = std::make_unique<ShipMotion>(mo);
 
@@ -81,7 +82,7 @@ void run(const ShipMotionFlags& o) {
   const AngleUnit angles = o.degrees ? AngleUnit::deg : AngleUnit::rad;
   out << fmt::format("# gsp ship-motion: sea state {}, Hs {} m, Tp {} s, heading {} deg, {}, {} components, seed {}\n",
                      mo.sea_state, motion->significantHeight(), motion->peakPeriod(), o.heading_deg,
-                     o.short_crested ? "short-crested" : "long-crested", mo.components, mo.seed);
+                     mo.crests == Crests::short_crested ? "short-crested" : "long-crested", mo.components, mo.seed);
   writeMotionCsvHeader(out, angles);
 
   // Times as n / rate when the step divides a second evenly (0.01 s prints

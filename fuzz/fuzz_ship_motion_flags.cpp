@@ -1,12 +1,11 @@
-// gsp ship-motion's command line (the real flags of addShipMotionFlags, with
-// the numeric checks of checkNumericFlags): the input is the argument
+// gsp ship-motion's command line (the real flags of addShipMotionFlags, from
+// the study's option table): the input is the argument
 // vector, one argument per line. Every argument vector is either refused (a
 // CLI11 parse or validation error naming a flag) or checked into a record
 // that the run can make: valid options, at most 1e8 samples, and a motion
 // whose first samples are finite. Nothing else may escape, and nothing is
 // written.
 #include "argument_lines.h"
-#include "flag_checks.h"
 #include "ship_motion_flags.h"
 
 #include "gsp/ship_motion.h"
@@ -27,7 +26,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   gsp::app::ShipMotionFlags flags;
   CLI::App* command = app.add_subcommand("ship-motion");
   gsp::app::addShipMotionFlags(*command, flags);
-  gsp::app::checkNumericFlags(app);
   gsp::app::ShipMotionRequest request;
   try {
     gsp::fuzz::parseArguments(app, args);
@@ -40,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // thousand components at most are cheap enough to build here).
   if (request.motion.components > 1000) return 0;
   const gsp::ShipMotion motion(request.motion);
-  gsp::ShipMotionSampler sampler(motion, 0.0, flags.step);
+  gsp::ShipMotionSampler sampler(motion, 0.0, request.step);
   gsp::MotionSample s;
   for (int n = 0; n < 4 && n < request.samples; ++n) {
     sampler.next(s);

@@ -37,18 +37,10 @@ endif()
 # gsp.ship_motion still parses its keywords through the CLI's ship-motion
 # flags (app/ship_motion_flags.cpp), compiled again as position-independent
 # code for the module, until ship-motion has its option table as simulate has.
-find_package(CLI11 REQUIRED)
-set(app ${PROJECT_SOURCE_DIR}/app)
-add_library(gsp_python_ship_motion_flags OBJECT ${app}/flag_checks.cpp ${app}/ship_motion_flags.cpp)
-set_target_properties(gsp_python_ship_motion_flags PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(gsp_python_ship_motion_flags PUBLIC ${app})
-target_link_libraries(gsp_python_ship_motion_flags PUBLIC gsp::studies CLI11::CLI11)
-
 # NO_EXTRAS: no link-time optimisation, so the module calls the runtime's
 # compiled functions as every C++ caller does (the same results, bit for bit).
 pybind11_add_module(gsp_python MODULE NO_EXTRAS
   arrays.cpp
-  cli_options.cpp
   dual_stage_dynamics.cpp
   dynamics.cpp
   errors.cpp
@@ -69,7 +61,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
 set_target_properties(gsp_python PROPERTIES OUTPUT_NAME gsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                             CXX_VISIBILITY_PRESET hidden)
 target_include_directories(gsp_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gsp_python PRIVATE gsp::studies gsp_python_ship_motion_flags)
+target_link_libraries(gsp_python PRIVATE gsp::studies)
 target_compile_options(gsp_python PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 # Where `cmake --install` puts it: the interpreter's platlib (Debian's

@@ -105,15 +105,22 @@ std::string keywordLine(const std::string& keyword, const std::string& help, con
 }
 
 py::object withSignature(py::object function, const std::string& name, const std::vector<std::string>& names,
-                         const std::vector<py::object>& defaults, const std::string& doc) {
+                         const std::vector<py::object>& defaults, const std::string& doc, std::size_t positional) {
   const py::module_ inspect = py::module_::import("inspect");
   const py::object parameter = inspect.attr("Parameter");
   py::list parameters;
   for (size_t k = 0; k < names.size(); ++k)
-    parameters.append(parameter(names[k], parameter.attr("KEYWORD_ONLY"), py::arg("default") = defaults[k]));
+    parameters.append(parameter(names[k], parameter.attr(k < positional ? "POSITIONAL_OR_KEYWORD" : "KEYWORD_ONLY"),
+                                py::arg("default") = defaults[k]));
   py::dict scope;
   scope["_call"] = function;
-  py::exec(fmt::format("def {0}(**keywords):\n    return _call(**keywords)\n", name), scope);
+  std::string leading, passed;
+  for (size_t k = 0; k < positional; ++k) {
+    scope[fmt::format("_default{}", k).c_str()] = defaults[k];
+    leading += fmt::format("{}=_default{}, ", names[k], k);
+    passed += names[k] + ", ";
+  }
+  py::exec(fmt::format("def {0}({1}**keywords):\n    return _call({2}**keywords)\n", name, leading, passed), scope);
   py::object wrapper = scope[name.c_str()];
   wrapper.attr("__module__") = "gsp";
   wrapper.attr("__signature__") = inspect.attr("Signature")(parameters);

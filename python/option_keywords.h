@@ -36,10 +36,11 @@ py::object keywordDefault(studies::ValueType type, const std::string& switch_on,
 std::string keywordLine(const std::string& keyword, const std::string& help, const std::string& unit,
                         const std::string& range, const std::string& default_text);
 
-// `function` wrapped in a Python function of keyword-only parameters
-// `names` with `defaults`, its __doc__ `doc` and its __signature__ real.
+// `function` wrapped in a Python function of parameters `names` with
+// `defaults` (the first `positional` of them positional or keyword, the
+// rest keyword-only), its __doc__ `doc` and its __signature__ real.
 py::object withSignature(py::object function, const std::string& name, const std::vector<std::string>& names,
-                         const std::vector<py::object>& defaults, const std::string& doc);
+                         const std::vector<py::object>& defaults, const std::string& doc, std::size_t positional = 0);
 
 // The rows that are keywords: those with a flag, but for `refused` (the CLI's own).
 template <class Options>

@@ -1,15 +1,14 @@
 // gsp.ship_motion: a ship's motion from a sea state, with `gsp ship-motion`'s
 // options and checks, as NumPy arrays.
 #include "bindings.h"
-#include "cli_options.h"
 #include "errors.h"
+#include "option_keywords.h"
 
-#include "flag_checks.h"
-#include "ship_motion_flags.h"
+#include "option_merge.h"
+#include "ship_motion_options.h"
 
 #include "gsp/ship_motion.h"
 
-#include <CLI/CLI.hpp>
 #include <pybind11/numpy.h>
 
 #include <cmath>
@@ -19,12 +18,6 @@ namespace gsp::python {
 namespace {
 
 const std::vector<std::string> kRefused{"out", "deg"};  // the CSV's: the arrays are in rad
-
-void command(CLI::App& cmd, app::ShipMotionFlags& flags) {
-  cmd.set_help_flag();
-  app::addShipMotionFlags(cmd, flags);
-  app::checkNumericFlags(cmd);
-}
 
 // Times given by the caller: finite, one dimension.
 py::array_t<double, py::array::c_style | py::array::forcecast> timesFrom(py::handle t) {
@@ -36,14 +29,20 @@ py::array_t<double, py::array::c_style | py::array::forcecast> timesFrom(py::han
 }
 
 py::dict shipMotion(const py::object& t, const py::kwargs& kwargs) {
-  CLI::App cmd{"gsp ship-motion"};
-  app::ShipMotionFlags flags;
-  command(cmd, flags);
-  parseKeywordsAsFlags(cmd, kwargs, "ship_motion", kRefused);
-  const app::ShipMotionRequest request = app::checkedShipMotionRequest(flags);
+  using Options = studies::ShipMotionRecordOptions;
+  Options o;
+  std::vector<studies::GivenRow<Options>> rows;
+  readKeywords("ship_motion", studies::shipMotionOptionTable(), kwargs, kRefused, o, rows);
+  try {
+    studies::checkGivenOptions(studies::shipMotionOptionTable(), o, rows, studies::findShipMotionProblem);
+  } catch (const studies::OptionError& e) {
+    throw studies::OptionError("ship_motion(): " + e.source(), e.problem());
+  }
+  const studies::ShipMotionRecord request = studies::shipMotionRecord(o);
   const bool given_times = !t.is_none();
-  if (given_times && (cmd.count("--duration") || cmd.count("--step")))
-    throw InputError("give the times \"t\" or duration and step, not both");
+  const bool given_span = std::any_of(rows.begin(), rows.end(),
+                                      [](const auto& g) { return g.row->key == "duration" || g.row->key == "step"; });
+  if (given_times && given_span) throw InputError("ship_motion(): give the times \"t\" or duration and step, not both");
   py::array_t<double, py::array::c_style | py::array::forcecast> times;
   if (given_times) times = timesFrom(t);
   const py::ssize_t n = given_times ? times.shape(0) : static_cast<py::ssize_t>(request.samples);
@@ -59,16 +58,16 @@ py::dict shipMotion(const py::object& t, const py::kwargs& kwargs) {
     hs = motion.significantHeight();
     tp = motion.peakPeriod();
     // The CLI's times and sampler on its grid (n / rate when the step divides a second evenly).
-    const double per_second = 1 / flags.step;
+    const double per_second = 1 / request.step;
     const bool whole_rate = std::abs(per_second - std::round(per_second)) <= 1e-9 * per_second;
-    ShipMotionSampler sampler(motion, 0.0, flags.step);
+    ShipMotionSampler sampler(motion, 0.0, request.step);
     MotionSample s;
     for (py::ssize_t k = 0; k < n; ++k) {
       if (given) {
         o_t[k] = given[k];
         motion.sample(given[k], s);
       } else {
-        o_t[k] = whole_rate ? static_cast<double>(k) / std::round(per_second) : static_cast<double>(k) * flags.step;
+        o_t[k] = whole_rate ? static_cast<double>(k) / std::round(per_second) : static_cast<double>(k) * request.step;
         sampler.next(s);
       }
       Eigen::Map<Vector6d>(o_pose + 6 * k) = s.pose;
@@ -91,9 +90,10 @@ py::dict shipMotion(const py::object& t, const py::kwargs& kwargs) {
 }  // namespace
 
 void bindShipMotion(py::module_& m) {
-  CLI::App cmd{"gsp ship-motion"};
-  app::ShipMotionFlags flags;
-  command(cmd, flags);
+  std::vector<std::string> names{"t"};
+  std::vector<py::object> defaults{py::none()};
+  std::string keywords;
+  keywordsOf(studies::shipMotionOptionTable(), kRefused, names, defaults, keywords);
   const std::string doc =
       R"(A ship's motion at sea (docs/model.md section 8): a Bretschneider sea, long- or short-crested, through
 closed-form responses of the ship; the options of `gsp ship-motion`, as keywords of the same names.
@@ -106,12 +106,12 @@ t: times (s), a 1-D array, sampled exactly; default the CLI's grid, 0, step, ...
 
 Returns a dict: t (N,) (s), pose (N, 6) (m, rad), rate (N, 6) and accel (N, 6) (their time derivatives,
 component by component), elevation (N,) (the wave elevation at the origin, m), significant_height (m) and
-peak_period (s) of the sea. Bad options are ValueError with the CLI's message (naming its flag).
-Computed without the GIL.
+peak_period (s) of the sea. A value of the wrong type is TypeError, a bad one ValueError, each naming
+the keyword. Computed without the GIL.
 
-Keywords (the CLI's flags; a value of None keeps the default):
-)" + keywordDocumentation(cmd, kRefused);
-  m.def("ship_motion", &shipMotion, py::arg("t") = py::none(), doc.c_str());
+Keywords (the CLI's flags, in their units; a value of None keeps the default):
+)" + keywords;
+  m.attr("ship_motion") = withSignature(py::cpp_function(&shipMotion), "ship_motion", names, defaults, doc, 1);
 }
 
 }  // namespace gsp::python

@@ -18,6 +18,8 @@ add_library(gsp_studies STATIC
   parallel_cases.cpp
   run_metrics.cpp
   scenario_file.cpp
+  sensitivity_study.cpp
+  ship_motion_options.cpp
   simulate_description.cpp
   simulate_motion.cpp
   simulate_options.cpp

@@ -15,36 +15,6 @@ namespace {
 using O = OperabilityOptions;
 using B = OperabilityBounds;
 
-// case.scale, --scale: one number for both, or translations and rotations;
-// a case runs at a set scale, so "auto" is refused in words.
-OptionRow<O> scale_row() {
-  OptionRow<O> row;
-  row.key = "case.scale";
-  row.flag = "--scale";
-  row.type = ValueType::number_or_text;
-  row.max_tokens = 2;
-  const Range r = closed(0, SimulateLimits::kMaxScale);
-  row.range = r.words();
-  row.help = "lab: the ship's motion in plate 1's reference times this: a number, or TRANSLATIONS,ROTATIONS";
-  row.parse = [r](const std::vector<std::string>& t, O& o, const ParseContext&) {
-    expectTokens(t, 1, 2, "a number, or translations,rotations");
-    for (const std::string& token : t)
-      if (token == "auto")
-        throw OptionValueError("an operability case runs at a set scale (a number, or two), not auto");
-    o.translation_scale = parseNumberIn(t[0], r, "");
-    o.rotation_scale = parseNumberIn(t.back(), r, "");
-  };
-  row.format = [](const O& o) {
-    if (o.translation_scale == o.rotation_scale) return std::vector<std::string>{exactNumber(o.translation_scale)};
-    return std::vector<std::string>{exactNumber(o.translation_scale), exactNumber(o.rotation_scale)};
-  };
-  row.copy = [](const O& from, O& to) {
-    to.translation_scale = from.translation_scale;
-    to.rotation_scale = from.rotation_scale;
-  };
-  return row;
-}
-
 // workability.scatter, --scatter: a scatter diagram, relative to the grid file.
 OptionRow<O> scatter_row() {
   OptionRow<O> row = textRow<O>(
@@ -85,7 +55,9 @@ OptionTable<O> make_table() {
       leverArmRow<O>("case.lever_arm", &O::lever_arm),
       choiceRow<O, RunKind>("case.law", "--law", &O::law, runWords(),
                             "the law on its plant: computed-torque, paper (coupled plant) or paper-decoupled"),
-      scale_row(),
+      setScaleRow<O>("case.scale", &O::translation_scale, &O::rotation_scale,
+                     "lab: the ship's motion in plate 1's reference times this: a number, or "
+                     "TRANSLATIONS,ROTATIONS"),
       robotRow<O>("case.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file"),
       robotRow<O>("case.upper", "--upper", &O::upper, "upper stage"),
       crestsRow<O>("case.crests", &O::crests,

@@ -6,6 +6,7 @@
 
 #include "option_table.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,22 @@ template <class FileError>
   }
   if (fallback_file.empty()) throw OptionError(p.keys.front(), p.problem);
   throw FileError(fallback_file + ": " + p.keys.front() + ": " + p.problem);
+}
+
+// A study without a file: the given options over the defaults (the front
+// end's values), checked by `find_problem`; a problem blamed on the flag or
+// keyword that set one of its keys, else on the first key's flag (a
+// default that only the others make wrong). Throws OptionError.
+template <class Options, class FindProblem>
+void checkGivenOptions(const OptionTable<Options>& table, const Options& o, const std::vector<GivenRow<Options>>& rows,
+                       FindProblem find_problem) {
+  const std::optional<OptionProblem> p = find_problem(o);
+  if (!p) return;
+  for (const std::string& key : p->keys)
+    for (const GivenRow<Options>& g : rows)
+      if (g.row->key == key) throw OptionError(g.source, p->problem);
+  const OptionRow<Options>* row = findRow(table, p->keys.front());
+  throw OptionError(row && !row->flag.empty() ? row->flag : p->keys.front(), p->problem);
 }
 
 }  // namespace gsp::studies

@@ -70,6 +70,7 @@ template <class Options>
 struct OptionRow {
   std::string key;   // the scenario file's dotted key: "measurement.mru_heave_period"; "": no file key
   std::string flag;  // "--mru-heave-period"; "": no flag
+  std::vector<std::string> flag_aliases;  // other names of the flag ("--significant-height")
   ValueType type = ValueType::number;
   std::size_t min_tokens = 1, max_tokens = 1;
   std::string unit;   // "s", "deg", "" for none

@@ -1,6 +1,6 @@
 // Rows that several studies' tables share (simulate, operability,
 // sensitivity): a robot, the crests of the sea, the mounting, the lever arm
-// and the law, each one definition of its words, unit and range.
+// and a set scale, each one definition of its words, unit and range.
 #pragma once
 
 #include "option_rows.h"
@@ -55,6 +55,37 @@ OptionRow<O> leverArmRow(std::string key, std::vector<double> O::*field) {
                        "3 numbers, x,y,z (m)",
                        "deck: the upper stage's base in the ship frame, x,y,z (m; x forward, y to port, z up, from "
                        "midships at the waterline)");
+}
+
+// A set scale of the ship's motion in plate 1's reference: one number for
+// both, or translations and rotations; a study of cases at a set scale
+// refuses "auto" in words.
+template <class O>
+OptionRow<O> setScaleRow(std::string key, double O::*translations, double O::*rotations, std::string help) {
+  OptionRow<O> row;
+  row.key = std::move(key);
+  row.flag = "--scale";
+  row.type = ValueType::number_or_text;
+  row.max_tokens = 2;
+  const Range r = closed(0, SimulateLimits::kMaxScale);
+  row.range = r.words();
+  row.help = std::move(help);
+  row.parse = [=](const std::vector<std::string>& t, O& o, const ParseContext&) {
+    expectTokens(t, 1, 2, "a number, or translations,rotations");
+    for (const std::string& token : t)
+      if (token == "auto") throw OptionValueError("these cases run at a set scale (a number, or two), not auto");
+    o.*translations = parseNumberIn(t[0], r, "");
+    o.*rotations = parseNumberIn(t.back(), r, "");
+  };
+  row.format = [=](const O& o) {
+    if (o.*translations == o.*rotations) return std::vector<std::string>{exactNumber(o.*translations)};
+    return std::vector<std::string>{exactNumber(o.*translations), exactNumber(o.*rotations)};
+  };
+  row.copy = [=](const O& from, O& to) {
+    to.*translations = from.*translations;
+    to.*rotations = from.*rotations;
+  };
+  return row;
 }
 
 }  // namespace gsp::studies

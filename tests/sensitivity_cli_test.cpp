@@ -59,10 +59,28 @@ TEST(SensitivityCli, AValueOutsideTheParametersRangeIsRefused) {
   const std::string dir = gsp::test::scratchDirectory("gsp_sensitivity_cli", "bad");
   const GspOutcome corner = runGsp(GSP_EXE, {"sensitivity", "--vary", "corner", "--values", "100,0", "--out", dir});
   EXPECT_EQ(corner.exit_code, 2);
-  EXPECT_NE(corner.output.find("--values: 0 is outside 0.1..10000 Hz for the estimator corner"), std::string::npos)
+  EXPECT_NE(corner.output.find("--values: the estimator corner must be in [0.1, 10000] Hz, got 0 (as gsp simulate "
+                               "--estimator-corner takes it)"),
+            std::string::npos)
       << corner.output;
-  const GspOutcome vary = runGsp(GSP_EXE, {"sensitivity", "--vary", "gain", "--out", dir});
+  const GspOutcome vary = runGsp(GSP_EXE, {"sensitivity", "--vary", "laterncy", "--out", dir});
   EXPECT_EQ(vary.exit_code, 2) << vary.output;
+  EXPECT_NE(vary.output.find("got \"laterncy\" (did you mean latency?)"), std::string::npos) << vary.output;
+  const GspOutcome too_many = runGsp(GSP_EXE, {"sensitivity", "--values", "0,0.001", "--scale", "0.01,1,2"});
+  EXPECT_EQ(too_many.exit_code, 2) << too_many.output;
+}
+
+// A parameter without --values runs its own typical values, in its unit
+// (the corner in Hz), not another parameter's.
+TEST(SensitivityCli, EachParameterHasItsOwnTypicalValues) {
+  const std::string dir = gsp::test::scratchDirectory("gsp_sensitivity_cli", "typical");
+  const GspOutcome run =
+      runGsp(GSP_EXE, {"sensitivity", "--vary", "corner", "--duration", "0.2", "--no-plots", "--out", dir});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("corner (Hz)"), std::string::npos) << run.output;
+  const std::string csv = gsp::test::readFile(dir + "/sensitivity.csv");
+  for (const char* row : {"corner,30,paper,", "corner,50,computed-torque,", "corner,100,paper,", "corner,300,paper,"})
+    EXPECT_NE(csv.find(row), std::string::npos) << row << "\n" << csv;
 }
 
 }  // namespace

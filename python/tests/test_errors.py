@@ -1,6 +1,8 @@
 """Bad input is ValueError with the CLI's message, a state outside the
 workspace gsp.WorkspaceError naming the leg; wrong shapes, dtypes, NaN and
 odd layouts are refused or handled, never a crash."""
+import inspect
+
 import numpy as np
 import pytest
 
@@ -200,7 +202,13 @@ def test_bad_ship_motion_options_have_the_clis_message():
     assert code == 2
     with pytest.raises(ValueError) as e:
         gsp.ship_motion(hs=-1)
-    assert str(e.value) == expected
+    assert str(e.value) == expected.replace("--hs", "ship_motion(): hs")
+    # A refusal found between options names the keyword that set one of them.
+    with pytest.raises(ValueError, match=r"^ship_motion\(\): draft: .*below ship.depth"):
+        gsp.ship_motion(draft=20, duration=1)
+    with pytest.raises(TypeError, match=r"ship_motion\(\): components must be"):
+        gsp.ship_motion(components="many")
+    assert list(inspect.signature(gsp.ship_motion).parameters)[:3] == ["t", "sea_state", "hs"]
     with pytest.raises(ValueError, match="not both"):
         gsp.ship_motion([0.0, 1.0], duration=2)
     with pytest.raises(ValueError, match='"t"\\[1\\] is not finite'):
@@ -210,7 +218,7 @@ def test_bad_ship_motion_options_have_the_clis_message():
 def test_bad_operability_options_name_the_keyword():
     with pytest.raises(ValueError, match=r"^operability\(\): hs: must be in \(0, 20\] m, got 25$"):
         gsp.operability(hs=[25])
-    with pytest.raises(ValueError, match=r"operability\(\): scale: an operability case runs at a set scale"):
+    with pytest.raises(ValueError, match=r"operability\(\): scale: these cases run at a set scale"):
         gsp.operability(scale="auto")
     with pytest.raises(ValueError, match=r"operability\(\): lower: on the deck there is no lower stage"):
         gsp.operability(mounting="deck", lower="M600")
