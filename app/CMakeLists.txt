@@ -19,6 +19,7 @@ add_library(gsp_app STATIC
   run_files.cpp
   run_plots.cpp
   sensitivity_command.cpp
+  robot_command.cpp
   ship_motion_command.cpp
   ship_motion_flags.cpp
   simulate_command.cpp

@@ -3,6 +3,7 @@
 #include "text_output.h"
 
 #include "gsp/kinematics.h"
+#include "gsp/printable_text.h"
 #include "gsp/robot_file.h"
 #include "gsp/units.h"
 
@@ -27,8 +28,9 @@ struct Options {
 StageModel load(const std::string& robot) {
   try {
     const RobotDescription r = loadRobot(robot);
-    for (const std::string& w : r.warnings)
-      std::cerr << "warning: " << w << "\n";
+    if (namesARobotFile(robot))  // the shipped robots' findings: gsp robot check
+      for (const std::string& w : r.warnings)
+        std::cerr << "warning: " << printable(w) << "\n";
     return makeStageModel(r);
   } catch (const RobotFileError& e) {
     throw CLI::ValidationError("--robot", e.what());

@@ -127,7 +127,7 @@ void run(const Options& o) {
   std::unique_ptr<MpiWorld> world;
   if (launchedByMpi()) world = std::make_unique<MpiWorld>();
   std::vector<std::string> robot_warnings;
-  const DualStageModel m = namedModel(o.mounting, o.lower, o.upper, o.lever_arm, robot_warnings);
+  const DualStageModel m = namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, robot_warnings);
   const OperabilitySetup setup = operabilitySetup(o, m);
   std::vector<SweepCase> cases = sweepCases(o);
   if (world && world->size() > 1 && world->rank() != 0) {

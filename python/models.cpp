@@ -19,7 +19,7 @@ namespace {
 
 StageModel stageFromName(const std::string& name) {
   RobotDescription robot = loadRobot(name);
-  warnAboutRobot(robot.warnings);
+  if (namesARobotFile(name)) warnAboutRobot(robot.warnings);  // the shipped robots' are in Robot.warnings
   return makeStageModel(robot);
 }
 

@@ -92,7 +92,7 @@ py::dict operability(const py::kwargs& kwargs) {
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    const DualStageModel m = studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, warnings);
+    const DualStageModel m = studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, warnings);
     const OperabilitySetup setup = studies::operabilitySetup(o, m);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -32,9 +32,11 @@ py::dict legBodies(const LegBodies& leg) {
   return d;
 }
 
+// A robot file's findings are warned; the shipped robots' are known (their
+// warnings attribute, docs/model.md), not repeated at every load.
 RobotDescription loadWithWarnings(const std::string& name_or_path, bool strict_inertia) {
   RobotDescription r = loadRobot(name_or_path, {strict_inertia});
-  warnAboutRobot(r.warnings);
+  if (namesARobotFile(name_or_path)) warnAboutRobot(r.warnings);
   return r;
 }
 
@@ -54,7 +56,8 @@ void bindRobots(py::module_& m) {
       "What a robot file states about one stage, in SI units (docs/model.md sections 2 and 4; the format in "
       "robots/E1500.toml). Robot(name_or_path, strict_inertia=False): a shipped robot ('E1500', 'M600', see "
       "robot_names()) or a robot file (TOML); a bad file is ValueError naming the file, line and key, as the CLI's. "
-      "Inertia tensors that break the triangle inequality are a UserWarning (an error with strict_inertia). "
+      "Inertia tensors that break the triangle inequality are a gsp.RobotWarning for a robot file (an error with "
+      "strict_inertia); the shipped robots' known findings are in their warnings, not warned at each load. "
       "Read-only.")
       .def(py::init(&loadWithWarnings), py::arg("name_or_path"), py::arg("strict_inertia") = false)
       .def_static(

@@ -17,9 +17,10 @@ void warn(PyObject* category, const std::string& text) {
 void bindWarnings(pybind11::module_& m) {
   robot_warning = PyErr_NewExceptionWithDoc(
       "gsp.RobotWarning",
-      "A robot file's warning: an inertia tensor that breaks the triangle inequality (no real body has it; "
-      "three of the paper's, in the shipped robots, do). Each text is warned once per process; "
-      "Robot(..., strict_inertia=True) makes it an error.",
+      "A robot file's warning: an inertia tensor that breaks the triangle inequality (no real body has it). "
+      "Each text is warned once per process; strict_inertia=True (Robot, simulate, operability) makes it an "
+      "error. The shipped robots' known findings (three of the paper's tensors) are not warned: "
+      "Robot('M600').warnings lists them, as `gsp robot check` does.",
       PyExc_UserWarning, nullptr);
   if (!robot_warning) throw pybind11::error_already_set();
   m.add_object("RobotWarning", pybind11::handle(robot_warning));

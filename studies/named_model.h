@@ -11,10 +11,14 @@
 
 namespace gsp::studies {
 
-// Names are shipped robots or robot files.
-// The robot files' warnings are appended to `warnings`; a bad file throws
+// Names are shipped robots or robot files. A robot file's warnings are
+// appended to `warnings`; the shipped robots' known findings are not (they
+// are stated once, in docs/model.md and by `gsp robot check`). With
+// `strict_inertia` an inertia tensor that breaks the triangle inequality,
+// in a file or a shipped robot, is an error. A bad file throws
 // RobotFileError.
 DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
-                          const std::vector<double>& lever_arm, std::vector<std::string>& warnings);
+                          const std::vector<double>& lever_arm, bool strict_inertia,
+                          std::vector<std::string>& warnings);
 
 }  // namespace gsp::studies

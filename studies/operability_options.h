@@ -38,6 +38,7 @@ struct OperabilityOptions {
   // Plate 1's reference: the ship's translations and rotations times these.
   double translation_scale = 1, rotation_scale = 1;
   std::string lower = "E1500", upper = "M600";
+  bool strict_inertia = false;  // an inertia tensor no real body has is an error, not a warning
   Crests crests = Crests::long_crested;
   int components = 200;
   // The limits, in the flags' units (the angle in degrees).

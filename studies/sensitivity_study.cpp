@@ -55,6 +55,7 @@ OptionTable<O> make_table() {
                      "lab: the ship's motion in plate 1's reference times this: a number, or TRANSLATIONS,ROTATIONS"),
       integerRow<O, std::uint64_t>("seed", "--seed", &O::seed, 0, std::uint64_t{1} << 30,
                                    "random seed of the sea and the noise"),
+      strictInertiaRow<O>("strict_inertia", &O::strict_inertia),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
       textRow<O>("", "--out", &O::out, "output directory"),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the figure (PNG)"),
@@ -145,6 +146,7 @@ SimulateOptions sensitivityScenario(const SensitivityOptions& o, double value) {
   s.output_period = 0.1;
   s.seed = o.seed;
   s.runs = {RunKind::paper, RunKind::computed_torque};
+  s.strict_inertia = o.strict_inertia;
   if (parameterOf(o.vary).mounting == Mounting::deck) {
     s.mounting = Mounting::deck;
     s.lever_arm.assign(std::begin(SensitivityDeck::kLeverArm), std::end(SensitivityDeck::kLeverArm));

@@ -59,6 +59,7 @@ struct SensitivityOptions {
   // Lab: the main job's sea at 1 % of its translations, where the paper's law holds.
   double translation_scale = 0.01, rotation_scale = 1;
   std::uint64_t seed = 1;  // of the sea and the noise, as gsp simulate's --seed
+  bool strict_inertia = false;
   // The command line's own:
   int jobs = 0;
   std::string out = "gsp-sensitivity";

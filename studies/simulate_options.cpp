@@ -100,6 +100,7 @@ OptionTable<O> make_table() {
   OptionTable<O> t{
       robotRow<O>("robots.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)"),
       robotRow<O>("robots.upper", "--upper", &O::upper, "upper stage"),
+      strictInertiaRow<O>("robots.strict_inertia", &O::strict_inertia),
       mountingRow<O>("robots.mounting", &O::mounting,
                      "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage alone on "
                      "the ship at --lever-arm (runs paper and computed-torque)"),

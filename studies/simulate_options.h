@@ -107,6 +107,7 @@ struct SimulateOptions {
   double deck_estimator_corner = SensorModel{}.deck_corner_hz;                                        // Hz
   double noise_position = 0, noise_angle_deg = 0, noise_velocity = 0, noise_rate_deg = 0, delay = 0;  // exact state
   bool force_limits = false;
+  bool strict_inertia = false;  // an inertia tensor no real body has is an error, not a warning
   // Plate 1's reference: the motion's translations and rotations times
   // these; NaN: fitted (1 where feasible, else the largest feasible).
   double translation_scale = NAN, rotation_scale = NAN;

@@ -30,6 +30,15 @@ OptionRow<O> robotRow(std::string key, std::string flag, std::string O::*field, 
   return row;
 }
 
+// --strict-inertia: an inertia tensor that breaks the triangle inequality
+// (the shipped robots' known findings among them) is an error.
+template <class O>
+OptionRow<O> strictInertiaRow(std::string key, bool O::*field) {
+  return flagRow<O>(std::move(key), "--strict-inertia", field,
+                    "refuse a robot whose inertia tensor breaks the triangle inequality (no real body has it; the "
+                    "shipped robots' published data do: gsp robot check) instead of warning about a robot file's");
+}
+
 // The crests ("long", "short"), --short-crested.
 template <class O>
 OptionRow<O> crestsRow(std::string key, Crests O::*field, std::string help) {

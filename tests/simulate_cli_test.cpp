@@ -171,6 +171,41 @@ TEST(SimulateCli, ForceLimitsWithoutLimitsInTheRobotFilesWarn) {
   EXPECT_OUTPUT_HAS(o, "warning: --force-limits: M600's robot file sets no legs.force_limit");
 }
 
+// The shipped robots' known findings are stated once (gsp robot check), not
+// at every run; a robot file's are warned; --strict-inertia refuses both.
+TEST(SimulateCli, InertiaFindingsAreWarnedForRobotFilesOnly) {
+  const Outcome shipped = gsp_simulate("inertia_shipped", kQuick);
+  EXPECT_EQ(shipped.exit_code, 0) << shipped.output;
+  EXPECT_EQ(shipped.output.find("triangle inequality"), std::string::npos) << shipped.output;
+  const std::string file = limited_e1500("inertia_file", 1e5);
+  const Outcome own = gsp_simulate("inertia_file", kQuick + " --lower " + file);
+  EXPECT_EQ(own.exit_code, 0) << own.output;
+  EXPECT_OUTPUT_HAS(own, "warning: " + file + ": bodies.piston.inertia: principal moments");
+  EXPECT_EQ(own.output.find("M600.toml (built in)"), std::string::npos) << own.output;
+  const Outcome strict = gsp_simulate("inertia_strict", kQuick + " --strict-inertia");
+  EXPECT_EQ(strict.exit_code, 2) << strict.output;
+  EXPECT_OUTPUT_HAS(strict,
+                    "E1500.toml (built in): bodies.piston.inertia: principal moments 0.046 2.362 2.632 "
+                    "break the triangle inequality");
+  const auto check = [](const std::string& args) {
+    Outcome o;
+    FILE* pipe = popen((std::string(GSP_EXE) + " robot check " + args + " 2>&1").c_str(), "r");
+    std::array<char, 4096> buf;
+    size_t n;
+    while (pipe && (n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+      o.output.append(buf.data(), n);
+    const int status = pipe ? pclose(pipe) : -1;
+    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return o;
+  };
+  const Outcome all = check("");
+  EXPECT_EQ(all.exit_code, 0) << all.output;
+  EXPECT_OUTPUT_HAS(all, "E1500 (E1500.toml (built in), sha256:");
+  EXPECT_OUTPUT_HAS(all, "): 2 findings\n  - M600.toml (built in): bodies.base_cross.inertia");
+  EXPECT_EQ(check("--strict-inertia M600").exit_code, 2);
+  EXPECT_OUTPUT_HAS(check("e1500"), "(did you mean E1500?)");
+}
+
 TEST(SimulateCli, AControlPeriodThatIsNotAMultipleOfDtNamesTheFlag) {
   const Outcome o = gsp_simulate("control_rate", kQuick + " --control-rate 300");
   EXPECT_EQ(o.exit_code, 2) << o.output;

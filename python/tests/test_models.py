@@ -111,3 +111,19 @@ def test_help_is_enough_to_call_them():
         for word in words:
             assert word in doc, (function.__name__, word)
     assert "leg" in gsp.WorkspaceError.__doc__ and "Units are SI" in gsp.__doc__
+
+
+def test_the_shipped_robots_findings_are_stated_not_warned():
+    """The published data's inertia findings are in Robot.warnings (and `gsp
+    robot check`), not a warning at every load or run; strict_inertia makes
+    them errors wherever a robot is loaded."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        robot = gsp.Robot("M600")
+        gsp.simulate(duration=0.1, runs=["computed-torque"])
+    assert not [w for w in caught if issubclass(w.category, gsp.RobotWarning)]
+    assert len(robot.warnings) == 2 and all("triangle inequality" in w for w in robot.warnings)
+    with pytest.raises(ValueError, match="triangle inequality"):
+        gsp.simulate(duration=0.1, strict_inertia=True)
+    with pytest.raises(ValueError, match="triangle inequality"):
+        gsp.operability(hs=[1], tp=[8], headings=[180], duration=0.1, strict_inertia=True)
