@@ -91,6 +91,11 @@ struct OptionRow {
   std::function<bool(const Options& o)> applies;
   // Copies the row's field.
   std::function<void(const Options& from, Options& to)> copy;
+  // When the other options make this one meaningless (noise of the exact
+  // state on estimated state, the deck's unit in the lab): the key that
+  // does and why; a value set other than its default is then refused, not
+  // silently ignored (findUnusedValue). Null: it always means something.
+  std::function<std::optional<std::pair<std::string, std::string>>(const Options& o)> unused_when;
 
   // The Python keyword: the flag without "--", dashes as underscores.
   std::string keyword() const;
@@ -169,6 +174,18 @@ std::optional<std::pair<std::string, std::string>> findRowProblem(const OptionTa
     } catch (const OptionValueError& e) {
       return std::pair{r.key.empty() ? r.flag : r.key, std::string(e.what())};
     }
+  }
+  return std::nullopt;
+}
+
+// The first row set other than its default whose value the other options
+// make meaningless (its unused_when): its key, the other key, and why.
+template <class Options>
+std::optional<OptionProblem> findUnusedValue(const OptionTable<Options>& table, const Options& o) {
+  const Options defaults;
+  for (const OptionRow<Options>& r : table) {
+    if (!r.unused_when || r.format(o) == r.format(defaults)) continue;
+    if (const auto why = r.unused_when(o)) return OptionProblem{{r.key, why->first}, why->second};
   }
   return std::nullopt;
 }

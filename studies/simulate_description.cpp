@@ -19,26 +19,31 @@ std::string runLabel(RunKind run, const SimulateOptions& o) {
 }
 
 std::string describeMeasurement(const SimulateOptions& o) {
-  if (o.state == StateSource::exact) {
-    const bool noisy = o.noise_position > 0 || o.noise_angle_deg > 0 || o.noise_velocity > 0 || o.noise_rate_deg > 0;
+  // As the runs are set up (their sensors are the same whatever the law).
+  const SimulationOptions s = simulationOptions(RunKind::computed_torque, o);
+  if (s.state == StateSource::exact) {
+    const bool noisy = s.noise.position > 0 || s.noise.angle > 0 || s.noise.velocity > 0 || s.noise.rate > 0;
     return fmt::format("the controllers see the exact state{}{}", noisy ? ", with white noise" : "",
-                       o.delay > 0 ? fmt::format(", {:g} ms late", o.delay * 1e3) : "");
+                       s.delay > 0 ? fmt::format(", {:g} ms late", s.delay * 1e3) : "");
   }
   const auto um = [](double m) { return fmt::format("{:g}", m * 1e6); };
-  if (o.mounting == Mounting::deck)
+  const SensorModel& m = s.sensors;
+  if (o.mounting == Mounting::deck) {
+    const MruModel& u = m.mru;
     return fmt::format(
         "the controllers see stage 2's leg encoders (count {} um, noise {} um) through forward kinematics and the "
         "estimator ({:g} Hz corner), {:g} ms late and predicted;\nthe deck's motion from its motion reference unit "
         "(angles {:g} deg rms wandering over {:g} s, gyros {:g} deg/s noise and {:g} deg/s bias, heave from "
         "accelerometers of {:g} m/s^2 noise through a {:g} s high-pass), {:g} ms late, estimated at {:g} Hz",
-        um(o.encoder_resolution[1]), um(o.encoder_noise[1]), o.estimator_corner, o.latency * 1e3, o.mru_angle_noise_deg,
-        o.mru_angle_noise_time, o.mru_rate_noise_deg, o.mru_rate_bias_deg, o.mru_acceleration_noise, o.mru_heave_period,
-        o.mru_latency * 1e3, o.deck_estimator_corner);
+        um(m.encoders[1].resolution), um(m.encoders[1].noise), m.estimator_corner_hz, m.latency * 1e3,
+        u.angle_noise * kRadToDeg, u.angle_noise_time, u.rate_noise * kRadToDeg, u.rate_bias * kRadToDeg,
+        u.acceleration_noise, u.heave_period, u.latency * 1e3, m.deck_corner_hz);
+  }
   return fmt::format(
       "the controllers see the leg encoders (count {} / {} um, noise {} / {} um) through forward kinematics and the "
       "estimator ({:g} Hz corner), {:g} ms late and predicted",
-      um(o.encoder_resolution[0]), um(o.encoder_resolution[1]), um(o.encoder_noise[0]), um(o.encoder_noise[1]),
-      o.estimator_corner, o.latency * 1e3);
+      um(m.encoders[0].resolution), um(m.encoders[1].resolution), um(m.encoders[0].noise), um(m.encoders[1].noise),
+      m.estimator_corner_hz, m.latency * 1e3);
 }
 
 std::string describeReference(const SimulateOptions& o, const PlateReference& reference) {

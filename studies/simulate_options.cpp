@@ -38,6 +38,33 @@ OptionRow<O> motion_file_row() {
   return row;
 }
 
+// A row of the exact state's measurement: meaningless on estimated state.
+OptionRow<O> exact_state(OptionRow<O> row) {
+  row.unused_when = [](const O& o) -> std::optional<std::pair<std::string, std::string>> {
+    if (o.state != StateSource::estimated) return std::nullopt;
+    return std::pair{std::string("measurement.state"),
+                     std::string("applies to the exact state (measurement.state = \"exact\", --state exact); on "
+                                 "estimated state the encoders and the latency say what is measured")};
+  };
+  return row;
+}
+
+// A row of the deck's motion reference unit: read on the deck, on estimated state only.
+OptionRow<O> deck_unit(OptionRow<O> row) {
+  row.unused_when = [](const O& o) -> std::optional<std::pair<std::string, std::string>> {
+    if (o.mounting != Mounting::deck)
+      return std::pair{std::string("robots.mounting"),
+                       std::string("is the deck's motion reference unit: it applies on the deck (robots.mounting = "
+                                   "\"deck\", --mounting deck)")};
+    if (o.state != StateSource::estimated)
+      return std::pair{std::string("measurement.state"),
+                       std::string("applies on estimated state: on exact state the controllers see the deck's "
+                                   "motion as it is")};
+    return std::nullopt;
+  };
+  return row;
+}
+
 // A key of the generated sea: not written when a recorded motion replaces it.
 OptionRow<O> sea(OptionRow<O> row) {
   row.applies = [](const O& o) { return o.motion_file.empty(); };
@@ -159,33 +186,35 @@ OptionTable<O> make_table() {
                    closed(L::kMinCorner, L::kMaxCorner), "Hz",
                    "the estimator's corner: faster follows better, slower passes less noise"),
       // The deck's motion reference unit (gsp/sensing.h, MruModel).
-      numberRow<O>("measurement.mru_angle_noise", "--mru-angle-noise", &O::mru_angle_noise_deg,
-                   closed(0, L::kMaxNoiseAngle), "deg", "deck: the motion reference unit's angle error, rms"),
-      numberRow<O>("measurement.mru_angle_noise_time", "--mru-angle-time", &O::mru_angle_noise_time, closed(0, 1e4),
-                   "s", "deck: that error's correlation time (0: white)"),
-      numberRow<O>("measurement.mru_rate_noise", "--mru-rate-noise", &O::mru_rate_noise_deg,
-                   closed(0, L::kMaxNoiseRate), "deg/s", "deck: its gyros' white noise, standard deviation"),
-      numberRow<O>("measurement.mru_rate_bias", "--mru-rate-bias", &O::mru_rate_bias_deg,
-                   closed(-L::kMaxNoiseRate, L::kMaxNoiseRate), "deg/s", "deck: its gyros' bias"),
-      numberRow<O>("measurement.mru_acceleration_noise", "--mru-acceleration-noise", &O::mru_acceleration_noise,
-                   closed(0, L::kMaxAccelerationNoise), "m/s^2",
-                   "deck: its accelerometers' white noise, standard deviation"),
-      numberRow<O>("measurement.mru_heave_period", "--mru-heave-period", &O::mru_heave_period, closed(1, 1e5), "s",
-                   "deck: the corner period of its heave integration's high-pass"),
-      numberRow<O>("measurement.mru_latency", "--mru-latency", &O::mru_latency, closed(0, L::kMaxDelay), "s",
-                   "deck: the age of its outputs when the controller reads them"),
-      numberRow<O>("measurement.deck_estimator_corner", "--deck-estimator-corner", &O::deck_estimator_corner,
-                   closed(0.01, L::kMaxCorner), "Hz", "deck: the estimator's corner for the deck's motion"),
-      numberRow<O>("measurement.noise_position", "--noise-position", &O::noise_position, closed(0, 0.1), "m",
-                   "exact state: measurement noise std, positions"),
-      numberRow<O>("measurement.noise_angle", "--noise-angle", &O::noise_angle_deg, closed(0, L::kMaxNoiseAngle), "deg",
-                   "exact state: measurement noise std, angles"),
-      numberRow<O>("measurement.noise_velocity", "--noise-velocity", &O::noise_velocity, closed(0, 1), "m/s",
-                   "exact state: measurement noise std, velocities"),
-      numberRow<O>("measurement.noise_rate", "--noise-rate", &O::noise_rate_deg, closed(0, L::kMaxNoiseRate), "deg/s",
-                   "exact state: measurement noise std, angle rates"),
-      numberRow<O>("measurement.delay", "--delay", &O::delay, closed(0, L::kMaxDelay), "s",
-                   "exact state: measurement delay, any time"),
+      deck_unit(numberRow<O>("measurement.mru_angle_noise", "--mru-angle-noise", &O::mru_angle_noise_deg,
+                             closed(0, L::kMaxNoiseAngle), "deg",
+                             "deck: the motion reference unit's angle error, rms")),
+      deck_unit(numberRow<O>("measurement.mru_angle_noise_time", "--mru-angle-time", &O::mru_angle_noise_time,
+                             closed(0, 1e4), "s", "deck: that error's correlation time (0: white)")),
+      deck_unit(numberRow<O>("measurement.mru_rate_noise", "--mru-rate-noise", &O::mru_rate_noise_deg,
+                             closed(0, L::kMaxNoiseRate), "deg/s", "deck: its gyros' white noise, standard deviation")),
+      deck_unit(numberRow<O>("measurement.mru_rate_bias", "--mru-rate-bias", &O::mru_rate_bias_deg,
+                             closed(-L::kMaxNoiseRate, L::kMaxNoiseRate), "deg/s", "deck: its gyros' bias")),
+      deck_unit(numberRow<O>("measurement.mru_acceleration_noise", "--mru-acceleration-noise",
+                             &O::mru_acceleration_noise, closed(0, L::kMaxAccelerationNoise), "m/s^2",
+                             "deck: its accelerometers' white noise, standard deviation")),
+      deck_unit(numberRow<O>("measurement.mru_heave_period", "--mru-heave-period", &O::mru_heave_period, closed(1, 1e5),
+                             "s", "deck: the corner period of its heave integration's high-pass")),
+      deck_unit(numberRow<O>("measurement.mru_latency", "--mru-latency", &O::mru_latency, closed(0, L::kMaxDelay), "s",
+                             "deck: the age of its outputs when the controller reads them")),
+      deck_unit(numberRow<O>("measurement.deck_estimator_corner", "--deck-estimator-corner", &O::deck_estimator_corner,
+                             closed(0.01, L::kMaxCorner), "Hz", "deck: the estimator's corner for the deck's motion")),
+      exact_state(numberRow<O>("measurement.noise_position", "--noise-position", &O::noise_position, closed(0, 0.1),
+                               "m", "exact state: measurement noise std, positions")),
+      exact_state(numberRow<O>("measurement.noise_angle", "--noise-angle", &O::noise_angle_deg,
+                               closed(0, L::kMaxNoiseAngle), "deg", "exact state: measurement noise std, angles")),
+      exact_state(numberRow<O>("measurement.noise_velocity", "--noise-velocity", &O::noise_velocity, closed(0, 1),
+                               "m/s", "exact state: measurement noise std, velocities")),
+      exact_state(numberRow<O>("measurement.noise_rate", "--noise-rate", &O::noise_rate_deg,
+                               closed(0, L::kMaxNoiseRate), "deg/s",
+                               "exact state: measurement noise std, angle rates")),
+      exact_state(numberRow<O>("measurement.delay", "--delay", &O::delay, closed(0, L::kMaxDelay), "s",
+                               "exact state: measurement delay, any time")),
       flagRow<O>("limits.force_limits", "--force-limits", &O::force_limits,
                  "saturate leg forces at the robot files' legs.force_limit; the saturated commands are counted and "
                  "reported (stderr, metrics.json)"),
@@ -290,38 +319,9 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
   using L = SimulateLimits;
   if (auto p = findRowProblem(simulateOptionTable(), o)) return problem({p->first}, p->second);
 
-  // What only the other state source reads: said, not silently ignored.
-  if (o.state == StateSource::estimated)
-    for (const auto& [key, v] :
-         {std::pair{"measurement.noise_position", o.noise_position},
-          std::pair{"measurement.noise_angle", o.noise_angle_deg},
-          std::pair{"measurement.noise_velocity", o.noise_velocity},
-          std::pair{"measurement.noise_rate", o.noise_rate_deg}, std::pair{"measurement.delay", o.delay}})
-      if (v != 0)
-        return problem({key, "measurement.state"},
-                       "applies to the exact state (measurement.state = \"exact\", --state exact); on estimated "
-                       "state the encoders and the latency say what is measured");
+  // What only the other state source, or only the deck, reads: said, not silently ignored.
+  if (auto p = findUnusedValue(simulateOptionTable(), o)) return p;
   const bool deck = o.mounting == Mounting::deck;
-  // The motion reference unit is read on the deck, on estimated state only.
-  if (!deck || o.state != StateSource::estimated) {
-    const SimulateOptions d;
-    for (const auto& [key, v, v0] :
-         {std::tuple{"measurement.mru_angle_noise", o.mru_angle_noise_deg, d.mru_angle_noise_deg},
-          {"measurement.mru_angle_noise_time", o.mru_angle_noise_time, d.mru_angle_noise_time},
-          {"measurement.mru_rate_noise", o.mru_rate_noise_deg, d.mru_rate_noise_deg},
-          {"measurement.mru_rate_bias", o.mru_rate_bias_deg, d.mru_rate_bias_deg},
-          {"measurement.mru_acceleration_noise", o.mru_acceleration_noise, d.mru_acceleration_noise},
-          {"measurement.mru_heave_period", o.mru_heave_period, d.mru_heave_period},
-          {"measurement.mru_latency", o.mru_latency, d.mru_latency},
-          {"measurement.deck_estimator_corner", o.deck_estimator_corner, d.deck_estimator_corner}})
-      if (v != v0)
-        return !deck ? problem({key, "robots.mounting"},
-                               "is the deck's motion reference unit: it applies on the deck (robots.mounting = "
-                               "\"deck\", --mounting deck)")
-                     : problem({key, "measurement.state"},
-                               "applies on estimated state: on exact state the controllers see the deck's motion as "
-                               "it is");
-  }
   if (deck) {
     // What only the lab has: said, not silently ignored.
     if (o.lower != SimulateOptions{}.lower)
