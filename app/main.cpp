@@ -10,12 +10,17 @@
 #include "terminal_safe_output.h"
 #include "version.h"
 
+#include "gsp/closest_names.h"
+#include "gsp/printable_text.h"
+
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <exception>
 #include <iostream>
 #include <new>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -30,6 +35,64 @@ std::string subcommandList(const CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     list += (list.empty() ? "" : ", ") + sub->get_name();
   return list;
+}
+
+// The long flags of one command, as typed ("--duration").
+std::vector<std::string> long_flags(const CLI::App& command) {
+  std::vector<std::string> flags;
+  for (const CLI::Option* option : command.get_options())
+    for (const std::string& name : option->get_lnames())
+      flags.push_back("--" + name);
+  return flags;
+}
+
+// "-x", "--name" or "--name=value"; not "-5" (a negative number) nor "-".
+bool looks_like_a_flag(const std::string& arg) {
+  return arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) && arg[1] != '.';
+}
+
+// The command whose arguments CLI11 left over: the top level's are checked
+// first, then the subcommand's (CLI11's own order); null when none has any.
+const CLI::App* command_with_extras(const CLI::App& app) {
+  if (!app.remaining().empty()) return &app;
+  for (const CLI::App* sub : app.get_subcommands())
+    if (!sub->remaining().empty()) return sub;
+  return nullptr;
+}
+
+// What is wrong with one leftover flag of `command`: the closest valid long
+// flags, or, before the subcommand, that it is the subcommand's.
+std::string unknown_flag(const std::string& arg, const CLI::App& app, const CLI::App& command) {
+  const std::string name = arg.substr(0, arg.find('='));  // --name=value: the name is what was mistyped
+  std::string problem = "unknown flag " + gsp::printable(name);
+  if (&command == &app)
+    for (const CLI::App* sub : app.get_subcommands())
+      for (const std::string& flag : long_flags(*sub))
+        if (flag == name)
+          return problem + " (a flag of gsp " + sub->get_name() + ": give it after " + sub->get_name() + ")";
+  return problem + gsp::suggestion(name, long_flags(command));
+}
+
+// CLI11's bare "The following arguments were not expected: ..." in the
+// user's terms: each unknown flag with the closest valid ones of the
+// command being parsed, each stray word quoted. Words after an unknown flag
+// are taken as its values (a flag such as --goal takes several), not named.
+std::string extras_message(const CLI::App& app, const CLI::App& command) {
+  const std::string name = &command == &app ? "gsp" : "gsp " + command.get_name();
+  std::string problems;
+  bool after_unknown_flag = false;
+  for (const std::string& arg : command.remaining()) {
+    std::string problem;
+    if (looks_like_a_flag(arg)) {
+      problem = unknown_flag(arg, app, command);
+      after_unknown_flag = true;
+    } else if (!after_unknown_flag) {
+      problem = "unexpected argument \"" + gsp::printable(arg) + "\"";
+    }
+    if (!problem.empty()) problems += (problems.empty() ? "" : ", ") + problem;
+  }
+  return name + ": " + problems + "; " + name + " --help lists " +
+         (&command == &app ? "the flags and the subcommands" : "the flags");
 }
 
 }  // namespace
@@ -62,6 +125,13 @@ int run(int argc, char** argv) {
       std::cerr << "gsp: a subcommand is required: " << subcommandList(app) << " (gsp --help)\n";
       return 2;
     }
+  } catch (const CLI::ExtrasError& e) {
+    if (const CLI::App* command = command_with_extras(app)) {
+      std::cerr << extras_message(app, *command) << "\n";
+      return 2;
+    }
+    app.exit(e);
+    return 2;
   } catch (const CLI::ParseError& e) {
     // app.exit prints the message (help to stdout, errors to stderr). CLI11
     // numbers its flag errors 105 to 109; the subcommands document 2 for any
