@@ -14,6 +14,7 @@ add_library(gsp_app STATIC
   operability_command.cpp
   operability_mpi.cpp
   operability_report.cpp
+  output_manifest.cpp
   progress_bar.cpp
   provenance.cpp
   run_files.cpp

@@ -28,8 +28,13 @@ class GnuplotScript {
   void figure(const std::string& name, const std::string& body);
   // Writes `directory`/`script_name` (atomically), runs gnuplot on it in
   // `directory` (its output in `script_name`.log) and renames the PNGs.
-  // Returns their paths; empty, with a message in `problem`, when gnuplot is
-  // missing or fails. Throws OutputFileError when a file cannot be written.
+  // Appends each file to `written` as it is (the script, the log, each PNG),
+  // so the list holds what was written even when a later file throws
+  // OutputFileError. When gnuplot is missing or fails, no PNG and a message
+  // in `problem`.
+  void draw(const std::string& directory, const std::string& script_name, std::vector<std::string>& written,
+            std::string& problem);
+  // The same, returning the PNGs alone (the script and its log unlisted).
   std::vector<std::string> draw(const std::string& directory, const std::string& script_name, std::string& problem);
 
  private:

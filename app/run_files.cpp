@@ -73,20 +73,18 @@ void RunFiles::add(const SimulationSample& s) {
   ++rows_;
 }
 
-std::vector<std::string> RunFiles::finish(const SimulationResult& r, const RunPlotContext& figures, bool plots) {
+void RunFiles::finish(const SimulationResult& r, const RunPlotContext& figures, bool plots) {
   namespace fs = std::filesystem;
   csv_.commit();
-  std::vector<std::string> files{csv_path_};
+  written_.push_back(csv_path_);
   const std::string metrics = (fs::path(directory_) / "metrics.json").string();
   writeFileAtomically(metrics, metricsJson(r, figures.on_deck).dump(2) + "\n");
-  files.push_back(metrics);
+  written_.push_back(metrics);
   if (plots && rows_ > 0) {
     std::string problem;
-    const auto pngs = plotRun(directory_, figures, problem);
+    plotRun(directory_, figures, written_, problem);
     if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
-    files.insert(files.end(), pngs.begin(), pngs.end());
   }
-  return files;
 }
 
 }  // namespace gsp::app

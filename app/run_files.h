@@ -25,12 +25,17 @@ class RunFiles {
 
   // Commits the CSV, writes metrics.json (status "ok" or "failed", with the
   // failure's time and cause) and, with `plots` and rows, the figures (a
-  // gnuplot problem is a warning on stderr). Returns the files written;
-  // throws OutputFileError, and then nothing more is written.
-  std::vector<std::string> finish(const SimulationResult& r, const RunPlotContext& figures, bool plots);
+  // gnuplot problem is a warning on stderr). Throws OutputFileError, and
+  // then nothing more is written.
+  void finish(const SimulationResult& r, const RunPlotContext& figures, bool plots);
+
+  // The files written so far, in order; after an OutputFileError, those
+  // written before it.
+  const std::vector<std::string>& written() const { return written_; }
 
  private:
   std::string directory_, csv_path_;
+  std::vector<std::string> written_;
   AtomicFile csv_;
   long rows_ = 0;
   std::string row_;

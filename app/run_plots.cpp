@@ -59,7 +59,8 @@ std::string panel(const std::string& ylabel, const std::string& curves) {
 
 }  // namespace
 
-std::vector<std::string> plotRun(const std::string& directory, const RunPlotContext& c, std::string& problem) {
+void plotRun(const std::string& directory, const RunPlotContext& c, std::vector<std::string>& written,
+             std::string& problem) {
   GnuplotScript gp(
       "set datafile separator ','\nset terminal pngcairo size 1200,800 font ',10' noenhanced\nset grid\n"
       "set key outside right\nset xlabel 't (s)'\n");
@@ -143,7 +144,7 @@ std::vector<std::string> plotRun(const std::string& directory, const RunPlotCont
             panel("force (N)", leg_curves(kColU + offset) +
                                    limit_lines(-c.force_limit[stage], c.force_limit[stage], "force limit")));
   }
-  return gp.draw(directory, "plots.gp", problem);
+  gp.draw(directory, "plots.gp", written, problem);
 }
 
 }  // namespace gsp::app

@@ -31,8 +31,10 @@ struct RunPlotContext {
 // Writes `directory`/plots.gp (atomically) and runs gnuplot on it in
 // `directory` (its output in plots.log), so no path reaches the script. The
 // PNGs are drawn under temporary names and renamed once gnuplot succeeded.
-// Returns the PNGs written; empty, with a message in `problem`, when gnuplot
-// is missing or fails. Throws OutputFileError when a file cannot be written.
-std::vector<std::string> plotRun(const std::string& directory, const RunPlotContext& c, std::string& problem);
+// Appends every file written to `written` (plots.gp, plots.log, the PNGs),
+// also when a later one throws OutputFileError; when gnuplot is missing or
+// fails, no PNG and a message in `problem`.
+void plotRun(const std::string& directory, const RunPlotContext& c, std::vector<std::string>& written,
+             std::string& problem);
 
 }  // namespace gsp::app

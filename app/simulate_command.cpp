@@ -1,5 +1,6 @@
 #include "simulate_command.h"
 
+#include "output_manifest.h"
 #include "simulate_flags.h"
 #include "simulate_run.h"
 #include "simulate_description.h"
@@ -37,18 +38,22 @@ void addSimulateCommand(CLI::App& app) {
       "plate 2 is held at a world pose. Runs the paper's PD law with forces compensation (on the decoupled plant,\n"
       "as the paper, and on the coupled plant) and a computed-torque law on the coupled plant; prints the metrics\n"
       "beside the paper's, writes time series (CSV), metrics and provenance (JSON), the paper's figures (PNG) and\n"
-      "the scenario as run (scenario.toml, which repeats the runs) under --out. A run that reaches a limit ends\n"
-      "there as a result, \"not workable\" with the limit in its metrics.json, and the others go on.\n"
+      "the scenario as run (scenario.toml, which repeats the runs) under --out, and gsp-manifest.json listing every\n"
+      "file written: a rerun into the same --out first removes the files its manifest lists, and nothing else (an\n"
+      "--out that holds such files without a manifest is refused). A run that reaches a limit ends there as a\n"
+      "result, \"not workable\" with the limit in its metrics.json, and the others go on.\n"
       "Exit codes: 0 done (whatever the runs' outcomes), 2 bad input (flags, scenario, robot or motion files, a\n"
-      "goal that cannot be held), 3 the reference at a set --scale leaves the workspace (the message names the\n"
-      "time, the stage and the leg) or an output file cannot be written (named, with the reason).");
+      "goal that cannot be held, an --out that cannot be used as it is), 3 the reference at a set --scale leaves\n"
+      "the workspace (the message names the time, the stage and the leg) or an output file cannot be written\n"
+      "(named, with the reason).");
   addSimulateFlags(*cmd, *flags);
   cmd->callback([flags] {
     int rc;
     try {
       const SimulateOptions options = mergedOptions(*flags);
       prepareOutputDirectory(options.out);
-      rc = runSimulate(options);
+      OutputManifest manifest(options.out, "simulate", simulateOutputs());  // exit 2 when --out cannot be used
+      rc = runSimulate(options, manifest);
     } catch (const std::exception& e) {
       if (!is_bad_input(e)) throw;
       std::cerr << "gsp simulate: " << e.what() << "\n";

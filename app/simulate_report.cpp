@@ -105,13 +105,11 @@ void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m,
           r.result.saturated_commands ? fmt::format("   ({} saturated commands)", r.result.saturated_commands) : "");
 }
 
-void printFiles(const std::string& scenario_file, const std::vector<SimulateRun>& runs, double duration,
-                double wall_seconds) {
-  fmt::print("\nfiles:\n  {}\n", printable(scenario_file));
-  for (const SimulateRun& r : runs)
-    for (const std::string& f : r.files)
-      fmt::print("  {}\n", printable(f));
-  fmt::print("wall time {:.2f} s for {} runs of {:.0f} s\n", wall_seconds, runs.size(), duration);
+void printFiles(const std::vector<std::string>& files, size_t run_count, double duration, double wall_seconds) {
+  fmt::print("\nfiles:\n");
+  for (const std::string& f : files)
+    fmt::print("  {}\n", printable(f));
+  fmt::print("wall time {:.2f} s for {} runs of {:.0f} s\n", wall_seconds, run_count, duration);
 }
 
 }  // namespace gsp::app

@@ -25,8 +25,7 @@ void reportRunProblems(const SimulateRun& r);
 // On the deck there is no stage 1 to report.
 void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario);
 
-// The files written (the scenario as run, then each run's) and the wall time.
-void printFiles(const std::string& scenario_file, const std::vector<SimulateRun>& runs, double duration,
-                double wall_seconds);
+// The files written (the scenario as run, each run's, the manifest) and the wall time.
+void printFiles(const std::vector<std::string>& files, size_t run_count, double duration, double wall_seconds);
 
 }  // namespace gsp::app

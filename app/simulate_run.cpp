@@ -63,18 +63,24 @@ RunPlotContext plot_context(const SimulateRun& r, const DualStageModel& m, const
 // scenario as run once planned, each run's rows into its files.
 class Renderer : public studies::ScenarioObserver {
  public:
-  explicit Renderer(const std::string& out) : out_(out), scenario_file_((out_ / "scenario.toml").string()) {}
+  Renderer(const std::string& out, OutputManifest& manifest)
+      : out_(out), scenario_file_((out_ / "scenario.toml").string()), manifest_(manifest) {}
 
   void warning(const std::string& text, bool) override { std::cerr << "warning: " << text << "\n"; }
 
   void planned(const ScenarioPlan& p) override {
     plan_ = &p;
     printPlan(p.options, p.model, p.motion_description, p.plan, p.reference);
+    // The inputs are good (a bad one keeps the earlier results): the earlier
+    // run's files go before the first of this one's.
+    manifest_.removeEarlierFiles();
     // The scenario as run, every key: `gsp simulate --scenario` repeats it.
     writeFileAtomically(scenario_file_, studies::scenarioText(p.options,
                                                               "The scenario of the runs in this folder, every key as "
                                                               "run; repeat them with\ngsp simulate --scenario " +
                                                                   scenario_file_));
+    manifest_.record(scenario_file_);
+    manifest_.write();
   }
 
   void runStarts(const ScenarioRun& r) override {
@@ -90,45 +96,88 @@ class Renderer : public studies::ScenarioObserver {
     reportRunProblems(r);
     const ScenarioPlan& p = *plan_;
     const SimulateOptions& o = p.options;
-    r.files = files_->finish(
-        r.result, plot_context(r, p.model, p.plan, p.reference, setting(o, *p.motion, p.reference)), !o.no_plots);
+    // Recorded also when a file fails: the manifest of a failed command
+    // lists what it did write.
+    const auto record = [&] {
+      for (const std::string& f : files_->written())
+        manifest_.record(f);
+    };
+    try {
+      files_->finish(r.result, plot_context(r, p.model, p.plan, p.reference, setting(o, *p.motion, p.reference)),
+                     !o.no_plots);
+    } catch (...) {
+      record();
+      throw;
+    }
+    record();
+    files_.reset();
     const std::string provenance = (out_ / studies::runKey(r.run) / "provenance.json").string();
     writeFileAtomically(provenance, provenanceJson(o, p.model, *p.motion, p.reference, r));
-    r.files.push_back(provenance);
-    files_.reset();
+    manifest_.record(provenance);
+    // After each run: a command interrupted later leaves the runs done listed.
+    manifest_.write();
   }
 
   const std::vector<SimulateRun>& runs() const { return runs_; }
-  const std::string& scenarioFile() const { return scenario_file_; }
 
  private:
   std::filesystem::path out_;
   std::string scenario_file_;
+  OutputManifest& manifest_;
   const ScenarioPlan* plan_ = nullptr;
   std::unique_ptr<RunFiles> files_;
   std::function<void(double)> progress_;
   std::vector<SimulateRun> runs_;
 };
 
+// The manifest of a command that failed, listing what it wrote before; a
+// manifest that cannot be written is one more message.
+void write_manifest_after_failure(OutputManifest& manifest) {
+  try {
+    manifest.write();
+  } catch (const OutputFileError& e) {
+    std::cerr << "gsp simulate: " << gsp::printable(e.what()) << "\n";
+  }
+}
+
 }  // namespace
 
-int runSimulate(const SimulateOptions& o) {
+std::vector<std::string> simulateOutputs() {
+  std::vector<std::string> files{"scenario.toml"};
+  for (const studies::RunKind run : studies::allRuns())
+    for (const char* name : {"time_series.csv", "metrics.json", "provenance.json", "plots.gp", "plots.log"})
+      files.push_back(std::string(studies::runKey(run)) + "/" + name);
+  return files;
+}
+
+int runSimulate(const SimulateOptions& o, OutputManifest& manifest) {
   const auto t0 = std::chrono::steady_clock::now();
-  Renderer renderer(o.out);
+  Renderer renderer(o.out, manifest);
   studies::ScenarioOutcome outcome;
   try {
     outcome = studies::runScenario(o, renderer);
   } catch (const studies::WorkspaceError& e) {
     std::cerr << "gsp simulate: " << e.what() << "\n";
+    write_manifest_after_failure(manifest);
     return 3;
   } catch (const OutputFileError& e) {
     // A file that could not be written is never listed as written.
+    std::cerr << "gsp simulate: " << gsp::printable(e.what()) << "\n";
+    write_manifest_after_failure(manifest);
+    return 3;
+  } catch (...) {
+    write_manifest_after_failure(manifest);
+    throw;
+  }
+  try {
+    manifest.write();
+  } catch (const OutputFileError& e) {
     std::cerr << "gsp simulate: " << gsp::printable(e.what()) << "\n";
     return 3;
   }
   printResults(renderer.runs(), outcome.plan.model, studies::isPapersScenario(outcome.plan.options));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  printFiles(renderer.scenarioFile(), renderer.runs(), o.duration, wall);
+  printFiles(manifest.files(), renderer.runs().size(), o.duration, wall);
   return 0;
 }
 

@@ -1,9 +1,11 @@
 // What gsp writes and runs, tried as a hostile user would: shell and
 // gnuplot syntax in paths and robot names runs nothing, control bytes never
 // reach the terminal raw, a file that cannot be written is exit 3 naming it
-// and the OS reason and is never listed (nor left half-written), and a
-// failed run's metrics say it failed.
+// and the OS reason and is never listed (nor left half-written), a failed
+// run's metrics say it failed, and --out's manifest lists every file written
+// and lets a rerun remove exactly those.
 #include "gsp_process.h"
+#include "version.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 
@@ -123,7 +126,188 @@ TEST(OutputFilesCli, AWorkableRunsFilesAreListedAndNoTemporaryStays) {
   EXPECT_TRUE(hidden_files(run).empty());
   EXPECT_TRUE(hidden_files(dir + "/out").empty());
   EXPECT_OUTPUT_HAS(o, "files:\n  " + dir + "/out/scenario.toml\n  " + run + "/time_series.csv\n  " + run +
-                           "/metrics.json\n  " + run + "/provenance.json\n");
+                           "/metrics.json\n  " + run + "/provenance.json\n  " + dir + "/out/gsp-manifest.json\n");
+}
+
+// --out is a manifest (app/output_manifest.h): D/gsp-manifest.json lists
+// what the last run wrote, and a rerun removes exactly that first.
+
+// `args` run with stdout to a file of its own (stderr apart), and the files
+// its "files:" list names.
+struct ListedRun {
+  GspOutcome outcome;
+  std::vector<std::string> listed;
+};
+ListedRun gsp_listing(const std::vector<std::string>& args, const std::string& stdout_file) {
+  std::ofstream(stdout_file).close();  // the child opens it for writing, it does not create it
+  GspRunOptions run;
+  run.stdout_path = stdout_file;
+  ListedRun r{runGsp(GSP_EXE, args, run), {}};
+  std::istringstream out(read(stdout_file));
+  r.outcome.output += out.str();
+  bool in_list = false;
+  for (std::string line; std::getline(out, line);) {
+    if (in_list && line.rfind("  ", 0) == 0) r.listed.push_back(line.substr(2));
+    if (line == "files:") in_list = true;
+    if (line.rfind("wall time", 0) == 0) in_list = false;
+  }
+  return r;
+}
+
+std::vector<std::string> quick_runs(const std::string& out, const std::string& runs) {
+  return {"simulate", "--out", out, "--runs", runs, "--no-plots", "--duration", "0.5"};
+}
+
+std::vector<std::string> manifest_files(const std::string& out) {
+  return nlohmann::json::parse(read(out + "/gsp-manifest.json")).at("files").get<std::vector<std::string>>();
+}
+
+void write_manifest(const std::string& out, const std::string& command, const std::vector<std::string>& files) {
+  std::ofstream(out + "/gsp-manifest.json")
+      << nlohmann::json{{"format", 1}, {"command", command}, {"gsp", "0.1.0"}, {"files", files}}.dump();
+}
+
+TEST(OutputManifestCli, EveryFileWrittenIsListedOnStdoutAndInTheManifest) {
+  const std::string dir = scratch("manifest_listed"), out = dir + "/out";
+  fs::create_directories(out);
+  std::ofstream(out + "/my_notes.txt") << "the user's own\n";
+  // With the figures: the gnuplot script and its log are files written too.
+  const ListedRun r =
+      gsp_listing({"simulate", "--out", out, "--runs", "computed-torque", "--duration", "0.5"}, dir + "/stdout.txt");
+  ASSERT_EQ(r.outcome.exit_code, 0) << r.outcome.output;
+  const std::string run = out + "/computed-torque";
+  for (const std::string& f :
+       {run + "/plots.gp", run + "/plots.log", run + "/ship_motion.png", out + "/gsp-manifest.json"})
+    EXPECT_NE(std::find(r.listed.begin(), r.listed.end(), f), r.listed.end()) << f << " not listed\n"
+                                                                              << r.outcome.output;
+  for (const std::string& f : r.listed)
+    EXPECT_TRUE(fs::is_regular_file(f)) << f << " is listed but not there";
+  std::vector<std::string> relative;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    if (!e.is_regular_file() || e.path() == out + "/my_notes.txt") continue;
+    EXPECT_NE(std::find(r.listed.begin(), r.listed.end(), e.path().string()), r.listed.end())
+        << e.path() << " was written but not listed\n"
+        << r.outcome.output;
+  }
+  for (const std::string& f : r.listed)
+    relative.push_back(fs::path(f).lexically_relative(out).string());
+  EXPECT_EQ(manifest_files(out), relative);
+  const auto manifest = nlohmann::json::parse(read(out + "/gsp-manifest.json"));
+  EXPECT_EQ(manifest.at("command"), "simulate");
+  EXPECT_EQ(manifest.at("gsp"), gsp::studies::gspVersion());
+  EXPECT_TRUE(fs::exists(out + "/my_notes.txt"));
+}
+
+TEST(OutputManifestCli, ARerunWithFewerRunsRemovesTheEarlierRunsFolderAndKeepsTheUsersFiles) {
+  const std::string dir = scratch("manifest_rerun"), out = dir + "/out";
+  const GspOutcome first = gsp(quick_runs(out, "paper-decoupled,computed-torque"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_TRUE(fs::exists(out + "/paper-decoupled/metrics.json"));
+  std::ofstream(out + "/my_notes.txt") << "the user's own\n";
+  std::ofstream(out + "/computed-torque/my_plot.py") << "the user's own, in a run folder\n";
+  const GspOutcome second = gsp(quick_runs(out, "computed-torque"));
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_FALSE(fs::exists(out + "/paper-decoupled")) << "the earlier run's folder stayed, looking current";
+  EXPECT_TRUE(fs::exists(out + "/computed-torque/metrics.json"));
+  EXPECT_EQ(read(out + "/my_notes.txt"), "the user's own\n");
+  EXPECT_EQ(read(out + "/computed-torque/my_plot.py"), "the user's own, in a run folder\n");
+  EXPECT_EQ(manifest_files(out), (std::vector<std::string>{"scenario.toml", "computed-torque/time_series.csv",
+                                                           "computed-torque/metrics.json",
+                                                           "computed-torque/provenance.json", "gsp-manifest.json"}));
+}
+
+TEST(OutputManifestCli, AnotherCommandsManifestIsRefusedAndNothingRemoved) {
+  const std::string dir = scratch("manifest_other"), out = dir + "/out";
+  fs::create_directories(out + "/computed-torque");
+  std::ofstream(out + "/table.csv") << "operability's\n";
+  std::ofstream(out + "/computed-torque/metrics.json") << "{}\n";
+  write_manifest(out, "operability", {"table.csv", "computed-torque/metrics.json"});
+  const std::string before = read(out + "/gsp-manifest.json");
+  const GspOutcome o = gsp(quick_runs(out, "computed-torque"));
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_OUTPUT_HAS(o, out + "/gsp-manifest.json lists the outputs of gsp operability, not of gsp simulate");
+  EXPECT_OUTPUT_HAS(o, "give --out another directory");
+  EXPECT_EQ(read(out + "/table.csv"), "operability's\n");
+  EXPECT_EQ(read(out + "/computed-torque/metrics.json"), "{}\n");
+  EXPECT_EQ(read(out + "/gsp-manifest.json"), before);
+  EXPECT_FALSE(fs::exists(out + "/scenario.toml"));
+}
+
+TEST(OutputManifestCli, AManifestThatDoesNotParseIsRefusedAndNothingRemoved) {
+  const std::string dir = scratch("manifest_broken"), out = dir + "/out";
+  fs::create_directories(out);
+  std::ofstream(out + "/scenario.toml") << "kept\n";
+  std::ofstream(out + "/gsp-manifest.json") << "{\"format\": 1, \"files\": [\"scenario.toml\"";
+  const GspOutcome o = gsp(quick_runs(out, "computed-torque"));
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_OUTPUT_HAS(o, out + "/gsp-manifest.json: not valid JSON");
+  EXPECT_OUTPUT_HAS(o, "nothing was removed");
+  EXPECT_EQ(read(out + "/scenario.toml"), "kept\n");
+}
+
+TEST(OutputManifestCli, AnEntryOutsideTheDirectoryIsRefusedAndTheFileThereUntouched) {
+  const std::string dir = scratch("manifest_outside"), out = dir + "/out";
+  fs::create_directories(out);
+  const std::string outside = dir + "/outside.txt";
+  for (const std::string& entry :
+       {std::string("../outside.txt"), outside, std::string("computed-torque/../../outside.txt")}) {
+    std::ofstream(outside) << "not gsp's\n";
+    write_manifest(out, "simulate", {"scenario.toml", entry});
+    const GspOutcome o = gsp(quick_runs(out, "computed-torque"));
+    EXPECT_EQ(o.exit_code, 2) << entry << "\n" << o.output;
+    EXPECT_OUTPUT_HAS(o, "lists \"" + entry + "\", which is not a file inside " + out);
+    EXPECT_EQ(read(outside), "not gsp's\n") << entry;
+  }
+}
+
+TEST(OutputManifestCli, ASymbolicLinkInTheListIsLeftAloneAndItsTargetUntouched) {
+  const std::string dir = scratch("manifest_symlink"), out = dir + "/out";
+  const GspOutcome first = gsp(quick_runs(out, "computed-torque"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string outside = dir + "/outside.txt";
+  std::ofstream(outside) << "not gsp's\n";
+  fs::create_directories(dir + "/elsewhere");
+  std::ofstream(dir + "/elsewhere/figure.png") << "not gsp's either\n";
+  // Links where the earlier run's files were: one to a file, one to a directory above an entry.
+  fs::create_symlink(outside, out + "/computed-torque/old.png");
+  fs::create_symlink(dir + "/elsewhere", out + "/linked");
+  write_manifest(out, "simulate", {"scenario.toml", "computed-torque/old.png", "linked/figure.png"});
+  const GspOutcome o = gsp(quick_runs(out, "computed-torque"));
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_OUTPUT_HAS(o, out + "/computed-torque/old.png is a symbolic link now");
+  EXPECT_OUTPUT_HAS(o, out + "/linked is a symbolic link");
+  EXPECT_EQ(read(outside), "not gsp's\n");
+  EXPECT_EQ(read(dir + "/elsewhere/figure.png"), "not gsp's either\n");
+  EXPECT_TRUE(fs::is_symlink(out + "/computed-torque/old.png"));
+}
+
+// Without a manifest, files where gsp simulate writes are an older gsp's
+// outputs or the user's: refused rather than mixed with or removed.
+TEST(OutputManifestCli, OutputsWithoutAManifestAreRefusedAndKept) {
+  const std::string dir = scratch("manifest_none"), out = dir + "/out";
+  fs::create_directories(out + "/paper");
+  std::ofstream(out + "/paper/time_series.csv") << "an older gsp's\n";
+  const GspOutcome o = gsp(quick_runs(out, "computed-torque"));
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_OUTPUT_HAS(o, out + " holds " + out + "/paper/time_series.csv but no gsp-manifest.json");
+  EXPECT_OUTPUT_HAS(o, "remove the earlier outputs, or give --out another directory");
+  EXPECT_EQ(read(out + "/paper/time_series.csv"), "an older gsp's\n");
+  EXPECT_FALSE(fs::exists(out + "/gsp-manifest.json"));
+  // A directory of the user's own files is no obstacle.
+  fs::remove_all(out + "/paper");
+  std::ofstream(out + "/README") << "the user's own\n";
+  EXPECT_EQ(gsp(quick_runs(out, "computed-torque")).exit_code, 0);
+  EXPECT_EQ(read(out + "/README"), "the user's own\n");
+}
+
+// A failed command (exit 3) still leaves the manifest of what it wrote.
+TEST(OutputManifestCli, AFailedRunsManifestListsWhatItWrote) {
+  const std::string dir = scratch("manifest_failed"), out = dir + "/out";
+  fs::create_directories(out + "/computed-torque/metrics.json");  // a directory where the file goes
+  const GspOutcome o = gsp(quick_runs(out, "computed-torque"));
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_EQ(manifest_files(out),
+            (std::vector<std::string>{"scenario.toml", "computed-torque/time_series.csv", "gsp-manifest.json"}));
 }
 
 // A run that reaches a limit is a result: its metrics say which limit,
