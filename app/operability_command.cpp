@@ -5,6 +5,7 @@
 #include "operability_grid.h"
 #include "operability_mpi.h"
 #include "operability_report.h"
+#include "output_manifest.h"
 #include "operability_setup.h"
 #include "operability_sweep.h"
 #include "gsp/printable_text.h"
@@ -158,6 +159,9 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 
   prepareOutputDirectory(o.out);  // exit 2 when --out is a file or cannot be made
+  // The files of the sweep written there before (its manifest) go once the
+  // inputs are good; an --out holding a sweep's files without one is refused.
+  OutputManifest manifest(o.out, "operability", {"cases.csv", "cases.json", "sea_states.csv"});
   const std::string journal = (std::filesystem::path(o.out) / "cases.journal.csv").string();
   const std::string key = sweep_key(o, m);
   size_t resumed = 0;
@@ -166,6 +170,7 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
   } else if (std::filesystem::exists(journal)) {
     throw CLI::ValidationError("--out", journal + " holds an interrupted sweep: --resume goes on with it");
   }
+  manifest.removeEarlierFiles();
   fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} on {} {}{}\n",
              cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o),
              runKey(o.law), jobs, ranks ? "MPI ranks (and a coordinating one)" : "threads",
@@ -197,24 +202,40 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   OperabilityReport report{o, key, scatter, cases};
   printOperabilityTable(report);
-  std::vector<std::string> files = writeOperabilityFiles(report, o.out);
-  if (!o.no_plots) {
-    std::string problem;
-    const std::string stages =
-        m.mounting == Mounting::deck
-            ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {}; {:g} s cases", m.upper.robot.name,
-                          o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law), o.duration)
-            : fmt::format("{} below, {} above, {}; {:g} s cases at scale {}", m.lower.robot.name, m.upper.robot.name,
-                          runKey(o.law), o.duration, scale_text(o));
-    const std::string title =
-        stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
-    const std::vector<std::string> pngs = plotOperability(report, o.out, title, problem);
-    if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
-    files.insert(files.end(), pngs.begin(), pngs.end());
+  // The manifest lists what was written, also when a file fails.
+  try {
+    for (const std::string& f : writeOperabilityFiles(report, o.out))
+      manifest.record(f);
+    if (!o.no_plots) {
+      std::string problem;
+      const std::string stages =
+          m.mounting == Mounting::deck
+              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {}; {:g} s cases", m.upper.robot.name,
+                            o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law), o.duration)
+              : fmt::format("{} below, {} above, {}; {:g} s cases at scale {}", m.lower.robot.name, m.upper.robot.name,
+                            runKey(o.law), o.duration, scale_text(o));
+      const std::string title =
+          stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
+      std::vector<std::string> figures;
+      try {
+        plotOperability(report, o.out, title, figures, problem);
+      } catch (...) {
+        for (const std::string& f : figures)
+          manifest.record(f);
+        throw;
+      }
+      for (const std::string& f : figures)
+        manifest.record(f);
+      if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
+    }
+  } catch (...) {
+    manifest.write();
+    throw;
   }
+  manifest.write();
   std::filesystem::remove(journal);
   fmt::print("\nfiles:\n");
-  for (const std::string& f : files)
+  for (const std::string& f : manifest.files())
     fmt::print("  {}\n", printable(f));
   fmt::print("wall time {:.1f} s for {} cases ({:.3f} cases per core-second on {} {})\n", wall, cases.size() - resumed,
              static_cast<double>(cases.size() - resumed) / (wall * jobs), jobs, ranks ? "computing ranks" : "threads");

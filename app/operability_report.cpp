@@ -164,8 +164,8 @@ std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const
   return files;
 }
 
-std::vector<std::string> plotOperability(const OperabilityReport& r, const std::string& out, const std::string& title,
-                                         std::string& problem) {
+void plotOperability(const OperabilityReport& r, const std::string& out, const std::string& title,
+                     std::vector<std::string>& written, std::string& problem) {
   GnuplotScript gp(
       "set datafile separator ','\nset terminal pngcairo size 1000,760 font ',10' noenhanced\nset grid\n"
       "set key off\nset bmargin 5\n" +
@@ -189,7 +189,7 @@ std::vector<std::string> plotOperability(const OperabilityReport& r, const std::
                           "plot 'workability.csv' using 1:2 with linespoints lw 2 pt 7 lc rgb '#2ca02c'\n",
                           gnuplotString("workable (% of the time) over the wave heading (180 = head seas, on "
                                         "top)")));
-  return gp.draw(out, "operability.gp", problem);
+  gp.draw(out, "operability.gp", written, problem);
 }
 
 }  // namespace gsp::app

@@ -30,9 +30,10 @@ std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const
 
 // The figures, from those files: a map of the outcome over Hs and Tp per
 // heading and, with a scatter diagram, a polar plot of the workability over
-// the heading; titled with `title`. A gnuplot problem is `problem` (the
+// the heading; titled with `title`. Each file written (the script, its log,
+// each PNG) is appended to `written`. A gnuplot problem is `problem` (the
 // CSVs hold the data).
-std::vector<std::string> plotOperability(const OperabilityReport& r, const std::string& out, const std::string& title,
-                                         std::string& problem);
+void plotOperability(const OperabilityReport& r, const std::string& out, const std::string& title,
+                     std::vector<std::string>& written, std::string& problem);
 
 }  // namespace gsp::app

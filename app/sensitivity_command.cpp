@@ -4,6 +4,7 @@
 #include "gnuplot_figures.h"
 #include "option_flags.h"
 #include "option_merge.h"
+#include "output_manifest.h"
 #include "sensitivity_study.h"
 #include "gsp/printable_text.h"
 #include "simulate_flags.h"
@@ -47,8 +48,8 @@ void write_csv(const Options& o, const std::vector<SensitivityCase>& cases, cons
 // Plate 2's error and the M600's force noise against the value, one curve
 // per law from a data block of its stable cases: an unstable one has no
 // point.
-std::vector<std::string> plot(const Options& o, const std::vector<SensitivityCase>& cases, const std::string& dir,
-                              std::string& problem) {
+void plot(const Options& o, const std::vector<SensitivityCase>& cases, const std::string& dir,
+          std::vector<std::string>& written, std::string& problem) {
   const SensitivityParameter& p = parameterOf(o.vary);
   std::string blocks;
   for (RunKind law : {RunKind::paper, RunKind::computed_torque}) {
@@ -77,11 +78,12 @@ std::vector<std::string> plot(const Options& o, const std::vector<SensitivityCas
   }
   body += "unset multiplot\n";
   gp.figure("sensitivity_" + fileNamePart(p.word), body);
-  return gp.draw(dir, "sensitivity.gp", problem);
+  gp.draw(dir, "sensitivity.gp", written, problem);
 }
 
 void run(const Options& o) {
   prepareOutputDirectory(o.out);
+  OutputManifest manifest(o.out, "sensitivity", {"sensitivity.csv"});  // exit 2 when --out cannot be used
   const SensitivityParameter& p = parameterOf(o.vary);
   std::vector<std::string> warnings;
   std::vector<SensitivityCase> cases;
@@ -108,17 +110,26 @@ void run(const Options& o) {
                res.stage[1].max_position_error, res.stage[1].max_angle_error, res.stage[0].leg_force_noise,
                res.stage[1].leg_force_noise, status_text(res));
   }
+  manifest.removeEarlierFiles();
   const std::string csv = (std::filesystem::path(o.out) / "sensitivity.csv").string();
-  write_csv(o, cases, csv);
-  std::vector<std::string> files{csv};
-  if (!o.no_plots) {
-    std::string problem;
-    const std::vector<std::string> pngs = plot(o, cases, o.out, problem);
-    if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
-    files.insert(files.end(), pngs.begin(), pngs.end());
+  std::vector<std::string> written;
+  std::string problem;
+  try {
+    write_csv(o, cases, csv);
+    written.push_back(csv);
+    if (!o.no_plots) plot(o, cases, o.out, written, problem);
+  } catch (...) {
+    for (const std::string& f : written)
+      manifest.record(f);
+    manifest.write();
+    throw;
   }
+  for (const std::string& f : written)
+    manifest.record(f);
+  manifest.write();
+  if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
   fmt::print("\nfiles:\n");
-  for (const std::string& f : files)
+  for (const std::string& f : manifest.files())
     fmt::print("  {}\n", printable(f));
 }
 

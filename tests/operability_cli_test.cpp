@@ -47,6 +47,34 @@ std::vector<std::string> sweep(const std::string& out, const std::string& jobs) 
           out};
 }
 
+// A rerun into the same --out removes the earlier sweep's files (its
+// manifest) and nothing else, and lists every file it writes.
+TEST(OperabilityCli, ARerunReplacesTheEarlierSweepsFiles) {
+  const std::string dir = scratch("rerun");
+  const auto sweep_of = [&](const std::string& headings) {
+    return runGsp(GSP_EXE, {"operability", "--hs", "0.5", "--tp", "8", "--headings", headings, "--duration", "0.5",
+                            "--out", dir});
+  };
+  const GspOutcome first = sweep_of("180,90");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/outcome_heading_90.png")) << first.output;
+  std::ofstream(dir + "/notes.txt") << "mine\n";
+  const GspOutcome second = sweep_of("180");
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/outcome_heading_90.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/outcome_heading_180.png"));
+  EXPECT_EQ(read(dir + "/notes.txt"), "mine\n");
+  for (const char* f : {"cases.csv", "cases.json", "sea_states.csv", "operability.gp", "operability.log",
+                        "outcome_heading_180.png", "gsp-manifest.json"})
+    EXPECT_NE(second.output.find(dir + "/" + f), std::string::npos) << f << "\n" << second.output;
+  // Another command's manifest is not this one's to follow.
+  const std::string other = scratch("other");
+  std::ofstream(other + "/gsp-manifest.json") << R"({"format": 1, "command": "simulate", "gsp": "0.1.0", "files": []})";
+  const GspOutcome refused = runGsp(GSP_EXE, {"operability", "--hs", "0.5", "--tp", "8", "--headings", "180",
+                                              "--duration", "0.5", "--no-plots", "--out", other});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+}
+
 TEST(OperabilityCli, OneThreadAndTwoGiveTheSameBytes) {
   const std::string dir = scratch("threads");
   const GspOutcome one = runGsp(GSP_EXE, sweep(dir + "/one", "1"));

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <set>
 #include <string>
 
 namespace {
@@ -28,8 +29,12 @@ std::string quick(double duration = 1) {
 }
 const std::string kQuick = quick();
 
+// Emptied at its first use in this process: an earlier build's outputs there
+// have no manifest, and --out refuses to mix with them.
 std::string scratch(const std::string& name) {
+  static std::set<std::string> emptied;
   std::string dir = ::testing::TempDir() + "gsp_simulate_cli/" + name;
+  if (emptied.insert(dir).second) std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
 }
