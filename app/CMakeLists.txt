@@ -2,32 +2,29 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+add_subdirectory(output)
+
 add_library(gsp_app STATIC
-  atomic_file.cpp
   dynamics_command.cpp
   dynamics_evaluation.cpp
-  external_program.cpp
   flag_checks.cpp
-  gnuplot_figures.cpp
   json_input.cpp
   kinematics_commands.cpp
   operability_command.cpp
   operability_mpi.cpp
   operability_report.cpp
   output_manifest.cpp
-  progress_bar.cpp
   provenance.cpp
+  robot_command.cpp
   run_files.cpp
   run_plots.cpp
   sensitivity_command.cpp
-  robot_command.cpp
   ship_motion_command.cpp
   ship_motion_flags.cpp
   simulate_command.cpp
   simulate_flags.cpp
   simulate_report.cpp
-  simulate_run.cpp
-  terminal_safe_output.cpp)
+  simulate_run.cpp)
 target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # gsp operability over MPI ranks when Debian's OpenMPI is there (libopenmpi-dev).
 # The C API from C++: no C language, no C++ bindings.
@@ -38,7 +35,7 @@ if(GSP_WITH_MPI)
   target_link_libraries(gsp_app PRIVATE MPI::MPI_CXX)
   target_compile_definitions(gsp_app PRIVATE GSP_WITH_MPI)
 endif()
-target_link_libraries(gsp_app PUBLIC gsp::studies CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(gsp_app PUBLIC gsp::studies gsp_output CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(gsp_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 add_executable(gsp main.cpp)

@@ -9,7 +9,7 @@
 #include "gsp/robot_file.h"
 #include "gsp/scatter_diagram.h"
 
-#include <CLI/CLI.hpp>
+#include "operability_grid.h"
 
 namespace gsp::python {
 
@@ -69,9 +69,9 @@ void bindErrors(py::module_& m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const studies::ScenarioFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const studies::RunInputError& e) {
+    } catch (const studies::GridFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const CLI::Error& e) {
+    } catch (const studies::RunInputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });

@@ -58,6 +58,7 @@ py::dict outcomes(const std::vector<studies::SweepCase>& cases) {
       d[col.name.c_str()] = a;
     } else {
       std::vector<std::string> texts;
+      texts.reserve(cases.size());
       for (const studies::SweepCase& c : cases)
         texts.push_back(col.text(c));
       d[col.name.c_str()] = texts;
@@ -71,13 +72,8 @@ py::dict outcomes(const std::vector<studies::SweepCase>& cases) {
 }
 
 py::dict operability(const py::kwargs& kwargs) {
-  // grid=: a grid file under the keywords, as --grid under the flags.
   py::kwargs options_given = kwargs;
-  std::string grid;
-  if (options_given.contains("grid")) {
-    const py::object file = options_given.attr("pop")("grid");
-    if (!file.is_none()) grid = py::str(py::module_::import("os").attr("fspath")(file)).cast<std::string>();
-  }
+  const std::string grid = popPathKeyword(options_given, "grid");  // a grid file under the keywords, as --grid
   studies::OperabilityOptions given;
   std::vector<studies::GivenOperabilityOption> rows;
   readKeywords("operability", studies::operabilityOptionTable(), options_given, kRefused, given, rows);

@@ -104,6 +104,13 @@ std::string keywordLine(const std::string& keyword, const std::string& help, con
   return line + "\n";
 }
 
+std::string popPathKeyword(py::kwargs& kwargs, const char* keyword) {
+  if (!kwargs.contains(keyword)) return "";
+  const py::object file = kwargs.attr("pop")(keyword);
+  if (file.is_none()) return "";
+  return py::str(py::module_::import("os").attr("fspath")(file)).cast<std::string>();
+}
+
 py::object withSignature(py::object function, const std::string& name, const std::vector<std::string>& names,
                          const std::vector<py::object>& defaults, const std::string& doc, std::size_t positional) {
   const py::module_ inspect = py::module_::import("inspect");

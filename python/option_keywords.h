@@ -24,6 +24,10 @@ namespace py = pybind11;
 std::vector<std::string> keywordTokens(const std::string& function, const std::string& keyword, studies::ValueType type,
                                        bool a_switch, py::handle value);
 
+// Takes `keyword` (a file: str or os.PathLike) out of `kwargs`: its path,
+// or "" when absent or None (scenario=, grid=).
+std::string popPathKeyword(py::kwargs& kwargs, const char* keyword);
+
 // TypeError for a keyword no row has, with the closest ones.
 [[noreturn]] void unknownKeyword(const std::string& function, const std::string& keyword,
                                  const std::vector<std::string>& keywords);

@@ -71,13 +71,8 @@ py::dict reference(const studies::ScenarioPlan& p) {
 }
 
 py::dict simulateRuns(const py::kwargs& kwargs) {
-  // scenario=: a scenario file under the keywords, as --scenario under the flags.
   py::kwargs options_given = kwargs;
-  std::string scenario;
-  if (options_given.contains("scenario")) {
-    const py::object file = options_given.attr("pop")("scenario");
-    if (!file.is_none()) scenario = py::str(py::module_::import("os").attr("fspath")(file)).cast<std::string>();
-  }
+  const std::string scenario = popPathKeyword(options_given, "scenario");  // as --scenario under the flags
   studies::SimulateOptions given;
   std::vector<studies::GivenOption> rows;
   readKeywords("simulate", studies::simulateOptionTable(), options_given, kRefused, given, rows);

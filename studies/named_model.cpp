@@ -13,8 +13,8 @@ DualStageModel namedModel(Mounting mounting, const std::string& lower, const std
     return makeStageModel(r);
   };
   if (mounting != Mounting::deck) {
-    StageModel below = stage(lower);  // first: its file is read (and refused) first
-    return makeDualStageModel(std::move(below), stage(upper));
+    const StageModel below = stage(lower);  // first: its file is read (and refused) first
+    return makeDualStageModel(below, stage(upper));
   }
   Transform lever;
   lever.t << lever_arm[0], lever_arm[1], lever_arm[2];

@@ -10,7 +10,7 @@ namespace {
 
 using C = SweepCase;
 
-CaseColumn number(std::string name, std::function<double(const C&)> f) {
+CaseColumn number(std::string name, const std::function<double(const C&)>& f) {
   return {std::move(name), CaseColumn::Kind::number, [f](std::size_t, const C& c) { return f(c); }, {}};
 }
 

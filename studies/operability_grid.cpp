@@ -3,6 +3,7 @@
 #include "option_file.h"
 
 #include "gsp/input_file.h"
+#include "gsp/printable_text.h"
 
 #include <filesystem>
 #include <optional>
@@ -16,10 +17,11 @@ OperabilityOptions mergedOperabilityOptions(const std::string& grid_path, const 
   if (!grid_path.empty()) {
     std::string problem;
     const std::optional<std::string> text = readInputFile(grid_path, kMaxTextFileBytes, problem);
-    if (!text) throw GridFileError(grid_path + ": cannot read the grid file: " + problem);
+    if (!text) throw GridFileError(printable(grid_path) + ": cannot read the grid file: " + problem);
     const ParseContext at{std::filesystem::path(grid_path).parent_path().string()};
     readTomlText<GridFileError>(
-        *text, grid_path, [&](TomlTableReader& top) { readOptionFile(operabilityOptionTable(), top, at, o); }, &file);
+        *text, printable(grid_path),
+        [&](TomlTableReader& top) { readOptionFile(operabilityOptionTable(), top, at, o); }, &file);
   }
   OptionSources sources, set = file;
   applyGiven(given, given_rows, o, sources, set);

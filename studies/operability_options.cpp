@@ -28,16 +28,6 @@ OptionRow<O> scatter_row() {
   return row;
 }
 
-// --out: any text; whether it can be a directory is the sweep's to say.
-OptionRow<O> out_row() {
-  OptionRow<O> row = textRow<O>("", "--out", &O::out, "output directory");
-  row.parse = [](const std::vector<std::string>& t, O& o, const ParseContext&) {
-    expectTokens(t, 1, 1, "one directory");
-    o.out = t[0];
-  };
-  return row;
-}
-
 OptionTable<O> make_table() {
   using S = ShipOptionRanges;
   OptionTable<O> t{
@@ -78,7 +68,7 @@ OptionTable<O> make_table() {
                    "plate 2's largest rotation from its goal"),
       scatter_row(),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
-      out_row(),
+      outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the figures (PNG)"),
       flagRow<O>("", "--resume", &O::resume, "go on with the interrupted sweep in --out (its cases.journal.csv)"),
   };

@@ -4,6 +4,7 @@
 #include "option_merge.h"
 
 #include "gsp/input_file.h"
+#include "gsp/printable_text.h"
 
 #include <filesystem>
 #include <optional>
@@ -44,8 +45,8 @@ Scenario parseScenarioText(std::string_view text, const std::string& source_name
 Scenario readScenarioFile(const std::string& path) {
   std::string problem;
   const std::optional<std::string> text = readInputFile(path, kMaxTextFileBytes, problem);
-  if (!text) throw ScenarioFileError(path + ": cannot read the scenario file: " + problem);
-  return parseScenarioText(*text, path, {}, std::filesystem::path(path).parent_path().string());
+  if (!text) throw ScenarioFileError(printable(path) + ": cannot read the scenario file: " + problem);
+  return parseScenarioText(*text, printable(path), {}, std::filesystem::path(path).parent_path().string());
 }
 
 SimulateOptions mergedOptions(const std::string& scenario_path, const SimulateOptions& given,

@@ -25,6 +25,7 @@ OptionRow<O> values_row() {
   row.parse = [](const std::vector<std::string>& t, O& o, const ParseContext&) {
     expectTokens(t, 1, 1000, "1 to 1000 numbers");
     std::vector<double> v;
+    v.reserve(t.size());
     for (const std::string& token : t)
       v.push_back(parseNumber(token, "a number"));
     o.values = v;
@@ -57,7 +58,7 @@ OptionTable<O> make_table() {
                                    "random seed of the sea and the noise"),
       strictInertiaRow<O>("strict_inertia", &O::strict_inertia),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
-      textRow<O>("", "--out", &O::out, "output directory"),
+      outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the figure (PNG)"),
   };
 }

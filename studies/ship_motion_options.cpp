@@ -1,6 +1,7 @@
 #include "ship_motion_options.h"
 
 #include "option_rows.h"
+#include "simulate_motion.h"
 #include "study_rows.h"
 
 #include "gsp/units.h"
@@ -79,15 +80,7 @@ OptionTable<O> make_table() {
 }
 
 ShipMotionOptions motion_options(const O& o) {
-  ShipMotionOptions m;
-  m.sea_state = o.sea_state;
-  if (!std::isnan(o.hs)) m.significant_height = o.hs;
-  if (!std::isnan(o.tp)) m.peak_period = o.tp;
-  m.heading = o.heading_deg * kDegToRad;
-  m.crests = o.crests;
-  m.spreading_exponent = o.spreading;
-  m.components = o.components;
-  m.seed = o.seed;
+  ShipMotionOptions m = seaOf(o);
   m.ship = o.ship;
   return m;
 }

@@ -18,15 +18,7 @@ std::unique_ptr<MotionSource> makeMotion(const SimulateOptions& o, std::string& 
         fmt::format("recorded motion {} ({:.1f} to {:.1f} s)", o.motion_file, rec->startTime(), rec->endTime());
     return rec;
   }
-  ShipMotionOptions s;
-  s.sea_state = o.sea_state;
-  if (!std::isnan(o.hs)) s.significant_height = o.hs;
-  if (!std::isnan(o.tp)) s.peak_period = o.tp;
-  s.heading = o.heading_deg * kDegToRad;
-  s.crests = o.crests;
-  s.spreading_exponent = o.spreading;
-  s.components = o.components;
-  s.seed = o.seed;
+  const ShipMotionOptions s = seaOf(o);
   auto ship = std::make_unique<ShipMotion>(s);
   description = fmt::format(
       "sea state {} (Hs {:.2f} m, Tp {:.1f} s, Bretschneider), {}, waves at {:.0f} deg "

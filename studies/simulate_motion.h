@@ -5,11 +5,31 @@
 #include "simulate_options.h"
 
 #include "gsp/motion_source.h"
+#include "gsp/ship_motion.h"
+#include "gsp/units.h"
+
+#include <cmath>
 
 #include <memory>
 #include <string>
 
 namespace gsp::studies {
+
+// The generated sea of a study's options (its sea_state, hs and tp, NaN
+// for the sea state's; heading_deg, crests, spreading, components, seed).
+template <class Options>
+ShipMotionOptions seaOf(const Options& o) {
+  ShipMotionOptions s;
+  s.sea_state = o.sea_state;
+  if (!std::isnan(o.hs)) s.significant_height = o.hs;
+  if (!std::isnan(o.tp)) s.peak_period = o.tp;
+  s.heading = o.heading_deg * kDegToRad;
+  s.crests = o.crests;
+  s.spreading_exponent = o.spreading;
+  s.components = o.components;
+  s.seed = o.seed;
+  return s;
+}
 
 // The motion the options name, and a line that describes it for the report.
 // Throws MotionFileError for a bad recorded motion.

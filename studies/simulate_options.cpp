@@ -104,19 +104,10 @@ OptionRow<O> goal_row() {
   row.parse = [](const std::vector<std::string>& t, O& o, const ParseContext&) {
     expectTokens(t, 6, 6, "6 numbers, x,y,z (m),alpha,beta,gamma (deg)");
     std::vector<double> v;
+    v.reserve(t.size());
     for (const std::string& token : t)
       v.push_back(parseNumber(token, "a number"));
     o.goal = v;
-  };
-  return row;
-}
-
-// --out: any text; whether it can be a directory is the run's to say (its path and the OS's reason).
-OptionRow<O> out_row() {
-  OptionRow<O> row = textRow<O>("", "--out", &O::out, "output directory");
-  row.parse = [](const std::vector<std::string>& t, O& o, const ParseContext&) {
-    expectTokens(t, 1, 1, "one directory");
-    o.out = t[0];
   };
   return row;
 }
@@ -220,7 +211,7 @@ OptionTable<O> make_table() {
                  "reported (stderr, metrics.json)"),
       numberRow<O>("limits.max_condition", "--max-condition", &O::max_condition, closed(1, L::kMaxCondition), "",
                    "refuse commanded poses whose cond(J_d) exceeds this (either stage)"),
-      out_row(),
+      outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the PNG plots"),
   };
   return t;

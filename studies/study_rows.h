@@ -30,6 +30,18 @@ OptionRow<O> robotRow(std::string key, std::string flag, std::string O::*field, 
   return row;
 }
 
+// --out, a study's output directory: any text; whether it can be one is the
+// study's to say when it writes (its path and the system's reason).
+template <class O>
+OptionRow<O> outDirectoryRow(std::string O::*field) {
+  OptionRow<O> row = textRow<O>("", "--out", field, "output directory");
+  row.parse = [field](const std::vector<std::string>& t, O& o, const ParseContext&) {
+    expectTokens(t, 1, 1, "one directory");
+    o.*field = t[0];
+  };
+  return row;
+}
+
 // --strict-inertia: an inertia tensor that breaks the triangle inequality
 // (the shipped robots' known findings among them) is an error.
 template <class O>

@@ -230,3 +230,13 @@ def test_bad_operability_options_name_the_keyword():
     with pytest.raises(ValueError, match=r"1000 Hs x 1000 Tp x 4 headings x 1 seeds = 4000000 cases, more than the "
                                          r"limit of 100000"):
         gsp.operability(hs=[1] * 1000, tp=[6] * 1000)
+
+
+def test_a_nul_in_a_file_name_is_shown_not_the_end_of_the_message():
+    """what() of a C++ exception ends at a NUL: every message shows one as \\x00."""
+    for call, where in [(lambda: gsp.Robot("/tmp/no\x00such.toml"), "robot file"),
+                        (lambda: gsp.simulate(scenario="/tmp/no\x00such.toml"), "scenario file"),
+                        (lambda: gsp.operability(grid="/tmp/no\x00such.toml"), "grid file")]:
+        with pytest.raises(ValueError) as e:
+            call()
+        assert "no\\x00such.toml" in str(e.value) and where in str(e.value), str(e.value)

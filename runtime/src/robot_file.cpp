@@ -8,6 +8,7 @@
 #include "gsp/toml_table_reader.h"
 
 #include "gsp/input_file.h"
+#include "gsp/printable_text.h"
 #include "gsp/units.h"
 
 #include <cmath>
@@ -132,8 +133,9 @@ RobotDescription parseRobotText(std::string_view text, const std::string& source
 RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& options) {
   std::string problem;
   const std::optional<std::string> text = readInputFile(path, kMaxTextFileBytes, problem);
-  if (!text) throw RobotFileError(path + ": cannot read the robot file: " + problem);
-  return parseRobotText(*text, path, options);
+  // The path as messages show it: a NUL or a control byte in it visible, not the end of what().
+  if (!text) throw RobotFileError(printable(path) + ": cannot read the robot file: " + problem);
+  return parseRobotText(*text, printable(path), options);
 }
 
 bool namesARobotFile(const std::string& name_or_path) {

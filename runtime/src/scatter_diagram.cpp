@@ -1,6 +1,7 @@
 #include "gsp/scatter_diagram.h"
 
 #include "gsp/input_file.h"
+#include "gsp/printable_text.h"
 
 #include <charconv>
 #include <cmath>
@@ -117,8 +118,9 @@ ScatterDiagram parseScatterDiagram(std::string_view text, const std::string& sou
 ScatterDiagram readScatterDiagram(const std::string& path) {
   std::string problem;
   const std::optional<std::string> text = readInputFile(path, kMaxTextFileBytes, problem);
-  if (!text) throw ScatterFileError(path + ": cannot read the scatter diagram: " + problem);
-  return parseScatterDiagram(*text, path);
+  // The path as messages show it: a NUL or a control byte in it visible, not the end of what().
+  if (!text) throw ScatterFileError(printable(path) + ": cannot read the scatter diagram: " + problem);
+  return parseScatterDiagram(*text, printable(path));
 }
 
 Workability workability(const ScatterDiagram& d, const std::vector<GridPoint>& points) {
