@@ -50,6 +50,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   module.cpp
   operability.cpp
   option_keywords.cpp
+  robot_objects.cpp
   robots.cpp
   ship_motion.cpp
   simulate.cpp

@@ -8,6 +8,7 @@
 #include "errors.h"
 #include "interrupts.h"
 #include "option_keywords.h"
+#include "robot_objects.h"
 #include "warnings.h"
 
 #include "named_model.h"
@@ -74,12 +75,14 @@ py::dict outcomes(const std::vector<studies::SweepCase>& cases) {
 py::dict operability(const py::kwargs& kwargs) {
   py::kwargs options_given = kwargs;
   const std::string grid = popPathKeyword(options_given, "grid");  // a grid file under the keywords, as --grid
+  const studies::GivenRobots robots = takeRobotObjects(options_given);
   studies::OperabilityOptions given;
   std::vector<studies::GivenOperabilityOption> rows;
   readKeywords("operability", studies::operabilityOptionTable(), options_given, kRefused, given, rows);
   studies::OperabilityOptions o;
   try {
     o = studies::mergedOperabilityOptions(grid, given, rows);
+    o.robots = robots;
   } catch (const studies::OptionError& e) {
     throw studies::OptionError("operability(): " + e.source(), e.problem());
   }
@@ -88,7 +91,8 @@ py::dict operability(const py::kwargs& kwargs) {
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    const DualStageModel m = studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, warnings);
+    const DualStageModel m =
+        studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, warnings);
     const OperabilitySetup setup = studies::operabilitySetup(o, m);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -132,7 +136,8 @@ unit; workable (bool array); with a scatter diagram, workability: per heading a 
 workable_percent (of the time it works) and beyond_grid_percent. A value of the wrong type is
 TypeError, a bad one ValueError, each naming the keyword. Runs on `jobs` threads without the GIL.
 
-Keywords (the CLI's flags, in their units; a value of None keeps the default):
+Keywords (the CLI's flags, in their units; a value of None keeps the default; lower and upper also take
+a gsp.Robot, such as gsp.Robot("M600").replace(payload=...)):
 )" + keywords;
   m.attr("operability") = withSignature(py::cpp_function(&operability), "operability", names, defaults, doc);
 }

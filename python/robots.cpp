@@ -2,6 +2,7 @@
 // gsp.robot_names().
 #include "arrays.h"
 #include "bindings.h"
+#include "robot_objects.h"
 #include "warnings.h"
 
 #include "gsp/robot_file.h"
@@ -109,6 +110,13 @@ void bindRobots(py::module_& m) {
           "gravity", [](const RobotDescription& r) { return Eigen::Vector3d(r.gravity); },
           "(3,): gravity in the base frame (m/s^2)")
       .def_property_readonly("warnings", [](const RobotDescription& r) { return r.warnings; })
+      .def("replace", &replacedRobot,
+           "A copy with some parameters changed, checked as a robot file is: replace(leg_max=0.9, "
+           "payload={'mass': 20, 'com': [0, 0, 0.1], 'inertia': np.diag([0.2, 0.2, 0.3])}). Keywords: name, "
+           "leg_min, leg_max (m), leg_damping (N s/m), force_limit (N), gravity (3,) (m/s^2), plate and payload "
+           "(a gsp.Body or a dict of mass (kg), com (3,) (m) and inertia (3, 3) (kg m^2) about the centre of mass). "
+           "Its source names the changes and its text_sha256 hashes them with the original's. A Robot is taken "
+           "wherever a robot is: Stage, DualStage, simulate(lower=..., upper=...), operability(...).")
       .def("__repr__", [](const RobotDescription& r) { return "<gsp.Robot " + r.name + " from " + r.source + ">"; });
 
   m.def(

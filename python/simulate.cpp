@@ -3,6 +3,7 @@
 #include "arrays.h"
 #include "bindings.h"
 #include "option_keywords.h"
+#include "robot_objects.h"
 #include "simulate_runs.h"
 #include "warnings.h"
 
@@ -73,12 +74,14 @@ py::dict reference(const studies::ScenarioPlan& p) {
 py::dict simulateRuns(const py::kwargs& kwargs) {
   py::kwargs options_given = kwargs;
   const std::string scenario = popPathKeyword(options_given, "scenario");  // as --scenario under the flags
+  const studies::GivenRobots robots = takeRobotObjects(options_given);
   studies::SimulateOptions given;
   std::vector<studies::GivenOption> rows;
   readKeywords("simulate", studies::simulateOptionTable(), options_given, kRefused, given, rows);
   studies::SimulateOptions options;
   try {
     options = studies::mergedOptions(scenario, given, rows);
+    options.robots = robots;
   } catch (const studies::OptionError& e) {
     throw studies::OptionError("simulate(): " + e.source(), e.problem());
   }
@@ -147,7 +150,8 @@ Returns a dict:
 A value of the wrong type is TypeError, a bad one ValueError, each naming the keyword; a reference at a set scale that leaves
 the workspace is gsp.WorkspaceError. Warnings are UserWarning (the robots' gsp.RobotWarning). Runs without the GIL.
 
-Keywords (the CLI's flags, in their units; a value of None keeps the default):
+Keywords (the CLI's flags, in their units; a value of None keeps the default; lower and upper also take
+a gsp.Robot, such as gsp.Robot("M600").replace(payload=...)):
 )" + keywords;
   m.attr("simulate") = withSignature(py::cpp_function(&simulateRuns), "simulate", names, defaults, doc);
 }

@@ -7,18 +7,25 @@ namespace gsp::studies {
 DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
                           const std::vector<double>& lever_arm, bool strict_inertia,
                           std::vector<std::string>& warnings) {
-  const auto stage = [&](const std::string& name) {
+  return namedModel(mounting, lower, upper, lever_arm, strict_inertia, {}, warnings);
+}
+
+DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
+                          const std::vector<double>& lever_arm, bool strict_inertia, const GivenRobots& given,
+                          std::vector<std::string>& warnings) {
+  const auto stage = [&](const std::string& name, const std::shared_ptr<const RobotDescription>& object) {
+    if (object) return makeStageModel(strict_inertia ? checkedRobot(*object, {true}) : *object);
     const RobotDescription r = loadRobot(name, {strict_inertia});
     if (namesARobotFile(name)) warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
     return makeStageModel(r);
   };
   if (mounting != Mounting::deck) {
-    const StageModel below = stage(lower);  // first: its file is read (and refused) first
-    return makeDualStageModel(below, stage(upper));
+    const StageModel below = stage(lower, given.lower);  // first: its file is read (and refused) first
+    return makeDualStageModel(below, stage(upper, given.upper));
   }
   Transform lever;
   lever.t << lever_arm[0], lever_arm[1], lever_arm[2];
-  return makeDeckModel(stage(upper), lever);
+  return makeDeckModel(stage(upper, given.upper), lever);
 }
 
 }  // namespace gsp::studies

@@ -5,7 +5,9 @@
 #pragma once
 
 #include "gsp/dual_stage.h"
+#include "gsp/robot_description.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,17 @@ namespace gsp::studies {
 // RobotFileError.
 DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
                           const std::vector<double>& lever_arm, bool strict_inertia,
+                          std::vector<std::string>& warnings);
+
+// Robots given as descriptions rather than names (gsp.Robot objects): a
+// stage whose description is set is built from it (checked again under
+// `strict_inertia`, its warnings already said where it was made); the
+// other is loaded by its name.
+struct GivenRobots {
+  std::shared_ptr<const RobotDescription> lower, upper;
+};
+DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
+                          const std::vector<double>& lever_arm, bool strict_inertia, const GivenRobots& given,
                           std::vector<std::string>& warnings);
 
 }  // namespace gsp::studies

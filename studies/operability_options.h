@@ -38,6 +38,7 @@ struct OperabilityOptions {
   // Plate 1's reference: the ship's translations and rotations times these.
   double translation_scale = 1, rotation_scale = 1;
   std::string lower = "E1500", upper = "M600";
+  GivenRobots robots;           // set in code (gsp.Robot objects): they stand for the names above
   bool strict_inertia = false;  // an inertia tensor no real body has is an error, not a warning
   Crests crests = Crests::long_crested;
   int components = 200;

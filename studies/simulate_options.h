@@ -4,6 +4,7 @@
 // example in scenarios/paper.toml (the default main job).
 #pragma once
 
+#include "named_model.h"
 #include "option_table.h"
 
 #include "gsp/controller.h"
@@ -65,6 +66,7 @@ const std::vector<RunKind>& allRuns();
 // kPlate2Goal, the gains ControllerGains::paper() and ::computedTorque().
 struct SimulateOptions {
   std::string lower = "E1500", upper = "M600";
+  GivenRobots robots;  // set in code (gsp.Robot objects): they stand for the names above, no key of their own
   // lab: the lower stage reproduces the motion under the upper one; deck:
   // the upper stage alone on the ship, its base at lever_arm (m, in the
   // ship frame from the motion reference point; x forward, y to port, z up).

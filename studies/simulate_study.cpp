@@ -44,7 +44,8 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
   ScenarioOutcome out;
   ScenarioPlan& p = out.plan;
   std::vector<std::string> robot_warnings;
-  p.model = namedModel(asked.mounting, asked.lower, asked.upper, asked.lever_arm, asked.strict_inertia, robot_warnings);
+  p.model = namedModel(asked.mounting, asked.lower, asked.upper, asked.lever_arm, asked.strict_inertia, asked.robots,
+                       robot_warnings);
   for (const std::string& w : robot_warnings)
     observer.warning(w, true);
   DualStageModel& m = p.model;

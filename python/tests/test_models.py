@@ -127,3 +127,31 @@ def test_the_shipped_robots_findings_are_stated_not_warned():
         gsp.simulate(duration=0.1, strict_inertia=True)
     with pytest.raises(ValueError, match="triangle inequality"):
         gsp.operability(hs=[1], tp=[8], headings=[180], duration=0.1, strict_inertia=True)
+
+
+def test_a_robot_object_is_taken_wherever_a_robot_is(tmp_path):
+    """A gsp.Robot, and a changed copy of one, stand where a robot's name
+    does: the same runs as its file, and its change has its effect."""
+    m600 = gsp.Robot("M600")
+    by_object = gsp.simulate(duration=0.2, runs=["computed-torque"], upper=m600)
+    by_name = gsp.simulate(duration=0.2, runs=["computed-torque"], upper="M600")
+    np.testing.assert_array_equal(by_object["runs"]["computed-torque"]["series"]["U"],
+                                  by_name["runs"]["computed-torque"]["series"]["U"])
+    heavy = m600.replace(payload={"mass": 20.0, "com": [0, 0, 0.05], "inertia": np.diag([0.2, 0.2, 0.3])})
+    assert heavy.payload.mass == 20.0 and "payload=" in heavy.source and heavy.text_sha256 != m600.text_sha256
+    assert m600.payload.mass == 0  # the original is unchanged
+    # Plate 1 still (scale 0): the M600's legs carry the payload as the static model says.
+    still = [gsp.simulate(duration=0.5, runs=["computed-torque"], scale=0, upper=robot)
+             ["runs"]["computed-torque"]["series"]["U"][-1, 6:] for robot in (heavy, m600)]
+    static = [gsp.inverse_dynamics(d, d.home(), None, np.zeros(12))[6:]
+              for d in (gsp.DualStage(upper=heavy), gsp.DualStage())]
+    assert np.sum(still[0] - still[1]) == pytest.approx(np.sum(static[0] - static[1]), rel=1e-3)
+    np.testing.assert_array_equal(gsp.Stage(heavy).param, gsp.Stage(heavy).param)
+    cases = gsp.operability(hs=[0.5], tp=[8], headings=[180], duration=0.2, upper=heavy)
+    assert cases["workable"].shape == (1,)
+    with pytest.raises(ValueError, match="length_min .* must be less than length_max"):
+        m600.replace(leg_max=0.1)
+    with pytest.raises(TypeError, match="leg_mx"):
+        m600.replace(leg_mx=1.0)
+    with pytest.raises(ValueError, match="on the deck there is no lower stage"):
+        gsp.simulate(duration=0.2, mounting="deck", lower=gsp.Robot("E1500"))

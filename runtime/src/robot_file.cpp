@@ -138,6 +138,12 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
   return parseRobotText(*text, printable(path), options);
 }
 
+RobotDescription checkedRobot(RobotDescription r, const RobotFileOptions& options) {
+  r.warnings.clear();
+  validateRobot(r, options.strict_inertia);
+  return r;
+}
+
 bool namesARobotFile(const std::string& name_or_path) {
   const std::string& s = name_or_path;
   return s.find('/') != std::string::npos || (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);

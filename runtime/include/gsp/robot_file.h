@@ -26,6 +26,11 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
 RobotDescription parseRobotText(std::string_view text, const std::string& source_name,
                                 const RobotFileOptions& options = {});
 
+// `r` checked as a robot file's description is (after a change in code,
+// gsp.Robot.replace): the same errors (RobotFileError naming r.source) and
+// its warnings found anew.
+RobotDescription checkedRobot(RobotDescription r, const RobotFileOptions& options = {});
+
 // Whether a robot given as `name_or_path` is a robot file (it holds a '/'
 // or ends in ".toml"), not a shipped robot's name ("E1500").
 bool namesARobotFile(const std::string& name_or_path);
