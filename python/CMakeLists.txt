@@ -54,6 +54,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   robots.cpp
   ship_motion.cpp
   simulate.cpp
+  short_type_errors.cpp
   simulate_runs.cpp
   speed_baseline.cpp
   stage_dynamics.cpp

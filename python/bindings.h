@@ -17,5 +17,6 @@ void bindShipMotion(py::module_& m);     // gsp.ship_motion
 void bindSimulate(py::module_& m);       // gsp.simulate
 void bindOperability(py::module_& m);    // gsp.operability
 void bindSpeedBaseline(py::module_& m);  // gsp._bench: the C++ loop the Python batch is timed against
+void shortenTypeErrors(py::module_& m);  // last: one line for arguments that match no binding
 
 }  // namespace gsp::python

@@ -45,4 +45,5 @@ PYBIND11_MODULE(gsp, m) {
   bindSimulate(m);
   bindOperability(m);
   bindSpeedBaseline(m);
+  shortenTypeErrors(m);
 }

@@ -240,3 +240,15 @@ def test_a_nul_in_a_file_name_is_shown_not_the_end_of_the_message():
         with pytest.raises(ValueError) as e:
             call()
         assert "no\\x00such.toml" in str(e.value) and where in str(e.value), str(e.value)
+
+
+def test_arguments_that_match_no_binding_are_one_line():
+    """Python's own style, not pybind11's list of signatures and arguments."""
+    for call, expected in [(lambda: gsp.forward_dynamics("x"), "forward_dynamics(system, p, pd, U, *"),
+                           (lambda: gsp.Stage("M600", max_condition="a"),
+                            "Stage(robot, max_condition: float = 1000.0): the arguments do not match, got "
+                            "('M600', max_condition='a')"),
+                           (lambda: gsp.Robot("M600").replace(5), "Robot.replace(**kwargs): the arguments")]:
+        with pytest.raises(TypeError) as e:
+            call()
+        assert str(e.value).startswith(expected) and "\n" not in str(e.value), str(e.value)
