@@ -13,14 +13,14 @@ jobs=${GSP_JOBS:-2}
 start=$SECONDS
 ./tools/install_packages.sh
 
-# The hand-written code: the app, the studies, the Python module, the
-# runtime, the generator, the C interface (the core's headers through them),
-# the tests and the benchmarks
-# (about 10 s of clang-tidy per translation unit on 2 cores); not the
-# emitter's kernels. The fuzzers are built only by the sanitizer build, whose
+# The product's hand-written code: the app, the studies, the Python module,
+# the runtime, the generator, the C interface (the core's headers through
+# them), about 10 s of clang-tidy per translation unit on 2 cores; not the
+# tests and the benchmarks (built with -Wall -Wextra; left out so that the
+# CI stays within its budget), nor the emitter's kernels. The fuzzers are built only by the sanitizer build, whose
 # compiler flags clang-tidy does not take.
 run-clang-tidy -quiet -p "$build" -j "$jobs" \
-  '^'"$PWD"'/(app|studies|python|runtime|generator|firmware/src|tests|bench)/.*\.cpp$' >"$build/clang-tidy.log" 2>&1 ||
+  '^'"$PWD"'/(app|studies|python|runtime|generator|firmware/src)/.*\.cpp$' >"$build/clang-tidy.log" 2>&1 ||
   { grep -E "(warning|error):" "$build/clang-tidy.log" | sort -u | head -50; echo "clang-tidy found problems"; exit 1; }
 echo "== clang-tidy clean after $((SECONDS - start)) s"
 
