@@ -6,7 +6,7 @@
 #include "operability_mpi.h"
 #include "operability_report.h"
 #include "output_manifest.h"
-#include "operability_setup.h"
+#include "operability_case.h"
 #include "operability_sweep.h"
 #include "gsp/printable_text.h"
 #include "scenario_file.h"
@@ -119,27 +119,28 @@ class Progress {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
 
-void run_here(const Options& o, const OperabilitySetup& setup, const DualStageModel& m, std::vector<SweepCase>& cases,
-              const MpiWorld* world);
+void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>& cases, const MpiWorld* world);
 
 // The sweep on this process, or on rank 0 of an MPI run (the others run
 // cases as rank 0 hands them out, and write nothing).
-void run(const Options& o) {
+void run(const Options& given) {
   std::unique_ptr<MpiWorld> world;
   if (launchedByMpi()) world = std::make_unique<MpiWorld>();
+  Options o = given;
   std::vector<std::string> robot_warnings;
-  const DualStageModel m = namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, robot_warnings);
-  const OperabilitySetup setup = operabilitySetup(o, m);
+  loadSweepRobots(o, robot_warnings);  // once: no case reads a file
+  const DualStageModel m =
+      namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, robot_warnings);
   std::vector<SweepCase> cases = sweepCases(o);
   if (world && world->size() > 1 && world->rank() != 0) {
-    runSweepOverRanks(*world, m, setup, cases, {});
+    runSweepOverRanks(*world, o, cases, {});
     return;
   }
   // As gsp simulate says them; once, by rank 0.
   for (const std::string& w : robot_warnings)
     std::cerr << "warning: " << printable(w) << "\n";
   try {
-    run_here(o, setup, m, cases, world.get());
+    run_here(o, m, cases, world.get());
   } catch (const std::exception& e) {
     if (!world || world->size() < 2) throw;
     // The other ranks wait on this one: end them all.
@@ -148,8 +149,7 @@ void run(const Options& o) {
   }
 }
 
-void run_here(const Options& o, const OperabilitySetup& setup, const DualStageModel& m, std::vector<SweepCase>& cases,
-              const MpiWorld* world) {
+void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>& cases, const MpiWorld* world) {
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<ScatterDiagram> scatter;
   if (!o.scatter.empty()) scatter = readScatterDiagram(o.scatter);
@@ -194,9 +194,9 @@ void run_here(const Options& o, const OperabilitySetup& setup, const DualStageMo
     progress.tick();
   };
   if (ranks)
-    runSweepOverRanks(*world, m, setup, cases, finished);
+    runSweepOverRanks(*world, o, cases, finished);
   else
-    runSweep(m, setup, cases, jobs, finished);
+    runSweep(o, cases, jobs, finished);
   out.close();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,5 +1,7 @@
 #include "operability_mpi.h"
 
+#include "operability_case.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -57,8 +59,7 @@ void coordinate(const MpiWorld& world, std::vector<SweepCase>& cases, const std:
   }
 }
 
-void work(const MpiWorld& world, const DualStageModel& m, const OperabilitySetup& setup,
-          std::vector<SweepCase>& cases) {
+void work(const MpiWorld& world, const OperabilityOptions& o, std::vector<SweepCase>& cases) {
   MPI_Send(nullptr, 0, MPI_CHAR, 0, kReady, MPI_COMM_WORLD);
   while (true) {
     MPI_Status status;
@@ -67,7 +68,7 @@ void work(const MpiWorld& world, const DualStageModel& m, const OperabilitySetup
     if (status.MPI_TAG == kStop) return;
     SweepCase& c = cases.at(static_cast<size_t>(k));
     try {
-      c.outcome = evaluateCase(m, setup, c.sea);
+      c.outcome = runOperabilityCase(o, c.sea);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "gsp operability: rank %d, case %ld: %s\n", world.rank(), k, e.what());
       world.abort(3);
@@ -92,13 +93,13 @@ void MpiWorld::abort(int code) const {
   std::_Exit(code);
 }
 
-void runSweepOverRanks(const MpiWorld& world, const DualStageModel& m, const OperabilitySetup& setup,
-                       std::vector<SweepCase>& cases, const std::function<void(size_t)>& finished) {
+void runSweepOverRanks(const MpiWorld& world, const OperabilityOptions& o, std::vector<SweepCase>& cases,
+                       const std::function<void(size_t)>& finished) {
   if (world.size() < 2) throw std::invalid_argument("an MPI sweep needs at least two ranks (mpirun -n 2 or more)");
   if (world.rank() == 0)
     coordinate(world, cases, finished);
   else
-    work(world, m, setup, cases);
+    work(world, o, cases);
 }
 
 #else
@@ -108,7 +109,7 @@ MpiWorld::MpiWorld() {
 }
 MpiWorld::~MpiWorld() = default;
 void MpiWorld::abort(int code) const { std::_Exit(code); }
-void runSweepOverRanks(const MpiWorld&, const DualStageModel&, const OperabilitySetup&, std::vector<SweepCase>&,
+void runSweepOverRanks(const MpiWorld&, const OperabilityOptions&, std::vector<SweepCase>&,
                        const std::function<void(size_t)>&) {
   throw std::runtime_error("this gsp was built without MPI");
 }

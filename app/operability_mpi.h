@@ -39,7 +39,8 @@ class MpiWorld {
 // On rank 0: runs the cases not done on the other ranks, calling
 // finished(index) as each comes back. On the others: runs what rank 0 sends
 // until it says stop. Needs at least two ranks.
-void runSweepOverRanks(const MpiWorld& world, const DualStageModel& m, const OperabilitySetup& setup,
+// `o` holds the robots loaded (studies::loadSweepRobots).
+void runSweepOverRanks(const MpiWorld& world, const studies::OperabilityOptions& o,
                        std::vector<studies::SweepCase>& cases, const std::function<void(size_t)>& finished);
 
 }  // namespace gsp::app

@@ -2,6 +2,8 @@
 // control, RK4 at 1 ms), per law, the reference planned once outside.
 #include "bench_support.h"
 
+#include "operability_case.h"
+
 #include "gsp/operability.h"
 #include "gsp/scenario.h"
 #include "gsp/ship_motion.h"
@@ -64,14 +66,16 @@ BENCHMARK(BM_PlanReference)->Name("main_job_60s/plan_reference")->Unit(benchmark
 // runs its whole minute; one that ends at a limit costs less. The dual
 // stage in the lab, and the M600 alone on the deck (midships, 10.5 m up).
 void BM_OperabilityCase(benchmark::State& state, bool on_deck) {
-  Transform upper_deck;
-  upper_deck.t << 0, 0, 10.5;
-  const DualStageModel m = on_deck ? makeDeckModel(bench::m600(), upper_deck) : bench::dual();
-  OperabilitySetup setup;
-  if (on_deck) setup.plate2_goal = deckGoal(m);
+  studies::OperabilityOptions setup;  // the sweep's defaults: the shipped robots, computed torque, 60 s
+  if (on_deck) {
+    setup.mounting = Mounting::deck;
+    setup.lever_arm = {0, 0, 10.5};
+  }
+  std::vector<std::string> warnings;
+  studies::loadSweepRobots(setup, warnings);  // as the sweep does: once
   CaseOutcome outcome;
   for (auto _ : state) {
-    outcome = evaluateCase(m, setup, {1.0, 6.0, 180.0, 1});
+    outcome = studies::runOperabilityCase(setup, {1.0, 6.0, 180.0, 1});
     benchmark::DoNotOptimize(outcome);
   }
   if (!outcome.workable()) state.SkipWithError(("the case was to be workable: " + outcome.cause).c_str());

@@ -11,10 +11,9 @@
 #include "robot_objects.h"
 #include "warnings.h"
 
-#include "named_model.h"
 #include "operability_columns.h"
 #include "operability_grid.h"
-#include "operability_setup.h"
+#include "operability_case.h"
 #include "operability_sweep.h"
 #include "operability_workability.h"
 
@@ -91,12 +90,10 @@ py::dict operability(const py::kwargs& kwargs) {
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    const DualStageModel m =
-        studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, warnings);
-    const OperabilitySetup setup = studies::operabilitySetup(o, m);
+    studies::loadSweepRobots(o, warnings);  // once: no case reads a file
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    studies::runSweep(m, setup, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
+    studies::runSweep(o, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
   }
   warnAboutRobot(warnings);
   py::dict out = outcomes(cases);

@@ -8,10 +8,10 @@ find_package(tomlplusplus REQUIRED)
 
 add_library(gsp_studies STATIC
   named_model.cpp
+  operability_case.cpp
   operability_columns.cpp
   operability_grid.cpp
   operability_options.cpp
-  operability_setup.cpp
   operability_sweep.cpp
   operability_workability.cpp
   option_table.cpp

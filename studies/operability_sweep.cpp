@@ -1,5 +1,6 @@
 #include "operability_sweep.h"
 
+#include "operability_case.h"
 #include "parallel_cases.h"
 
 #include <fmt/format.h>
@@ -101,12 +102,12 @@ void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
   c.done = true;
 }
 
-void runSweep(const DualStageModel& m, const OperabilitySetup& setup, std::vector<SweepCase>& cases, int jobs,
+void runSweep(const OperabilityOptions& o, std::vector<SweepCase>& cases, int jobs,
               const std::function<void(size_t)>& finished) {
   std::mutex lock;
   forEachInParallel(cases.size(), jobs, [&](size_t k) {
     if (cases[k].done) return;
-    CaseOutcome outcome = evaluateCase(m, setup, cases[k].sea);
+    CaseOutcome outcome = runOperabilityCase(o, cases[k].sea);
     const std::lock_guard<std::mutex> guard(lock);
     cases[k].outcome = std::move(outcome);
     cases[k].done = true;

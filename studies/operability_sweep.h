@@ -26,9 +26,11 @@ std::string caseHeader();
 // differs from `c.sea`.
 void readCaseRow(const std::string& row, size_t& index, SweepCase& c);
 
-// Runs every case not yet done on `jobs` threads; `finished(index)` is
-// called (under a lock) as each ends, in whatever order they end.
-void runSweep(const DualStageModel& m, const OperabilitySetup& setup, std::vector<SweepCase>& cases, int jobs,
+// Runs every case not yet done on `jobs` threads (runOperabilityCase, the
+// robots loaded once: loadSweepRobots); `finished(index)` is called (under
+// a lock) as each ends, in whatever order they end.
+struct OperabilityOptions;
+void runSweep(const OperabilityOptions& o, std::vector<SweepCase>& cases, int jobs,
               const std::function<void(size_t)>& finished);
 
 }  // namespace gsp::studies

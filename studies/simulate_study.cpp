@@ -79,6 +79,7 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
   const auto plan_reference = hold ? planPlateReference : fitPlateReference;
   if (Status s = plan_reference(m, *p.motion, p.plan, p.reference, failure_time, [&] { observer.planning(); });
       !s.ok()) {
+    observer.referenceRefused(p, s, failure_time);
     handle_plan_failure(p, s, failure_time, observer);
     hold = false;
   }

@@ -61,6 +61,10 @@ class ScenarioObserver {
   virtual void warning(const std::string& /*text*/, bool /*robot*/) {}
   // Called every few thousand samples while the reference is planned.
   virtual void planning() {}
+  // The reference refused at `failure_time` (s), before runScenario says
+  // so its own way (an error in the lab, a warning on the deck); a study
+  // whose case ends there throws.
+  virtual void referenceRefused(const ScenarioPlan& /*plan*/, const Status& /*status*/, double /*failure_time*/) {}
   virtual void planned(const ScenarioPlan& /*plan*/) {}
   virtual void runStarts(const ScenarioRun& /*run*/) {}
   virtual void sample(const ScenarioRun& /*run*/, const SimulationSample& /*row*/) {}

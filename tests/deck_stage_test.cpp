@@ -6,6 +6,8 @@
 #include "deck_swell.h"
 #include "test_robots.h"
 
+#include "operability_case.h"
+
 #include "gsp/motion_source.h"
 #include "gsp/operability.h"
 #include "gsp/simulation.h"
@@ -216,14 +218,14 @@ TEST(DeckStage, TheDecoupledPlantHasNoMeaningOnTheDeck) {
 }
 
 TEST(DeckStage, AnOperabilityCaseOnTheDeckNamesOnlyStageTwo) {
-  OperabilitySetup setup;
+  studies::OperabilityOptions setup;
   setup.duration = 5;
-  const DualStageModel m = deck();
-  setup.plate2_goal = deckGoal(m);
-  const CaseOutcome calm = evaluateCase(m, setup, {0.05, 8, 180, 1});
+  setup.mounting = Mounting::deck;
+  setup.lever_arm = {aftDeck().t[0], aftDeck().t[1], aftDeck().t[2]};  // a sweep's mount has no yaw
+  const CaseOutcome calm = studies::runOperabilityCase(setup, {0.05, 8, 180, 1});
   EXPECT_TRUE(calm.workable()) << calm.cause;
   EXPECT_GT(calm.max_leg_force, 0);
-  const CaseOutcome rough = evaluateCase(m, setup, {4, 9, 90, 1});
+  const CaseOutcome rough = studies::runOperabilityCase(setup, {4, 9, 90, 1});
   EXPECT_FALSE(rough.workable());
   EXPECT_EQ(rough.stage, 2) << rough.cause;
 }

@@ -3,6 +3,8 @@
 // count, and a case's outcome for each kind of limit.
 #include "test_robots.h"
 
+#include "operability_case.h"
+
 #include "gsp/operability.h"
 #include "gsp/scatter_diagram.h"
 #include "gsp/ship_motion.h"
@@ -86,14 +88,15 @@ TEST(ScatterDiagram, BadFilesNameTheLineAndTheProblem) {
   EXPECT_EQ(error("hs_m/tp_s,8\n1,0\n"), "s.csv:0: every occurrence is zero");
 }
 
-OperabilitySetup short_setup() {
-  OperabilitySetup s;
+// The sweep's defaults (the shipped E1500 under the M600, computed torque), 2 s cases.
+studies::OperabilityOptions short_setup() {
+  studies::OperabilityOptions s;
   s.duration = 2;
   return s;
 }
 
 TEST(Operability, ACalmSeaIsWorkableForTheWholeRun) {
-  const CaseOutcome o = evaluateCase(dual(), short_setup(), {0.2, 8, 180, 1});
+  const CaseOutcome o = studies::runOperabilityCase(short_setup(), {0.2, 8, 180, 1});
   EXPECT_TRUE(o.workable()) << o.cause;
   EXPECT_DOUBLE_EQ(o.simulated, 2.0);
   EXPECT_GT(o.max_leg_speed, 0);
@@ -104,9 +107,9 @@ TEST(Operability, ACalmSeaIsWorkableForTheWholeRun) {
 }
 
 TEST(Operability, EachLimitEndsTheCaseWithItsValueBoundStageAndLeg) {
-  OperabilitySetup s = short_setup();
-  s.limits.leg_speed = 1e-3;
-  const CaseOutcome speed = evaluateCase(dual(), s, {1, 8, 180, 1});
+  studies::OperabilityOptions s = short_setup();
+  s.max_leg_speed = 1e-3;
+  const CaseOutcome speed = studies::runOperabilityCase(s, {1, 8, 180, 1});
   EXPECT_EQ(speed.limit, OperabilityLimit::leg_speed);
   EXPECT_GT(speed.value, speed.bound);
   EXPECT_EQ(speed.bound, 1e-3);
@@ -117,20 +120,20 @@ TEST(Operability, EachLimitEndsTheCaseWithItsValueBoundStageAndLeg) {
   EXPECT_NE(speed.cause.find("moves at"), std::string::npos) << speed.cause;
 
   s = short_setup();
-  s.limits.position_error = 1e-12;
-  const CaseOutcome position = evaluateCase(dual(), s, {1, 8, 180, 1});
+  s.max_position_error = 1e-12;
+  const CaseOutcome position = studies::runOperabilityCase(s, {1, 8, 180, 1});
   EXPECT_EQ(position.limit, OperabilityLimit::plate2_position) << position.cause;
   EXPECT_EQ(position.stage, 2);
 
   s = short_setup();
-  s.limits.leg_force = 50;
-  const CaseOutcome force = evaluateCase(dual(), s, {1, 8, 180, 1});
+  s.max_leg_force = 50;
+  const CaseOutcome force = studies::runOperabilityCase(s, {1, 8, 180, 1});
   EXPECT_EQ(force.limit, OperabilityLimit::leg_force) << force.cause;
   EXPECT_DOUBLE_EQ(force.time, 0);  // the legs carry more than 50 N from the start
 
   // Sea state 6 at full scale is past the E1500's stroke: the reference
   // itself, before any law runs.
-  const CaseOutcome reference = evaluateCase(dual(), short_setup(), {5, 11, 180, 1});
+  const CaseOutcome reference = studies::runOperabilityCase(short_setup(), {5, 11, 180, 1});
   EXPECT_EQ(reference.limit, OperabilityLimit::reference) << reference.cause;
   EXPECT_EQ(reference.stage, 1);
   EXPECT_NE(reference.cause.find("the commanded motion: stage 1 leg"), std::string::npos) << reference.cause;

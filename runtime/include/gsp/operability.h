@@ -45,22 +45,6 @@ enum class OperabilityLimit {
 
 const char* toString(OperabilityLimit l);  // "workable", "reference", "stroke", ...
 
-// Everything of a case but its sea.
-struct OperabilitySetup {
-  double duration = 60;  // s
-  double dt = 1e-3, control_period = 1e-3;
-  ControlLaw law = ControlLaw::computed_torque;
-  ControllerGains gains = ControllerGains::computedTorque();
-  bool coupled_plant = true;
-  Vector6d plate2_goal = Vector6d(kPlate2Goal.data());
-  double translation_scale = 1, rotation_scale = 1;  // of the motion in plate 1's reference (1 on the deck)
-  Crests crests = Crests::long_crested;
-  double spreading_exponent = 2;
-  int components = 200;
-  ShipParticulars ship;
-  OperabilityLimits limits;
-};
-
 struct OperabilityCase {
   double hs = 0, tp = 0;     // m, s
   double heading_deg = 180;  // wave heading in the ship frame; 180 = head seas
@@ -82,9 +66,37 @@ struct CaseOutcome {
   bool workable() const { return limit == OperabilityLimit::none; }
 };
 
-// Runs one case on `m` (whose max_condition it sets from the limits).
-// Throws std::invalid_argument (InvalidShipOption) when the sea is out of
-// range; everything the case meets at sea is its outcome.
-CaseOutcome evaluateCase(DualStageModel m, const OperabilitySetup& setup, const OperabilityCase& c);
+// Thrown by OperabilityMonitor::add at a case's first limit: the rest of
+// the run cannot change the outcome.
+struct OperabilityLimitReached {};
+
+// Watches every control tick's row of a case's run (a stage on `m`) against
+// the limits and keeps the case's metrics in `out`. The study that runs the
+// case (studies/operability_case.h) feeds it the rows.
+class OperabilityMonitor {
+ public:
+  OperabilityMonitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out);
+  // Throws OperabilityLimitReached with `out` set to the first limit the row reaches.
+  void add(const SimulationSample& row);
+  // The rms over the rows seen, once the case has ended.
+  void finish();
+
+ private:
+  void reach(OperabilityLimit limit, double t, int stage, int leg, double value, double bound, std::string cause);
+
+  OperabilityLimits limits_;
+  CaseOutcome& out_;
+  int first_leg_;  // on the deck stage 1's six are not legs
+  double lo_[2], hi_[2], mid_[2], half_[2];
+  long rows_ = 0;
+  double sum_p_ = 0, sum_a_ = 0;
+};
+
+// A case ended by a status (the reference refused, the run failed): `out`
+// names it, at time `t`.
+void takeCaseStatus(CaseOutcome& out, OperabilityLimit limit, const Status& s, double t);
+
+// The limit a failed run's status is: a stroke, the condition, or a fault.
+OperabilityLimit limitOfRunFailure(const Status& s);
 
 }  // namespace gsp
