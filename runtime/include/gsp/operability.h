@@ -7,7 +7,9 @@
 // value, bound, time, stage and leg. The scatter diagram that weighs cases
 // into a percentage of time is scatter_diagram.h. On the deck
 // (makeDeckModel) the M600 stands on the ship itself: the ship's motion
-// moves its base at full scale, and only its own legs are limits.
+// moves its base at full scale, and only its own legs are limits. Here are
+// the limits, the outcome and the monitor that checks a run against them;
+// a case itself is a gsp simulate scenario (studies/operability_case.h).
 #pragma once
 
 #include "gsp/controller.h"
