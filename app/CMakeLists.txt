@@ -5,27 +5,30 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(output)
 
 add_library(gsp_app STATIC
-  dynamics_command.cpp
-  dynamics_evaluation.cpp
+  dynamics/dynamics_command.cpp
+  dynamics/dynamics_evaluation.cpp
   flag_checks.cpp
   json_input.cpp
   kinematics_commands.cpp
-  operability_command.cpp
-  operability_mpi.cpp
-  operability_report.cpp
+  operability/operability_command.cpp
+  operability/operability_mpi.cpp
+  operability/operability_report.cpp
   output_manifest.cpp
-  provenance.cpp
   robot_command.cpp
-  run_files.cpp
-  run_plots.cpp
   sensitivity_command.cpp
   ship_motion_command.cpp
   ship_motion_flags.cpp
-  simulate_command.cpp
-  simulate_flags.cpp
-  simulate_report.cpp
-  simulate_run.cpp)
-target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  simulate/provenance.cpp
+  simulate/run_files.cpp
+  simulate/run_plots.cpp
+  simulate/simulate_command.cpp
+  simulate/simulate_flags.cpp
+  simulate/simulate_report.cpp
+  simulate/simulate_run.cpp)
+# One folder per larger subcommand (its command, flags, run, report and
+# files); the smaller ones and what several share at the top.
+target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/simulate
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/operability ${CMAKE_CURRENT_SOURCE_DIR}/dynamics)
 # gsp operability over MPI ranks when Debian's OpenMPI is there (libopenmpi-dev).
 # The C API from C++: no C language, no C++ bindings.
 set(MPI_CXX_SKIP_MPICXX ON)
