@@ -120,7 +120,8 @@ motion at the set `scale` (a number, or (translations, rotations)), the M600 hol
 goal under `law` ("computed-torque", "paper" or "paper-decoupled"), and every control tick is checked
 against the limits. A case is workable when it reaches none; otherwise its outcome is the first reached.
 mounting="deck" puts the upper stage alone on the ship at lever_arm (m, ship frame). The controllers
-run on the simulator's exact state. Every option of the CLI is a keyword of the same name
+are fed the sensors (gsp simulate's default encoders and estimator; on the deck its motion reference
+unit) unless state="exact". Every option of the CLI is a keyword of the same name
 (--max-leg-speed: max_leg_speed=0.5), in the same units; the same options give the same cases, bit
 for bit.
 

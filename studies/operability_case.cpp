@@ -54,7 +54,7 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
   s.crests = o.crests;
   s.components = o.components;
   s.runs = {o.law};
-  s.state = StateSource::exact;
+  s.state = o.state;
   s.translation_scale = o.translation_scale;
   s.rotation_scale = o.rotation_scale;
   s.margin = o.stroke_margin;

@@ -17,8 +17,8 @@
 namespace gsp::studies {
 
 // The case's scenario: one run of the sweep's law, on the sweep's robots,
-// every tick an output row (each one is checked), the controllers on the
-// simulator's exact state.
+// every tick an output row (each one is checked), the controllers fed what
+// the sweep says (gsp simulate's default sensors, or the exact state).
 SimulateOptions operabilityScenario(const OperabilityOptions& o, const OperabilityCase& c);
 
 // Runs one case: its outcome (the first limit reached, or workable) and

@@ -45,6 +45,10 @@ OptionTable<O> make_table() {
       leverArmRow<O>("case.lever_arm", &O::lever_arm),
       choiceRow<O, RunKind>("case.law", "--law", &O::law, runWords(),
                             "the law on its plant: computed-torque, paper (coupled plant) or paper-decoupled"),
+      stateRow<O>("case.state", &O::state,
+                  "what the controllers are fed: estimated (the leg encoders through the estimator; on the deck also "
+                  "the motion reference unit; gsp simulate's default sensors) or exact (the simulator's state, for "
+                  "comparison)"),
       setScaleRow<O>("case.scale", &O::translation_scale, &O::rotation_scale,
                      "lab: the ship's motion in plate 1's reference times this: a number, or "
                      "TRANSLATIONS,ROTATIONS"),

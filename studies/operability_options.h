@@ -35,6 +35,10 @@ struct OperabilityOptions {
   // from the motion reference point, midships at the waterline).
   std::vector<double> lever_arm{0, 0, 0};
   RunKind law = RunKind::computed_torque;  // the law on its plant
+  // What the controllers are fed: the sensors (the leg encoders through the
+  // estimator; on the deck also the motion reference unit), as gsp
+  // simulate's default, or the simulator's exact state, for comparison.
+  StateSource state = StateSource::estimated;
   // Plate 1's reference: the ship's translations and rotations times these.
   double translation_scale = 1, rotation_scale = 1;
   std::string lower = "E1500", upper = "M600";

@@ -160,10 +160,9 @@ OptionTable<O> make_table() {
       numberRow<O>("control.computed_torque.kp", "--ct-kp", &O::ct_kp, openLow(0, 1e6), "1/s^2",
                    "computed-torque K_P (up to 1 kHz bandwidth)"),
       numberRow<O>("control.computed_torque.kd", "--ct-kd", &O::ct_kd, closed(0, 2e3), "1/s", "computed-torque K_D"),
-      choiceRow<O, StateSource>("measurement.state", "--state", &O::state,
-                                {{"estimated", StateSource::estimated}, {"exact", StateSource::exact}},
-                                "what the controllers are fed: estimated (the leg encoders through the estimator) "
-                                "or exact (the simulator's state, with --noise-* and --delay)"),
+      stateRow<O>("measurement.state", &O::state,
+                  "what the controllers are fed: estimated (the leg encoders through the estimator) or exact (the "
+                  "simulator's state, with --noise-* and --delay)"),
       numbersRow<O>("measurement.encoder_resolution", "--encoder-resolution", &O::encoder_resolution, 2, true,
                     closed(0, L::kMaxEncoder), "m", "one number, or stage 1,stage 2",
                     "leg encoders' count: one for both stages, or STAGE1,STAGE2"),

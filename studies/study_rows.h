@@ -51,6 +51,14 @@ OptionRow<O> strictInertiaRow(std::string key, bool O::*field) {
                     "shipped robots' published data do: gsp robot check) instead of warning about a robot file's");
 }
 
+// What the controllers are fed, --state: "estimated" or "exact".
+template <class O>
+OptionRow<O> stateRow(std::string key, StateSource O::*field, std::string help) {
+  return choiceRow<O, StateSource>(std::move(key), "--state", field,
+                                   {{"estimated", StateSource::estimated}, {"exact", StateSource::exact}},
+                                   std::move(help));
+}
+
 // The crests ("long", "short"), --short-crested.
 template <class O>
 OptionRow<O> crestsRow(std::string key, Crests O::*field, std::string help) {

@@ -222,12 +222,34 @@ TEST(DeckStage, AnOperabilityCaseOnTheDeckNamesOnlyStageTwo) {
   setup.duration = 5;
   setup.mounting = Mounting::deck;
   setup.lever_arm = {aftDeck().t[0], aftDeck().t[1], aftDeck().t[2]};  // a sweep's mount has no yaw
+  // Exact state: 40 m from the motion reference unit its 0.02 deg of angle
+  // error alone moves plate 2's goal by more than the 1 cm limit.
+  setup.state = StateSource::exact;
   const CaseOutcome calm = studies::runOperabilityCase(setup, {0.05, 8, 180, 1});
   EXPECT_TRUE(calm.workable()) << calm.cause;
   EXPECT_GT(calm.max_leg_force, 0);
   const CaseOutcome rough = studies::runOperabilityCase(setup, {4, 9, 90, 1});
   EXPECT_FALSE(rough.workable());
   EXPECT_EQ(rough.stage, 2) << rough.cause;
+}
+
+// A sweep's controllers are fed what gsp simulate's are by default: on the
+// deck the motion reference unit's heave and angles, whose errors plate 2
+// follows. Midships at Hs 2 m, Tp 6 s, head seas: within the 1 cm limit on
+// exact state, past it on the sensors (the 4.4e-7 m against 2 cm).
+TEST(DeckStage, AnOperabilityCaseRunsOnTheSensorsUnlessToldExact) {
+  studies::OperabilityOptions setup;
+  setup.duration = 8;
+  setup.mounting = Mounting::deck;
+  setup.lever_arm = {0, 0, 10.5};
+  ASSERT_EQ(setup.state, StateSource::estimated);
+  const CaseOutcome sensed = studies::runOperabilityCase(setup, {2, 6, 180, 1});
+  EXPECT_EQ(sensed.limit, OperabilityLimit::plate2_position) << sensed.cause;
+  EXPECT_GT(sensed.time, 1);
+  setup.state = StateSource::exact;
+  const CaseOutcome exact = studies::runOperabilityCase(setup, {2, 6, 180, 1});
+  EXPECT_TRUE(exact.workable()) << exact.cause;
+  EXPECT_LT(exact.max_position_error, 1e-5);
 }
 
 }  // namespace

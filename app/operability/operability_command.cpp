@@ -54,6 +54,14 @@ std::string where_text(const Options& o) {
   return fmt::format("deck at {:g}, {:g}, {:g} m", o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
 }
 
+// What the controllers were fed, as the report says it.
+std::string state_text(const Options& o) {
+  if (o.state == StateSource::exact) return "on the exact state";
+  return o.mounting == Mounting::deck
+             ? "on estimated state (leg encoders and the deck's motion reference unit)"
+             : "on estimated state (leg encoders)";
+}
+
 // The reference's scale: "1", or "0.5,1" (translations, rotations).
 std::string scale_text(const Options& o) {
   if (o.translation_scale == o.rotation_scale) return fmt::format("{:g}", o.translation_scale);
@@ -171,9 +179,9 @@ void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>&
     throw CLI::ValidationError("--out", journal + " holds an interrupted sweep: --resume goes on with it");
   }
   manifest.removeEarlierFiles();
-  fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} on {} {}{}\n",
+  fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} {}, on {} {}{}\n",
              cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o),
-             runKey(o.law), jobs, ranks ? "MPI ranks (and a coordinating one)" : "threads",
+             runKey(o.law), state_text(o), jobs, ranks ? "MPI ranks (and a coordinating one)" : "threads",
              resumed ? fmt::format(", {} resumed from {}", resumed, printable(journal)) : "");
   std::fflush(stdout);
 
@@ -210,10 +218,13 @@ void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>&
       std::string problem;
       const std::string stages =
           m.mounting == Mounting::deck
-              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {}; {:g} s cases", m.upper.robot.name,
-                            o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law), o.duration)
-              : fmt::format("{} below, {} above, {}; {:g} s cases at scale {}", m.lower.robot.name, m.upper.robot.name,
-                            runKey(o.law), o.duration, scale_text(o));
+              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {} {}; {:g} s cases", m.upper.robot.name,
+                            o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law),
+                            o.state == StateSource::exact ? "on exact state" : "on estimated state", o.duration)
+              : fmt::format("{} below, {} above, {} {}; {:g} s cases at scale {}", m.lower.robot.name,
+                            m.upper.robot.name, runKey(o.law),
+                            o.state == StateSource::exact ? "on exact state" : "on estimated state", o.duration,
+                            scale_text(o));
       const std::string title =
           stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
       std::vector<std::string> figures;
@@ -255,10 +266,11 @@ void addOperabilityCommand(CLI::App& app) {
       "reproduces the ship's motion (at full scale unless --scale says otherwise) and the M600 holds plate 2 at\n"
       "its world goal under one law; with --mounting deck the M600 stands on the ship itself at --lever-arm and\n"
       "holds plate 2 above that point. A case is workable when it reaches no limit for its whole duration, else\n"
-      "its outcome is the first limit reached. With a wave scatter diagram (--scatter), the share of time the\n"
-      "system works at each heading. Writes cases.csv and cases.json under --out; an interrupted sweep resumes\n"
-      "with --resume. Lists take commas or spaces (--hs 1,2,3). Exit codes: 0 done (whatever the outcomes),\n"
-      "2 bad input, 3 an output cannot be written.");
+      "its outcome is the first limit reached. The controllers are fed the sensors (gsp simulate's default\n"
+      "encoders and estimator, on the deck its motion reference unit) unless --state exact. With a wave scatter\n"
+      "diagram (--scatter), the share of time the system works at each heading. Writes cases.csv and cases.json\n"
+      "under --out; an interrupted sweep resumes with --resume. Lists take commas or spaces (--hs 1,2,3). Exit\n"
+      "codes: 0 done (whatever the outcomes), 2 bad input, 3 an output cannot be written.");
   cmd->add_option("--grid", flags->grid,
                   "read the grid, the case, the limits and the scatter diagram from a TOML file "
                   "(scenarios/operability_north_atlantic.toml); flags given override it")
