@@ -1,5 +1,7 @@
 #include "simulate_report.h"
 
+#include "run_metrics.h"
+
 #include "gsp/printable_text.h"
 
 #include "gsp/units.h"
@@ -13,8 +15,10 @@ namespace gsp::app {
 
 using namespace gsp::studies;  // the studies this file renders
 
+using studies::compensationWords;
 using studies::describeMeasurement;
 using studies::describeReference;
+using studies::kGoalAxisNames;
 using studies::runOutcome;
 
 namespace {
@@ -95,14 +99,32 @@ void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m,
                  sm.leg_force_noise);
     }
   }
+  // A rate is 1 - the ratio of the rms motions: above 1 it is said as an amplification, not a negative rate.
   fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of {}):\n",
              m.mounting == Mounting::deck ? "the deck's" : "plate 1's");
   for (const SimulateRun& r : runs)
     if (r.result.status.ok())
       fmt::print(
-          "  {:<34} position {:8.4f} %   orientation {:8.4f} %{}\n", r.label, 100 * r.result.compensation_position,
-          100 * r.result.compensation_angle,
+          "  {:<34} position {:>10}   orientation {:>10}{}\n", r.label,
+          compensationWords(1 - r.result.compensation_position, 1),
+          compensationWords(1 - r.result.compensation_angle, 1),
           r.result.saturated_commands ? fmt::format("   ({} saturated commands)", r.result.saturated_commands) : "");
+  fmt::print(
+      "per axis of plate 2's goal frame, against its world motion with stage 2 held at its home on the moving base\n"
+      "(metrics.json: compensation_per_axis):\n");
+  for (const SimulateRun& r : runs) {
+    if (!r.result.status.ok()) continue;
+    std::string axes;
+    for (int k = 0; k < 6; ++k)
+      axes +=
+          fmt::format("{}{} {}",
+                      k == 0   ? ""
+                      : k == 3 ? ";\n  " + std::string(36, ' ')
+                               : ", ",
+                      kGoalAxisNames[k],
+                      compensationWords(r.result.plate2_rms[k], r.result.uncompensated_rms[k], k < 3 ? "m" : "rad"));
+    fmt::print("  {:<34}  {}\n", r.label, axes);
+  }
 }
 
 void printFiles(const std::vector<std::string>& files, size_t run_count, double duration, double wall_seconds) {

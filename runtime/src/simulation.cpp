@@ -15,6 +15,16 @@ namespace gsp {
 
 namespace {
 
+// A pose's deviation from the goal in the goal's axes: the translation and
+// the rotation vector of R_goal^T R (m, rad).
+Vector6d goalFrameDeviation(const Transform& goal, const Transform& pose) {
+  Vector6d d;
+  d.head<3>() = goal.R.transpose() * (pose.t - goal.t);
+  const Eigen::AngleAxisd turn(goal.R.transpose() * pose.R);
+  d.tail<3>() = turn.angle() * turn.axis();
+  return d;
+}
+
 using State = Eigen::Matrix<double, 24, 1>;  // p (12), p' (12)
 
 int whole_ratio(double a, double b, const char* what) {
@@ -193,6 +203,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   const Transform goal = poseTransform(o.plate2_goal), home = poseTransform(home1);
   Accumulator acc1, acc2;
   double plate1_sq_p = 0, plate1_sq_a = 0, plate2_sq_p = 0, plate2_sq_a = 0;
+  Vector6d plate2_sq = Vector6d::Zero(), uncompensated_sq = Vector6d::Zero();  // per axis of the goal frame
+  const Transform home2 = poseTransform(m.upper.home);
   Vector12d U = ctrl->last_output, pdd;
   StageKinematics k1, k2;
   const double limits[2] = {o.limit_forces ? m.lower.force_limit : INFINITY,
@@ -210,6 +222,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     }
     result.compensation_position = plate1_sq_p > 0 ? 1 - std::sqrt(plate2_sq_p / plate1_sq_p) : 0;
     result.compensation_angle = plate1_sq_a > 0 ? 1 - std::sqrt(plate2_sq_a / plate1_sq_a) : 0;
+    result.plate2_rms = (plate2_sq / n).cwiseSqrt();
+    result.uncompensated_rms = (uncompensated_sq / n).cwiseSqrt();
     return result.status = s;
   };
   PoseMotion ref, next = r0;
@@ -245,6 +259,10 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     plate1_sq_a += d1a * d1a;
     plate2_sq_p += e2p * e2p;
     plate2_sq_a += e2a * e2a;
+    // Per axis, against where plate 2 would be with stage 2 held at its home on the moving base.
+    const Transform held = compose(compose(T1, m.mount), home2);
+    plate2_sq += goalFrameDeviation(goal, T2).cwiseAbs2();
+    uncompensated_sq += goalFrameDeviation(goal, held).cwiseAbs2();
     ++ticks_measured;
 
     // The controller sees what the sensors give (or the exact state, noisy

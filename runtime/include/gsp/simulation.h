@@ -92,6 +92,12 @@ struct SimulationResult {
   // 1 - rms(plate 2's world motion) / rms(plate 1's motion), for positions
   // and for orientations (deviations from plate 2's goal and plate 1's home).
   double compensation_position = 0, compensation_angle = 0;
+  // Per axis of plate 2's goal frame (x, y, z in m; rotations about its x,
+  // y, z in rad, the rotation vector of R_goal^T R): the rms of plate 2's
+  // world deviation from its goal, and of the deviation it would have had
+  // on its base uncompensated (stage 2 held at its home). Their ratio below
+  // 1 is compensation (rate 1 - ratio), above 1 amplification.
+  Vector6d plate2_rms = Vector6d::Zero(), uncompensated_rms = Vector6d::Zero();
   long saturated_commands = 0;       // leg force commands clipped at the limits
   long controller_faults = 0;        // ticks where the controller held its last output
   SaturatedRow first_saturated_row;  // with limit_forces, the first recorded row at a limit
