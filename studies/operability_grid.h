@@ -12,6 +12,7 @@
 //   mounting = "lab"            # or "deck": the upper stage alone on the ship   --mounting
 //   lever_arm = [0, 0, 0]       # m, deck only: its base in the ship frame       --lever-arm
 //   law = "computed-torque"     # or "paper", "paper-decoupled" (lab)  --law
+//   state = "estimated"         # or "exact": what the controllers are fed   --state
 //   scale = 1                   # or [translations, rotations] (lab)  --scale
 //   lower = "E1500"             # a robot or a robot file (relative to the grid file; lab)   --lower
 //   upper = "M600"              #                                     --upper
