@@ -64,12 +64,16 @@ BENCHMARK(BM_PlanReference)->Name("main_job_60s/plan_reference")->Unit(benchmark
 // every tick checked against the limits): its inverse is the sweep's rate
 // in cases per core-second. A workable case (Hs 1 m, Tp 6 s, head seas)
 // runs its whole minute; one that ends at a limit costs less. The dual
-// stage in the lab, and the M600 alone on the deck (midships, 10.5 m up).
+// stage in the lab on the sensors (the sweep's default), and the M600 alone
+// on the deck (midships, 10.5 m up) on the exact state.
 void BM_OperabilityCase(benchmark::State& state, bool on_deck) {
   studies::OperabilityOptions setup;  // the sweep's defaults: the shipped robots, computed torque, 60 s
   if (on_deck) {
     setup.mounting = Mounting::deck;
     setup.lever_arm = {0, 0, 10.5};
+    // On the deck's motion reference unit no case holds plate 2 within 1 cm
+    // for a minute (README, Operability): the workable case runs on the exact state.
+    setup.state = StateSource::exact;
   }
   std::vector<std::string> warnings;
   studies::loadSweepRobots(setup, warnings);  // as the sweep does: once
