@@ -57,9 +57,8 @@ std::string where_text(const Options& o) {
 // What the controllers were fed, as the report says it.
 std::string state_text(const Options& o) {
   if (o.state == StateSource::exact) return "on the exact state";
-  return o.mounting == Mounting::deck
-             ? "on estimated state (leg encoders and the deck's motion reference unit)"
-             : "on estimated state (leg encoders)";
+  return o.mounting == Mounting::deck ? "on estimated state (leg encoders and the deck's motion reference unit)"
+                                      : "on estimated state (leg encoders)";
 }
 
 // The reference's scale: "1", or "0.5,1" (translations, rotations).
