@@ -104,15 +104,15 @@ RobotDescription replacedRobot(const RobotDescription& r, const py::kwargs& chan
   return out;
 }
 
-studies::GivenRobots takeRobotObjects(py::kwargs& kwargs) {
+studies::GivenRobots takeRobotObjects(py::kwargs& kwargs, const char* lower_key, const char* upper_key) {
   studies::GivenRobots given;
-  for (const char* key : {"lower", "upper"}) {
+  for (const char* key : {lower_key, upper_key}) {
     if (!kwargs.contains(key)) continue;
     const py::object value = kwargs[key];
     if (!py::isinstance<RobotDescription>(value)) continue;
     auto robot = std::make_shared<const RobotDescription>(value.cast<RobotDescription>());
     kwargs[key] = "gsp.Robot(" + robot->name + ")";
-    (std::string(key) == "lower" ? given.lower : given.upper) = std::move(robot);
+    (key == lower_key ? given.lower : given.upper) = std::move(robot);
   }
   return given;
 }

@@ -23,6 +23,7 @@ RobotDescription replacedRobot(const RobotDescription& r, const py::kwargs& chan
 // The `lower` and `upper` keywords of `kwargs` that are gsp.Robot objects:
 // taken out as the robots to build the stages from, each replaced in
 // `kwargs` by a name that stands for it in the options ("gsp.Robot(M600)").
-studies::GivenRobots takeRobotObjects(py::kwargs& kwargs);
+studies::GivenRobots takeRobotObjects(py::kwargs& kwargs, const char* lower_key = "lower",
+                                      const char* upper_key = "upper");
 
 }  // namespace gsp::python

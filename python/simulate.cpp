@@ -75,6 +75,7 @@ py::dict simulateRuns(const py::kwargs& kwargs) {
   py::kwargs options_given = kwargs;
   const std::string scenario = popPathKeyword(options_given, "scenario");  // as --scenario under the flags
   const studies::GivenRobots robots = takeRobotObjects(options_given);
+  const studies::GivenRobots plant_robots = takeRobotObjects(options_given, "plant_lower", "plant_upper");
   studies::SimulateOptions given;
   std::vector<studies::GivenOption> rows;
   readKeywords("simulate", studies::simulateOptionTable(), options_given, kRefused, given, rows);
@@ -82,6 +83,7 @@ py::dict simulateRuns(const py::kwargs& kwargs) {
   try {
     options = studies::mergedOptions(scenario, given, rows);
     options.robots = robots;
+    options.plant_robots = plant_robots;
   } catch (const studies::OptionError& e) {
     throw studies::OptionError("simulate(): " + e.source(), e.problem());
   }

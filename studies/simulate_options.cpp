@@ -118,6 +118,11 @@ OptionTable<O> make_table() {
   OptionTable<O> t{
       robotRow<O>("robots.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file (at most 16 MiB)"),
       robotRow<O>("robots.upper", "--upper", &O::upper, "upper stage"),
+      plantRobotRow<O>("robots.plant_lower", "--plant-lower", &O::plant_lower,
+                       "the simulated lower stage where it is not the controllers' robot (a robot file, or a "
+                       "shipped robot): the controllers and the estimator keep --lower's parameters"),
+      plantRobotRow<O>("robots.plant_upper", "--plant-upper", &O::plant_upper,
+                       "the simulated upper stage where it is not the controllers' (--upper's) robot"),
       strictInertiaRow<O>("robots.strict_inertia", &O::strict_inertia),
       mountingRow<O>("robots.mounting", &O::mounting,
                      "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage alone on "
@@ -316,6 +321,8 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
     // What only the lab has: said, not silently ignored.
     if (o.lower != SimulateOptions{}.lower)
       return problem({"robots.lower", "robots.mounting"}, "on the deck there is no lower stage");
+    if (!o.plant_lower.empty())
+      return problem({"robots.plant_lower", "robots.mounting"}, "on the deck there is no lower stage");
     if (std::find(o.runs.begin(), o.runs.end(), RunKind::paper_decoupled) != o.runs.end())
       return problem({"control.runs", "robots.mounting"},
                      "paper-decoupled puts stage 2 on a still base: on the deck the plant is the moving ship; run "

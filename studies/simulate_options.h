@@ -67,6 +67,10 @@ const std::vector<RunKind>& allRuns();
 struct SimulateOptions {
   std::string lower = "E1500", upper = "M600";
   GivenRobots robots;  // set in code (gsp.Robot objects): they stand for the names above, no key of their own
+  // The simulated plant's robots where they are not the controllers' (empty:
+  // the plant is the robots above, the model controlling itself).
+  std::string plant_lower, plant_upper;
+  GivenRobots plant_robots;  // as `robots`, for the plant
   // lab: the lower stage reproduces the motion under the upper one; deck:
   // the upper stage alone on the ship, its base at lever_arm (m, in the
   // ship frame from the motion reference point; x forward, y to port, z up).

@@ -48,8 +48,26 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
                        robot_warnings);
   for (const std::string& w : robot_warnings)
     observer.warning(w, true);
+  const size_t warnings_said = robot_warnings.size();
   DualStageModel& m = p.model;
   m.lower.max_condition = m.upper.max_condition = asked.max_condition;
+  if (!asked.plant_lower.empty() || !asked.plant_upper.empty() || asked.plant_robots.lower ||
+      asked.plant_robots.upper) {
+    // The plant's robots, each the controllers' where not given.
+    GivenRobots plant_given = asked.plant_robots;
+    const auto pick = [](const std::string& plant, const std::string& nominal) {
+      return plant.empty() ? nominal : plant;
+    };
+    if (!plant_given.lower && asked.plant_lower.empty()) plant_given.lower = asked.robots.lower;
+    if (!plant_given.upper && asked.plant_upper.empty()) plant_given.upper = asked.robots.upper;
+    DualStageModel plant =
+        namedModel(asked.mounting, pick(asked.plant_lower, asked.lower), pick(asked.plant_upper, asked.upper),
+                   asked.lever_arm, asked.strict_inertia, plant_given, robot_warnings);
+    plant.lower.max_condition = plant.upper.max_condition = asked.max_condition;
+    p.plant = std::make_shared<const DualStageModel>(std::move(plant));
+    for (size_t k = warnings_said; k < robot_warnings.size(); ++k)
+      observer.warning(robot_warnings[k], true);
+  }
   SimulateOptions& o = p.options = asked;
   if (o.goal.empty()) {  // on the deck a goal not given is over the mount
     const Vector6d g = deckGoal(m);
@@ -95,8 +113,11 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
         stream.next(pose);  // simulate() asks for k = 0, 1, ... in order
     };
     observer.runStarts(r);
+    // The plant, and the controllers' model when it is not the plant.
+    SimulationOptions run_options = r.options;
+    if (p.plant) run_options.controller_model = &m;
     simulate(
-        m, reference_at, p.reference.home1, r.options, r.result,
+        p.plant ? *p.plant : m, reference_at, p.reference.home1, run_options, r.result,
         [&](const SimulationSample& row) { observer.sample(r, row); },
         [&](double fraction) { observer.progress(r, fraction); });
     observer.runEnds(r);

@@ -32,7 +32,9 @@ struct ScenarioRun {
 // The scenario as planned: what every run shares.
 struct ScenarioPlan {
   SimulateOptions options;  // as run: on the deck a goal not given is filled in over the mount
-  DualStageModel model;
+  DualStageModel model;     // the controllers' (and the reference's) model
+  // The simulated plant where it is not `model` (--plant-lower, --plant-upper): null when it is.
+  std::shared_ptr<const DualStageModel> plant;
   std::unique_ptr<MotionSource> motion;
   std::string motion_description;
   ReferencePlan plan;

@@ -59,6 +59,17 @@ OptionRow<O> stateRow(std::string key, StateSource O::*field, std::string help) 
                                    std::move(help));
 }
 
+// The simulated plant's robot where it is not the controllers': empty (not
+// written) when it is.
+template <class O>
+OptionRow<O> plantRobotRow(std::string key, std::string flag, std::string O::*field, std::string help) {
+  OptionRow<O> row = robotRow<O>(std::move(key), std::move(flag), field, std::move(help));
+  row.default_words = "the controllers' robot";
+  const auto written = row.format;
+  row.format = [field, written](const O& o) { return (o.*field).empty() ? std::vector<std::string>{} : written(o); };
+  return row;
+}
+
 // The crests ("long", "short"), --short-crested.
 template <class O>
 OptionRow<O> crestsRow(std::string key, Crests O::*field, std::string help) {

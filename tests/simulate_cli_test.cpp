@@ -211,6 +211,50 @@ TEST(SimulateCli, InertiaFindingsAreWarnedForRobotFilesOnly) {
   EXPECT_OUTPUT_HAS(check("e1500"), "(did you mean E1500?)");
 }
 
+// The plant need not be the controllers' model: the same robot as the plant
+// gives the same runs byte for byte; a payload the controllers do not know
+// leaves computed torque (no integral action) a steady error of plate 2.
+TEST(SimulateCli, APlantThatIsNotTheControllersModel) {
+  const Outcome same = gsp_simulate("plant_same", quick(2) + " --plant-upper M600 --plant-lower E1500");
+  const Outcome none = gsp_simulate("plant_none", quick(2));
+  ASSERT_EQ(same.exit_code, 0) << same.output;
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  const auto series = [](const std::string& name) {
+    std::ifstream in(scratch(name) + "/out/computed-torque/time_series.csv");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  EXPECT_EQ(series("plant_same"), series("plant_none"));
+
+  std::ifstream in(GSP_SOURCE_DIR "/robots/M600.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string heavy = write_file("plant_heavy", "M600-heavy.toml",
+                                       text.str() +
+                                           "\n[payload]\nmass = 10.0\ncom = [0, 0, 0.05]\n"
+                                           "inertia = [0.1, 0.1, 0.15]\n");
+  const Outcome loaded = gsp_simulate("plant_heavy", quick(2) + " --plant-upper " + heavy);
+  ASSERT_EQ(loaded.exit_code, 0) << loaded.output;
+  std::ifstream metrics(scratch("plant_heavy") + "/out/computed-torque/metrics.json");
+  std::stringstream json;
+  json << metrics.rdbuf();
+  const std::regex mean(R"("stage2": \{\s*"mean_position_error_m": ([0-9.e+-]+))");
+  const std::string metrics_text = json.str();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(metrics_text, m, mean)) << metrics_text;
+  EXPECT_GT(std::stod(m[1]), 1e-4) << "10 kg the model lacks: plate 2 sags by a fraction of a millimetre";
+  std::ifstream provenance(scratch("plant_heavy") + "/out/computed-torque/provenance.json");
+  std::stringstream prov;
+  prov << provenance.rdbuf();
+  EXPECT_NE(prov.str().find("\"plant\": {"), std::string::npos) << prov.str();
+  EXPECT_NE(prov.str().find(heavy), std::string::npos) << prov.str();
+
+  const Outcome deck = gsp_simulate("plant_deck", kQuick + " --mounting deck --plant-lower E1500");
+  EXPECT_EQ(deck.exit_code, 2) << deck.output;
+  EXPECT_OUTPUT_HAS(deck, "--plant-lower: on the deck there is no lower stage");
+}
+
 TEST(SimulateCli, AControlPeriodThatIsNotAMultipleOfDtNamesTheFlag) {
   const Outcome o = gsp_simulate("control_rate", kQuick + " --control-rate 300");
   EXPECT_EQ(o.exit_code, 2) << o.output;

@@ -84,8 +84,8 @@ Json reference_json(const SimulateOptions& o, const PlateReference& r) {
 
 }  // namespace
 
-std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, const MotionSource& motion,
-                           const PlateReference& reference, const SimulateRun& run) {
+std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, const DualStageModel* plant,
+                           const MotionSource& motion, const PlateReference& reference, const SimulateRun& run) {
   Json j;
   j["produced_by"] = {{"gsp", gspVersion()},
                       {"kernels", kernelsInputsHash()},
@@ -98,6 +98,10 @@ std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, co
                    {"lever_arm_m", {m.mount.t[0], m.mount.t[1], m.mount.t[2]}}};
   else
     j["robots"] = {{"lower", robot_json(m.lower.robot)}, {"upper", robot_json(m.upper.robot)}, {"mounting", "lab"}};
+  // The simulated plant where it is not the controllers' robots.
+  if (plant && m.mounting == Mounting::deck) j["plant"] = {{"upper", robot_json(plant->upper.robot)}};
+  if (plant && m.mounting != Mounting::deck)
+    j["plant"] = {{"lower", robot_json(plant->lower.robot)}, {"upper", robot_json(plant->upper.robot)}};
   j["motion"] = motion_json(motion);
   j["reference"] = reference_json(o, reference);
   j["scenario"] = Json::parse(scenarioJson(o));

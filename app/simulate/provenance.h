@@ -16,7 +16,8 @@
 namespace gsp::app {
 
 // The provenance as JSON text, for the run `run` of the scenario `o`.
-std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, const MotionSource& motion,
-                           const PlateReference& reference, const SimulateRun& run);
+// `plant`: the simulated plant where it is not `m` (the controllers'), else null.
+std::string provenanceJson(const SimulateOptions& o, const DualStageModel& m, const DualStageModel* plant,
+                           const MotionSource& motion, const PlateReference& reference, const SimulateRun& run);
 
 }  // namespace gsp::app

@@ -112,7 +112,7 @@ class Renderer : public studies::ScenarioObserver {
     record();
     files_.reset();
     const std::string provenance = (out_ / studies::runKey(r.run) / "provenance.json").string();
-    writeFileAtomically(provenance, provenanceJson(o, p.model, *p.motion, p.reference, r));
+    writeFileAtomically(provenance, provenanceJson(o, p.model, p.plant.get(), *p.motion, p.reference, r));
     manifest_.record(provenance);
     // After each run: a command interrupted later leaves the runs done listed.
     manifest_.write();

@@ -155,3 +155,16 @@ def test_a_robot_object_is_taken_wherever_a_robot_is(tmp_path):
         m600.replace(leg_mx=1.0)
     with pytest.raises(ValueError, match="on the deck there is no lower stage"):
         gsp.simulate(duration=0.2, mounting="deck", lower=gsp.Robot("E1500"))
+
+
+def test_a_plant_that_is_not_the_controllers_model():
+    """plant_upper= (a name, a file or a gsp.Robot) is what is simulated; the
+    controllers keep upper's parameters: an unknown payload is a steady error."""
+    nominal = gsp.simulate(duration=1, runs=["computed-torque"])
+    same = gsp.simulate(duration=1, runs=["computed-torque"], plant_upper="M600")
+    np.testing.assert_array_equal(nominal["runs"]["computed-torque"]["series"]["U"],
+                                  same["runs"]["computed-torque"]["series"]["U"])
+    heavy = gsp.Robot("M600").replace(payload={"mass": 10.0, "com": [0, 0, 0.05], "inertia": np.diag([0.1, 0.1, 0.15])})
+    loaded = gsp.simulate(duration=1, runs=["computed-torque"], plant_upper=heavy)
+    error = loaded["runs"]["computed-torque"]["metrics"]["stage2"]["mean_position_error_m"]
+    assert error > 100 * nominal["runs"]["computed-torque"]["metrics"]["stage2"]["mean_position_error_m"]

@@ -162,6 +162,10 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   const int ticks_per_output = whole_ratio(o.output_period, o.control_period, "output_period / control_period");
   if (!(o.delay >= 0) || !(o.sensors.latency >= 0)) throw std::invalid_argument("a delay must not be negative");
   const bool deck = m.mounting == Mounting::deck;
+  // What the controllers believe; the plant below is `m`.
+  const DualStageModel& nominal = o.controller_model ? *o.controller_model : m;
+  if (nominal.mounting != m.mounting || !(nominal.mount.t == m.mount.t) || !(nominal.mount.R == m.mount.R))
+    throw std::invalid_argument("the controllers' model must have the plant's mounting and mount");
   if (deck && !o.coupled_plant)
     throw std::invalid_argument("on the deck the plant is stage 2 on the moving ship: coupled_plant must be true");
 
@@ -196,9 +200,9 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     start1.p = next;
     if (change < 1e-13) break;
   }
-  if (Status s = initController(m, *ctrl, x.head<12>()); !s.ok()) return result.status = s;
+  if (Status s = initController(nominal, *ctrl, x.head<12>()); !s.ok()) return result.status = s;
 
-  PlateSensing sensing(m, o, x);
+  PlateSensing sensing(nominal, o, x);
   ForceNoise force_noise(kForceNoiseCornerHz, o.control_period, ctrl->last_output);
   const Transform goal = poseTransform(o.plate2_goal), home = poseTransform(home1);
   Accumulator acc1, acc2;
@@ -272,7 +276,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
     sensing.record(x, truth, legs, leg_rates);
     PlateState seen;
-    if (!sensing.measure(seen).ok() || !controllerStep(m, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
+    if (!sensing.measure(seen).ok() ||
+        !controllerStep(nominal, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
     for (int i = 0; i < 12; ++i) {
       const double limit = limits[i / 6];

@@ -48,6 +48,10 @@ struct SimulationOptions {
   SensorModel sensors;     // estimated state only
   std::uint64_t seed = 1;
   bool limit_forces = false;  // saturate |U_i| at each robot's force_limit
+  // The model the controllers and the estimator use (their robots'
+  // parameters); null: the plant's own, the model controlling itself. It
+  // must have the plant's mounting and mount.
+  const DualStageModel* controller_model = nullptr;
 };
 
 // One row of the time series.
