@@ -22,6 +22,7 @@ add_library(gsp_runtime STATIC
   src/dual_stage.cpp
   src/full_coordinates.cpp
   src/kinematics.cpp
+  src/leg_drives.cpp
   src/stage_dynamics.cpp
   src/kkt_check.cpp
   src/plate_sensing.cpp

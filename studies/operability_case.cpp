@@ -42,6 +42,7 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
   s.upper = o.upper;
   s.robots = o.robots;
   s.strict_inertia = o.strict_inertia;
+  s.actuators = o.actuators;
   s.mounting = o.mounting;
   s.lever_arm = o.lever_arm;
   if (o.mounting == Mounting::deck) s.goal.clear();  // over the mount
@@ -81,9 +82,7 @@ CaseOutcome runOperabilityCase(const OperabilityOptions& o, const OperabilityCas
 void loadSweepRobots(OperabilityOptions& o, std::vector<std::string>& warnings) {
   const auto load = [&](const std::string& name, std::shared_ptr<const RobotDescription>& robot) {
     if (robot) return;
-    RobotDescription r = loadRobot(name, {o.strict_inertia});
-    if (namesARobotFile(name)) warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-    robot = std::make_shared<const RobotDescription>(std::move(r));
+    robot = std::make_shared<const RobotDescription>(loadNamedRobot(name, o.strict_inertia, warnings));
   };
   if (o.mounting == Mounting::lab) load(o.lower, o.robots.lower);
   load(o.upper, o.robots.upper);

@@ -55,6 +55,7 @@ OptionTable<O> make_table() {
       robotRow<O>("case.lower", "--lower", &O::lower, "lower stage: E1500, M600 or a robot file"),
       robotRow<O>("case.upper", "--upper", &O::upper, "upper stage"),
       strictInertiaRow<O>("case.strict_inertia", &O::strict_inertia),
+      actuatorsRow<O>("case.actuators", &O::actuators),
       crestsRow<O>("case.crests", &O::crests,
                    "short-crested waves (cos^2s spreading, s = 2); the file's crests = \"long\" or \"short\""),
       integerRow<O, int>("case.components", "--components", &O::components, 1, 100000, "wave components per sea"),

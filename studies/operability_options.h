@@ -44,6 +44,7 @@ struct OperabilityOptions {
   std::string lower = "E1500", upper = "M600";
   GivenRobots robots;           // set in code (gsp.Robot objects): they stand for the names above
   bool strict_inertia = false;  // an inertia tensor no real body has is an error, not a warning
+  Actuators actuators = Actuators::none;  // the legs' drives (named_model.h)
   Crests crests = Crests::long_crested;
   int components = 200;
   // The limits, in the flags' units (the angle in degrees).

@@ -124,6 +124,7 @@ OptionTable<O> make_table() {
       plantRobotRow<O>("robots.plant_upper", "--plant-upper", &O::plant_upper,
                        "the simulated upper stage where it is not the controllers' (--upper's) robot"),
       strictInertiaRow<O>("robots.strict_inertia", &O::strict_inertia),
+      actuatorsRow<O>("robots.actuators", &O::actuators),
       mountingRow<O>("robots.mounting", &O::mounting,
                      "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage alone on "
                      "the ship at --lever-arm (runs paper and computed-torque)"),

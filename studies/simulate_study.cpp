@@ -45,7 +45,7 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
   ScenarioPlan& p = out.plan;
   std::vector<std::string> robot_warnings;
   p.model = namedModel(asked.mounting, asked.lower, asked.upper, asked.lever_arm, asked.strict_inertia, asked.robots,
-                       robot_warnings);
+                       robot_warnings, asked.actuators);
   for (const std::string& w : robot_warnings)
     observer.warning(w, true);
   const size_t warnings_said = robot_warnings.size();
@@ -62,7 +62,7 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
     if (!plant_given.upper && asked.plant_upper.empty()) plant_given.upper = asked.robots.upper;
     DualStageModel plant =
         namedModel(asked.mounting, pick(asked.plant_lower, asked.lower), pick(asked.plant_upper, asked.upper),
-                   asked.lever_arm, asked.strict_inertia, plant_given, robot_warnings);
+                   asked.lever_arm, asked.strict_inertia, plant_given, robot_warnings, asked.actuators);
     plant.lower.max_condition = plant.upper.max_condition = asked.max_condition;
     p.plant = std::make_shared<const DualStageModel>(std::move(plant));
     for (size_t k = warnings_said; k < robot_warnings.size(); ++k)

@@ -59,6 +59,16 @@ OptionRow<O> stateRow(std::string key, StateSource O::*field, std::string help) 
                                    std::move(help));
 }
 
+// The legs' drives, --actuators: "none" or "robot".
+template <class O>
+OptionRow<O> actuatorsRow(std::string key, Actuators O::*field) {
+  return choiceRow<O, Actuators>(
+      std::move(key), "--actuators", field, {{"none", Actuators::none}, {"robot", Actuators::robot}},
+      "the legs' drives: none (ideal force sources, the paper's legs) or robot (each robot file's [actuator] table: "
+      "reflected inertia, friction, force loop and torque-speed curve; the shipped robots' values are assumed, "
+      "docs/model.md section 5)");
+}
+
 // The simulated plant's robot where it is not the controllers': empty (not
 // written) when it is.
 template <class O>

@@ -137,7 +137,7 @@ void run(const Options& given) {
   std::vector<std::string> robot_warnings;
   loadSweepRobots(o, robot_warnings);  // once: no case reads a file
   const DualStageModel m =
-      namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, robot_warnings);
+      namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, robot_warnings, o.actuators);
   std::vector<SweepCase> cases = sweepCases(o);
   if (world && world->size() > 1 && world->rank() != 0) {
     runSweepOverRanks(*world, o, cases, {});

@@ -5,8 +5,11 @@
 namespace gsp {
 
 core::DualStageParameters<double> DualStageModel::view() const {
-  return {lower.param.data(), upper.param.data(), mount,   upper.robot.gravity,
-          lower.leg_damping,  upper.leg_damping,  mounting};
+  core::DualStageParameters<double> v{lower.param.data(), upper.param.data(), mount,   upper.robot.gravity,
+                                      lower.leg_damping,  upper.leg_damping,  mounting};
+  if (lower.hasReflectedInertia() && mounting == Mounting::lab) v.lower_reflected_mass = lower.reflected_mass.data();
+  if (upper.hasReflectedInertia()) v.upper_reflected_mass = upper.reflected_mass.data();
+  return v;
 }
 
 core::ControllerLimits<double> DualStageModel::limits() const {

@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 namespace gsp {
 
@@ -92,6 +94,88 @@ void read_geometry(TomlTableReader g, RobotDescription& r) {
   g.noUnknownKeys();
 }
 
+// One [actuator] value: a number for all six legs or a list of six, each
+// in its range (in the key's unit), refused at its own line.
+struct ActuatorKey {
+  const char* key;
+  double LegActuator::*field;
+  double lo, hi;
+  bool lo_open;  // (lo, hi] rather than [lo, hi]
+  const char* unit;
+};
+
+constexpr ActuatorKey kActuatorKeys[] = {
+    {"rotor_inertia", &LegActuator::rotor_inertia, 0, 10, false, "kg m^2"},
+    {"screw_lead", &LegActuator::screw_lead, 0, 1, true, "m"},
+    {"viscous", &LegActuator::viscous, 0, 1e6, false, "N s/m"},
+    {"coulomb", &LegActuator::coulomb, 0, 1e6, false, "N"},
+    {"breakaway", &LegActuator::breakaway, 0, 1e6, false, "N"},
+    {"stribeck_speed", &LegActuator::stribeck_speed, 0, 10, true, "m/s"},
+    {"friction_band", &LegActuator::friction_band, 0, 1, true, "m/s"},
+    {"force_bandwidth", &LegActuator::force_bandwidth, 0, 1e5, true, "Hz"},
+    {"peak_force", &LegActuator::peak_force, 0, 1e8, true, "N"},
+    {"rated_force", &LegActuator::rated_force, 0, 1e8, true, "N"},
+    {"knee_speed", &LegActuator::knee_speed, 0, 100, false, "m/s"},
+    {"no_load_speed", &LegActuator::no_load_speed, 0, 100, true, "m/s"},
+};
+
+std::string range_text(const ActuatorKey& k) {
+  std::ostringstream os;
+  os << (k.lo_open ? "(" : "[") << k.lo << ", " << k.hi << "] " << k.unit;
+  return os.str();
+}
+
+void read_actuator(TomlTableReader t, RobotDescription& r) {
+  r.has_actuators = true;
+  std::map<std::string, const toml::node*> given;
+  for (const ActuatorKey& k : kActuatorKeys) {
+    const toml::node* n = t.find(k.key);
+    if (!n) continue;
+    given[k.key] = n;
+    const toml::array* a = n->as_array();
+    if (a && a->size() != kLegs)
+      t.fail(n, k.key, "expected a number (all legs) or a list of six, got a list of " + std::to_string(a->size()));
+    for (int i = 0; i < kLegs; ++i) {
+      const std::string key = a ? std::string(k.key) + "[" + std::to_string(i) + "]" : std::string(k.key);
+      const toml::node& one = a ? *a->get(static_cast<size_t>(i)) : *n;
+      const double v = t.number(one, key);
+      if (!(k.lo_open ? v > k.lo : v >= k.lo) || !(v <= k.hi)) {
+        std::ostringstream os;
+        os << "must be in " << range_text(k) << ", got " << v;
+        t.fail(&one, key, os.str());
+      }
+      r.actuators[i].*k.field = v;
+    }
+  }
+  // What the values mean together, at the key that breaks it.
+  const auto has = [&](const char* key) { return given.count(key) != 0; };
+  const auto node = [&](const char* key) -> const toml::node* { return has(key) ? given.at(key) : nullptr; };
+  for (int i = 0; i < kLegs; ++i) {
+    LegActuator& a = r.actuators[i];
+    const std::string leg = " (leg " + std::to_string(i + 1) + ")";
+    if (a.rotor_inertia > 0 && !(a.screw_lead > 0))
+      t.fail(node("rotor_inertia"), "screw_lead", "is needed with rotor_inertia (the reflected mass is J (2 pi / lead)^2)");
+    if (!has("breakaway")) a.breakaway = a.coulomb;
+    if (a.breakaway < a.coulomb)
+      t.fail(node("breakaway"), "breakaway",
+             "must be at least coulomb (" + std::to_string(a.coulomb) + " N): the friction at rest" + leg);
+    if (a.breakaway > a.coulomb && !(a.stribeck_speed > 0))
+      t.fail(node("breakaway"), "stribeck_speed", "is needed when breakaway exceeds coulomb");
+    if (has("knee_speed") && !has("no_load_speed"))
+      t.fail(node("knee_speed"), "no_load_speed", "is needed with knee_speed");
+    if (has("no_load_speed") && !has("peak_force"))
+      t.fail(node("no_load_speed"), "peak_force", "is needed with no_load_speed (the curve falls from it)");
+    if (has("no_load_speed") && !has("knee_speed")) a.knee_speed = 0;
+    if (has("no_load_speed") && !(a.knee_speed < a.no_load_speed))
+      t.fail(node("knee_speed") ? node("knee_speed") : node("no_load_speed"), "knee_speed",
+             "must be below no_load_speed (" + std::to_string(a.no_load_speed) + " m/s)" + leg);
+    if (has("rated_force") && has("peak_force") && a.rated_force > a.peak_force)
+      t.fail(node("rated_force"), "rated_force",
+             "must not exceed peak_force (" + std::to_string(a.peak_force) + " N)" + leg);
+  }
+  t.noUnknownKeys();
+}
+
 void read_robot(TomlTableReader& top, RobotDescription& r) {
   r.name = top.string("name");
   if (const toml::node* g = top.find("gravity")) r.gravity = top.vector3(*g, "gravity");
@@ -115,6 +199,7 @@ void read_robot(TomlTableReader& top, RobotDescription& r) {
     r.legs[i] = {base_cross[i], cylinder[i], piston[i], top_cross[i]};
 
   if (auto payload = top.optionalTable("payload")) r.payload = read_body(*payload, false)[0];
+  if (auto actuator = top.optionalTable("actuator")) read_actuator(*actuator, r);
   top.noUnknownKeys();
 }
 
@@ -141,6 +226,12 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
 RobotDescription checkedRobot(RobotDescription r, const RobotFileOptions& options) {
   r.warnings.clear();
   validateRobot(r, options.strict_inertia);
+  return r;
+}
+
+RobotDescription withoutDrives(RobotDescription r) {
+  r.actuators = {};
+  r.has_actuators = false;
   return r;
 }
 

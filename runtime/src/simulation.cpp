@@ -107,15 +107,39 @@ Status rk4Step(const Derivative& derivative, double t0, double dt, Y& y) {
 
 }  // namespace
 
-Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt, State& x) {
-  const auto derivative = [&](double, const State& y, State& dy) {
+namespace {
+
+// One RK4 step of the plant from t0 (in the control period) over dt, with
+// accelerations(t, p, p', p'') the plant's right-hand side.
+template <class Accelerations>
+Status plantStepWith(const Accelerations& accelerations, double t0, double dt, State& x) {
+  const auto derivative = [&](double t, const State& y, State& dy) {
     Vector12d a;
-    const Status s = coupled ? coupledForwardDynamics(m, d, y.head<12>(), y.tail<12>(), U, a)
-                             : decoupledForwardDynamics(m, d, y.head<12>(), y.tail<12>(), U, a);
+    const Status s = accelerations(t, y.head<12>(), y.tail<12>(), a);
     dy << y.tail<12>(), a;
     return s;
   };
-  return rk4Step(derivative, 0.0, dt, x);
+  return rk4Step(derivative, t0, dt, x);
+}
+
+}  // namespace
+
+Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt, State& x) {
+  return plantStepWith(
+      [&](double, const Vector12d& p, const Vector12d& pd, Vector12d& a) {
+        return coupled ? coupledForwardDynamics(m, d, p, pd, U, a) : decoupledForwardDynamics(m, d, p, pd, U, a);
+      },
+      0.0, dt, x);
+}
+
+Status drivenPlantStep(const DualStageModel& m, DualStageData& d, bool coupled, const LegDrives& drives, double t0,
+                       double dt, State& x) {
+  const PlantEquations equations = coupled ? PlantEquations::coupled : PlantEquations::decoupled;
+  return plantStepWith(
+      [&](double t, const Vector12d& p, const Vector12d& pd, Vector12d& a) {
+        return drivenAccelerations(m, d, equations, drives, p, pd, Vector6d::Zero(), drives.loopForce(t), a);
+      },
+      t0, dt, x);
 }
 
 PoseMotion interpolateMotion(const PoseMotion& a, const PoseMotion& b, double h, double t) {
@@ -134,15 +158,21 @@ PoseMotion interpolateMotion(const PoseMotion& a, const PoseMotion& b, double h,
   return r;
 }
 
-Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d& U, const PoseMotion& from,
-                     const PoseMotion& to, double h, double t0, double dt, State& x) {
+namespace {
+
+// One RK4 step of the deck's plant (stage 2's rows of x) with
+// accelerations(t, p, p', p1'', p'') its right-hand side, plate 1 on the
+// quintic between the tick's motions.
+template <class Accelerations>
+Status deckStepWith(const Accelerations& accelerations, const PoseMotion& from, const PoseMotion& to, double h,
+                    double t0, double dt, State& x) {
   using Half = Eigen::Matrix<double, 12, 1>;  // p2, p2'
   const auto derivative = [&](double t, const Half& y, Half& dy) {
     const PoseMotion base = interpolateMotion(from, to, h, t);
     Vector12d p, pd, a;
     p << base.p, y.head<6>();
     pd << base.pd, y.tail<6>();
-    const Status s = deckForwardDynamics(m, d, p, pd, base.pdd, U, a);
+    const Status s = accelerations(t, p, pd, base.pdd, a);
     dy << y.tail<6>(), a.tail<6>();
     return s;
   };
@@ -152,6 +182,26 @@ Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d&
   const PoseMotion base = interpolateMotion(from, to, h, t0 + dt);
   x << base.p, y.head<6>(), base.pd, y.tail<6>();
   return Status::success();
+}
+
+}  // namespace
+
+Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d& U, const PoseMotion& from,
+                     const PoseMotion& to, double h, double t0, double dt, State& x) {
+  return deckStepWith(
+      [&](double, const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd, Vector12d& a) {
+        return deckForwardDynamics(m, d, p, pd, p1dd, U, a);
+      },
+      from, to, h, t0, dt, x);
+}
+
+Status drivenDeckPlantStep(const DualStageModel& m, DualStageData& d, const LegDrives& drives, const PoseMotion& from,
+                           const PoseMotion& to, double h, double t0, double dt, State& x) {
+  return deckStepWith(
+      [&](double t, const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd, Vector12d& a) {
+        return drivenAccelerations(m, d, PlantEquations::deck, drives, p, pd, p1dd, drives.loopForce(t), a);
+      },
+      from, to, h, t0, dt, x);
 }
 
 Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Vector6d& home1,
@@ -172,12 +222,32 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   result = SimulationResult{};
   auto plant = std::make_unique<DualStageData>();
   auto ctrl = std::make_unique<ControllerData>();
+  // The legs' drives; ideal ones take the paper's code path unchanged.
+  LegDrives drives(m);
+  if (!drives.ideal()) {
+    int leg = -1;
+    const double stiffness = frictionStepLimit(m, o.dt, leg);
+    if (stiffness > 2) {
+      const LegActuator& a = drives.actuator(leg);
+      throw std::invalid_argument(
+          "the friction of " + std::string(leg < 6 ? "stage 1" : "stage 2") + "'s leg " + std::to_string(leg % 6 + 1) +
+          " is too steep for the " + std::to_string(o.dt * 1e3) + " ms step (its band's slope over the leg's mass " +
+          "times the step is " + std::to_string(stiffness) + ", RK4 needs at most 2): widen actuator.friction_band " +
+          "to at least " + std::to_string(a.friction_band * stiffness / 2) + " m/s or shorten the step");
+    }
+  }
   const auto dynamics = [&](const State& x, const Vector12d& U, Vector12d& pdd) {
+    if (!drives.ideal())
+      return drivenAccelerations(m, *plant, o.coupled_plant ? PlantEquations::coupled : PlantEquations::decoupled,
+                                 drives, x.head<12>(), x.tail<12>(), Vector6d::Zero(), drives.loopForce(0), pdd);
     return o.coupled_plant ? coupledForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), U, pdd)
                            : decoupledForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), U, pdd);
   };
   // On the deck: plate 1's acceleration is the deck's, at tick time.
   const auto deck_dynamics = [&](const State& x, const Vector6d& p1dd, const Vector12d& U, Vector12d& pdd) {
+    if (!drives.ideal())
+      return drivenAccelerations(m, *plant, PlantEquations::deck, drives, x.head<12>(), x.tail<12>(), p1dd,
+                                 drives.loopForce(0), pdd);
     return deckForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), p1dd, U, pdd);
   };
 
@@ -214,6 +284,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   const double limits[2] = {o.limit_forces ? m.lower.force_limit : INFINITY,
                             o.limit_forces ? m.upper.force_limit : INFINITY};
   long ticks_measured = 0;
+  Vector12d drive_sq = Vector12d::Zero();  // each leg's drive force squared, summed over the ticks
   // The means and the compensation rates over the ticks measured so far: at
   // the end, or where the run fails.
   const auto finish = [&](Status s) {
@@ -223,6 +294,10 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       result.stage[stage].mean_position_error = a.sum_p / n;
       result.stage[stage].mean_angle_error = a.sum_a / n;
       result.stage[stage].leg_force_noise = force_noise.rms(stage);
+      for (int i = 6 * stage; i < 6 * stage + 6; ++i)
+        if (std::isfinite(drives.actuator(i).rated_force))
+          result.stage[stage].rated_force_use = std::max(result.stage[stage].rated_force_use,
+                                                         std::sqrt(drive_sq[i] / n) / drives.actuator(i).rated_force);
     }
     result.compensation_position = plate1_sq_p > 0 ? 1 - std::sqrt(plate2_sq_p / plate1_sq_p) : 0;
     result.compensation_angle = plate1_sq_a > 0 ? 1 - std::sqrt(plate2_sq_a / plate1_sq_a) : 0;
@@ -290,6 +365,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       result.stage[stage].max_leg_force =
           std::max(result.stage[stage].max_leg_force, U.segment<6>(6 * stage).cwiseAbs().maxCoeff());
     force_noise.add(U);
+    drives.command(U);
+    drive_sq += drives.loopForce(0).cwiseAbs2();
 
     if (k % ticks_per_output == 0) {
       if (Status fs = deck ? deck_dynamics(x, ref.pdd, U, pdd) : dynamics(x, U, pdd); !fs.ok()) {
@@ -322,13 +399,21 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
 
     // Fixed-step RK4 with the leg forces held over the control period.
     reference1(k + 1, next);
-    for (int step = 0; step < steps_per_tick; ++step)
-      if (Status ds = deck ? deckPlantStep(m, *plant, U, ref, next, o.control_period, step * o.dt, o.dt, x)
-                           : plantStep(m, *plant, o.coupled_plant, U, o.dt, x);
-          !ds.ok()) {
-        result.failure_time = t + step * o.dt;
+    for (int step = 0; step < steps_per_tick; ++step) {
+      const double from = step * o.dt;
+      Status ds;
+      if (drives.ideal())
+        ds = deck ? deckPlantStep(m, *plant, U, ref, next, o.control_period, from, o.dt, x)
+                  : plantStep(m, *plant, o.coupled_plant, U, o.dt, x);
+      else
+        ds = deck ? drivenDeckPlantStep(m, *plant, drives, ref, next, o.control_period, from, o.dt, x)
+                  : drivenPlantStep(m, *plant, o.coupled_plant, drives, from, o.dt, x);
+      if (!ds.ok()) {
+        result.failure_time = t + from;
         return finish(ds);
       }
+    }
+    drives.advance(o.control_period);
   }
   if (progress) progress(1.0);
   return finish(Status::success());

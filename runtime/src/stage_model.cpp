@@ -71,6 +71,12 @@ void setMount(StageParameters& param, const Eigen::Matrix3d& R, const Eigen::Vec
   core::setMount(param.data(), core::Transform<double>{R, t});
 }
 
+bool StageModel::hasReflectedInertia() const {
+  for (double m_r : reflected_mass)
+    if (m_r > 0) return true;
+  return false;
+}
+
 StageModel makeStageModel(const RobotDescription& robot) {
   StageModel m;
   m.robot = robot;
@@ -96,6 +102,8 @@ StageModel makeStageModel(const RobotDescription& robot) {
   m.leg_max = robot.leg_max;
   m.leg_damping = robot.leg_damping;
   m.force_limit = robot.force_limit;
+  for (int i = 0; i < kLegs; ++i)
+    m.reflected_mass[i] = robot.actuators[i].reflectedMass();
   m.home[2] = mid_stroke_height(robot);
   return m;
 }

@@ -5,12 +5,12 @@
 namespace gsp::fixtures {
 
 const StageModel& e1500() {
-  static const StageModel m = makeStageModel(loadRobot("E1500"));
+  static const StageModel m = makeStageModel(withoutDrives(loadRobot("E1500")));
   return m;
 }
 
 const StageModel& m600() {
-  static const StageModel m = makeStageModel(loadRobot("M600"));
+  static const StageModel m = makeStageModel(withoutDrives(loadRobot("M600")));
   return m;
 }
 

@@ -26,6 +26,10 @@ RobotDescription readRobotFile(const std::string& path, const RobotFileOptions& 
 RobotDescription parseRobotText(std::string_view text, const std::string& source_name,
                                 const RobotFileOptions& options = {});
 
+// The robot with ideal legs: its [actuator] table dropped (the paper's legs,
+// today's results bit for bit).
+RobotDescription withoutDrives(RobotDescription r);
+
 // `r` checked as a robot file's description is (after a change in code,
 // gsp.Robot.replace): the same errors (RobotFileError naming r.source) and
 // its warnings found anew.

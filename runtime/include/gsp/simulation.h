@@ -14,6 +14,7 @@
 #pragma once
 
 #include "gsp/controller.h"
+#include "gsp/leg_drives.h"
 #include "gsp/sensing.h"
 
 #include <array>
@@ -79,6 +80,10 @@ struct StageMetrics {
   // above the sea's band (a 2 Hz second-order Butterworth high-pass: the
   // sea holds no energy there): the noise the measurements put in the legs.
   double leg_force_noise = 0;
+  // The largest over the stage's legs of the rms of the drive's force over
+  // its rated (continuous) force: above 1 the drive overheats. Zero when no
+  // drive states a rated force.
+  double rated_force_use = 0;
 };
 
 // A recorded row where a leg force command sat at its limit.
@@ -117,6 +122,12 @@ PlateMeasurement measurePlates(const DualStageModel& m, const Eigen::Matrix<doub
 Status plantStep(const DualStageModel& m, DualStageData& d, bool coupled, const Vector12d& U, double dt,
                  Eigen::Matrix<double, 24, 1>& x);
 
+// The same with the legs' drives (gsp/leg_drives.h): the force loop's
+// output from t0 to t0 + dt after the tick, friction and the torque-speed
+// curve applied.
+Status drivenPlantStep(const DualStageModel& m, DualStageData& d, bool coupled, const LegDrives& drives, double t0,
+                       double dt, Eigen::Matrix<double, 24, 1>& x);
+
 // The quintic Hermite interpolant between a at t = 0 and b at t = h, at t
 // (pose, rate and acceleration): exact for motions of degree 5, within
 // h^6 max|p^(6)| / 720 of a smooth one (1e-21 m for a metre of heave at 1
@@ -129,6 +140,9 @@ PoseMotion interpolateMotion(const PoseMotion& a, const PoseMotion& b, double h,
 // to the motion at t0 + dt.
 Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d& U, const PoseMotion& from,
                      const PoseMotion& to, double h, double t0, double dt, Eigen::Matrix<double, 24, 1>& x);
+
+Status drivenDeckPlantStep(const DualStageModel& m, DualStageData& d, const LegDrives& drives, const PoseMotion& from,
+                           const PoseMotion& to, double h, double t0, double dt, Eigen::Matrix<double, 24, 1>& x);
 
 // Plate 1's reference at tick k (t = k * control_period), asked for once per
 // tick in order k = 0, 1, ..., duration / control_period (on the deck: the

@@ -22,6 +22,10 @@ struct StageModel {
   double leg_min = 0, leg_max = 0;  // m
   double leg_damping = 0;           // N s/m
   double force_limit = 0;           // N, infinity when none
+  // Each leg's drive reflected on its length (kg, LegActuator::reflectedMass);
+  // all zero for ideal legs, and then the model does not read it.
+  std::array<double, kLegs> reflected_mass{};
+  bool hasReflectedInertia() const;
   // Poses whose J_d condition number (2-norm) exceeds this are refused as too
   // close to a singularity.
   double max_condition = 1e3;

@@ -14,6 +14,7 @@
 
 #include "gsp/core/fast_kernels.h"
 #include "gsp/core/pose_motion.h"
+#include "gsp/core/reflected_inertia.h"
 #include "gsp/core/small_cholesky.h"
 #include "gsp/core/types.h"
 
@@ -44,6 +45,10 @@ struct DualStageParameters {
   Vec3<real> gravity = Vec3<real>::Zero();            // world gravity (m/s^2), as in the param arrays
   real lower_leg_damping = 0, upper_leg_damping = 0;  // N s/m
   Mounting mounting = Mounting::lab;                  // deck: lower_param is not read
+  // Each leg's drive reflected as a mass on its length (kg, six per stage;
+  // gsp/core/reflected_inertia.h); null: ideal legs, the model unchanged.
+  const real* lower_reflected_mass = nullptr;
+  const real* upper_reflected_mass = nullptr;
 };
 
 template <typename real>
@@ -161,6 +166,18 @@ Status<real> checkModel(const CoupledModel<real>& c) {
   return Status<real>::success();
 }
 
+// The drives' reflected inertia on the stages that have it (stage 1 only
+// when `lower` holds equations of motion).
+template <typename real>
+void addDrives(const DualStageParameters<real>& m, CoupledModel<real>& c, const Vec12<real>& p, const Vec12<real>& pd,
+               bool lower) {
+  if (lower && m.lower_reflected_mass)
+    addReflectedInertia(m.lower_reflected_mass, c.Jd1, p.data(), pd.data(), m.lower_param, 0, c.Mbar, c.Cbar_pd);
+  if (m.upper_reflected_mass)
+    addReflectedInertia(m.upper_reflected_mass, c.Jd2, p.data() + 6, pd.data() + 6, m.upper_param, 6, c.Mbar,
+                        c.Cbar_pd);
+}
+
 template <typename real>
 bool finite(const Vec12<real>& p, const Vec12<real>& pd) {
   return p.allFinite() && pd.allFinite();
@@ -230,6 +247,7 @@ Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<r
   if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
   detail::setUpperStage(m, d, p, pd);
   detail::addLowerStage(m, d.model, Vec6<real>(p.template head<6>()), Vec6<real>(pd.template head<6>()));
+  detail::addDrives(m, d.model, p, pd, true);
   return detail::checkModel(d.model);
 }
 
@@ -245,6 +263,7 @@ Status<real> computeMountedModel(const DualStageParameters<real>& m, ModelData<r
   detail::setUpperStage(m, d, p, pd);
   d.model.Jd1.setZero();
   d.model.Qbar.template head<6>().setZero();
+  detail::addDrives(m, d.model, p, pd, false);
   return detail::checkModel(d.model);
 }
 
@@ -264,6 +283,7 @@ Status<real> computeDecoupledModel(const DualStageParameters<real>& m, ModelData
   c.Pbar << Vec6<real>::Zero(), Eigen::Map<const Vec6<real>>(pbar);
   c.Qbar.template tail<6>() = legDamping(m.upper_leg_damping, c.Jd2, p2d);
   detail::addLowerStage(m, c, p1, p1d);
+  detail::addDrives(m, c, p, pd, true);
   return detail::checkModel(c);
 }
 
@@ -330,6 +350,10 @@ Status<real> decoupledInverseDynamics(const DualStageParameters<real>& m, ModelD
   return inverseDynamics(d.model, pdd, U);
 }
 
+template <typename real>
+Status<real> solveDeckAccelerations(const ModelData<real>& d, const Vec6<real>& p1dd, const Vec12<real>& U,
+                                    Vec12<real>& pdd);
+
 // The deck's plant: p2'' from the leg forces U2 (U's tail) with plate 1's
 // motion prescribed (p1, p1' in p and pd, its acceleration p1dd):
 //   Mbar_22 p2'' = J_d2^T U2 + Qbar_2 - Cbar_pd_2 - Pbar_2 - Mbar_21 p1''.
@@ -340,6 +364,14 @@ Status<real> deckForwardDynamics(const DualStageParameters<real>& m, ModelData<r
                                  Vec12<real>& pdd) {
   if (!U.allFinite() || !p1dd.allFinite()) return Status<real>::failure(StatusCode::not_finite);
   if (Status<real> s = computeMountedModel(m, d, p, pd); !s.ok()) return s;
+  return solveDeckAccelerations(d, p1dd, U, pdd);
+}
+
+// p'' = (p1dd, p2'') on the deck with a computed mounted model.
+template <typename real>
+Status<real> solveDeckAccelerations(const ModelData<real>& d, const Vec6<real>& p1dd, const Vec12<real>& U,
+                                    Vec12<real>& pdd) {
+  if (!U.allFinite()) return Status<real>::failure(StatusCode::not_finite);
   const CoupledModel<real>& c = d.model;
   SmallCholesky<6, real> factor;
   if (!factor.compute(Mat6<real>(c.Mbar.template bottomRightCorner<6, 6>())))
