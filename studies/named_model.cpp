@@ -11,8 +11,8 @@ RobotDescription loadNamedRobot(const std::string& name, bool strict_inertia, st
 }
 
 DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
-                          const std::vector<double>& lever_arm, bool strict_inertia,
-                          std::vector<std::string>& warnings, Actuators actuators) {
+                          const std::vector<double>& lever_arm, bool strict_inertia, std::vector<std::string>& warnings,
+                          Actuators actuators) {
   return namedModel(mounting, lower, upper, lever_arm, strict_inertia, {}, warnings, actuators);
 }
 

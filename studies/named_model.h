@@ -26,8 +26,8 @@ enum class Actuators { none, robot };
 // in a file or a shipped robot, is an error. A bad file throws
 // RobotFileError.
 DualStageModel namedModel(Mounting mounting, const std::string& lower, const std::string& upper,
-                          const std::vector<double>& lever_arm, bool strict_inertia,
-                          std::vector<std::string>& warnings, Actuators actuators = Actuators::none);
+                          const std::vector<double>& lever_arm, bool strict_inertia, std::vector<std::string>& warnings,
+                          Actuators actuators = Actuators::none);
 
 // Robots given as descriptions rather than names (gsp.Robot objects): a
 // stage whose description is set is built from it (checked again under

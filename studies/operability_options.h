@@ -42,8 +42,8 @@ struct OperabilityOptions {
   // Plate 1's reference: the ship's translations and rotations times these.
   double translation_scale = 1, rotation_scale = 1;
   std::string lower = "E1500", upper = "M600";
-  GivenRobots robots;           // set in code (gsp.Robot objects): they stand for the names above
-  bool strict_inertia = false;  // an inertia tensor no real body has is an error, not a warning
+  GivenRobots robots;                     // set in code (gsp.Robot objects): they stand for the names above
+  bool strict_inertia = false;            // an inertia tensor no real body has is an error, not a warning
   Actuators actuators = Actuators::none;  // the legs' drives (named_model.h)
   Crests crests = Crests::long_crested;
   int components = 200;

@@ -70,7 +70,7 @@ struct SimulateOptions {
   // The simulated plant's robots where they are not the controllers' (empty:
   // the plant is the robots above, the model controlling itself).
   std::string plant_lower, plant_upper;
-  GivenRobots plant_robots;  // as `robots`, for the plant
+  GivenRobots plant_robots;               // as `robots`, for the plant
   Actuators actuators = Actuators::none;  // the legs' drives: the plant's and, for computed torque, the nominal
   // lab: the lower stage reproduces the motion under the upper one; deck:
   // the upper stage alone on the ship, its base at lever_arm (m, in the

@@ -43,8 +43,7 @@ double availableForce(const LegActuator& a, double v, double force) {
   double cap = a.peak_force;
   if (force * v > 0 && std::isfinite(a.no_load_speed)) {
     const double speed = std::abs(v);
-    if (speed > a.knee_speed)
-      cap *= std::max(0.0, (a.no_load_speed - speed) / (a.no_load_speed - a.knee_speed));
+    if (speed > a.knee_speed) cap *= std::max(0.0, (a.no_load_speed - speed) / (a.no_load_speed - a.knee_speed));
   }
   return std::clamp(force, -cap, cap);
 }
@@ -130,8 +129,8 @@ double frictionStepLimit(const DualStageModel& plant, double dt, int& leg) {
 }
 
 Status drivenAccelerations(const DualStageModel& m, DualStageData& d, PlantEquations equations, const LegDrives& drives,
-                           const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd,
-                           const Vector12d& loop_force, Vector12d& pdd, Vector12d* leg_rates, Vector12d* friction) {
+                           const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd, const Vector12d& loop_force,
+                           Vector12d& pdd, Vector12d* leg_rates, Vector12d* friction) {
   const core::DualStageParameters<double> view = m.view();
   Status s = equations == PlantEquations::coupled     ? core::computeCoupledModel(view, d, p, pd)
              : equations == PlantEquations::decoupled ? core::computeDecoupledModel(view, d, p, pd)

@@ -154,7 +154,8 @@ void read_actuator(TomlTableReader t, RobotDescription& r) {
     LegActuator& a = r.actuators[i];
     const std::string leg = " (leg " + std::to_string(i + 1) + ")";
     if (a.rotor_inertia > 0 && !(a.screw_lead > 0))
-      t.fail(node("rotor_inertia"), "screw_lead", "is needed with rotor_inertia (the reflected mass is J (2 pi / lead)^2)");
+      t.fail(node("rotor_inertia"), "screw_lead",
+             "is needed with rotor_inertia (the reflected mass is J (2 pi / lead)^2)");
     if (!has("breakaway")) a.breakaway = a.coulomb;
     if (a.breakaway < a.coulomb)
       t.fail(node("breakaway"), "breakaway",

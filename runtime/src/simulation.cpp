@@ -188,11 +188,9 @@ Status deckStepWith(const Accelerations& accelerations, const PoseMotion& from, 
 
 Status deckPlantStep(const DualStageModel& m, DualStageData& d, const Vector12d& U, const PoseMotion& from,
                      const PoseMotion& to, double h, double t0, double dt, State& x) {
-  return deckStepWith(
-      [&](double, const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd, Vector12d& a) {
-        return deckForwardDynamics(m, d, p, pd, p1dd, U, a);
-      },
-      from, to, h, t0, dt, x);
+  return deckStepWith([&](double, const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd,
+                          Vector12d& a) { return deckForwardDynamics(m, d, p, pd, p1dd, U, a); },
+                      from, to, h, t0, dt, x);
 }
 
 Status drivenDeckPlantStep(const DualStageModel& m, DualStageData& d, const LegDrives& drives, const PoseMotion& from,

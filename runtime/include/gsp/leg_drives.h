@@ -77,8 +77,7 @@ enum class PlantEquations { coupled, decoupled, deck };
 // deck plate 1's prescribed acceleration p1dd. With `leg_rates` and
 // `friction`, what the legs did (for the energy balance).
 Status drivenAccelerations(const DualStageModel& m, DualStageData& d, PlantEquations equations, const LegDrives& drives,
-                           const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd,
-                           const Vector12d& loop_force, Vector12d& pdd, Vector12d* leg_rates = nullptr,
-                           Vector12d* friction = nullptr);
+                           const Vector12d& p, const Vector12d& pd, const Vector6d& p1dd, const Vector12d& loop_force,
+                           Vector12d& pdd, Vector12d* leg_rates = nullptr, Vector12d* friction = nullptr);
 
 }  // namespace gsp

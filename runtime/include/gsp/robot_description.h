@@ -32,24 +32,24 @@ struct LegBodies {
 // The defaults are an ideal force source, the paper's leg.
 struct LegActuator {
   static constexpr double kNone = std::numeric_limits<double>::infinity();
-  double rotor_inertia = 0;     // kg m^2: rotor, coupling and screw about the screw's axis
-  double screw_lead = 0;        // m per turn
-  double viscous = 0;           // N s/m
-  double coulomb = 0;           // N
-  double breakaway = 0;         // N: the friction at rest, Coulomb plus Stribeck (>= coulomb)
-  double stribeck_speed = 0;    // m/s: the Stribeck term's decay speed
-  double friction_band = 1e-3;  // m/s: the regularisation's band (tanh(v / band))
-  double force_bandwidth = 0;   // Hz, the first-order force loop's corner; 0: the force follows at once
-  double peak_force = kNone;    // N: the most the drive gives at low speed
-  double rated_force = kNone;   // N: what it gives continuously (the run's rms is checked against it)
-  double knee_speed = kNone;    // m/s: the peak force holds up to here,
+  double rotor_inertia = 0;      // kg m^2: rotor, coupling and screw about the screw's axis
+  double screw_lead = 0;         // m per turn
+  double viscous = 0;            // N s/m
+  double coulomb = 0;            // N
+  double breakaway = 0;          // N: the friction at rest, Coulomb plus Stribeck (>= coulomb)
+  double stribeck_speed = 0;     // m/s: the Stribeck term's decay speed
+  double friction_band = 1e-3;   // m/s: the regularisation's band (tanh(v / band))
+  double force_bandwidth = 0;    // Hz, the first-order force loop's corner; 0: the force follows at once
+  double peak_force = kNone;     // N: the most the drive gives at low speed
+  double rated_force = kNone;    // N: what it gives continuously (the run's rms is checked against it)
+  double knee_speed = kNone;     // m/s: the peak force holds up to here,
   double no_load_speed = kNone;  // m/s: and falls linearly to zero here
 
   // m_r = J (2 pi / lead)^2 (kg).
   double reflectedMass() const {
-    return screw_lead > 0 ? rotor_inertia * (2 * 3.14159265358979323846 / screw_lead) *
-                                (2 * 3.14159265358979323846 / screw_lead)
-                          : 0.0;
+    return screw_lead > 0
+               ? rotor_inertia * (2 * 3.14159265358979323846 / screw_lead) * (2 * 3.14159265358979323846 / screw_lead)
+               : 0.0;
   }
   bool hasFriction() const { return viscous > 0 || coulomb > 0 || breakaway > 0; }
 };
@@ -75,7 +75,7 @@ struct RobotDescription {
   // Each leg's drive, from the [actuator] table; without one, ideal legs.
   std::array<LegActuator, kLegs> actuators{};
   bool has_actuators = false;
-  Eigen::Vector3d gravity{0, 0, -9.81};                          // in the base frame (m/s^2)
+  Eigen::Vector3d gravity{0, 0, -9.81};  // in the base frame (m/s^2)
 
   std::vector<std::string> warnings;  // e.g. inertia tensors that no real body has
 };
