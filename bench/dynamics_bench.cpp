@@ -7,6 +7,7 @@
 
 #include "gsp/controller.h"
 #include "gsp/kkt_check.h"
+#include "gsp/leg_drives.h"
 #include "gsp/simulation.h"
 #include "gsp/stage_dynamics.h"
 
@@ -54,6 +55,24 @@ void BM_CoupledForward_Generated(benchmark::State& state) {
   bench::reportAllocations(state, a);
 }
 BENCHMARK(BM_CoupledForward_Generated)->Name("coupled_forward_dynamics/generated");
+
+// The plant with the shipped robots' assumed drives: the reflected inertia
+// in the model, friction and the torque-speed curve on the legs' forces.
+void BM_CoupledForward_Driven(benchmark::State& state) {
+  auto d = std::make_unique<DualStageData>();
+  const Vector12d p = bench::dualState(), pd = bench::dualRates();
+  const Vector12d U = (Vector12d() << Vector6d::Constant(1000), Vector6d::Constant(110)).finished();
+  const LegDrives drives(fixtures::drivenDual());
+  Vector12d pdd;
+  Allocations a;
+  for (auto _ : state)
+    call([&] {
+      benchmark::DoNotOptimize(drivenAccelerations(fixtures::drivenDual(), *d, PlantEquations::coupled, drives, p, pd,
+                                                   Vector6d::Zero(), U, pdd));
+    });
+  bench::reportAllocations(state, a);
+}
+BENCHMARK(BM_CoupledForward_Driven)->Name("coupled_forward_dynamics/driven");
 
 void BM_CoupledForward_Baseline(benchmark::State& state) {
   const Eigen::VectorXd p = bench::dualState(), pd = bench::dualRates();

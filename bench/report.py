@@ -76,6 +76,11 @@ def main():
                 print(f"| {name[: -len('/generated')]}: generated vs baseline | {fmt_time(ns(b))} | "
                       f"{fmt_time(ns(base))} | {ns(base) / ns(b):.0f}x |")
     for name, b in rows.items():
+        ideal = rows.get(name.replace("/driven", "/generated").replace("_driven", ""))
+        if ("/driven" in name or name.endswith("_driven/iterations:1")) and ideal:
+            print(f"| {name}: with the leg drives vs ideal legs | {fmt_time(ns(b))} | {fmt_time(ns(ideal))} | "
+                  f"{ns(b) / ns(ideal):.2f}x the time |")
+    for name, b in rows.items():
         if name.startswith("kernel/") and name.endswith("/packed"):
             scalar = rows.get(name[: -len("/packed")])
             if scalar:

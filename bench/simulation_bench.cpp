@@ -29,7 +29,7 @@ const PlateReference& reference() {
   return r;
 }
 
-void BM_Run(benchmark::State& state, ControlLaw law, bool coupled) {
+void BM_Run(benchmark::State& state, ControlLaw law, bool coupled, bool driven = false) {
   SimulationOptions o;
   o.law = law;
   o.gains = law == ControlLaw::paper_pd ? ControllerGains::paper() : ControllerGains::computedTorque();
@@ -37,7 +37,7 @@ void BM_Run(benchmark::State& state, ControlLaw law, bool coupled) {
   SimulationResult r;
   const PlateReference& ref = reference();  // planned once, outside the timing
   for (auto _ : state)
-    benchmark::DoNotOptimize(simulate(bench::dual(), ref.samples, ref.home1, o, r));
+    benchmark::DoNotOptimize(simulate(driven ? fixtures::drivenDual() : bench::dual(), ref.samples, ref.home1, o, r));
   if (!r.status.ok()) state.SkipWithError("the run did not reach its end: its time is not a 60 s run's");
   state.counters["simulated_s"] = o.duration;
 }
@@ -47,6 +47,12 @@ BENCHMARK_CAPTURE(BM_Run, paper_coupled, ControlLaw::paper_pd, true)
     ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Run, computed_torque, ControlLaw::computed_torque, true)
     ->Name("main_job_60s/computed_torque_coupled")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+// With the shipped robots' assumed drives (friction, force loop, reflected
+// inertia in the plant and in computed torque's model).
+BENCHMARK_CAPTURE(BM_Run, computed_torque_driven, ControlLaw::computed_torque, true, true)
+    ->Name("main_job_60s/computed_torque_coupled_driven")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -19,12 +19,7 @@ namespace {
 
 using State = Eigen::Matrix<double, 24, 1>;
 
-// The shipped robots with their assumed drives.
-const DualStageModel& drivenDual() {
-  static const DualStageModel m =
-      makeDualStageModel(makeStageModel(loadRobot("E1500")), makeStageModel(loadRobot("M600")));
-  return m;
-}
+using fixtures::drivenDual;  // the shipped robots with their assumed drives
 
 // The M600 alone on a still deck (the world), with `drive` on every leg, gravity as given.
 DualStageModel stillDeck(const LegActuator& drive, const Eigen::Vector3d& gravity) {

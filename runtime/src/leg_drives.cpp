@@ -11,12 +11,15 @@ namespace gsp {
 
 double frictionForce(const LegActuator& a, double v) {
   if (!a.hasFriction()) return 0.0;
+  // Sliding costs no transcendental call, bit for bit the same: past 20
+  // bands tanh is 1 to the last bit, and past r^2 = 50 the Stribeck term
+  // (below 2e-22 of its height) is under half an ulp of the Coulomb level
+  // whenever that level is at least 3.5e-6 of the height.
   double level = a.coulomb;
-  if (a.breakaway > a.coulomb) {
-    const double r = v / a.stribeck_speed;
-    level += (a.breakaway - a.coulomb) * std::exp(-r * r);
-  }
-  return level * std::tanh(v / a.friction_band) + a.viscous * v;
+  const double r = v / a.stribeck_speed, height = a.breakaway - a.coulomb;
+  if (height > 0 && !(r * r > 50 && height < 2.9e5 * a.coulomb)) level += height * std::exp(-r * r);
+  const double x = v / a.friction_band;
+  return level * (std::abs(x) < 20 ? std::tanh(x) : std::copysign(1.0, x)) + a.viscous * v;
 }
 
 double breakawayForce(const LegActuator& a) {

@@ -19,4 +19,10 @@ const DualStageModel& dual() {
   return m;
 }
 
+const DualStageModel& drivenDual() {
+  static const DualStageModel m =
+      makeDualStageModel(makeStageModel(loadRobot("E1500")), makeStageModel(loadRobot("M600")));
+  return m;
+}
+
 }  // namespace gsp::fixtures

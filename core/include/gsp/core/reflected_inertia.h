@@ -42,14 +42,13 @@ void legLengthBias(const real* p, const real* pd, const real* param, real* bias)
     const real* leg = param + layout::param_leg + i * layout::kLegStride;
     const Vec3<real> a(leg[layout::leg_a], leg[layout::leg_a + 1], leg[layout::leg_a + 2]);
     const Vec3<real> b(leg[layout::leg_b], leg[layout::leg_b + 1], leg[layout::leg_b + 2]);
-    const Vec3<real> ra = R * a;
+    const Vec3<real> ra = R * a, wr = w.cross(ra);
     const Vec3<real> l = t + ra - b;
-    const real d = sqrt(l.squaredNorm());
-    const Vec3<real> u = l / d;
-    const Vec3<real> ld = td + w.cross(ra);
-    const Vec3<real> ldd = w_bias.cross(ra) + w.cross(w.cross(ra));
-    const real rate = u.dot(ld);
-    bias[i] = u.dot(ldd) + (ld.squaredNorm() - rate * rate) / d;
+    const Vec3<real> ld = td + wr;
+    const Vec3<real> ldd = w_bias.cross(ra) + w.cross(wr);
+    const real d2 = l.squaredNorm(), d = sqrt(d2), ul = l.dot(ld);
+    // u . l'' + (|l'|^2 - (u . l')^2) / d with u = l / d: one division.
+    bias[i] = (l.dot(ldd) + ld.squaredNorm() - ul * ul / d2) / d;
   }
 }
 
@@ -58,21 +57,12 @@ void legLengthBias(const real* p, const real* pd, const real* param, real* bias)
 template <typename real, typename Matrix, typename Vector>
 void addReflectedInertia(const real* reflected_mass, const RowMat6<real>& Jd, const real* p, const real* pd,
                          const real* param, int at, Matrix& Mbar, Vector& Cbar_pd) {
-  real bias[6];
-  legLengthBias(p, pd, param, bias);
-  for (int r = 0; r < 6; ++r) {
-    real c = 0;
-    for (int i = 0; i < 6; ++i)
-      c += Jd(i, r) * reflected_mass[i] * bias[i];
-    Cbar_pd[at + r] += c;
-    for (int col = 0; col <= r; ++col) {
-      real sum = 0;
-      for (int i = 0; i < 6; ++i)
-        sum += Jd(i, r) * reflected_mass[i] * Jd(i, col);
-      Mbar(at + r, at + col) += sum;
-      if (col != r) Mbar(at + col, at + r) += sum;
-    }
-  }
+  Vec6<real> bias;
+  legLengthBias(p, pd, param, bias.data());
+  const Eigen::Map<const Vec6<real>> m_r(reflected_mass);
+  const RowMat6<real> weighted = m_r.asDiagonal() * Jd;  // diag(m_r) J_d
+  Mbar.template block<6, 6>(at, at).noalias() += Jd.transpose() * weighted;
+  Cbar_pd.template segment<6>(at).noalias() += weighted.transpose() * bias;
 }
 
 }  // namespace gsp::core
