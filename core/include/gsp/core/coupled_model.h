@@ -24,6 +24,13 @@
 
 #include <cmath>
 
+// The legs' drives in the model (DualStageParameters' reflected masses).
+// The firmware builds without them (0) until its configuration carries
+// them: its image has no room yet for code its step never runs.
+#ifndef GSP_CORE_LEG_DRIVES
+#define GSP_CORE_LEG_DRIVES 1
+#endif
+
 namespace gsp::core {
 
 namespace layout = gen::layout;
@@ -171,11 +178,15 @@ Status<real> checkModel(const CoupledModel<real>& c) {
 template <typename real>
 void addDrives(const DualStageParameters<real>& m, CoupledModel<real>& c, const Vec12<real>& p, const Vec12<real>& pd,
                bool lower) {
-  if (lower && m.lower_reflected_mass)
-    addReflectedInertia(m.lower_reflected_mass, c.Jd1, p.data(), pd.data(), m.lower_param, 0, c.Mbar, c.Cbar_pd);
-  if (m.upper_reflected_mass)
-    addReflectedInertia(m.upper_reflected_mass, c.Jd2, p.data() + 6, pd.data() + 6, m.upper_param, 6, c.Mbar,
-                        c.Cbar_pd);
+  if constexpr (GSP_CORE_LEG_DRIVES) {
+    if (lower && m.lower_reflected_mass)
+      addReflectedInertia(m.lower_reflected_mass, c.Jd1, p.data(), pd.data(), m.lower_param, 0, c.Mbar, c.Cbar_pd);
+    if (m.upper_reflected_mass)
+      addReflectedInertia(m.upper_reflected_mass, c.Jd2, p.data() + 6, pd.data() + 6, m.upper_param, 6, c.Mbar,
+                          c.Cbar_pd);
+  } else {
+    (void)m, (void)c, (void)p, (void)pd, (void)lower;
+  }
 }
 
 template <typename real>
