@@ -47,6 +47,8 @@ py::dict series(const std::vector<SimulationSample>& rows) {
   d["leg_rates"] = column(rows, 12, [](const S& r) { return r.leg_rates.data(); });
   d["leg_accelerations"] = column(rows, 12, [](const S& r) { return r.leg_accelerations.data(); });
   d["U"] = column(rows, 12, [](const S& r) { return r.U.data(); });
+  d["drive_force"] = column(rows, 12, [](const S& r) { return r.drive_force.data(); });
+  d["friction"] = column(rows, 12, [](const S& r) { return r.friction.data(); });
   d["estimation_error"] = column(rows, 12, [](const S& r) { return r.estimation_error.data(); });
   d["estimation_sigma"] = column(rows, 12, [](const S& r) { return r.estimation_sigma.data(); });
   d["estimation_nees"] = column(rows, 1, [](const S& r) { return &r.estimation_nees; });
@@ -147,7 +149,8 @@ Returns a dict:
                saturated_commands, controller_faults) and series, the time series as arrays of N rows
                (one per output period): t (s); p1, p1_ref, p2_world (N, 6) (world poses, m and rad);
                error1_position, error2_position (m), error1_angle, error2_angle (rad) (N,); legs (m),
-               leg_rates (m/s), leg_accelerations (m/s^2), U (N) (N, 12), stage 1's six first;
+               leg_rates (m/s), leg_accelerations (m/s^2), U (N, the command), drive_force (N, what the
+               legs' drives gave of it) and friction (N, what friction took) (N, 12), stage 1's six first;
                estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state).
 A value of the wrong type is TypeError, a bad one ValueError, each naming the keyword; a reference at a set scale that leaves
 the workspace is gsp.WorkspaceError. Warnings are UserWarning (the robots' gsp.RobotWarning). Runs without the GIL.

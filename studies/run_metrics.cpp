@@ -1,6 +1,11 @@
 #include "run_metrics.h"
 
+#include "gsp/printable_text.h"
+
 #include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
 
 namespace gsp::studies {
 
@@ -29,6 +34,7 @@ nlohmann::ordered_json metricsJson(const SimulationResult& r, bool on_deck) {
                    {"max_orientation_error_rad", m.max_angle_error},
                    {"max_leg_force_N", m.max_leg_force},
                    {"leg_force_noise_N", m.leg_force_noise}};
+    if (m.rated_force_use > 0) j[names[s]]["rated_force_use"] = m.rated_force_use;
   }
   j["compensation_rate_position"] = r.compensation_position;
   j["compensation_rate_orientation"] = r.compensation_angle;
@@ -55,6 +61,40 @@ std::string compensationWords(double rms, double uncompensated_rms, const char* 
   if (ratio <= 1) return fmt::format("{:.4f} %", 100 * (1 - ratio));
   if (*unit == 0) return fmt::format("amplified {:.3g} times", ratio);
   return fmt::format("amplified {:.3g} times ({:.2g} {} rms against {:.2g})", ratio, rms, unit, uncompensated_rms);
+}
+
+namespace {
+
+std::string drive_words(const StageModel& s) {
+  const LegActuator& a = s.robot.actuators[0];
+  std::string w = printable(s.robot.name) + ":";
+  const auto add = [&](const std::string& part) { w += (w.back() == ':' ? " " : ", ") + part; };
+  if (s.reflected_mass[0] > 0) add(fmt::format("{:.4g} kg reflected on each leg", s.reflected_mass[0]));
+  if (a.hasFriction())
+    add(fmt::format("friction {:g} N sliding, {:g} N at rest, {:g} N s/m (band {:g} mm/s)", a.coulomb, a.breakaway,
+                    a.viscous, a.friction_band * 1e3));
+  if (a.force_bandwidth > 0) add(fmt::format("force loop {:g} Hz", a.force_bandwidth));
+  if (std::isfinite(a.peak_force)) add(fmt::format("{:g} N peak", a.peak_force));
+  if (std::isfinite(a.no_load_speed))
+    add(fmt::format("falling from {:g} m/s to none at {:g} m/s", a.knee_speed, a.no_load_speed));
+  if (std::isfinite(a.rated_force)) add(fmt::format("{:g} N rated", a.rated_force));
+  bool differ = false;
+  for (const LegActuator& other : s.robot.actuators)
+    differ = differ || std::memcmp(&other, &a, sizeof a) != 0;
+  if (differ) w += " (leg 1's; the legs differ)";
+  if (w.back() == ':') w += " ideal";
+  return w;
+}
+
+}  // namespace
+
+std::string describeDrives(const DualStageModel& plant) {
+  const bool deck = plant.mounting == Mounting::deck;
+  if (!(plant.upper.robot.has_actuators || (!deck && plant.lower.robot.has_actuators)))
+    return "legs: ideal force sources (--actuators none: the paper's legs)";
+  std::string w = "legs: the robots' drives (--actuators robot): ";
+  if (!deck) w += drive_words(plant.lower) + "; ";
+  return w + drive_words(plant.upper);
 }
 
 }  // namespace gsp::studies

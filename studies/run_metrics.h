@@ -8,6 +8,7 @@
 // Python module hands the same object to Python.
 #pragma once
 
+#include "gsp/dual_stage.h"
 #include "gsp/simulation.h"
 
 #include <nlohmann/json.hpp>
@@ -27,5 +28,10 @@ nlohmann::ordered_json metricsJson(const SimulationResult& r, bool on_deck);
 // axis the base hardly moves along is amplified by noise alone); "no
 // motion" where there was none to compensate.
 std::string compensationWords(double rms, double uncompensated_rms, const char* unit = "");
+
+// The plant's legs in words: "ideal force sources" or each robot's drive
+// (reflected mass, friction, force loop, torque-speed curve), leg 1's when
+// the legs differ.
+std::string describeDrives(const DualStageModel& plant);
 
 }  // namespace gsp::studies

@@ -25,17 +25,24 @@ void add_block(std::string& h, const std::string& prefix, int n, const char* con
 }
 
 // Column names of the time series, in order (units in the names).
-std::string time_series_header() {
+std::string time_series_header(bool drives) {
   std::string h = "t_s";
   add_block(h, "p1_", 6, kPose);
   add_block(h, "p1_ref_", 6, kPose);
   add_block(h, "p2_world_", 6, kPose);
   h += ",error1_position_m,error1_angle_rad,error2_position_m,error2_angle_rad";
-  for (const char* what : {"leg_length_", "leg_rate_", "leg_accel_", "leg_force_"}) {
-    const char* unit = what[4] == 'l' ? "_m" : what[4] == 'r' ? "_m_s" : what[4] == 'a' ? "_m_s2" : "_N";
+  const auto legs = [&](const char* what, const char* unit) {
     for (int stage = 1; stage <= 2; ++stage)
       for (int i = 1; i <= 6; ++i)
         h += fmt::format(",{}{}_{}{}", what, stage, i, unit);
+  };
+  legs("leg_length_", "_m");
+  legs("leg_rate_", "_m_s");
+  legs("leg_accel_", "_m_s2");
+  legs("leg_force_", "_N");  // the controller's command
+  if (drives) {
+    legs("drive_force_", "_N");
+    legs("friction_", "_N");
   }
   return h;
 }
@@ -49,11 +56,12 @@ std::string make_directory(const std::string& directory) {
 
 }  // namespace
 
-RunFiles::RunFiles(const std::string& directory)
+RunFiles::RunFiles(const std::string& directory, bool drives)
     : directory_(make_directory(directory)),
       csv_path_((std::filesystem::path(directory) / "time_series.csv").string()),
-      csv_(csv_path_) {
-  csv_.write(time_series_header() + "\n");
+      csv_(csv_path_),
+      drives_(drives) {
+  csv_.write(time_series_header(drives) + "\n");
 }
 
 void RunFiles::add(const SimulationSample& s) {
@@ -65,9 +73,16 @@ void RunFiles::add(const SimulationSample& s) {
       fmt::format_to(out, ",{:.10g}", (*v)[k]);
   fmt::format_to(out, ",{:.6g},{:.6g},{:.6g},{:.6g}", s.error1_position, s.error1_angle, s.error2_position,
                  s.error2_angle);
-  for (const Vector12d* v : {&s.legs, &s.leg_rates, &s.leg_accelerations, &s.U})
+  const auto legs = [&](const Vector12d& v) {
     for (int k = 0; k < 12; ++k)
-      fmt::format_to(out, ",{:.9g}", (*v)[k]);
+      fmt::format_to(out, ",{:.9g}", v[k]);
+  };
+  for (const Vector12d* v : {&s.legs, &s.leg_rates, &s.leg_accelerations, &s.U})
+    legs(*v);
+  if (drives_) {
+    legs(s.drive_force);
+    legs(s.friction);
+  }
   row_ += '\n';
   csv_.write(row_);
   ++rows_;

@@ -18,7 +18,9 @@ class RunFiles {
  public:
   // Creates `directory` and starts its time_series.csv under a temporary
   // name; throws OutputFileError.
-  explicit RunFiles(const std::string& directory);
+  // With `drives`, each row also holds what the legs' drives gave and what
+  // friction took (drive_force_*, friction_*).
+  RunFiles(const std::string& directory, bool drives);
 
   // One row of the time series; throws OutputFileError.
   void add(const SimulationSample& row);
@@ -37,6 +39,7 @@ class RunFiles {
   std::string directory_, csv_path_;
   std::vector<std::string> written_;
   AtomicFile csv_;
+  bool drives_ = false;
   long rows_ = 0;
   std::string row_;
 };

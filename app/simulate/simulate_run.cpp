@@ -5,6 +5,9 @@
 #include "progress_bar.h"
 #include "provenance.h"
 #include "run_files.h"
+#include "run_metrics.h"
+
+#include "gsp/leg_drives.h"
 #include "scenario_file.h"
 #include "simulate_report.h"
 #include "simulate_study.h"
@@ -71,6 +74,7 @@ class Renderer : public studies::ScenarioObserver {
   void planned(const ScenarioPlan& p) override {
     plan_ = &p;
     printPlan(p.options, p.model, p.motion_description, p.plan, p.reference);
+    fmt::print("{}\n", studies::describeDrives(p.plant ? *p.plant : p.model));
     // The inputs are good (a bad one keeps the earlier results): the earlier
     // run's files go before the first of this one's.
     manifest_.removeEarlierFiles();
@@ -84,7 +88,8 @@ class Renderer : public studies::ScenarioObserver {
   }
 
   void runStarts(const ScenarioRun& r) override {
-    files_ = std::make_unique<RunFiles>((out_ / studies::runKey(r.run)).string());
+    files_ = std::make_unique<RunFiles>((out_ / studies::runKey(r.run)).string(),
+                                        !LegDrives(plan_->plant ? *plan_->plant : plan_->model).ideal());
     progress_ = progressBar(r.label);
   }
   void sample(const ScenarioRun&, const SimulationSample& row) override { files_->add(row); }

@@ -234,19 +234,24 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
           "to at least " + std::to_string(a.friction_band * stiffness / 2) + " m/s or shorten the step");
     }
   }
-  const auto dynamics = [&](const State& x, const Vector12d& U, Vector12d& pdd) {
-    if (!drives.ideal())
-      return drivenAccelerations(m, *plant, o.coupled_plant ? PlantEquations::coupled : PlantEquations::decoupled,
-                                 drives, x.head<12>(), x.tail<12>(), Vector6d::Zero(), drives.loopForce(0), pdd);
+  // p'' at a recorded row, and what the legs' drives gave and friction took.
+  const auto row_dynamics = [&](const State& x, const Vector6d& p1dd, const Vector12d& U, Vector12d& pdd,
+                                Vector12d& drive_force, Vector12d& friction) {
+    drive_force = U;
+    friction.setZero();
+    if (!drives.ideal()) {
+      const PlantEquations equations = deck              ? PlantEquations::deck
+                                       : o.coupled_plant ? PlantEquations::coupled
+                                                         : PlantEquations::decoupled;
+      Vector12d rates;
+      const Status s = drivenAccelerations(m, *plant, equations, drives, x.head<12>(), x.tail<12>(), p1dd,
+                                           drives.loopForce(0), pdd, &rates, &friction);
+      drive_force = drives.legForces(drives.loopForce(0), rates) + friction;
+      return s;
+    }
+    if (deck) return deckForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), p1dd, U, pdd);
     return o.coupled_plant ? coupledForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), U, pdd)
                            : decoupledForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), U, pdd);
-  };
-  // On the deck: plate 1's acceleration is the deck's, at tick time.
-  const auto deck_dynamics = [&](const State& x, const Vector6d& p1dd, const Vector12d& U, Vector12d& pdd) {
-    if (!drives.ideal())
-      return drivenAccelerations(m, *plant, PlantEquations::deck, drives, x.head<12>(), x.tail<12>(), p1dd,
-                                 drives.loopForce(0), pdd);
-    return deckForwardDynamics(m, *plant, x.head<12>(), x.tail<12>(), p1dd, U, pdd);
   };
 
   // Start on the reference with stage 2 at its goal, or, for the paper's law
@@ -367,7 +372,9 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     drive_sq += drives.loopForce(0).cwiseAbs2();
 
     if (k % ticks_per_output == 0) {
-      if (Status fs = deck ? deck_dynamics(x, ref.pdd, U, pdd) : dynamics(x, U, pdd); !fs.ok()) {
+      Vector12d drive_force, friction;
+      if (Status fs = row_dynamics(x, deck ? Vector6d(ref.pdd) : Vector6d::Zero(), U, pdd, drive_force, friction);
+          !fs.ok()) {
         result.failure_time = t;
         return finish(fs);
       }
@@ -383,6 +390,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
       jointAccelerations(k2, pdd.tail<6>(), q2dd);
       row.leg_accelerations << q1dd.head<6>(), q2dd.head<6>();
       row.U = U;
+      row.drive_force = drive_force;
+      row.friction = friction;
       row.error1_position = e1p;
       row.error1_angle = e1a;
       row.error2_position = e2p;

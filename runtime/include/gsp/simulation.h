@@ -60,6 +60,10 @@ struct SimulationSample {
   double t = 0;
   Vector6d p1, p1_ref, p2_world;
   Vector12d legs, leg_rates, leg_accelerations, U;  // stage 1's six, then stage 2's
+  // What each leg's drive gives (its force loop and torque-speed curve
+  // applied to U) and what friction takes of it (N, along the leg's rate);
+  // U and zero with ideal legs.
+  Vector12d drive_force = Vector12d::Zero(), friction = Vector12d::Zero();
   double error1_position = 0, error1_angle = 0;     // plate 1 against its reference (m, rad)
   double error2_position = 0, error2_angle = 0;     // plate 2 against its world goal
   // On estimated state: the estimate the controller used minus the true
