@@ -85,6 +85,8 @@ TEST(Friction, IsOddDissipativeAndTendsToCoulombPlusViscous) {
     const LegActuator& d = s->robot.actuators[0];
     EXPECT_LE(breakawayForce(d), d.breakaway);
     EXPECT_GT(breakawayForce(d), 0.95 * d.breakaway) << s->robot.name;
+    std::cout << "[ info ] " << s->robot.name << "'s drive breaks loose at " << breakawayForce(d) << " N of "
+              << d.breakaway << " N\n";
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -253,6 +254,42 @@ TEST(SimulateCli, APlantThatIsNotTheControllersModel) {
   const Outcome deck = gsp_simulate("plant_deck", kQuick + " --mounting deck --plant-lower E1500");
   EXPECT_EQ(deck.exit_code, 2) << deck.output;
   EXPECT_OUTPUT_HAS(deck, "--plant-lower: on the deck there is no lower stage");
+}
+
+// --actuators robot: the report names the drives, the series holds what
+// they gave and what friction took, the scenario written repeats it; a
+// robot file's bad drive value is bad input naming its line and key.
+TEST(SimulateCli, TheRobotsDrivesAreSimulatedAndReported) {
+  const Outcome driven = gsp_simulate("drives", quick(1) + " --actuators robot");
+  ASSERT_EQ(driven.exit_code, 0) << driven.output;
+  EXPECT_OUTPUT_HAS(driven, "legs: the robots' drives (--actuators robot): E1500: 246.7 kg reflected on each leg");
+  std::ifstream csv(scratch("drives") + "/out/computed-torque/time_series.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_NE(header.find(",drive_force_1_1_N,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",friction_2_6_N"), std::string::npos) << header;
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+  std::ifstream scenario(scratch("drives") + "/out/scenario.toml");
+  std::stringstream text;
+  text << scenario.rdbuf();
+  EXPECT_NE(text.str().find("actuators = \"robot\""), std::string::npos) << text.str();
+
+  const Outcome ideal = gsp_simulate("drives_none", quick(1));
+  ASSERT_EQ(ideal.exit_code, 0) << ideal.output;
+  EXPECT_OUTPUT_HAS(ideal, "legs: ideal force sources (--actuators none: the paper's legs)");
+
+  std::ifstream in(GSP_SOURCE_DIR "/robots/M600.toml");
+  std::stringstream m600;
+  m600 << in.rdbuf();
+  std::string bad = m600.str();
+  bad.replace(bad.find("coulomb = 60.0"), 14, "coulomb = -60.0");
+  const std::string file = write_file("drives_bad", "M600-bad.toml", bad);
+  const Outcome refused = gsp_simulate("drives_bad", quick(1) + " --actuators robot --upper " + file);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_TRUE(std::regex_search(refused.output, std::regex("M600-bad.toml:[0-9]+:[0-9]+: actuator.coulomb: must be in "
+                                                           "\\[0, 1e\\+06\\] N, got -60")))
+      << refused.output;
 }
 
 TEST(SimulateCli, AControlPeriodThatIsNotAMultipleOfDtNamesTheFlag) {
