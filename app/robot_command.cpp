@@ -1,7 +1,9 @@
 #include "robot_command.h"
 
 #include "gsp/printable_text.h"
+#include "gsp/leg_drives.h"
 #include "gsp/robot_file.h"
+#include "run_metrics.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,6 +21,21 @@ struct Check {
   std::vector<std::string> robots;
   bool strict_inertia = false;
 };
+
+// The robot's drives as the runs would simulate them (--actuators robot):
+// the force a leg breaks loose at, and the longest RK4 step its friction
+// band allows (gsp/leg_drives.h), standing on a still base.
+void print_drives(const RobotDescription& r) {
+  const DualStageModel alone = makeDeckModel(makeStageModel(r), Transform{});
+  fmt::print("  drives (simulated with --actuators robot): {}\n", studies::describeDrive(alone.upper));
+  const LegActuator& a = r.actuators[0];
+  if (!a.hasFriction()) return;
+  int leg = -1;
+  const double stiffness = frictionStepLimit(alone, 1e-3, leg);
+  fmt::print("  a leg breaks loose at {:.4g} N (the friction law's peak; breakaway {:g} N); its friction band allows "
+             "RK4 steps up to {:.3g} ms\n",
+             breakawayForce(a), a.breakaway, 2.0 / stiffness);
+}
 
 // Each robot's findings; with --strict-inertia any finding is exit 2.
 void run(const Check& c) {
@@ -38,6 +55,7 @@ void run(const Check& c) {
     for (const std::string& w : r.warnings)
       fmt::print("  - {}\n", printable(w));
     findings += r.warnings.size();
+    if (r.has_actuators) print_drives(r);
   }
   if (c.strict_inertia && findings) {
     std::cerr << fmt::format("gsp robot check: {} finding{} (--strict-inertia)\n", findings, findings == 1 ? "" : "s");

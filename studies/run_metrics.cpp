@@ -63,11 +63,9 @@ std::string compensationWords(double rms, double uncompensated_rms, const char* 
   return fmt::format("amplified {:.3g} times ({:.2g} {} rms against {:.2g})", ratio, rms, unit, uncompensated_rms);
 }
 
-namespace {
-
-std::string drive_words(const StageModel& s) {
+std::string describeDrive(const StageModel& s) {
   const LegActuator& a = s.robot.actuators[0];
-  std::string w = printable(s.robot.name) + ":";
+  std::string w = ":";
   const auto add = [&](const std::string& part) { w += (w.back() == ':' ? " " : ", ") + part; };
   if (s.reflected_mass[0] > 0) add(fmt::format("{:.4g} kg reflected on each leg", s.reflected_mass[0]));
   if (a.hasFriction())
@@ -83,18 +81,16 @@ std::string drive_words(const StageModel& s) {
     differ = differ || std::memcmp(&other, &a, sizeof a) != 0;
   if (differ) w += " (leg 1's; the legs differ)";
   if (w.back() == ':') w += " ideal";
-  return w;
+  return w.substr(2);
 }
-
-}  // namespace
 
 std::string describeDrives(const DualStageModel& plant) {
   const bool deck = plant.mounting == Mounting::deck;
   if (!(plant.upper.robot.has_actuators || (!deck && plant.lower.robot.has_actuators)))
     return "legs: ideal force sources (--actuators none: the paper's legs)";
   std::string w = "legs: the robots' drives (--actuators robot): ";
-  if (!deck) w += drive_words(plant.lower) + "; ";
-  return w + drive_words(plant.upper);
+  if (!deck) w += printable(plant.lower.robot.name) + ": " + describeDrive(plant.lower) + "; ";
+  return w + printable(plant.upper.robot.name) + ": " + describeDrive(plant.upper);
 }
 
 }  // namespace gsp::studies

@@ -33,5 +33,7 @@ std::string compensationWords(double rms, double uncompensated_rms, const char* 
 // (reflected mass, friction, force loop, torque-speed curve), leg 1's when
 // the legs differ.
 std::string describeDrives(const DualStageModel& plant);
+// One stage's: "246.7 kg reflected on each leg, friction ...".
+std::string describeDrive(const StageModel& stage);
 
 }  // namespace gsp::studies
