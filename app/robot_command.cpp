@@ -32,9 +32,10 @@ void print_drives(const RobotDescription& r) {
   if (!a.hasFriction()) return;
   int leg = -1;
   const double stiffness = frictionStepLimit(alone, 1e-3, leg);
-  fmt::print("  a leg breaks loose at {:.4g} N (the friction law's peak; breakaway {:g} N); its friction band allows "
-             "RK4 steps up to {:.3g} ms\n",
-             breakawayForce(a), a.breakaway, 2.0 / stiffness);
+  fmt::print(
+      "  a leg breaks loose at {:.4g} N (the friction law's peak; breakaway {:g} N); its friction band allows "
+      "RK4 steps up to {:.3g} ms\n",
+      breakawayForce(a), a.breakaway, 2.0 / stiffness);
 }
 
 // Each robot's findings; with --strict-inertia any finding is exit 2.

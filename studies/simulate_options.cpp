@@ -166,6 +166,13 @@ OptionTable<O> make_table() {
       numberRow<O>("control.computed_torque.kp", "--ct-kp", &O::ct_kp, openLow(0, 1e6), "1/s^2",
                    "computed-torque K_P (up to 1 kHz bandwidth)"),
       numberRow<O>("control.computed_torque.kd", "--ct-kd", &O::ct_kd, closed(0, 2e3), "1/s", "computed-torque K_D"),
+      choiceRow<O, FrictionCompensation>(
+          "control.computed_torque.friction", "--friction-compensation", &O::friction_compensation,
+          {{"none", FrictionCompensation::none},
+           {"desired", FrictionCompensation::desired},
+           {"measured", FrictionCompensation::measured}},
+          "computed torque adds its robots' drive friction (--actuators robot) at the legs' desired rates "
+          "(feedforward), at their measured rates, or none"),
       stateRow<O>("measurement.state", &O::state,
                   "what the controllers are fed: estimated (the leg encoders through the estimator) or exact (the "
                   "simulator's state, with --noise-* and --delay)"),
@@ -317,6 +324,13 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
 
   // What only the other state source, or only the deck, reads: said, not silently ignored.
   if (auto p = findUnusedValue(simulateOptionTable(), o)) return p;
+  if (o.friction_compensation != FrictionCompensation::none && o.actuators == Actuators::none)
+    return problem({"control.computed_torque.friction", "robots.actuators"},
+                   "the legs are ideal (--actuators none): there is no drive friction to compensate");
+  if (o.friction_compensation != FrictionCompensation::none &&
+      std::find(o.runs.begin(), o.runs.end(), RunKind::computed_torque) == o.runs.end())
+    return problem({"control.computed_torque.friction", "control.runs"},
+                   "only computed torque compensates friction, and it is not among the runs");
   const bool deck = o.mounting == Mounting::deck;
   if (deck) {
     // What only the lab has: said, not silently ignored.
@@ -402,6 +416,7 @@ SimulationOptions simulationOptions(RunKind run, const SimulateOptions& o) {
   s.sensors.deck_corner_hz = o.deck_estimator_corner;
   s.seed = o.seed;
   s.limit_forces = o.force_limits;
+  s.friction_compensation = o.friction_compensation;
   if (run == RunKind::computed_torque) {
     s.law = ControlLaw::computed_torque;
     s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd};

@@ -370,6 +370,37 @@ TEST(LegDrives, TheShippedDrivesFitTheDefaultStep) {
   EXPECT_LT(on_deck, 2);
 }
 
+// Computed torque on the driven plant, plate 1 heaving 3 cm at 0.25 Hz:
+// friction feedforward at the desired leg rates takes most of plate 2's error away.
+TEST(FrictionCompensation, CutsComputedTorquesErrorOnTheDrivenPlant) {
+  SimulationOptions o;
+  o.duration = 4;
+  o.law = ControlLaw::computed_torque;
+  o.gains = ControllerGains::computedTorque();
+  o.state = StateSource::exact;
+  const Vector6d home1 = dualHome(drivenDual(), o.plate2_goal).head<6>();
+  std::vector<PoseMotion> reference(4001);
+  for (size_t k = 0; k < reference.size(); ++k) {
+    const double t = 1e-3 * static_cast<double>(k), w = 2 * M_PI * 0.25;
+    reference[k] = stillPose(home1);
+    reference[k].p[2] += 0.03 * std::sin(w * t);
+    reference[k].pd[2] = 0.03 * w * std::cos(w * t);
+    reference[k].pdd[2] = -0.03 * w * w * std::sin(w * t);
+  }
+  double mean[3];
+  for (FrictionCompensation f :
+       {FrictionCompensation::none, FrictionCompensation::desired, FrictionCompensation::measured}) {
+    o.friction_compensation = f;
+    SimulationResult r;
+    ASSERT_TRUE(simulate(drivenDual(), reference, home1, o, r).ok());
+    mean[static_cast<int>(f)] = r.stage[1].mean_position_error;
+  }
+  std::cout << "[ info ] plate 2's mean error: " << mean[0] << " m uncompensated, " << mean[1]
+            << " m with friction feedforward, " << mean[2] << " m on the measured rates\n";
+  EXPECT_LT(mean[1], 0.1 * mean[0]);
+  EXPECT_LT(mean[2], 0.5 * mean[0]);
+}
+
 // The drives' friction too steep for the step is refused, naming the leg and the band it needs.
 TEST(LegDrives, AFrictionBandTooNarrowForTheStepIsRefused) {
   LegActuator drive;

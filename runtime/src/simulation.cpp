@@ -105,6 +105,18 @@ Status rk4Step(const Derivative& derivative, double t0, double dt, Y& y) {
   return s;
 }
 
+// Computed torque's friction compensation: the model's friction at the
+// legs' desired or measured rates, J_d at the measured pose (the law's).
+void addFrictionCompensation(const LegDrives& model, const ControllerData& c, const PoseMotion& ref1,
+                             FrictionCompensation which, Vector12d& U) {
+  const bool desired = which == FrictionCompensation::desired;
+  Vector12d rates;
+  rates.head<6>().noalias() = c.dyn.model.Jd1 * (desired ? ref1.pd : Vector6d(c.pd.head<6>()));
+  rates.tail<6>().noalias() = c.dyn.model.Jd2 * (desired ? c.goal2.pd : Vector6d(c.pd.tail<6>()));
+  for (int i = 0; i < 12; ++i)
+    U[i] += frictionForce(model.actuator(i), rates[i]);
+}
+
 }  // namespace
 
 namespace {
@@ -276,6 +288,9 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   if (Status s = initController(nominal, *ctrl, x.head<12>()); !s.ok()) return result.status = s;
 
   PlateSensing sensing(nominal, o, x);
+  const LegDrives nominal_drives(nominal);
+  const bool compensate_friction =
+      o.friction_compensation != FrictionCompensation::none && o.law == ControlLaw::computed_torque;
   ForceNoise force_noise(kForceNoiseCornerHz, o.control_period, ctrl->last_output);
   const Transform goal = poseTransform(o.plate2_goal), home = poseTransform(home1);
   Accumulator acc1, acc2;
@@ -357,6 +372,8 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     if (!sensing.measure(seen).ok() ||
         !controllerStep(nominal, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
       ++result.controller_faults;
+    else if (compensate_friction)
+      addFrictionCompensation(nominal_drives, *ctrl, ref, o.friction_compensation, U);
     for (int i = 0; i < 12; ++i) {
       const double limit = limits[i / 6];
       if (std::abs(U[i]) > limit) {

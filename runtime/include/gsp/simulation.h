@@ -34,6 +34,12 @@ struct MeasurementNoise {
 // Where the paper holds plate 2: its world pose (m, rad), docs/model.md section 8.
 constexpr std::array<double, 6> kPlate2Goal{0, 0, 2.403, 0, 0, 0};
 
+// What computed torque adds for the legs' friction, from its model's
+// drives (the controllers' robots' [actuator] tables): nothing, the
+// friction at the legs' desired rates (feedforward: the reference's and the
+// goal's motion through J_d at the measured pose), or at their measured rates.
+enum class FrictionCompensation { none, desired, measured };
+
 struct SimulationOptions {
   double duration = 60.0;        // s
   double dt = 1e-3;              // RK4 step, s
@@ -49,6 +55,7 @@ struct SimulationOptions {
   SensorModel sensors;     // estimated state only
   std::uint64_t seed = 1;
   bool limit_forces = false;  // saturate |U_i| at each robot's force_limit
+  FrictionCompensation friction_compensation = FrictionCompensation::none;  // computed torque only
   // The model the controllers and the estimator use (their robots'
   // parameters); null: the plant's own, the model controlling itself. It
   // must have the plant's mounting and mount.
@@ -64,8 +71,8 @@ struct SimulationSample {
   // applied to U) and what friction takes of it (N, along the leg's rate);
   // U and zero with ideal legs.
   Vector12d drive_force = Vector12d::Zero(), friction = Vector12d::Zero();
-  double error1_position = 0, error1_angle = 0;     // plate 1 against its reference (m, rad)
-  double error2_position = 0, error2_angle = 0;     // plate 2 against its world goal
+  double error1_position = 0, error1_angle = 0;  // plate 1 against its reference (m, rad)
+  double error2_position = 0, error2_angle = 0;  // plate 2 against its world goal
   // On estimated state: the estimate the controller used minus the true
   // plate coordinates (p1 world, p2 relative), the standard deviations the
   // estimator claims for it, and the mean over the 12 coordinates of the
