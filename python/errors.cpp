@@ -5,6 +5,7 @@
 #include "scenario_file.h"
 #include "simulate_study.h"
 
+#include "gsp/tolerances.h"
 #include "gsp/motion_csv.h"
 #include "gsp/robot_file.h"
 #include "gsp/scatter_diagram.h"
@@ -64,6 +65,8 @@ void bindErrors(py::module_& m) {
       // The files and options a caller gives: bad input, as the CLI's exit 2.
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const MotionFileError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const ToleranceFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const ScatterFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());

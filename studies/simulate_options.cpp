@@ -38,6 +38,21 @@ OptionRow<O> motion_file_row() {
   return row;
 }
 
+// robots.plant_tolerances, --plant-tolerances: a tolerance file.
+OptionRow<O> plant_tolerances_row() {
+  OptionRow<O> row = textRow<O>(
+      "robots.plant_tolerances", "--plant-tolerances", &O::plant_tolerances,
+      "the plant is its robots with deviations drawn from this tolerance file (payload, joints, encoder zeros, "
+      "drive friction and inertia; docs/model.md section 5), seeded by --plant-seed",
+      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
+      true);
+  row.format = [](const O& o) {
+    return o.plant_tolerances.empty() ? std::vector<std::string>{}
+                                      : std::vector<std::string>{absolutePath(o.plant_tolerances)};
+  };
+  return row;
+}
+
 // A row of the exact state's measurement: meaningless on estimated state.
 OptionRow<O> exact_state(OptionRow<O> row) {
   row.unused_when = [](const O& o) -> std::optional<std::pair<std::string, std::string>> {
@@ -125,6 +140,10 @@ OptionTable<O> make_table() {
                        "the simulated upper stage where it is not the controllers' (--upper's) robot"),
       strictInertiaRow<O>("robots.strict_inertia", &O::strict_inertia),
       actuatorsRow<O>("robots.actuators", &O::actuators),
+      plant_tolerances_row(),
+      integerRow<O, std::uint64_t>("robots.plant_seed", "--plant-seed", &O::plant_seed, 0,
+                                   static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                                   "random seed of the plant's draw from --plant-tolerances"),
       mountingRow<O>("robots.mounting", &O::mounting,
                      "lab: the lower stage reproduces the motion under the upper one; deck: the upper stage alone on "
                      "the ship at --lever-arm (runs paper and computed-torque)"),

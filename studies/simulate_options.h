@@ -72,6 +72,9 @@ struct SimulateOptions {
   std::string plant_lower, plant_upper;
   GivenRobots plant_robots;               // as `robots`, for the plant
   Actuators actuators = Actuators::none;  // the legs' drives: the plant's and, for computed torque, the nominal
+  // The plant drawn from tolerances (gsp/tolerances.h) about its robots, with its seed.
+  std::string plant_tolerances;
+  std::uint64_t plant_seed = 1;
   // lab: the lower stage reproduces the motion under the upper one; deck:
   // the upper stage alone on the ship, its base at lever_arm (m, in the
   // ship frame from the motion reference point; x forward, y to port, z up).

@@ -1,5 +1,7 @@
 #include "simulate_study.h"
 
+#include "gsp/tolerances.h"
+
 #include "named_model.h"
 #include "simulate_motion.h"
 
@@ -51,15 +53,33 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
   const size_t warnings_said = robot_warnings.size();
   DualStageModel& m = p.model;
   m.lower.max_condition = m.upper.max_condition = asked.max_condition;
+  Vector12d encoder_offset = Vector12d::Zero();
   if (!asked.plant_lower.empty() || !asked.plant_upper.empty() || asked.plant_robots.lower ||
-      asked.plant_robots.upper) {
-    // The plant's robots, each the controllers' where not given.
+      asked.plant_robots.upper || !asked.plant_tolerances.empty()) {
+    // The plant's robots, each the controllers' where not given, drawn
+    // from the tolerances when there are some.
     GivenRobots plant_given = asked.plant_robots;
     const auto pick = [](const std::string& plant, const std::string& nominal) {
       return plant.empty() ? nominal : plant;
     };
     if (!plant_given.lower && asked.plant_lower.empty()) plant_given.lower = asked.robots.lower;
     if (!plant_given.upper && asked.plant_upper.empty()) plant_given.upper = asked.robots.upper;
+    const bool deck = asked.mounting == Mounting::deck;
+    if (!asked.plant_tolerances.empty()) {
+      const PlantTolerances tolerances = readToleranceFile(asked.plant_tolerances);
+      if (deck && !tolerances.lower.empty())
+        throw ToleranceFileError(tolerances.source + ": [lower.*]: on the deck there is no lower stage");
+      ToleranceDraws draws(asked.plant_seed);
+      const auto drawn = [&](std::shared_ptr<const RobotDescription>& given, const std::string& name,
+                             const StageTolerances& t, const char* stage, int offset) {
+        const RobotDescription r = given ? *given : loadNamedRobot(name, asked.strict_inertia, robot_warnings);
+        Vector6d legs;
+        given = std::make_shared<const RobotDescription>(drawRobot(r, t, draws, tolerances.source, stage, legs));
+        encoder_offset.segment<6>(offset) = legs;
+      };
+      if (!deck) drawn(plant_given.lower, pick(asked.plant_lower, asked.lower), tolerances.lower, "lower", 0);
+      drawn(plant_given.upper, pick(asked.plant_upper, asked.upper), tolerances.upper, "upper", 6);
+    }
     DualStageModel plant =
         namedModel(asked.mounting, pick(asked.plant_lower, asked.lower), pick(asked.plant_upper, asked.upper),
                    asked.lever_arm, asked.strict_inertia, plant_given, robot_warnings, asked.actuators);
@@ -86,6 +106,7 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
     r.run = run;
     r.label = runLabel(run, o);
     r.options = simulationOptions(run, o);
+    r.options.encoder_offset = encoder_offset;
     out.runs.push_back(std::move(r));
   }
   p.plan = referencePlan(o, *p.motion);

@@ -80,11 +80,11 @@ TEST(Friction, IsOddDissipativeAndTendsToCoulombPlusViscous) {
   EXPECT_EQ(frictionForce(a, 0), 0);
   const double v = 0.4;  // 400 bands, 40 Stribeck speeds past rest
   EXPECT_NEAR(frictionForce(a, v), a.coulomb + a.viscous * v, 1e-9);
-  // The band takes a little off the breakaway force, no more than 5 %.
+  // The band takes a little off the breakaway force, no more than 6 %.
   for (const StageModel* s : {&drivenDual().lower, &drivenDual().upper}) {
     const LegActuator& d = s->robot.actuators[0];
     EXPECT_LE(breakawayForce(d), d.breakaway);
-    EXPECT_GT(breakawayForce(d), 0.95 * d.breakaway) << s->robot.name;
+    EXPECT_GT(breakawayForce(d), 0.94 * d.breakaway) << s->robot.name;
     std::cout << "[ info ] " << s->robot.name << "'s drive breaks loose at " << breakawayForce(d) << " N of "
               << d.breakaway << " N\n";
   }

@@ -292,6 +292,47 @@ TEST(SimulateCli, TheRobotsDrivesAreSimulatedAndReported) {
       << refused.output;
 }
 
+// --plant-tolerances: zero deviations are the nominal plant byte for byte,
+// a seed draws the same plant twice and another seed another; a bad file is
+// bad input at its line and key.
+TEST(SimulateCli, APlantDrawnFromTolerances) {
+  const auto series = [](const std::string& name) {
+    std::ifstream in(scratch(name) + "/out/computed-torque/time_series.csv");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const std::string zero = write_file("tol_zero", "zero.toml",
+                                      "[upper.joint_position]\ndistribution = \"uniform\"\nbounds = [0.0, 0.0]\n"
+                                      "[lower.friction]\ndistribution = \"uniform\"\nbounds = [0.0, 0.0]\n");
+  const std::string spread = write_file("tol_spread", "spread.toml",
+                                        "[upper.payload_mass]\ndistribution = \"uniform\"\nbounds = [0.0, 20.0]\n"
+                                        "[upper.joint_position]\ndistribution = \"normal\"\nsigma = 0.3\n"
+                                        "bounds = [-1.0, 1.0]\n");
+  const std::string args = quick(1) + " --actuators robot";
+  ASSERT_EQ(gsp_simulate("tol_none", args).exit_code, 0);
+  ASSERT_EQ(gsp_simulate("tol_zero", args + " --plant-tolerances " + zero).exit_code, 0);
+  EXPECT_EQ(series("tol_zero"), series("tol_none"));
+  ASSERT_EQ(gsp_simulate("tol_a", args + " --plant-tolerances " + spread + " --plant-seed 3").exit_code, 0);
+  ASSERT_EQ(gsp_simulate("tol_b", args + " --plant-tolerances " + spread + " --plant-seed 3").exit_code, 0);
+  ASSERT_EQ(gsp_simulate("tol_c", args + " --plant-tolerances " + spread + " --plant-seed 4").exit_code, 0);
+  EXPECT_EQ(series("tol_a"), series("tol_b"));
+  EXPECT_NE(series("tol_a"), series("tol_c"));
+  EXPECT_NE(series("tol_a"), series("tol_none"));
+
+  const std::string crossed =
+      write_file("tol_bad", "crossed.toml", "[upper.payload_mass]\ndistribution = \"uniform\"\nbounds = [5.0, 1.0]\n");
+  const Outcome bad = gsp_simulate("tol_bad", args + " --plant-tolerances " + crossed);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_OUTPUT_HAS(bad, "crossed.toml:3:10: upper.payload_mass.bounds: cross");
+  const Outcome deck = gsp_simulate(
+      "tol_deck",
+      kQuick + " --mounting deck --plant-tolerances " +
+          write_file("tol_deck", "lower.toml", "[lower.friction]\ndistribution = \"uniform\"\nbounds = [0.0, 1.0]\n"));
+  EXPECT_EQ(deck.exit_code, 2) << deck.output;
+  EXPECT_OUTPUT_HAS(deck, "[lower.*]: on the deck there is no lower stage");
+}
+
 TEST(SimulateCli, AControlPeriodThatIsNotAMultipleOfDtNamesTheFlag) {
   const Outcome o = gsp_simulate("control_rate", kQuick + " --control-rate 300");
   EXPECT_EQ(o.exit_code, 2) << o.output;

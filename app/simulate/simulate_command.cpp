@@ -12,6 +12,8 @@
 
 #include <exception>
 #include <iostream>
+#include "gsp/tolerances.h"
+
 #include <memory>
 #include <stdexcept>
 
@@ -24,7 +26,7 @@ namespace {
 bool is_bad_input(const std::exception& e) {
   return dynamic_cast<const studies::ScenarioFileError*>(&e) || dynamic_cast<const studies::RunInputError*>(&e) ||
          dynamic_cast<const RobotFileError*>(&e) || dynamic_cast<const MotionFileError*>(&e) ||
-         dynamic_cast<const std::invalid_argument*>(&e);
+         dynamic_cast<const ToleranceFileError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e);
 }
 
 }  // namespace

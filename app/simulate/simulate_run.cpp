@@ -75,6 +75,9 @@ class Renderer : public studies::ScenarioObserver {
     plan_ = &p;
     printPlan(p.options, p.model, p.motion_description, p.plan, p.reference);
     fmt::print("{}\n", studies::describeDrives(p.plant ? *p.plant : p.model));
+    if (!p.options.plant_tolerances.empty())
+      fmt::print("the plant: the robots with deviations drawn from {}, seed {}; the controllers keep the nominal\n",
+                 printable(p.options.plant_tolerances), p.options.plant_seed);
     // The inputs are good (a bad one keeps the earlier results): the earlier
     // run's files go before the first of this one's.
     manifest_.removeEarlierFiles();

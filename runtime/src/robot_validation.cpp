@@ -41,6 +41,13 @@ void check_body(RobotDescription& r, const BodyInertia& b, const std::string& it
                 bool strict) {
   if (may_be_absent && b.mass == 0 && b.inertia.isZero()) return;
   const std::string where = leg >= 0 ? " (" + leg_name(leg) + ")" : "";
+  if (may_be_absent && b.inertia.isZero()) {  // a point mass (a payload drawn from tolerances on a robot without one)
+    if (!(b.mass > 0)) fail(r, item + ".mass", "must be positive (got " + std::to_string(b.mass) + ")");
+    require_at_most(r, item + ".mass", b.mass, kMaxMass, "kg");
+    for (int k = 0; k < 3; ++k)
+      require_at_most(r, item + ".com", b.com[k], kMaxCoordinate, "m");
+    return;
+  }
   if (!(b.mass > 0)) fail(r, item + ".mass" + where, "must be positive (got " + std::to_string(b.mass) + ")");
   require_at_most(r, item + ".mass" + where, b.mass, kMaxMass, "kg");
   for (int k = 0; k < 3; ++k)

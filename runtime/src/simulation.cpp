@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -239,11 +241,12 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     const double stiffness = frictionStepLimit(m, o.dt, leg);
     if (stiffness > 2) {
       const LegActuator& a = drives.actuator(leg);
-      throw std::invalid_argument(
-          "the friction of " + std::string(leg < 6 ? "stage 1" : "stage 2") + "'s leg " + std::to_string(leg % 6 + 1) +
-          " is too steep for the " + std::to_string(o.dt * 1e3) + " ms step (its band's slope over the leg's mass " +
-          "times the step is " + std::to_string(stiffness) + ", RK4 needs at most 2): widen actuator.friction_band " +
-          "to at least " + std::to_string(a.friction_band * stiffness / 2) + " m/s or shorten the step");
+      std::ostringstream os;
+      os << std::setprecision(3) << "the friction of stage " << (leg < 6 ? 1 : 2) << "'s leg " << leg % 6 + 1
+         << " is too steep for the " << o.dt * 1e3 << " ms step (its band's slope over the leg's mass times the step "
+         << "is " << stiffness << ", RK4 needs at most 2): widen actuator.friction_band to at least "
+         << a.friction_band * stiffness / 2 << " m/s or shorten the step";
+      throw std::invalid_argument(os.str());
     }
   }
   // p'' at a recorded row, and what the legs' drives gave and friction took.
@@ -367,7 +370,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     Vector12d legs, leg_rates;
     legs << k1.lengths, k2.lengths;
     leg_rates << k1.qd.head<6>(), k2.qd.head<6>();
-    sensing.record(x, truth, legs, leg_rates);
+    sensing.record(x, truth, legs - o.encoder_offset, leg_rates);
     PlateState seen;
     if (!sensing.measure(seen).ok() ||
         !controllerStep(nominal, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())

@@ -56,6 +56,9 @@ struct SimulationOptions {
   std::uint64_t seed = 1;
   bool limit_forces = false;  // saturate |U_i| at each robot's force_limit
   FrictionCompensation friction_compensation = FrictionCompensation::none;  // computed torque only
+  // Each leg's encoder zero error (m): the encoders read the plant's legs
+  // this much short (estimated state; gsp/tolerances.h leg_length_offset).
+  Vector12d encoder_offset = Vector12d::Zero();
   // The model the controllers and the estimator use (their robots'
   // parameters); null: the plant's own, the model controlling itself. It
   // must have the plant's mounting and mount.
