@@ -137,3 +137,18 @@ def test_ctrl_c_stops_a_long_simulation(duration, after):
         gsp.simulate(duration=duration, runs=["computed-torque"], state="exact", components=20, output_period=1)
     # Python would raise it anyway once the call returned: it must return early.
     assert time.process_time() - start < after + 1.5
+
+
+def test_the_legs_drives_are_in_the_series():
+    """Ideal legs give the command as it is; the robots' drives a force
+    loop's lag, and friction that takes some of it."""
+    ideal = gsp.simulate(duration=1, runs=["computed-torque"])["runs"]["computed-torque"]["series"]
+    assert np.array_equal(ideal["drive_force"], ideal["U"])
+    assert not ideal["friction"].any()
+    driven = gsp.simulate(duration=1, runs=["computed-torque"], actuators="robot", friction_compensation="desired")
+    run = driven["runs"]["computed-torque"]
+    assert np.abs(run["series"]["friction"]).max() > 50  # N: the legs slide against their drives' friction
+    assert not np.array_equal(run["series"]["drive_force"], run["series"]["U"])
+    assert 0 < run["metrics"]["stage2"]["rated_force_use"] < 1
+    with pytest.raises(ValueError, match="friction_compensation.*ideal"):
+        gsp.simulate(duration=1, runs=["computed-torque"], friction_compensation="desired")
