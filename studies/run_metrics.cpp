@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstring>
 
 namespace gsp::studies {
 
@@ -78,7 +77,7 @@ std::string describeDrive(const StageModel& s) {
   if (std::isfinite(a.rated_force)) add(fmt::format("{:g} N rated", a.rated_force));
   bool differ = false;
   for (const LegActuator& other : s.robot.actuators)
-    differ = differ || std::memcmp(&other, &a, sizeof a) != 0;
+    differ = differ || other != a;
   if (differ) w += " (leg 1's; the legs differ)";
   if (w.back() == ':') w += " ideal";
   return w.substr(2);

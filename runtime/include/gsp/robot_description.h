@@ -52,6 +52,14 @@ struct LegActuator {
                : 0.0;
   }
   bool hasFriction() const { return viscous > 0 || coulomb > 0 || breakaway > 0; }
+
+  bool operator==(const LegActuator& o) const {
+    return rotor_inertia == o.rotor_inertia && screw_lead == o.screw_lead && viscous == o.viscous &&
+           coulomb == o.coulomb && breakaway == o.breakaway && stribeck_speed == o.stribeck_speed &&
+           friction_band == o.friction_band && force_bandwidth == o.force_bandwidth && peak_force == o.peak_force &&
+           rated_force == o.rated_force && knee_speed == o.knee_speed && no_load_speed == o.no_load_speed;
+  }
+  bool operator!=(const LegActuator& o) const { return !(*this == o); }
 };
 
 struct RobotDescription {
