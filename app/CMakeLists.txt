@@ -16,6 +16,7 @@ add_library(gsp_app STATIC
   output_manifest.cpp
   robot_command.cpp
   sensitivity_command.cpp
+  robustness_command.cpp
   ship_motion_command.cpp
   ship_motion_flags.cpp
   simulate/provenance.cpp

@@ -5,6 +5,7 @@
 #include "kinematics_commands.h"
 #include "operability_command.h"
 #include "robot_command.h"
+#include "robustness_command.h"
 #include "sensitivity_command.h"
 #include "ship_motion_command.h"
 #include "simulate_command.h"
@@ -114,6 +115,7 @@ int run(int argc, char** argv) {
   gsp::app::addDynamicsCommand(app);
   gsp::app::addOperabilityCommand(app);
   gsp::app::addSensitivityCommand(app);
+  gsp::app::addRobustnessCommand(app);
   gsp::app::addRobotCommand(app);
   gsp::app::checkNumericFlags(app);
   if (argc > 1 && argv[1][0] != '-' && !isSubcommand(app, argv[1])) {

@@ -19,6 +19,7 @@ add_library(gsp_studies STATIC
   run_metrics.cpp
   scenario_file.cpp
   sensitivity_study.cpp
+  robustness_study.cpp
   ship_motion_options.cpp
   simulate_description.cpp
   simulate_motion.cpp

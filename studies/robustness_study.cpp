@@ -1,0 +1,153 @@
+#include "robustness_study.h"
+
+#include "option_rows.h"
+#include "parallel_cases.h"
+#include "study_rows.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace gsp::studies {
+
+namespace {
+
+using O = RobustnessOptions;
+
+OptionRow<O> tolerances_row() {
+  OptionRow<O> row = textRow<O>(
+      "tolerances", "--tolerances", &O::tolerances,
+      "the tolerance file the plants are drawn from (docs/model.md section 5, \"Tolerances\")",
+      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
+      true);
+  row.format = [](const O& o) {
+    return o.tolerances.empty() ? std::vector<std::string>{} : std::vector<std::string>{absolutePath(o.tolerances)};
+  };
+  return row;
+}
+
+OptionTable<O> make_table() {
+  return {
+      tolerances_row(),
+      integerRow<O, int>("plants", "--plants", &O::plants, 1, 100000, "plants drawn"),
+      integerRow<O, std::uint64_t>("first_seed", "--first-seed", &O::first_seed, 0, std::uint64_t{1} << 40,
+                                   "plant k (from 0) is drawn with seed first_seed + k"),
+      mountingRow<O>("mounting", &O::mounting, "lab: the E1500 under the M600; deck: the M600 on the ship"),
+      leverArmRow<O>("lever_arm", &O::lever_arm),
+      integerRow<O, int>("sea_state", "--sea-state", &O::sea_state, 0, 8,
+                         "WMO sea state (lab: at the main job's scale, auto; deck: at full scale)"),
+      numberRow<O>("duration", "--duration", &O::duration, closed(0.01, 3600), "s", "simulated time per plant"),
+      integerRow<O, std::uint64_t>("seed", "--seed", &O::seed, 0, std::uint64_t{1} << 30,
+                                   "random seed of the sea and the noise"),
+      actuatorsRow<O>("actuators", &O::actuators),
+      choiceRow<O, FrictionCompensation>("friction_compensation", "--friction-compensation", &O::friction_compensation,
+                                         {{"none", FrictionCompensation::none},
+                                          {"desired", FrictionCompensation::desired},
+                                          {"measured", FrictionCompensation::measured}},
+                                         "computed torque's friction compensation (gsp simulate's)"),
+      stateRow<O>("state", &O::state, "what the controllers see: estimated (the sensors) or exact"),
+      strictInertiaRow<O>("strict_inertia", &O::strict_inertia),
+      integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
+      outDirectoryRow<O>(&O::out),
+      flagRow<O>("", "--no-plots", &O::no_plots, "skip the figure (PNG)"),
+  };
+}
+
+// Nearest rank: the smallest value with at least q of them at or below it.
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::max<size_t>(rank, 1) - 1];
+}
+
+Spread spread(const std::vector<double>& v) {
+  if (v.empty()) return {NAN, NAN, NAN};
+  return {quantile(v, 0.5), quantile(v, 0.95), *std::max_element(v.begin(), v.end())};
+}
+
+}  // namespace
+
+const OptionTable<RobustnessOptions>& robustnessOptionTable() {
+  static const OptionTable<RobustnessOptions> table = make_table();
+  return table;
+}
+
+std::optional<OptionProblem> findRobustnessProblem(const RobustnessOptions& o) {
+  const auto problem = [](std::vector<std::string> keys, std::string text) {
+    return std::optional<OptionProblem>(OptionProblem{std::move(keys), std::move(text)});
+  };
+  if (auto p = findRowProblem(robustnessOptionTable(), o)) return problem({p->first}, p->second);
+  if (o.tolerances.empty()) return problem({"tolerances"}, "is needed: the plants are drawn from it");
+  if (o.friction_compensation != FrictionCompensation::none && o.actuators == Actuators::none)
+    return problem({"friction_compensation", "actuators"},
+                   "the legs are ideal (--actuators none): there is no drive friction to compensate");
+  return std::nullopt;
+}
+
+SimulateOptions robustnessScenario(const RobustnessOptions& o, int plant) {
+  SimulateOptions s;
+  s.duration = o.duration;
+  s.output_period = std::min(0.1, o.duration);
+  s.seed = o.seed;
+  s.sea_state = o.sea_state;
+  s.runs = {RunKind::paper, RunKind::computed_torque};
+  s.state = o.state;
+  s.actuators = o.actuators;
+  s.friction_compensation = o.friction_compensation;
+  s.strict_inertia = o.strict_inertia;
+  s.plant_tolerances = o.tolerances;
+  s.plant_seed = o.first_seed + static_cast<std::uint64_t>(plant);
+  s.mounting = o.mounting;
+  if (o.mounting == Mounting::deck) {
+    s.lever_arm = o.lever_arm;
+    s.goal.clear();  // over the mount
+    s.translation_scale = s.rotation_scale = 1;
+  }
+  return s;
+}
+
+std::vector<RobustnessCase> runRobustness(const RobustnessOptions& o, std::vector<std::string>& warnings) {
+  struct Quiet : ScenarioObserver {
+    std::vector<std::string>* warnings = nullptr;
+    void warning(const std::string& text, bool) override {
+      if (warnings) warnings->push_back(text);
+    }
+  };
+  const size_t plants = static_cast<size_t>(o.plants);
+  std::vector<RobustnessCase> cases(plants * 2);
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  forEachInParallel(plants, jobs, [&](size_t k) {
+    Quiet observer;
+    if (k == 0) observer.warnings = &warnings;
+    const SimulateOptions s = robustnessScenario(o, static_cast<int>(k));
+    ScenarioOutcome outcome = runScenario(s, observer);
+    for (size_t r = 0; r < 2; ++r)
+      cases[2 * k + r] = {static_cast<int>(k), s.plant_seed, outcome.runs[r].run, std::move(outcome.runs[r].result)};
+  });
+  return cases;
+}
+
+std::vector<RobustnessSummary> summarise(const std::vector<RobustnessCase>& cases) {
+  std::vector<RobustnessSummary> out;
+  for (RunKind run : {RunKind::paper, RunKind::computed_torque}) {
+    RobustnessSummary s;
+    s.run = run;
+    std::vector<double> max_error, mean_error, force;
+    for (const RobustnessCase& c : cases) {
+      if (c.run != run) continue;
+      ++s.plants;
+      if (!c.result.status.ok()) continue;
+      ++s.workable;
+      max_error.push_back(c.result.stage[1].max_position_error);
+      mean_error.push_back(c.result.stage[1].mean_position_error);
+      force.push_back(std::max(c.result.stage[0].max_leg_force, c.result.stage[1].max_leg_force));
+    }
+    s.max_error = spread(max_error);
+    s.mean_error = spread(mean_error);
+    s.max_force = spread(force);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace gsp::studies
