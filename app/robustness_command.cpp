@@ -5,6 +5,7 @@
 #include "option_flags.h"
 #include "option_merge.h"
 #include "output_manifest.h"
+#include "operability_mpi.h"
 #include "robustness_study.h"
 #include "simulate_flags.h"
 
@@ -100,13 +101,39 @@ void print_summary(const Options& o, const std::vector<RobustnessCase>& cases) {
       fmt::print("  plant {} (seed {}), {}: {}\n", c.plant, c.plant_seed, runKey(c.run), outcome_text(c.result));
 }
 
+// Under mpirun rank 0 hands the plants out and writes; each plant comes back
+// as its exact record, so the outputs are one process's byte for byte.
+void hand_out(const MpiWorld& world, const Options& o, std::vector<RobustnessCase>& cases) {
+  cases.resize(2 * static_cast<size_t>(o.plants));
+  std::vector<RobustnessCase> mine(cases.size());
+  handOutOverRanks(
+      world, static_cast<size_t>(o.plants), [](size_t) { return false; },
+      [&](size_t k) {
+        runRobustnessPlant(o, k, mine);
+        return plantRecord(mine, k);
+      },
+      [&](size_t k, const std::string& text) { readPlantRecord(text, k, cases); }, "robustness");
+}
+
 void run(const Options& o) {
+  readToleranceFile(o.tolerances);  // bad input before any rank starts a plant
+  std::unique_ptr<MpiWorld> world;
+  if (launchedByMpi()) world = std::make_unique<MpiWorld>();
+  std::vector<RobustnessCase> cases;
+  if (world && world->rank() != 0) {  // runs plants, writes nothing
+    hand_out(*world, o, cases);
+    return;
+  }
   prepareOutputDirectory(o.out);
   OutputManifest manifest(o.out, "robustness", {"robustness.csv"});  // exit 2 when --out cannot be used
   std::vector<std::string> warnings;
-  std::vector<RobustnessCase> cases;
   try {
-    cases = runRobustness(o, warnings);
+    if (world) {
+      hand_out(*world, o, cases);
+      fmt::print("on {} MPI ranks (and a coordinating one)\n", world->size() - 1);
+    } else {
+      cases = runRobustness(o, warnings);
+    }
   } catch (const WorkspaceError& e) {
     throw CLI::ValidationError("--sea-state", e.what());
   }

@@ -4,7 +4,14 @@
 #include "parallel_cases.h"
 #include "study_rows.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <iterator>
+#include <locale>
+#include <sstream>
+#include <stdexcept>
 #include <cmath>
 #include <thread>
 
@@ -106,25 +113,77 @@ SimulateOptions robustnessScenario(const RobustnessOptions& o, int plant) {
   return s;
 }
 
-std::vector<RobustnessCase> runRobustness(const RobustnessOptions& o, std::vector<std::string>& warnings) {
+void runRobustnessPlant(const RobustnessOptions& o, size_t k, std::vector<RobustnessCase>& cases,
+                        std::vector<std::string>* warnings) {
   struct Quiet : ScenarioObserver {
     std::vector<std::string>* warnings = nullptr;
     void warning(const std::string& text, bool) override {
       if (warnings) warnings->push_back(text);
     }
   };
+  Quiet observer;
+  observer.warnings = warnings;
+  const SimulateOptions s = robustnessScenario(o, static_cast<int>(k));
+  ScenarioOutcome outcome = runScenario(s, observer);
+  for (size_t r = 0; r < 2; ++r)
+    cases[2 * k + r] = {static_cast<int>(k), s.plant_seed, outcome.runs[r].run, std::move(outcome.runs[r].result)};
+}
+
+std::vector<RobustnessCase> runRobustness(const RobustnessOptions& o, std::vector<std::string>& warnings) {
   const size_t plants = static_cast<size_t>(o.plants);
   std::vector<RobustnessCase> cases(plants * 2);
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  forEachInParallel(plants, jobs, [&](size_t k) {
-    Quiet observer;
-    if (k == 0) observer.warnings = &warnings;
-    const SimulateOptions s = robustnessScenario(o, static_cast<int>(k));
-    ScenarioOutcome outcome = runScenario(s, observer);
-    for (size_t r = 0; r < 2; ++r)
-      cases[2 * k + r] = {static_cast<int>(k), s.plant_seed, outcome.runs[r].run, std::move(outcome.runs[r].result)};
-  });
+  forEachInParallel(plants, jobs, [&](size_t k) { runRobustnessPlant(o, k, cases, k == 0 ? &warnings : nullptr); });
   return cases;
+}
+
+// Shortest round-trip decimals ({} of fmt): strtod reads back the same double.
+std::string plantRecord(const std::vector<RobustnessCase>& cases, size_t k) {
+  std::string text = fmt::format("{}", cases[2 * k].plant_seed);
+  for (size_t r = 0; r < 2; ++r) {
+    const RobustnessCase& c = cases[2 * k + r];
+    const SimulationResult& res = c.result;
+    const Status& st = res.status;
+    text += fmt::format(" {} {} {} {} {} {} {} {}", static_cast<int>(c.run), static_cast<int>(st.code), st.leg,
+                        st.stage, st.value, st.limit, res.failure_time, res.controller_faults);
+    for (const StageMetrics& m : res.stage)
+      text += fmt::format(" {} {} {} {} {} {}", m.mean_position_error, m.max_position_error, m.max_angle_error,
+                          m.max_leg_force, m.leg_force_noise, m.rated_force_use);
+  }
+  return text;
+}
+
+void readPlantRecord(const std::string& text, size_t k, std::vector<RobustnessCase>& cases) {
+  std::istringstream in(text);
+  in.imbue(std::locale::classic());
+  std::vector<std::string> words{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+  if (words.size() != 1 + 2 * (8 + 12)) throw std::runtime_error("a robustness record that is not one: " + text);
+  size_t w = 0;
+  const auto number = [&] { return std::strtod(words[w++].c_str(), nullptr); };
+  const auto integer = [&] { return std::stoll(words[w++]); };
+  const std::uint64_t seed = std::stoull(words[w++]);
+  for (size_t r = 0; r < 2; ++r) {
+    RobustnessCase& c = cases[2 * k + r];
+    c.plant = static_cast<int>(k);
+    c.plant_seed = seed;
+    c.run = static_cast<RunKind>(integer());
+    Status& st = c.result.status;
+    st.code = static_cast<StatusCode>(integer());
+    st.leg = static_cast<int>(integer());
+    st.stage = static_cast<int>(integer());
+    st.value = number();
+    st.limit = number();
+    c.result.failure_time = number();
+    c.result.controller_faults = static_cast<long>(integer());
+    for (StageMetrics& m : c.result.stage) {
+      m.mean_position_error = number();
+      m.max_position_error = number();
+      m.max_angle_error = number();
+      m.max_leg_force = number();
+      m.leg_force_noise = number();
+      m.rated_force_use = number();
+    }
+  }
 }
 
 std::vector<RobustnessSummary> summarise(const std::vector<RobustnessCase>& cases) {

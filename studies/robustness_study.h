@@ -61,6 +61,15 @@ struct RobustnessSummary {
   Spread max_error, mean_error, max_force;
 };
 
+// Plant k (0-based) with both laws, into cases[2k] and cases[2k + 1];
+// `warnings` (when given) gets its scenario's.
+void runRobustnessPlant(const RobustnessOptions& o, size_t k, std::vector<RobustnessCase>& cases,
+                        std::vector<std::string>* warnings = nullptr);
+// Plant k's two cases as text and back, every number exactly (the metrics
+// the study reports and the status), for a rank to send its plant.
+std::string plantRecord(const std::vector<RobustnessCase>& cases, size_t k);
+void readPlantRecord(const std::string& text, size_t k, std::vector<RobustnessCase>& cases);
+
 // Every plant with both laws on `jobs` threads (0: every core), in plant
 // order whatever the number of threads; `warnings` gets the first plant's.
 std::vector<RobustnessCase> runRobustness(const RobustnessOptions& o, std::vector<std::string>& warnings);

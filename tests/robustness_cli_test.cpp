@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -43,6 +46,30 @@ TEST(RobustnessCli, ThePlantsAreTheSameOnAnyNumberOfThreads) {
   EXPECT_NE(a.output.find("3 plants drawn from"), std::string::npos) << a.output;
   EXPECT_NE(a.output.find("computed-torque     3 of 3"), std::string::npos) << a.output;
 }
+
+#ifdef GSP_MPIEXEC
+// mpirun -n 2: rank 0 hands the plants to rank 1 and writes what one process writes.
+TEST(RobustnessCli, TwoMpiRanksGiveWhatOneProcessGives) {
+  const std::string one = gsp::test::scratchDirectory("gsp_robustness_cli", "mpi_one");
+  const std::string ranks = gsp::test::scratchDirectory("gsp_robustness_cli", "mpi_ranks");
+  const std::string tolerances = tolerance_file(one, kTolerances);
+  const std::vector<std::string> args{"robustness", "--tolerances", tolerances, "--plants", "2", "--duration",
+                                      "2",          "--no-plots",   "--out"};
+  std::vector<std::string> single = args;
+  single.push_back(one + "/out");
+  const GspOutcome a = runGsp(GSP_EXE, single);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  std::vector<std::string> mpi{"-n", "2", "--oversubscribe"};
+  if (geteuid() == 0) mpi.push_back("--allow-run-as-root");  // OpenMPI refuses root otherwise
+  mpi.push_back(GSP_EXE);
+  mpi.insert(mpi.end(), args.begin(), args.end());
+  mpi.push_back(ranks + "/out");
+  const GspOutcome b = runGsp(GSP_MPIEXEC, mpi);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_NE(b.output.find("on 1 MPI ranks (and a coordinating one)"), std::string::npos) << b.output;
+  EXPECT_EQ(gsp::test::readFile(one + "/out/robustness.csv"), gsp::test::readFile(ranks + "/out/robustness.csv"));
+}
+#endif
 
 TEST(RobustnessCli, BadInputIsRefused) {
   const std::string dir = gsp::test::scratchDirectory("gsp_robustness_cli", "bad");

@@ -34,22 +34,20 @@ std::string receive_text(int source, int tag, MPI_Status& status) {
   return text;
 }
 
-void coordinate(const MpiWorld& world, std::vector<SweepCase>& cases, const std::function<void(size_t)>& finished) {
+void coordinate(const MpiWorld& world, size_t count, const std::function<bool(size_t)>& done,
+                const std::function<void(size_t, const std::string&)>& take) {
   size_t next = 0;
   int working = world.size() - 1;
   while (working > 0) {
     MPI_Status status;
     const std::string text = receive_text(MPI_ANY_SOURCE, MPI_ANY_TAG, status);
     if (status.MPI_TAG == kResult) {
-      size_t index = 0;
       const size_t comma = text.find(',');
-      const size_t k = std::stoul(text.substr(0, comma));
-      readCaseRow(text, index, cases.at(k));
-      finished(k);
+      take(std::stoul(text.substr(0, comma)), text.substr(comma + 1));
     }
-    while (next < cases.size() && cases[next].done)
+    while (next < count && done(next))
       ++next;
-    if (next < cases.size()) {
+    if (next < count) {
       long k = static_cast<long>(next++);
       MPI_Send(&k, 1, MPI_LONG, status.MPI_SOURCE, kWork, MPI_COMM_WORLD);
     } else {
@@ -59,21 +57,20 @@ void coordinate(const MpiWorld& world, std::vector<SweepCase>& cases, const std:
   }
 }
 
-void work(const MpiWorld& world, const OperabilityOptions& o, std::vector<SweepCase>& cases) {
+void work(const MpiWorld& world, const std::function<std::string(size_t)>& run, const char* what) {
   MPI_Send(nullptr, 0, MPI_CHAR, 0, kReady, MPI_COMM_WORLD);
   while (true) {
     MPI_Status status;
     long k = 0;
     MPI_Recv(&k, 1, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kStop) return;
-    SweepCase& c = cases.at(static_cast<size_t>(k));
+    std::string row;
     try {
-      c.outcome = runOperabilityCase(o, c.sea);
+      row = std::to_string(k) + "," + run(static_cast<size_t>(k));
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "gsp operability: rank %d, case %ld: %s\n", world.rank(), k, e.what());
+      std::fprintf(stderr, "gsp %s: rank %d, case %ld: %s\n", what, world.rank(), k, e.what());
       world.abort(3);
     }
-    const std::string row = caseRow(static_cast<size_t>(k), c);
     MPI_Send(row.data(), static_cast<int>(row.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
   }
 }
@@ -93,13 +90,14 @@ void MpiWorld::abort(int code) const {
   std::_Exit(code);
 }
 
-void runSweepOverRanks(const MpiWorld& world, const OperabilityOptions& o, std::vector<SweepCase>& cases,
-                       const std::function<void(size_t)>& finished) {
-  if (world.size() < 2) throw std::invalid_argument("an MPI sweep needs at least two ranks (mpirun -n 2 or more)");
+void handOutOverRanks(const MpiWorld& world, size_t count, const std::function<bool(size_t)>& done,
+                      const std::function<std::string(size_t)>& run,
+                      const std::function<void(size_t, const std::string&)>& take, const char* what) {
+  if (world.size() < 2) throw std::invalid_argument("an MPI run needs at least two ranks (mpirun -n 2 or more)");
   if (world.rank() == 0)
-    coordinate(world, cases, finished);
+    coordinate(world, count, done, take);
   else
-    work(world, o, cases);
+    work(world, run, what);
 }
 
 #else
@@ -109,11 +107,30 @@ MpiWorld::MpiWorld() {
 }
 MpiWorld::~MpiWorld() = default;
 void MpiWorld::abort(int code) const { std::_Exit(code); }
-void runSweepOverRanks(const MpiWorld&, const OperabilityOptions&, std::vector<SweepCase>&,
-                       const std::function<void(size_t)>&) {
+void handOutOverRanks(const MpiWorld&, size_t, const std::function<bool(size_t)>&,
+                      const std::function<std::string(size_t)>&, const std::function<void(size_t, const std::string&)>&,
+                      const char*) {
   throw std::runtime_error("this gsp was built without MPI");
 }
 
 #endif
+
+// The sweep's cases travel as the journal's rows, so the numbers round-trip exactly.
+void runSweepOverRanks(const MpiWorld& world, const OperabilityOptions& o, std::vector<SweepCase>& cases,
+                       const std::function<void(size_t)>& finished) {
+  handOutOverRanks(
+      world, cases.size(), [&](size_t k) { return cases[k].done; },
+      [&](size_t k) {
+        SweepCase& c = cases.at(k);
+        c.outcome = runOperabilityCase(o, c.sea);
+        return caseRow(k, c);
+      },
+      [&](size_t k, const std::string& row) {
+        size_t index = 0;
+        readCaseRow(row, index, cases.at(k));
+        finished(k);
+      },
+      "operability");
+}
 
 }  // namespace gsp::app

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace gsp::app {
@@ -35,6 +36,15 @@ class MpiWorld {
  private:
   int rank_ = 0, size_ = 1;
 };
+
+// Any study's independent cases over the ranks: on rank 0 hands each case
+// k not `done(k)` out to the other ranks, one at a time, and gives back
+// each finished case's text to take(k, text); on the others runs
+// run(k) (its result as text) for each case rank 0 sends, until it says
+// stop. `what` names the study in a rank's error. Needs at least two ranks.
+void handOutOverRanks(const MpiWorld& world, size_t count, const std::function<bool(size_t)>& done,
+                      const std::function<std::string(size_t)>& run,
+                      const std::function<void(size_t, const std::string&)>& take, const char* what);
 
 // On rank 0: runs the cases not done on the other ranks, calling
 // finished(index) as each comes back. On the others: runs what rank 0 sends
