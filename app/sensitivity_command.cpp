@@ -101,7 +101,9 @@ void run(const Options& o) {
                                                SensitivityDeck::kSeaState, arm[0], arm[1], arm[2])
                                  : fmt::format("sea state 6 at scale {}",
                                                fmt::join(findRow(sensitivityOptionTable(), "scale")->format(o), ","));
-  fmt::print("both laws on estimated state, {} s of {}, {} varied:\n\n", o.duration, where, p.name);
+  fmt::print("both laws on estimated state{}, {} s of {}, {} varied:\n\n",
+             o.actuators == Actuators::robot ? " with the robots' drives (--actuators robot)" : "", o.duration, where,
+             p.name);
   fmt::print("{:>12} {:<16} {:>14} {:>14} {:>12} {:>12}  {}\n", fmt::format("{} ({})", p.word, unitOf(o.vary)), "law",
              "max e_p2 (m)", "max e_R2 (rad)", "noise 1 (N)", "noise 2 (N)", "status");
   for (const SensitivityCase& c : cases) {

@@ -57,6 +57,7 @@ OptionTable<O> make_table() {
       integerRow<O, std::uint64_t>("seed", "--seed", &O::seed, 0, std::uint64_t{1} << 30,
                                    "random seed of the sea and the noise"),
       strictInertiaRow<O>("strict_inertia", &O::strict_inertia),
+      actuatorsRow<O>("actuators", &O::actuators),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
       outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the figure (PNG)"),
@@ -148,6 +149,7 @@ SimulateOptions sensitivityScenario(const SensitivityOptions& o, double value) {
   s.seed = o.seed;
   s.runs = {RunKind::paper, RunKind::computed_torque};
   s.strict_inertia = o.strict_inertia;
+  s.actuators = o.actuators;
   if (parameterOf(o.vary).mounting == Mounting::deck) {
     s.mounting = Mounting::deck;
     s.lever_arm.assign(std::begin(SensitivityDeck::kLeverArm), std::end(SensitivityDeck::kLeverArm));

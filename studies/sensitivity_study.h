@@ -60,6 +60,7 @@ struct SensitivityOptions {
   double translation_scale = 0.01, rotation_scale = 1;
   std::uint64_t seed = 1;  // of the sea and the noise, as gsp simulate's --seed
   bool strict_inertia = false;
+  Actuators actuators = Actuators::none;  // the legs' drives, as gsp simulate's --actuators
   // The command line's own:
   int jobs = 0;
   std::string out = "gsp-sensitivity";
