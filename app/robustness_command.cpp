@@ -1,12 +1,9 @@
 #include "robustness_command.h"
 
-#include "atomic_file.h"
 #include "gnuplot_figures.h"
-#include "option_flags.h"
-#include "option_merge.h"
-#include "output_manifest.h"
 #include "operability_mpi.h"
 #include "robustness_study.h"
+#include "study_command.h"
 #include "simulate_flags.h"
 
 #include "gsp/printable_text.h"
@@ -142,25 +139,11 @@ void run(const Options& o) {
   print_summary(o, cases);
   manifest.removeEarlierFiles();
   const std::string csv = (std::filesystem::path(o.out) / "robustness.csv").string();
-  std::vector<std::string> written;
-  std::string problem;
-  try {
+  writeRecorded(manifest, [&](std::vector<std::string>& written, std::string& problem) {
     write_csv(cases, csv);
     written.push_back(csv);
     if (!o.no_plots) plot(cases, o.out, written, problem);
-  } catch (...) {
-    for (const std::string& f : written)
-      manifest.record(f);
-    manifest.write();
-    throw;
-  }
-  for (const std::string& f : written)
-    manifest.record(f);
-  manifest.write();
-  if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
-  fmt::print("\nfiles:\n");
-  for (const std::string& f : manifest.files())
-    fmt::print("  {}\n", printable(f));
+  });
 }
 
 }  // namespace
@@ -174,24 +157,7 @@ void addRobustnessCommand(CLI::App& app) {
       "how many plants stay workable. Plant k is drawn with seed --first-seed + k: the same plants on any\n"
       "number of threads. Writes robustness.csv and a figure under --out. Exit codes: 0 done (whatever the\n"
       "outcomes), 2 bad input, 3 an output cannot be written.");
-  auto flags = std::make_shared<OptionFlags<Options>>(*cmd, robustnessOptionTable());
-  cmd->callback([flags] {
-    try {
-      const Options& o = flags->values();
-      checkGivenOptions(robustnessOptionTable(), o, flags->given<GivenRow<Options>>(), findRobustnessProblem);
-      run(o);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const OptionError& e) {
-      throw CLI::ValidationError(e.source(), e.problem());
-    } catch (const OutputFileError& e) {
-      std::cerr << "gsp robustness: " << printable(e.what()) << "\n";
-      throw CLI::RuntimeError(3);
-    } catch (const std::exception& e) {
-      std::cerr << "gsp robustness: " << printable(e.what()) << "\n";
-      throw CLI::RuntimeError(2);
-    }
-  });
+  addStudyFlags(*cmd, robustnessOptionTable(), findRobustnessProblem, "robustness", run);
 }
 
 }  // namespace gsp::app

@@ -1,11 +1,8 @@
 #include "sensitivity_command.h"
 
-#include "atomic_file.h"
 #include "gnuplot_figures.h"
-#include "option_flags.h"
-#include "option_merge.h"
-#include "output_manifest.h"
 #include "sensitivity_study.h"
+#include "study_command.h"
 #include "gsp/printable_text.h"
 #include "simulate_flags.h"
 
@@ -114,25 +111,11 @@ void run(const Options& o) {
   }
   manifest.removeEarlierFiles();
   const std::string csv = (std::filesystem::path(o.out) / "sensitivity.csv").string();
-  std::vector<std::string> written;
-  std::string problem;
-  try {
+  writeRecorded(manifest, [&](std::vector<std::string>& written, std::string& problem) {
     write_csv(o, cases, csv);
     written.push_back(csv);
     if (!o.no_plots) plot(o, cases, o.out, written, problem);
-  } catch (...) {
-    for (const std::string& f : written)
-      manifest.record(f);
-    manifest.write();
-    throw;
-  }
-  for (const std::string& f : written)
-    manifest.record(f);
-  manifest.write();
-  if (!problem.empty()) std::cerr << "warning: " << problem << "\n";
-  fmt::print("\nfiles:\n");
-  for (const std::string& f : manifest.files())
-    fmt::print("  {}\n", printable(f));
+  });
 }
 
 }  // namespace
@@ -146,24 +129,7 @@ void addSensitivityCommand(CLI::App& app) {
       "largest error, each stage's leg-force noise and whether the law stays stable. Each value is a\n"
       "gsp simulate scenario. Writes sensitivity.csv and a figure under --out. Exit codes: 0 done\n"
       "(whatever the outcomes), 2 bad input, 3 an output cannot be written.");
-  auto flags = std::make_shared<OptionFlags<Options>>(*cmd, sensitivityOptionTable());
-  cmd->callback([flags] {
-    try {
-      const Options& o = flags->values();
-      checkGivenOptions(sensitivityOptionTable(), o, flags->given<GivenRow<Options>>(), findSensitivityProblem);
-      run(o);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const OptionError& e) {
-      throw CLI::ValidationError(e.source(), e.problem());
-    } catch (const OutputFileError& e) {
-      std::cerr << "gsp sensitivity: " << printable(e.what()) << "\n";
-      throw CLI::RuntimeError(3);
-    } catch (const std::exception& e) {
-      std::cerr << "gsp sensitivity: " << printable(e.what()) << "\n";
-      throw CLI::RuntimeError(2);
-    }
-  });
+  addStudyFlags(*cmd, sensitivityOptionTable(), findSensitivityProblem, "sensitivity", run);
 }
 
 }  // namespace gsp::app

@@ -21,21 +21,10 @@ namespace {
 
 using O = RobustnessOptions;
 
-OptionRow<O> tolerances_row() {
-  OptionRow<O> row = textRow<O>(
-      "tolerances", "--tolerances", &O::tolerances,
-      "the tolerance file the plants are drawn from (docs/model.md section 5, \"Tolerances\")",
-      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
-      true);
-  row.format = [](const O& o) {
-    return o.tolerances.empty() ? std::vector<std::string>{} : std::vector<std::string>{absolutePath(o.tolerances)};
-  };
-  return row;
-}
-
 OptionTable<O> make_table() {
   return {
-      tolerances_row(),
+      inputFileRow<O>("tolerances", "--tolerances", &O::tolerances,
+                      "the tolerance file the plants are drawn from (docs/model.md section 5, \"Tolerances\")"),
       integerRow<O, int>("plants", "--plants", &O::plants, 1, 100000, "plants drawn"),
       integerRow<O, std::uint64_t>("first_seed", "--first-seed", &O::first_seed, 0, std::uint64_t{1} << 40,
                                    "plant k (from 0) is drawn with seed first_seed + k"),
@@ -47,11 +36,7 @@ OptionTable<O> make_table() {
       integerRow<O, std::uint64_t>("seed", "--seed", &O::seed, 0, std::uint64_t{1} << 30,
                                    "random seed of the sea and the noise"),
       actuatorsRow<O>("actuators", &O::actuators),
-      choiceRow<O, FrictionCompensation>("friction_compensation", "--friction-compensation", &O::friction_compensation,
-                                         {{"none", FrictionCompensation::none},
-                                          {"desired", FrictionCompensation::desired},
-                                          {"measured", FrictionCompensation::measured}},
-                                         "computed torque's friction compensation (gsp simulate's)"),
+      frictionCompensationRow<O>("friction_compensation", &O::friction_compensation),
       stateRow<O>("state", &O::state, "what the controllers see: estimated (the sensors) or exact"),
       strictInertiaRow<O>("strict_inertia", &O::strict_inertia),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),

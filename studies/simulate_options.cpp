@@ -25,34 +25,6 @@ long whole_ratio(double a, double b) {
   return std::abs(r - static_cast<double>(n)) <= 1e-9 * r ? n : 0;
 }
 
-// motion.file, --motion: a recorded motion instead of the sea.
-OptionRow<O> motion_file_row() {
-  OptionRow<O> row = textRow<O>(
-      "motion.file", "--motion", &O::motion_file,
-      "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw; at most 1 GiB); it must cover the whole run",
-      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
-      true);
-  row.format = [](const O& o) {
-    return o.motion_file.empty() ? std::vector<std::string>{} : std::vector<std::string>{absolutePath(o.motion_file)};
-  };
-  return row;
-}
-
-// robots.plant_tolerances, --plant-tolerances: a tolerance file.
-OptionRow<O> plant_tolerances_row() {
-  OptionRow<O> row = textRow<O>(
-      "robots.plant_tolerances", "--plant-tolerances", &O::plant_tolerances,
-      "the plant is its robots with deviations drawn from this tolerance file (payload, joints, encoder zeros, "
-      "drive friction and inertia; docs/model.md section 5), seeded by --plant-seed",
-      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
-      true);
-  row.format = [](const O& o) {
-    return o.plant_tolerances.empty() ? std::vector<std::string>{}
-                                      : std::vector<std::string>{absolutePath(o.plant_tolerances)};
-  };
-  return row;
-}
-
 // A row of the exact state's measurement: meaningless on estimated state.
 OptionRow<O> exact_state(OptionRow<O> row) {
   row.unused_when = [](const O& o) -> std::optional<std::pair<std::string, std::string>> {
@@ -140,7 +112,9 @@ OptionTable<O> make_table() {
                        "the simulated upper stage where it is not the controllers' (--upper's) robot"),
       strictInertiaRow<O>("robots.strict_inertia", &O::strict_inertia),
       actuatorsRow<O>("robots.actuators", &O::actuators),
-      plant_tolerances_row(),
+      inputFileRow<O>("robots.plant_tolerances", "--plant-tolerances", &O::plant_tolerances,
+                      "the plant is its robots with deviations drawn from this tolerance file (payload, joints, "
+                      "encoder zeros, drive friction and inertia; docs/model.md section 5), seeded by --plant-seed"),
       integerRow<O, std::uint64_t>("robots.plant_seed", "--plant-seed", &O::plant_seed, 0,
                                    static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
                                    "random seed of the plant's draw from --plant-tolerances"),
@@ -168,7 +142,10 @@ OptionTable<O> make_table() {
       sea(integerRow<O, std::uint64_t>("sea.seed", "--seed", &O::seed, 0,
                                        static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
                                        "random seed of the sea and the noise")),
-      motion_file_row(),
+      inputFileRow<O>(
+          "motion.file", "--motion", &O::motion_file,
+          "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw; at most 1 GiB); it must cover the whole "
+          "run"),
       scale_row(),
       numberRow<O>("motion.margin", "--margin", &O::margin, openHigh(0, 0.5), "",
                    "fraction of each stroke the reference keeps free at both ends"),
@@ -185,13 +162,7 @@ OptionTable<O> make_table() {
       numberRow<O>("control.computed_torque.kp", "--ct-kp", &O::ct_kp, openLow(0, 1e6), "1/s^2",
                    "computed-torque K_P (up to 1 kHz bandwidth)"),
       numberRow<O>("control.computed_torque.kd", "--ct-kd", &O::ct_kd, closed(0, 2e3), "1/s", "computed-torque K_D"),
-      choiceRow<O, FrictionCompensation>(
-          "control.computed_torque.friction", "--friction-compensation", &O::friction_compensation,
-          {{"none", FrictionCompensation::none},
-           {"desired", FrictionCompensation::desired},
-           {"measured", FrictionCompensation::measured}},
-          "computed torque adds its robots' drive friction (--actuators robot) at the legs' desired rates "
-          "(feedforward), at their measured rates, or none"),
+      frictionCompensationRow<O>("control.computed_torque.friction", &O::friction_compensation),
       stateRow<O>("measurement.state", &O::state,
                   "what the controllers are fed: estimated (the leg encoders through the estimator) or exact (the "
                   "simulator's state, with --noise-* and --delay)"),

@@ -30,6 +30,32 @@ OptionRow<O> robotRow(std::string key, std::string flag, std::string O::*field, 
   return row;
 }
 
+// An input file, relative to the file that names it and written back as an
+// absolute path; empty (not written) when not given.
+template <class O>
+OptionRow<O> inputFileRow(std::string key, std::string flag, std::string O::*field, std::string help) {
+  OptionRow<O> row = textRow<O>(
+      std::move(key), std::move(flag), field, std::move(help),
+      [](const std::string& directory, const std::string& text) { return pathFromInputFile(directory, text, false); },
+      true);
+  row.format = [field](const O& o) {
+    return (o.*field).empty() ? std::vector<std::string>{} : std::vector<std::string>{absolutePath(o.*field)};
+  };
+  return row;
+}
+
+// Computed torque's friction compensation, --friction-compensation.
+template <class O>
+OptionRow<O> frictionCompensationRow(std::string key, FrictionCompensation O::*field) {
+  return choiceRow<O, FrictionCompensation>(
+      std::move(key), "--friction-compensation", field,
+      {{"none", FrictionCompensation::none},
+       {"desired", FrictionCompensation::desired},
+       {"measured", FrictionCompensation::measured}},
+      "computed torque adds its robots' drive friction (--actuators robot) at the legs' desired rates "
+      "(feedforward), at their measured rates, or none");
+}
+
 // --out, a study's output directory: any text; whether it can be one is the
 // study's to say when it writes (its path and the system's reason).
 template <class O>
