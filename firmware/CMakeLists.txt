@@ -70,9 +70,6 @@ target_compile_definitions(gsp_controller PRIVATE
   # Loops rather than Eigen's unrolling of fixed-size expressions: 6.8 kB
   # less .text for a few per cent more instructions per step.
   EIGEN_UNROLLING_LIMIT=0
-  # The legs' drives (reflected inertia) are not in the firmware's
-  # configuration yet: 1.2 kB of .text the step would never run.
-  GSP_CORE_LEG_DRIVES=0
 )
 # The generated kernels are straight-line arithmetic: -Os schedules it more
 # compactly (2.8 kB less on the M7) for about the same instruction count.

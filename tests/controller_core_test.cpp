@@ -13,8 +13,11 @@
 #include "gsp/core/control_laws.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
+#include <memory>
 
 #if __has_include("firmware_reference/controller_cases.h")
 #include "firmware_reference/controller_cases.h"
@@ -161,6 +164,80 @@ TEST(CAbi, InitHoldsWhatInitControllerHolds) {
     EXPECT_TRUE(
         CompareMatrices(Eigen::Map<const Vector12d>(state.safe_output), runtime->last_output, 1e-12, "safe output"));
   }
+}
+
+// The configuration's reflected masses are the runtime's drives: the C
+// ABI's computed torque on the driven robots is the runtime's controller
+// step on their model, in double and (to float's rounding) in float, and
+// the masses matter (the forces move by far more than that agreement).
+TEST(CAbi, ComputedTorqueCarriesTheDrivesReflectedMass) {
+  const DualStageModel& driven = fixtures::drivenDual();
+  ASSERT_TRUE(driven.lower.hasReflectedInertia() && driven.upper.hasReflectedInertia());
+  const ControllerGains g = ControllerGains::computedTorque();
+  const gsp_controller_config config = cAbiConfig<gsp_controller_config>(driven, ControlLaw::computed_torque, g);
+  const gsp_controller_config ideal = cAbiConfig<gsp_controller_config>(dual(), ControlLaw::computed_torque, g);
+  const gsp_controller_config_f config_f = cAbiConfig<gsp_controller_config_f>(driven, ControlLaw::computed_torque, g);
+  EXPECT_EQ(config.lower_reflected_mass[0], driven.lower.reflected_mass[0]);
+  const Vector12d home = dualHome(driven, kGoal);
+  PlateMeasurement hold;
+  hold.p1 = home.head<6>();
+  hold.p2_world = kGoal;
+  const gsp_measurement hold_c = cAbiMeasurement<gsp_measurement>(hold);
+  const gsp_measurement_f hold_f = cAbiMeasurement<gsp_measurement_f>(hold);
+  auto state = std::make_unique<gsp_controller_state>(), ideal_state = std::make_unique<gsp_controller_state>();
+  auto state_f = std::make_unique<gsp_controller_state_f>();
+  ASSERT_EQ(gsp_controller_init(&config, &hold_c, state.get()), GSP_OK);
+  ASSERT_EQ(gsp_controller_init(&ideal, &hold_c, ideal_state.get()), GSP_OK);
+  ASSERT_EQ(gsp_controller_init_f(&config_f, &hold_f, state_f.get()), GSP_OK);
+  auto runtime = std::make_unique<ControllerData>();
+  ASSERT_TRUE(initController(driven, *runtime, home).ok());
+  Rng rng(26);
+  double worst = 0, worst_f = 0, smallest_effect = 1e300;
+  for (int n = 0; n < 20; ++n) {
+    Vector12d p, pd;
+    randomState(rng, p, pd);
+    PlateMeasurement meas;
+    meas.p1 = p.head<6>();
+    meas.p1d = pd.head<6>();
+    meas.p2_world = kGoal + 0.01 * randomVector6(rng, 1.0);
+    meas.p2d_world = randomVector6(rng, 0.05);
+    const PoseMotion ref1{meas.p1 + Vector6d::Constant(1e-3), meas.p1d, Vector6d::Constant(0.1)};
+    Vector12d expected, U, U_ideal;
+    Eigen::Matrix<float, 12, 1> U_f;
+    ASSERT_TRUE(controllerStep(driven, ControlLaw::computed_torque, g, *runtime, meas, ref1, kGoal, expected).ok());
+    const gsp_measurement mc = cAbiMeasurement<gsp_measurement>(meas);
+    const gsp_reference rc = cAbiReference<gsp_reference>(ref1, kGoal);
+    const gsp_measurement_f mf = cAbiMeasurement<gsp_measurement_f>(meas);
+    const gsp_reference_f rf = cAbiReference<gsp_reference_f>(ref1, kGoal);
+    ASSERT_EQ(gsp_controller_step(&config, state.get(), &mc, &rc, U.data()), GSP_OK);
+    ASSERT_EQ(gsp_controller_step(&ideal, ideal_state.get(), &mc, &rc, U_ideal.data()), GSP_OK);
+    ASSERT_EQ(gsp_controller_step_f(&config_f, state_f.get(), &mf, &rf, U_f.data()), GSP_OK);
+    worst = std::max(worst, relativeDifference(U, expected));
+    worst_f = std::max(worst_f, relativeDifference(U_f.cast<double>(), expected));
+    smallest_effect = std::min(smallest_effect, relativeDifference(U_ideal, expected));
+  }
+  std::cout << "[ info ] with the drives: C ABI against the runtime, double " << worst << ", float " << worst_f
+            << "; the ideal model's forces off by at least " << smallest_effect << "\n";
+  EXPECT_LE(worst, 1e-12);
+  // Float's measurements round at 2e-7 m and rad (unrounded for double
+  // here), which the masses' 0.3 m/s rates and the gains carry into the forces.
+  EXPECT_LT(worst_f, 1e-2);
+  EXPECT_GT(smallest_effect, 0.1) << "the reflected masses change the forces";
+
+  // A negative, NaN or infinite mass is refused; on the deck stage 1's are not read.
+  for (double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    gsp_controller_config c = config;
+    c.upper_reflected_mass[3] = bad;
+    EXPECT_EQ(gsp_controller_init(&c, &hold_c, state.get()), GSP_BAD_ARGUMENT) << bad;
+    c = config;
+    c.lower_reflected_mass[5] = bad;
+    EXPECT_EQ(gsp_controller_init(&c, &hold_c, state.get()), GSP_BAD_ARGUMENT) << bad;
+  }
+  gsp_controller_config on_deck = cAbiConfig<gsp_controller_config>(deckJobModel(), ControlLaw::computed_torque, g);
+  on_deck.lower_reflected_mass[0] = -1;
+  const MainJobRecording r = recordDeckJob(ControlLaw::computed_torque, 0.01);
+  const gsp_measurement deck_hold = cAbiMeasurement<gsp_measurement>(r.start);
+  EXPECT_EQ(gsp_controller_init(&on_deck, &deck_hold, state.get()), GSP_OK);
 }
 
 TEST(CAbi, RefusedInputsHoldTheSafeOutput) {
@@ -428,7 +505,7 @@ TEST(FirmwareReference, CommittedCasesMatchTheHost) {
       recordings.push_back(recordMainJob(dual(), reference, law, 60.0));
       on_deck.push_back(recordDeckJob(law, 2.0));
     }
-    std::ofstream(path) << casesHeader(dual(), recordings, on_deck);
+    std::ofstream(path) << casesHeader(dual(), recordings, on_deck, fixtures::drivenDual());
     std::cout << "[ info ] wrote " << path << "\n";
     return;
   }

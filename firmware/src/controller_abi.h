@@ -101,6 +101,15 @@ core::ControllerLimits<real> controllerLimits(const Config& c) {
   return {stageLimits<real>(c.lower_limits), stageLimits<real>(c.upper_limits)};
 }
 
+// A stage's reflected masses for the model: none (ideal legs, no terms to
+// add) when all are zero.
+template <typename real>
+const real* reflectedMass(const real (&m)[6]) {
+  for (real v : m)
+    if (v != 0) return m;
+  return nullptr;
+}
+
 template <typename real, typename Config>
 core::DualStageParameters<real> parameters(const Config& c) {
   core::DualStageParameters<real> m;
@@ -110,6 +119,8 @@ core::DualStageParameters<real> parameters(const Config& c) {
   m.gravity = Eigen::Map<const core::Vec3<real>>(c.gravity);
   m.lower_leg_damping = c.lower_leg_damping;
   m.upper_leg_damping = c.upper_leg_damping;
+  m.lower_reflected_mass = reflectedMass(c.lower_reflected_mass);
+  m.upper_reflected_mass = reflectedMass(c.upper_reflected_mass);
   m.mounting = c.mounting == GSP_MOUNTING_DECK ? core::Mounting::deck : core::Mounting::lab;
   return m;
 }
@@ -170,11 +181,19 @@ gsp_status prepare(const core::DualStageParameters<real>& m, const core::Vec12<r
   return recordFault(state, GSP_OK, core::Status<real>{});
 }
 
+template <typename real>
+bool massesValid(const real (&m)[6]) {
+  for (real v : m)
+    if (!(v >= 0 && std::isfinite(v))) return false;
+  return true;
+}
+
 // On the deck the lower stage's parameters are not read.
 template <typename Config>
 bool initConfigurationValid(const Config& c) {
-  return stepConfigurationValid(c) && (c.mounting == GSP_MOUNTING_DECK || finite(c.lower_param)) &&
-         finite(c.upper_param);
+  return stepConfigurationValid(c) &&
+         (c.mounting == GSP_MOUNTING_DECK || (finite(c.lower_param) && massesValid(c.lower_reflected_mass))) &&
+         finite(c.upper_param) && massesValid(c.upper_reflected_mass);
 }
 
 // The poses of `meas` (plate 1's replaced by `deck` when given) held still,

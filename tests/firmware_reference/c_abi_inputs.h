@@ -31,6 +31,8 @@ Config cAbiConfig(const DualStageModel& m, ControlLaw law, const ControllerGains
   c.kp2 = static_cast<real>(g.kp2);
   c.kd2 = static_cast<real>(g.kd2);
   c.mounting = m.mounting == Mounting::deck ? GSP_MOUNTING_DECK : GSP_MOUNTING_LAB;
+  fill(c.lower_reflected_mass, m.lower.reflected_mass);
+  fill(c.upper_reflected_mass, m.upper.reflected_mass);
   return c;
 }
 

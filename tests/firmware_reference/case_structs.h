@@ -8,6 +8,8 @@
 #include "encoder_case.h"
 #include "reference_case.h"
 
+#include <type_traits>
+
 namespace firmware_cases {
 
 template <class real, int N>
@@ -49,7 +51,8 @@ void setLimits(Limits& l, const double* from) {
   l.max_condition = static_cast<real>(from[3]);
 }
 
-// A sequence's law, gains (kp1, kd1, kp2, kd2), mounting and both stages' limits.
+// A sequence's law, gains (kp1, kd1, kp2, kd2), mounting, both stages' limits and (pose-input
+// sequences) reflected masses.
 template <class Config, class Sequence>
 void setSequence(Config& c, const Sequence& seq) {
   using real = decltype(c.kp1);
@@ -61,6 +64,13 @@ void setSequence(Config& c, const Sequence& seq) {
   c.kd2 = static_cast<real>(seq.gains[3]);
   setLimits(c.lower_limits, seq.limits);
   setLimits(c.upper_limits, seq.limits + 4);
+  if constexpr (std::is_same_v<Sequence, firmware_cases::Sequence>) {
+    put(c.lower_reflected_mass, seq.reflected_mass);
+    put(c.upper_reflected_mass, seq.reflected_mass + 6);
+  } else {  // an encoder sequence's legs are ideal, whatever a configuration held before
+    for (int i = 0; i < 6; ++i)
+      c.lower_reflected_mass[i] = c.upper_reflected_mass[i] = 0;
+  }
 }
 
 // The lengths and the deck's motion (pose, rate, acceleration; read on the deck only).

@@ -39,7 +39,10 @@ struct Sequence {
   int mounting;      // gsp_mounting: on the deck stage 2's parameters are kDeckUpperParam
   double gains[4];   // kp1, kd1, kp2, kd2
   double limits[8];  // gsp_stage_limits of stage 1, then stage 2: leg_min, leg_max, force_limit, max_condition
-  double hold[30];   // the measurement gsp_controller_init was given
+  // kg per leg, stage 1's six then stage 2's: the configuration's reflected
+  // masses (zero: ideal legs).
+  double reflected_mass[12];
+  double hold[30];  // the measurement gsp_controller_init was given
   int init_status;
   double init_forces[12];      // the safe output init left
   int first_step, step_count;  // the sequence's steps in kSteps

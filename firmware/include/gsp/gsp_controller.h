@@ -176,6 +176,14 @@ typedef struct gsp_controller_config {
   double kp2, kd2; /* stage 2's gains */
   gsp_stage_limits lower_limits, upper_limits;
   gsp_mounting mounting; /* GSP_MOUNTING_LAB (0, so a zeroed configuration is the lab's) or GSP_MOUNTING_DECK */
+  /* kg per leg, finite and >= 0: each leg's drive (motor rotor and ball
+     screw) as a mass on its length, J (2 pi / lead)^2, which computed
+     torque's model carries (docs/model.md section 5, "Leg drives"; the
+     [actuator] table's reflected mass, printed by gsp robot check). All
+     zero (as a zeroed configuration has them): ideal legs, the forces the
+     same bits as without. Stage 1's are not read on the deck. */
+  double lower_reflected_mass[6];
+  double upper_reflected_mass[6];
 } gsp_controller_config;
 
 typedef struct gsp_measurement {
@@ -318,6 +326,8 @@ typedef struct gsp_controller_config_f {
   float kp2, kd2;
   gsp_stage_limits_f lower_limits, upper_limits;
   gsp_mounting mounting;
+  float lower_reflected_mass[6];
+  float upper_reflected_mass[6];
 } gsp_controller_config_f;
 
 typedef struct gsp_measurement_f {

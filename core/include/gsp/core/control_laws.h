@@ -132,7 +132,7 @@ Status<real> checkedLegForces(const RowMat6<real>& Jd, const Vec6<real>& tau, re
     if (!conditionWithin<real>(Jd, inverseFrobenius(lu), inverse, max_condition, bound))
       return Status<real>::failure(StatusCode::near_singularity, -1, bound, max_condition).atStage(stage);
   }
-  U = lu.solve(tau);
+  U = luSolve(lu, tau);
   return Status<real>::success();
 }
 

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "gsp/core/fast_kernels.h"
+#include "gsp/core/lu_solve.h"
 #include "gsp/core/pose_motion.h"
 #include "gsp/core/reflected_inertia.h"
 #include "gsp/core/small_cholesky.h"
@@ -23,13 +24,6 @@
 #include <Eigen/LU>
 
 #include <cmath>
-
-// The legs' drives in the model (DualStageParameters' reflected masses).
-// The firmware builds without them (0) until its configuration carries
-// them: its image has no room yet for code its step never runs.
-#ifndef GSP_CORE_LEG_DRIVES
-#define GSP_CORE_LEG_DRIVES 1
-#endif
 
 namespace gsp::core {
 
@@ -178,15 +172,11 @@ Status<real> checkModel(const CoupledModel<real>& c) {
 template <typename real>
 void addDrives(const DualStageParameters<real>& m, CoupledModel<real>& c, const Vec12<real>& p, const Vec12<real>& pd,
                bool lower) {
-  if constexpr (GSP_CORE_LEG_DRIVES) {
-    if (lower && m.lower_reflected_mass)
-      addReflectedInertia(m.lower_reflected_mass, c.Jd1, p.data(), pd.data(), m.lower_param, 0, c.Mbar, c.Cbar_pd);
-    if (m.upper_reflected_mass)
-      addReflectedInertia(m.upper_reflected_mass, c.Jd2, p.data() + 6, pd.data() + 6, m.upper_param, 6, c.Mbar,
-                          c.Cbar_pd);
-  } else {
-    (void)m, (void)c, (void)p, (void)pd, (void)lower;
-  }
+  if (lower && m.lower_reflected_mass)
+    addReflectedInertia(m.lower_reflected_mass, c.Jd1, p.data(), pd.data(), m.lower_param, 0, c.Mbar, c.Cbar_pd);
+  if (m.upper_reflected_mass)
+    addReflectedInertia(m.upper_reflected_mass, c.Jd2, p.data() + 6, pd.data() + 6, m.upper_param, 6, c.Mbar,
+                        c.Cbar_pd);
 }
 
 template <typename real>
@@ -304,8 +294,8 @@ Status<real> legForces(const RowMat6<real>& Jd1, const RowMat6<real>& Jd2, const
   const Eigen::PartialPivLU<Mat6<real>> lu1(Jd1.transpose()), lu2(Jd2.transpose());
   if (!(std::abs(lu1.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(1);
   if (!(std::abs(lu2.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(2);
-  U.template head<6>() = lu1.solve(tau.template head<6>());
-  U.template tail<6>() = lu2.solve(tau.template tail<6>());
+  U.template head<6>() = luSolve<real>(lu1, tau.template head<6>());
+  U.template tail<6>() = luSolve<real>(lu2, tau.template tail<6>());
   return Status<real>::success();
 }
 
@@ -407,7 +397,7 @@ Status<real> deckInverseDynamics(const DualStageParameters<real>& m, ModelData<r
   tau.noalias() += c.Mbar.template bottomRows<6>() * pdd;
   const Eigen::PartialPivLU<Mat6<real>> lu(c.Jd2.transpose());
   if (!(std::abs(lu.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix).atStage(2);
-  U << Vec6<real>::Zero(), lu.solve(tau);
+  U << Vec6<real>::Zero(), luSolve(lu, tau);
   return Status<real>::success();
 }
 

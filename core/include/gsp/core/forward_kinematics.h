@@ -8,6 +8,7 @@
 // steps is bounded by the caller, so a step's time is too.
 #pragma once
 
+#include "gsp/core/lu_solve.h"
 #include "gsp/core/types.h"
 #include "gsp/core/workspace_checks.h"
 
@@ -58,7 +59,7 @@ GSP_NOINLINE Status<real> forwardKinematics(const real* param, const Vec6<real>&
     if (!Jd.allFinite()) return Status<real>::failure(StatusCode::unreachable);
     const Eigen::PartialPivLU<Mat6<real>> lu(Jd);
     if (!(std::abs(lu.determinant()) > 0)) return Status<real>::failure(StatusCode::singular_matrix);
-    p -= lu.solve(d);
+    p -= luSolve(lu, d);
   }
   return Status<real>::failure(StatusCode::no_convergence, -1, result.residual, tolerance);
 }
@@ -90,7 +91,7 @@ bool encoderPoseVariance(const real* param, const Vec6<real>& p, real sigma2, Ve
   const Eigen::PartialPivLU<Mat6<real>> lu(Jd.transpose());
   if (!(std::abs(lu.determinant()) > 0)) return false;
   for (int j = 0; j < 6; ++j)
-    variance[j] = sigma2 * lu.solve(Vec6<real>::Unit(j)).squaredNorm();
+    variance[j] = sigma2 * luSolve<real>(lu, Vec6<real>::Unit(j)).squaredNorm();
   return variance.allFinite();
 }
 

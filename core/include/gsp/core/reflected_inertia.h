@@ -10,6 +10,7 @@
 // not from the task_kinematics kernel (2,766 operations per stage).
 #pragma once
 
+#include "gsp/core/pose_motion.h"
 #include "gsp/core/types.h"
 
 #include <gsp_kernels.h>
@@ -26,43 +27,45 @@ namespace gsp::core {
 template <typename real>
 void legLengthBias(const real* p, const real* pd, const real* param, real* bias) {
   namespace layout = gen::layout;
-  using std::cos;
-  using std::sin;
-  using std::sqrt;
-  const real sa = sin(p[3]), ca = cos(p[3]), sb = sin(p[4]), cb = cos(p[4]), sg = sin(p[5]), cg = cos(p[5]);
-  Mat3<real> R;
-  R << cb * cg, -cb * sg, sb, sa * sb * cg + ca * sg, ca * cg - sa * sb * sg, -sa * cb, sa * sg - ca * sb * cg,
-      ca * sb * sg + sa * cg, ca * cb;
-  const real ad = pd[3], bd = pd[4], gd = pd[5];
-  const Vec3<real> w(ad + sb * gd, ca * bd - sa * cb * gd, sa * bd + ca * cb * gd);
-  const Vec3<real> w_bias(cb * bd * gd, -sa * ad * bd + (-ca * cb * ad + sa * sb * bd) * gd,
-                          ca * ad * bd + (-sa * cb * ad - ca * sb * bd) * gd);
-  const Vec3<real> t(p[0], p[1], p[2]), td(pd[0], pd[1], pd[2]);
+  // R, w and, at p'' = 0, w' = E'(alpha', beta', gamma') and t'' = 0: the
+  // frame motion every controller step computes anyway (one copy of the code
+  // in a firmware's image).
+  const FrameMotion<real> f =
+      frameMotion(poseWithRate<real>(Eigen::Map<const Vec6<real>>(p), Eigen::Map<const Vec6<real>>(pd)));
   for (int i = 0; i < layout::kLegs; ++i) {
     const real* leg = param + layout::param_leg + i * layout::kLegStride;
-    const Vec3<real> a(leg[layout::leg_a], leg[layout::leg_a + 1], leg[layout::leg_a + 2]);
-    const Vec3<real> b(leg[layout::leg_b], leg[layout::leg_b + 1], leg[layout::leg_b + 2]);
-    const Vec3<real> ra = R * a, wr = w.cross(ra);
-    const Vec3<real> l = t + ra - b;
-    const Vec3<real> ld = td + wr;
-    const Vec3<real> ldd = w_bias.cross(ra) + w.cross(wr);
-    const real d2 = l.squaredNorm(), d = sqrt(d2), ul = l.dot(ld);
+    const Eigen::Map<const Vec3<real>> a(leg + layout::leg_a), b(leg + layout::leg_b);
+    const Vec3<real> ra = f.T.R * a, wr = f.w.cross(ra);
+    const Vec3<real> l = f.T.t + ra - b;
+    const Vec3<real> ld = f.v + wr;
+    const Vec3<real> ldd = f.w_dot.cross(ra) + f.w.cross(wr);
+    const real d2 = l.squaredNorm(), d = std::sqrt(d2), ul = l.dot(ld);
     // u . l'' + (|l'|^2 - (u . l')^2) / d with u = l / d: one division.
     bias[i] = (l.dot(ldd) + ld.squaredNorm() - ul * ul / d2) / d;
   }
 }
 
 // Adds one stage's reflected inertia to its block of the reduced model,
-// rows and columns from `at` (0: stage 1, 6: stage 2).
+// rows and columns from `at` (0: stage 1, 6: stage 2). Plain loops: with
+// Eigen's unrolling off (the firmware) its products are calls per entry.
 template <typename real, typename Matrix, typename Vector>
 void addReflectedInertia(const real* reflected_mass, const RowMat6<real>& Jd, const real* p, const real* pd,
                          const real* param, int at, Matrix& Mbar, Vector& Cbar_pd) {
-  Vec6<real> bias;
-  legLengthBias(p, pd, param, bias.data());
-  const Eigen::Map<const Vec6<real>> m_r(reflected_mass);
-  const RowMat6<real> weighted = m_r.asDiagonal() * Jd;  // diag(m_r) J_d
-  Mbar.template block<6, 6>(at, at).noalias() += Jd.transpose() * weighted;
-  Cbar_pd.template segment<6>(at).noalias() += weighted.transpose() * bias;
+  real bias[6];
+  legLengthBias(p, pd, param, bias);
+  for (int j = 0; j < 6; ++j) {
+    real c = 0;
+    for (int i = 0; i < 6; ++i)
+      c += Jd(i, j) * reflected_mass[i] * bias[i];
+    Cbar_pd[at + j] += c;
+    for (int k = 0; k <= j; ++k) {  // one triangle, mirrored: the block stays exactly symmetric
+      real m = 0;
+      for (int i = 0; i < 6; ++i)
+        m += Jd(i, j) * reflected_mass[i] * Jd(i, k);
+      Mbar(at + j, at + k) += m;
+      if (k != j) Mbar(at + k, at + j) += m;
+    }
+  }
 }
 
 }  // namespace gsp::core
