@@ -6,6 +6,8 @@
 #include "study_command.h"
 #include "simulate_flags.h"
 
+#include "simulate_description.h"
+
 #include "gsp/printable_text.h"
 #include "gsp/tolerances.h"
 
@@ -78,11 +80,14 @@ void plot(const std::vector<RobustnessCase>& cases, const std::string& dir, std:
 }
 
 void print_summary(const Options& o, const std::vector<RobustnessCase>& cases) {
-  fmt::print("{} plants drawn from {} (seeds {} to {}), both laws on {} state, {} s of sea state {} {}:\n\n", o.plants,
+  fmt::print("{} plants drawn from {} (seeds {} to {}), both laws on {} state, {} s of sea state {} {}:\n", o.plants,
              printable(o.tolerances), o.first_seed, o.first_seed + static_cast<std::uint64_t>(o.plants) - 1,
              o.state == StateSource::estimated ? "estimated" : "exact", o.duration, o.sea_state,
              o.mounting == Mounting::deck ? "on the deck" : "in the lab");
-  fmt::print("{:<16} {:>9}  {:>33}  {:>33}  {:>24}\n", "law", "workable", "plate 2's largest error (mm)",
+  if (const std::string integral = studies::describeIntegralAction(studies::robustnessScenario(o, 0));
+      !integral.empty())
+    fmt::print("{}\n", integral);
+  fmt::print("\n{:<16} {:>9}  {:>33}  {:>33}  {:>24}\n", "law", "workable", "plate 2's largest error (mm)",
              "plate 2's mean error (mm)", "largest leg force (N)");
   fmt::print("{:<16} {:>9}  {:>10} {:>10} {:>11}  {:>10} {:>10} {:>11}  {:>7} {:>7} {:>8}\n", "", "", "median", "95 %",
              "worst", "median", "95 %", "worst", "median", "95 %", "worst");

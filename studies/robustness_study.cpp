@@ -37,6 +37,9 @@ OptionTable<O> make_table() {
                                    "random seed of the sea and the noise"),
       actuatorsRow<O>("actuators", &O::actuators),
       frictionCompensationRow<O>("friction_compensation", &O::friction_compensation),
+      paperIntegralRow<O>("ki1", "--ki", &O::ki1, 1),
+      paperIntegralRow<O>("ki2", "--ki2", &O::ki2, 2),
+      computedTorqueIntegralRow<O>("ct_ki", &O::ct_ki),
       stateRow<O>("state", &O::state, "what the controllers see: estimated (the sensors) or exact"),
       strictInertiaRow<O>("strict_inertia", &O::strict_inertia),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
@@ -73,6 +76,11 @@ std::optional<OptionProblem> findRobustnessProblem(const RobustnessOptions& o) {
   if (o.friction_compensation != FrictionCompensation::none && o.actuators == Actuators::none)
     return problem({"friction_compensation", "actuators"},
                    "the legs are ideal (--actuators none): there is no drive friction to compensate");
+  const SimulateOptions defaults;
+  if (std::string p = computedTorqueIntegralProblem(defaults.ct_kp, defaults.ct_kd, o.ct_ki); !p.empty())
+    return problem({"ct_ki"}, p);
+  if (o.mounting == Mounting::deck && o.ki1 != 0)
+    return problem({"ki1", "mounting"}, "on the deck there is no lower stage to integrate");
   return std::nullopt;
 }
 
@@ -86,6 +94,9 @@ SimulateOptions robustnessScenario(const RobustnessOptions& o, int plant) {
   s.state = o.state;
   s.actuators = o.actuators;
   s.friction_compensation = o.friction_compensation;
+  s.ki1 = o.ki1;
+  s.ki2 = o.ki2;
+  s.ct_ki = o.ct_ki;
   s.strict_inertia = o.strict_inertia;
   s.plant_tolerances = o.tolerances;
   s.plant_seed = o.first_seed + static_cast<std::uint64_t>(plant);

@@ -28,6 +28,7 @@ struct RobustnessOptions {
   std::uint64_t seed = 1;                     // of the sea and the noise
   Actuators actuators = Actuators::robot;
   FrictionCompensation friction_compensation = FrictionCompensation::desired;
+  double ki1 = 0, ki2 = 0, ct_ki = 0;  // integral action (SimulateOptions'); 0: none
   StateSource state = StateSource::estimated;
   bool strict_inertia = false;
   // The command line's own:

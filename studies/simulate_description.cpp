@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace gsp::studies {
@@ -16,6 +18,15 @@ std::string runLabel(RunKind run, const SimulateOptions& o) {
   return deck                    ? "paper's law, on the deck"
          : run == RunKind::paper ? "paper's law, coupled plant"
                                  : "paper's law, decoupled plant";
+}
+
+std::string describeIntegralAction(const SimulateOptions& o) {
+  std::string w;
+  const bool paper = std::any_of(o.runs.begin(), o.runs.end(), [](RunKind r) { return r != RunKind::computed_torque; });
+  const bool ct = std::find(o.runs.begin(), o.runs.end(), RunKind::computed_torque) != o.runs.end();
+  if (paper && (o.ki1 > 0 || o.ki2 > 0)) w += fmt::format("paper's law K_I {:g}, {:g} N/(m s)", o.ki1, o.ki2);
+  if (ct && o.ct_ki > 0) w += fmt::format("{}computed torque K_I {:g} 1/s^3", w.empty() ? "" : "; ", o.ct_ki);
+  return w.empty() ? w : "integral action: " + w;
 }
 
 std::string describeMeasurement(const SimulateOptions& o) {

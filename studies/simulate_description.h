@@ -28,6 +28,9 @@ std::string runLabel(RunKind run, const SimulateOptions& o);
 // What the controllers are fed: the exact state or the sensors and the estimator.
 std::string describeMeasurement(const SimulateOptions& o);
 
+// "integral action: ..." with each law's K_I, or empty when there is none.
+std::string describeIntegralAction(const SimulateOptions& o);
+
 // The motion's peaks and plate 1's reference scale, and why it is not 1:1.
 std::string describeReference(const SimulateOptions& o, const PlateReference& reference);
 

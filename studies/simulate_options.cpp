@@ -159,9 +159,12 @@ OptionTable<O> make_table() {
                    "paper's law K_D, stage 1 (and N m s/rad)"),
       numberRow<O>("control.paper.kp2", "--kp2", &O::kp2, openLow(0, 1e8), "N/m", "paper's law K_P, stage 2"),
       numberRow<O>("control.paper.kd2", "--kd2", &O::kd2, closed(0, 1e7), "N s/m", "paper's law K_D, stage 2"),
+      paperIntegralRow<O>("control.paper.ki1", "--ki", &O::ki1, 1),
+      paperIntegralRow<O>("control.paper.ki2", "--ki2", &O::ki2, 2),
       numberRow<O>("control.computed_torque.kp", "--ct-kp", &O::ct_kp, openLow(0, 1e6), "1/s^2",
                    "computed-torque K_P (up to 1 kHz bandwidth)"),
       numberRow<O>("control.computed_torque.kd", "--ct-kd", &O::ct_kd, closed(0, 2e3), "1/s", "computed-torque K_D"),
+      computedTorqueIntegralRow<O>("control.computed_torque.ki", &O::ct_ki),
       frictionCompensationRow<O>("control.computed_torque.friction", &O::friction_compensation),
       stateRow<O>("measurement.state", &O::state,
                   "what the controllers are fed: estimated (the leg encoders through the estimator) or exact (the "
@@ -321,9 +324,13 @@ std::optional<OptionProblem> findOptionProblem(const SimulateOptions& o) {
       std::find(o.runs.begin(), o.runs.end(), RunKind::computed_torque) == o.runs.end())
     return problem({"control.computed_torque.friction", "control.runs"},
                    "only computed torque compensates friction, and it is not among the runs");
+  if (std::string p = computedTorqueIntegralProblem(o.ct_kp, o.ct_kd, o.ct_ki); !p.empty())
+    return problem({"control.computed_torque.ki", "control.computed_torque.kp", "control.computed_torque.kd"}, p);
   const bool deck = o.mounting == Mounting::deck;
   if (deck) {
     // What only the lab has: said, not silently ignored.
+    if (o.ki1 != 0)
+      return problem({"control.paper.ki1", "robots.mounting"}, "on the deck there is no lower stage to integrate");
     if (o.lower != SimulateOptions{}.lower)
       return problem({"robots.lower", "robots.mounting"}, "on the deck there is no lower stage");
     if (!o.plant_lower.empty())
@@ -409,10 +416,10 @@ SimulationOptions simulationOptions(RunKind run, const SimulateOptions& o) {
   s.friction_compensation = o.friction_compensation;
   if (run == RunKind::computed_torque) {
     s.law = ControlLaw::computed_torque;
-    s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd};
+    s.gains = {o.ct_kp, o.ct_kd, o.ct_kp, o.ct_kd, o.ct_ki, o.ct_ki};
   } else {
     s.law = ControlLaw::paper_pd;
-    s.gains = {o.kp1, o.kd1, o.kp2, o.kd2};
+    s.gains = {o.kp1, o.kd1, o.kp2, o.kd2, o.ki1, o.ki2};
     s.coupled_plant = run == RunKind::paper;
   }
   return s;

@@ -97,6 +97,7 @@ struct SimulateOptions {
   double kp1 = ControllerGains::paper().kp1, kd1 = ControllerGains::paper().kd1;
   double kp2 = ControllerGains::paper().kp2, kd2 = ControllerGains::paper().kd2;
   double ct_kp = ControllerGains::computedTorque().kp1, ct_kd = ControllerGains::computedTorque().kd1;  // both stages
+  double ki1 = 0, ki2 = 0, ct_ki = 0;  // integral action (N/(m s); computed torque: 1/s^3, both stages); 0: none
   FrictionCompensation friction_compensation = FrictionCompensation::none;  // computed torque's
   // What the controller is fed: the leg encoders through the estimator
   // (gsp/sensing.h), or the simulator's state with the optional noise and

@@ -44,6 +44,32 @@ OptionRow<O> inputFileRow(std::string key, std::string flag, std::string O::*fie
   return row;
 }
 
+// Integral action's gains (gsp/controller.h, integrateErrors): the paper's
+// law's, per stage (N/(m s)), and computed torque's, both stages (1/s^3).
+template <class O>
+OptionRow<O> paperIntegralRow(std::string key, std::string flag, double O::*field, int stage) {
+  return numberRow<O>(std::move(key), std::move(flag), field, closed(0, 1e8), "N/(m s)",
+                      stage == 1 ? "paper's law integral gain K_I, stage 1 (and N m/(rad s)); 0: none. On the "
+                                   "coupled plant its integral starts with the M600's weight, which the law's "
+                                   "gravity term leaves out"
+                                 : "paper's law integral gain K_I, stage 2; 0: none");
+}
+
+template <class O>
+OptionRow<O> computedTorqueIntegralRow(std::string key, double O::*field) {
+  return numberRow<O>(std::move(key), "--ct-ki", field, closed(0, 1e9), "1/s^3",
+                      "computed-torque integral gain K_I, both stages, below K_P K_D (where the error's loop "
+                      "e''' + K_D e'' + K_P e' + K_I e = 0 is stable); 0: none");
+}
+
+// Routh-Hurwitz on computed torque's error polynomial s^3 + K_D s^2 + K_P s
+// + K_I (its loop on its own model): what is wrong with K_I, or empty.
+inline std::string computedTorqueIntegralProblem(double kp, double kd, double ki) {
+  if (ki == 0 || ki < kp * kd) return "";
+  return "K_I = " + numberWords(ki) +
+         " 1/s^3 makes computed torque's loop unstable: it must be below K_P K_D = " + numberWords(kp * kd) + " 1/s^3";
+}
+
 // Computed torque's friction compensation, --friction-compensation.
 template <class O>
 OptionRow<O> frictionCompensationRow(std::string key, FrictionCompensation O::*field) {

@@ -292,6 +292,25 @@ TEST(SimulateCli, TheRobotsDrivesAreSimulatedAndReported) {
       << refused.output;
 }
 
+// Integral action: the paper's law on the coupled plant, not workable
+// without it (plate 1 sags below the reference), holds the quick run with
+// it and says so; gains computed torque cannot be stable with, and stage 1's
+// on the deck, are bad input naming the keys.
+TEST(SimulateCli, IntegralActionIsAnOptionOfBothLaws) {
+  const Outcome o = gsp_simulate(
+      "integral", " --no-plots --duration 1 --runs paper,computed-torque --ki 1000 --ki2 1000 --ct-ki 50000");
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_OUTPUT_HAS(o, "integral action: paper's law K_I 1000, 1000 N/(m s); computed torque K_I 50000 1/s^3");
+  const Outcome unstable = gsp_simulate("integral_unstable", quick(1) + " --ct-ki 250000");
+  EXPECT_EQ(unstable.exit_code, 2) << unstable.output;
+  EXPECT_OUTPUT_HAS(unstable, "--ct-ki");
+  EXPECT_OUTPUT_HAS(unstable, "unstable: it must be below K_P K_D = 250000 1/s^3");
+  const Outcome deck = gsp_simulate("integral_deck", quick(1) + " --mounting deck --ki 1000");
+  EXPECT_EQ(deck.exit_code, 2) << deck.output;
+  EXPECT_OUTPUT_HAS(deck, "--ki");
+  EXPECT_OUTPUT_HAS(deck, "no lower stage to integrate");
+}
+
 // --plant-tolerances: zero deviations are the nominal plant byte for byte,
 // a seed draws the same plant twice and another seed another; a bad file is
 // bad input at its line and key.

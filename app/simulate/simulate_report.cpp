@@ -66,6 +66,7 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
   }
   fmt::print("{}\n", describeReference(o, reference));
   fmt::print("{}\n", describeMeasurement(o));
+  if (const std::string integral = studies::describeIntegralAction(o); !integral.empty()) fmt::print("{}\n", integral);
 }
 
 void reportRunProblems(const SimulateRun& r) {

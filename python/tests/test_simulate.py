@@ -152,3 +152,16 @@ def test_the_legs_drives_are_in_the_series():
     assert 0 < run["metrics"]["stage2"]["rated_force_use"] < 1
     with pytest.raises(ValueError, match="friction_compensation.*ideal"):
         gsp.simulate(duration=1, runs=["computed-torque"], friction_compensation="desired")
+
+
+def test_integral_action_keeps_the_papers_law_on_the_coupled_plant():
+    """Without integral action plate 1 sags below its reference and stage 2's
+    legs run past their strokes within the first seconds; with it the law
+    holds. Computed torque's K_I at or above K_P K_D is refused."""
+    plain = gsp.simulate(duration=3, runs=["paper"])["runs"]["paper"]
+    assert plain["outcome"].startswith("not workable")
+    held = gsp.simulate(duration=3, runs=["paper"], ki=1000, ki2=1000)["runs"]["paper"]
+    assert held["outcome"] == "workable"
+    assert held["metrics"]["stage2"]["max_position_error_m"] < 1e-3
+    with pytest.raises(ValueError, match="ct_ki.*unstable"):
+        gsp.simulate(duration=1, runs=["computed-torque"], ct_ki=250000)

@@ -271,8 +271,12 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
 
   // Start on the reference with stage 2 at its goal, or, for the paper's law
   // on the coupled plant, at that law's equilibrium below the reference (it
-  // does not compensate the M600's weight), so the run has no start-up drop.
-  // On the deck plate 1 is the ship, exactly on its motion.
+  // does not compensate the M600's weight), so the run has no start-up drop;
+  // with integral action its integral is preloaded with that weight instead
+  // (a bumpless start on the reference). On the deck plate 1 is the ship,
+  // exactly on its motion.
+  const bool integral_action = o.gains.ki1 > 0 || o.gains.ki2 > 0;
+  const bool preload = o.law == ControlLaw::paper_pd && o.coupled_plant && integral_action;
   State x;
   PoseMotion r0;
   reference1(0, r0);
@@ -282,13 +286,15 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     const FrameMotion base0 = mountedMotion(frameMotion(start1), m.mount);
     goal_rel = poseMotion(relativeMotion(base0, frameMotion(stillPose(o.plate2_goal))));
     x << start1.p, goal_rel.p, start1.pd, goal_rel.pd;
-    if (o.law != ControlLaw::paper_pd || !o.coupled_plant || deck) break;
+    if (o.law != ControlLaw::paper_pd || !o.coupled_plant || deck || preload) break;
     const Vector6d next = r0.p - paperLawSag(m, x.head<12>(), o.gains.kp1);
     const double change = (next - start1.p).norm();
     start1.p = next;
     if (change < 1e-13) break;
   }
   if (Status s = initController(nominal, *ctrl, x.head<12>()); !s.ok()) return result.status = s;
+  if (preload)
+    if (Status s = preloadIntegral(nominal, *ctrl, x.head<12>()); !s.ok()) return result.status = s;
 
   PlateSensing sensing(nominal, o, x);
   const LegDrives nominal_drives(nominal);
@@ -373,10 +379,12 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     sensing.record(x, truth, legs - o.encoder_offset, leg_rates);
     PlateState seen;
     if (!sensing.measure(seen).ok() ||
-        !controllerStep(nominal, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok())
+        !controllerStep(nominal, o.law, o.gains, *ctrl, seen, ref, o.plate2_goal, U).ok()) {
       ++result.controller_faults;
-    else if (compensate_friction)
-      addFrictionCompensation(nominal_drives, *ctrl, ref, o.friction_compensation, U);
+    } else {
+      if (compensate_friction) addFrictionCompensation(nominal_drives, *ctrl, ref, o.friction_compensation, U);
+      if (integral_action) integrateErrors(nominal, o.gains, *ctrl, ref, o.control_period);
+    }
     for (int i = 0; i < 12; ++i) {
       const double limit = limits[i / 6];
       if (std::abs(U[i]) > limit) {

@@ -12,6 +12,7 @@
 //   p2_d, p2_d', p2_d'' follows from the goal and plate 1's measured motion
 //   and commanded acceleration (base-motion compensation). Gains in 1/s^2
 //   and 1/s.
+// Either law takes integral action as an option (integrateErrors below).
 #pragma once
 
 #include "gsp/core/control_laws.h"
@@ -33,6 +34,24 @@ using ControllerData = core::ControllerData<double>;
 // Prepares the workspace; the safe output starts as the leg forces that hold
 // `p_hold` (plate coordinates) still on the coupled model.
 Status initController(const DualStageModel& m, ControllerData& data, const Vector12d& p_hold);
+
+// Integral action, off while ki1 = ki2 = 0 (ControllerGains): after a step
+// that succeeded, data.integral += K_I e dt per plate coordinate, e the
+// step's own position error (plate 1 against ref1, plate 2 against its
+// goal as seen from its base, as the law's K_P term has them), and the
+// next step adds it: the paper's law T += K_I integral of e (ki in N/(m s)
+// and N m/(rad s)), computed torque a += K_I integral of e (1/s^3). A
+// refused step integrates nothing, so a held output winds nothing up. On
+// the deck stage 1 has no law.
+void integrateErrors(const DualStageModel& m, const ControllerGains& g, ControllerData& data, const PoseMotion& ref1,
+                     double dt);
+
+// A bumpless start for the paper's law with integral action: data.integral
+// preloaded so that the law's forces at `p_hold` at rest, with no error,
+// are initController's hold on the coupled model (stage 1 then carries the
+// M600's weight, which its single-stage gravity term leaves out, from the
+// first tick). Computed torque's model is the hold's: nothing to preload.
+Status preloadIntegral(const DualStageModel& m, ControllerData& data, const Vector12d& p_hold);
 
 // The measured state in plate coordinates: p2 and p2' relative to stage 2's
 // base, from the world measurements.

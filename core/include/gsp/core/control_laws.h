@@ -21,10 +21,14 @@ namespace gsp::core {
 enum class ControlLaw { paper_pd, computed_torque };
 
 // Gains per stage; units in gsp/controller.h. The defaults of both laws
-// (the paper's K_P = 1e4, K_D = 1e3) are these, and nowhere else.
+// (the paper's K_P = 1e4, K_D = 1e3) are these, and nowhere else. The
+// integral gains (0: no integral action) are the runtime's integrator's
+// (gsp/controller.h, integrateErrors); the laws add what it integrated,
+// ControllerData::integral.
 template <typename real>
 struct ControllerGains {
   real kp1, kd1, kp2, kd2;
+  real ki1 = 0, ki2 = 0;
   static ControllerGains paper() { return {real(1e4), real(1e3), real(1e4), real(1e3)}; }
   static ControllerGains computedTorque() { return {real(2500), real(100), real(2500), real(100)}; }
 };
@@ -54,6 +58,11 @@ struct ControllerData {
   FrameMotion<real> plate1, base;
   Transform<real> plate2;
   Vec12<real> last_output = Vec12<real>::Zero();
+  // Integral action's term per plate coordinate, added to the law's
+  // (paper: to T, N and N m; computed torque: to a, m/s^2 and rad/s^2),
+  // carried from step to step by whoever integrates it (the runtime's
+  // integrateErrors); zero, as the firmware leaves it: a plain PD.
+  Vec12<real> integral = Vec12<real>::Zero();
 };
 
 namespace detail {
@@ -154,8 +163,8 @@ GSP_NOINLINE PoseMotion<real> relativeGoal(const FrameMotion<real>& base, const 
 // one stage's J_d at a time on the stack.
 template <typename real>
 GSP_NOINLINE Status<real> paperStage(const real* param, real leg_damping, const StageLimits<real>& lim, int stage,
-                                     real kp, real kd, const PoseMotion<real>& goal, const real* p, const real* pd,
-                                     real* U) {
+                                     real kp, real kd, const real* integral, const PoseMotion<real>& goal,
+                                     const real* p, const real* pd, real* U) {
   RowMat6<real> Jd;
   Vec6<real> T;
   taskGravity(p, param, Jd.data(), T.data());  // T = Pbar first
@@ -172,7 +181,7 @@ GSP_NOINLINE Status<real> paperStage(const real* param, real leg_damping, const 
     real qbar = 0;
     for (int i = 0; i < 6; ++i)
       qbar += Jd(i, j) * legs_rate[i];
-    T[j] += kp * (goal.p[j] - p[j]) + kd * (goal.pd[j] - pd[j]) - qbar;
+    T[j] += kp * (goal.p[j] - p[j]) + kd * (goal.pd[j] - pd[j]) + integral[j] - qbar;
   }
   return checkedLegForces<real>(Jd, T, lim.max_condition, stage, Eigen::Map<Vec6<real>>(U));
 }
@@ -183,8 +192,8 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
                      const PoseMotion<real>& ref1, const Vec6<real>& goal2, Vec12<real>& U) {
   if (m.mounting == Mounting::deck) {
     U.template head<6>().setZero();
-  } else if (Status<real> s = paperStage<real>(m.lower_param, m.lower_leg_damping, lim.lower, 1, g.kp1, g.kd1, ref1,
-                                               d.p.data(), d.pd.data(), U.data());
+  } else if (Status<real> s = paperStage<real>(m.lower_param, m.lower_leg_damping, lim.lower, 1, g.kp1, g.kd1,
+                                               d.integral.data(), ref1, d.p.data(), d.pd.data(), U.data());
              !s.ok()) {
     return s;
   }
@@ -195,8 +204,8 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   for (int k = 0; k < layout::kParam; ++k)
     d.dyn.upper_param[k] = m.upper_param[k];
   setBaseGravity<real>(d.dyn.upper_param, base.T.R.transpose() * m.gravity);
-  return paperStage<real>(d.dyn.upper_param, m.upper_leg_damping, lim.upper, 2, g.kp2, g.kd2, d.goal2, d.p.data() + 6,
-                          d.pd.data() + 6, U.data() + 6);
+  return paperStage<real>(d.dyn.upper_param, m.upper_leg_damping, lim.upper, 2, g.kp2, g.kd2, d.integral.data() + 6,
+                          d.goal2, d.p.data() + 6, d.pd.data() + 6, U.data() + 6);
 }
 
 // Computed torque's commanded accelerations a = p_d'' + K_D e' + K_P e: plate
@@ -215,9 +224,10 @@ GSP_NOINLINE void commandedAccelerations(const DualStageParameters<real>& m, con
   if (m.mounting == Mounting::deck)
     a.template head<6>() = p1dd;
   else
-    a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1);
+    a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1) + d.integral.template head<6>();
   d.goal2 = relativeGoal(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())), goal2);
-  a.template tail<6>() = d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2);
+  a.template tail<6>() =
+      d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2) + d.integral.template tail<6>();
 }
 
 // In the lab plate 1 follows its reference under stage 1's law; on the deck
