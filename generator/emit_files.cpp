@@ -108,7 +108,12 @@ std::string declaration(const EmittedKernel& e) {
     os << "  static constexpr int " << in.name << "_size = " << in.symbols.size() << ";\n";
   for (const KernelOutput* op : parameter_outputs(k)) {
     const KernelOutput& o = *op;
-    os << "  static constexpr int " << o.name << "_size = " << o.values.size() << ";\n";
+    // Entries written at an index (a plate part filling only its share)
+    // still need the whole array.
+    size_t size = o.values.size();
+    for (int i : o.index)
+      size = std::max(size, static_cast<size_t>(i) + 1);
+    os << "  static constexpr int " << o.name << "_size = " << size << ";\n";
     if (o.cols == 1) continue;
     os << "  static constexpr int " << o.name << "_rows = " << o.rows << ", " << o.name << "_cols = " << o.cols
        << ";\n";

@@ -321,6 +321,7 @@ const std::vector<KernelRecipe>& kernel_recipes() {
       {"task_jacobian", task_jacobian_kernel},
       {"task_gravity", task_gravity_kernel},
       {"task_space", task_space_kernel},
+      {"task_regressor", task_regressor_kernel},
       {"moving_task_space", moving_task_space_kernel},
   };
   return r;

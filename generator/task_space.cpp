@@ -257,6 +257,45 @@ KernelOutput jd_output() {
 
 void finish(Kernel& main, Kernel leg) { main.leg_helper = std::make_shared<const Kernel>(std::move(leg)); }
 
+// The plate's accelerations p'': symbols of their own, made once (the
+// regressor is the only kernel that takes them).
+const std::vector<symbol>& plate_accelerations() {
+  static const std::vector<symbol> a = [] {
+    std::vector<symbol> v;
+    for (const char* n : {"pdd_x", "pdd_y", "pdd_z", "pdd_alpha", "pdd_beta", "pdd_gamma"})
+      v.emplace_back(n);
+    return v;
+  }();
+  return a;
+}
+
+KernelInput accelerations_input(const StageSymbols& s) {
+  KernelInput in{"pdd", "their accelerations", {}, {}};
+  for (int k = 0; k < 6; ++k) {
+    in.symbols.push_back(plate_accelerations()[k]);
+    in.element_names.push_back(s.plate(k).name + "_ddot (" + s.plate(k).unit + "/s^2)");
+  }
+  return in;
+}
+
+// One group's task force H^T (M q'' + h + P) differentiated by one of its
+// parameters: the dynamics are linear in them, so this is the parameter's
+// column of the regressor.
+std::vector<ex> regressor_column(const GroupDynamics& g, const symbol& theta, const ExMatrix& H,
+                                 const std::vector<ex>& qdd) {
+  const size_t n = g.coords.size(), m = H[0].size();
+  std::vector<ex> force(n, 0), column(m, 0);
+  for (size_t r = 0; r < n; ++r) {
+    force[r] = g.h[r].diff(theta) + g.P[r].diff(theta);
+    for (size_t c = 0; c < n; ++c)
+      force[r] += g.M[r][c].diff(theta) * qdd[c];
+  }
+  for (size_t a = 0; a < m; ++a)
+    for (size_t r = 0; r < n; ++r)
+      column[a] += H[r][a] * force[r];
+  return column;
+}
+
 }  // namespace
 
 Kernel task_kinematics_kernel(const StageDerivation& d) {
@@ -378,6 +417,64 @@ Kernel moving_task_space_kernel(const StageDerivation& d) {
   k.outputs.push_back(symmetric_matrix("Mbar", "lower triangle of Mbar (12 x 12), row-major", plate.Mbar, false));
   k.outputs.push_back(dense_vector("Cbar_pd", "velocity terms over (twist, p)", plate.Cbar));
   k.outputs.push_back(dense_vector("Pbar", "gravity terms over (twist, p)", plate.Pbar));
+  finish(k, std::move(leg));
+  return k;
+}
+
+Kernel task_regressor_kernel(const StageDerivation& d) {
+  const std::string name = "task_regressor";
+  const StageSymbols& s = d.s;
+  Kernel k = plate_part(name,
+                        "Regressor of a stage on a fixed base: Y(p, p', p'') theta = Mbar p'' + Cbar p' + Pbar = "
+                        "J_d^T U, theta the standard parameters (docs/model.md section 11).",
+                        d, true, false);
+  k.inputs.insert(k.inputs.begin() + 2, accelerations_input(s));
+  Kernel leg = leg_part(name, d, true, false);
+  leg.inputs.insert(leg.inputs.begin() + 2, accelerations_input(s));
+  const LegKinematics lk = bind_leg_kinematics(leg, d);
+  // q'' = H p'' + s, once per leg.
+  std::vector<ex> qdd;
+  const char* const accel_names[3] = {"d_ddot", "theta_ddot", "psi_ddot"};
+  for (int r = 0; r < 3; ++r) {
+    ex a = lk.s[r];
+    for (int c = 0; c < 6; ++c)
+      a += lk.H[r][c] * plate_accelerations()[c];
+    qdd.push_back(bind_local(leg, accel_names[r], a));
+  }
+  // Per leg: its three bodies' inertial parameters in the param layout's
+  // order, then its drive's reflected mass (m_r d'') and viscous friction
+  // (c_v d'), each a column of six task forces: Y[6 * j + row].
+  std::vector<ex> leg_columns;
+  for (int j = L::leg_cross; j < L::kLegStride; ++j) {
+    const std::vector<ex> c = regressor_column(d.leg[0], s.leg_param(0, j), lk.H, qdd);
+    leg_columns.insert(leg_columns.end(), c.begin(), c.end());
+  }
+  for (const ex& factor : {qdd[0], ex(s.d(0).rate)})
+    for (int a = 0; a < 6; ++a)
+      leg_columns.push_back(lk.H[0][a] * factor);
+  leg.outputs = {jd_row(lk), helper_output(dense_vector("Y", "", leg_columns), kRegressorLegColumns * 6, false)};
+  // The plate with its payload: its own coordinates, H = identity.
+  ExMatrix E = zeros(6, 6);
+  for (int c = 0; c < 6; ++c)
+    E[c][c] = 1;
+  std::vector<ex> plate_qdd(plate_accelerations().begin(), plate_accelerations().end());
+  std::vector<ex> plate_columns;
+  std::vector<int> at;
+  for (int j = 0; j < L::kInertial; ++j) {
+    const std::vector<ex> c = regressor_column(d.plate, s.param[L::param_plate + j], E, plate_qdd);
+    for (int a = 0; a < 6; ++a) {
+      plate_columns.push_back(c[a]);
+      at.push_back(6 * (L::kLegs * kRegressorLegColumns + j) + a);
+    }
+  }
+  k.outputs.push_back(jd_output());
+  KernelOutput Y = dense_vector("Y",
+                                "column-major, Y[6 * j + row]: per leg (32 columns) its cross, cylinder and piston "
+                                "(10 each, as in param), its reflected mass and viscous friction, then the plate's 10",
+                                plate_columns);
+  Y.index = at;
+  Y.rows = 6 * kRegressorColumns;
+  k.outputs.push_back(Y);
   finish(k, std::move(leg));
   return k;
 }

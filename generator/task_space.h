@@ -24,6 +24,15 @@ Kernel task_space_kernel(const StageDerivation& d);
 // (base twist, plate pose): J_d and the 12 x 12 Mbar, Cbar, Pbar, with
 // gravity in the base frame. Independent of the base pose.
 Kernel moving_task_space_kernel(const StageDerivation& d);
+// The regressor of a stage on a fixed base: Y(p, p', p'') theta = J_d^T U
+// for the standard parameters theta, kRegressorColumns of them: per leg its
+// three bodies' inertial parameters (param's order), its reflected mass and
+// viscous friction, then the plate's (with its payload). A leg's Coulomb
+// friction is its J_d row times its friction law's shape, in closed form
+// where the law is (the runtime): J_d is an output too.
+inline constexpr int kRegressorLegColumns = 3 * 10 + 2;
+inline constexpr int kRegressorColumns = 6 * kRegressorLegColumns + 10;
+Kernel task_regressor_kernel(const StageDerivation& d);
 // The base frame's twist in its own axes from the base pose and rates:
 // twist = A base', its bias A' base', and world gravity in base axes.
 Kernel base_twist_kernel(const StageDerivation& d);

@@ -1,0 +1,105 @@
+// The generated regressor of a stage on a fixed base (task_regressor,
+// docs/model.md section 11): Y(p, p', p'') theta against the reduced model
+// task_space computes with the same parameters, and the drives' columns
+// against the reflected inertia and viscous friction in closed form.
+#include "test_robots.h"
+
+#include "gsp/core/reflected_inertia.h"
+
+#include <gsp_kernels.h>
+
+#include <iostream>
+
+namespace gsp::test {
+namespace {
+
+namespace L = gen::layout;
+constexpr int kLegColumns = 32, kColumns = 6 * kLegColumns + 10;
+static_assert(gen::task_regressor_info::Y_size == 6 * kColumns);
+
+// theta in the regressor's column order: per leg its three bodies' inertial
+// parameters as param holds them, its reflected mass and viscous friction,
+// then the plate's.
+Eigen::VectorXd standardParameters(const std::vector<double>& param, const Vector6d& reflected,
+                                   const Vector6d& viscous) {
+  Eigen::VectorXd theta(kColumns);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 30; ++j)
+      theta[kLegColumns * i + j] = param[L::param_leg + i * L::kLegStride + L::leg_cross + j];
+    theta[kLegColumns * i + 30] = reflected[i];
+    theta[kLegColumns * i + 31] = viscous[i];
+  }
+  for (int j = 0; j < 10; ++j)
+    theta[6 * kLegColumns + j] = param[L::param_plate + j];
+  return theta;
+}
+
+// J_d^T U as the reduced model has it, with the drives' reflected mass and
+// viscous friction: Mbar p'' + Cbar p' + Pbar + J_d^T (m_r (J_d p'' + s_d)
+// + c_v J_d p').
+Vector6d taskForce(const std::vector<double>& param, const Vector6d& p, const Vector6d& pd, const Vector6d& pdd,
+                   const Vector6d& reflected, const Vector6d& viscous) {
+  RowMatrix6d Jd;
+  double mbar[21];
+  Vector6d cbar, pbar;
+  gen::task_space(p.data(), pd.data(), param.data(), Jd.data(), mbar, cbar.data(), pbar.data());
+  Matrix6d M;
+  for (int k = 0; k < 21; ++k) {
+    const int r = gen::task_space_info::Mbar_row[k], c = gen::task_space_info::Mbar_col[k];
+    M(r, c) = M(c, r) = mbar[k];
+  }
+  Vector6d bias;
+  core::legLengthBias(p.data(), pd.data(), param.data(), bias.data());
+  const Vector6d legs_acc = Jd * pdd + bias, legs_rate = Jd * pd;
+  return M * pdd + cbar + pbar +
+         Jd.transpose() * (reflected.cwiseProduct(legs_acc) + viscous.cwiseProduct(legs_rate));
+}
+
+TEST(Regressor, TimesTheStandardParametersIsTheReducedModel) {
+  Rng rng(27);
+  for (const StageModel* stage : {&e1500(), &m600()}) {
+    std::vector<double> param(stage->param.begin(), stage->param.end());
+    double worst = 0;
+    for (int n = 0; n < 50; ++n) {
+      // Other parameters each time (the regressor must not depend on them):
+      // every inertial entry and every drive term perturbed.
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 30; ++j)
+          param[L::param_leg + i * L::kLegStride + L::leg_cross + j] *= uniform(rng, 0.5, 1.5);
+      for (int j = 0; j < 10; ++j)
+        param[L::param_plate + j] *= uniform(rng, 0.5, 1.5);
+      Vector6d reflected, viscous;
+      for (int i = 0; i < 6; ++i) {
+        reflected[i] = uniform(rng, 0, 300);
+        viscous[i] = uniform(rng, 0, 5000);
+      }
+      const Vector6d p = randomPose(*stage, rng), pd = randomVector6(rng, 0.5), pdd = randomVector6(rng, 3.0);
+      RowMatrix6d Jd;
+      Eigen::VectorXd Y(6 * kColumns);
+      gen::task_regressor(p.data(), pd.data(), pdd.data(), param.data(), Jd.data(), Y.data());
+      const Eigen::Map<const Eigen::Matrix<double, 6, kColumns>> Ymat(Y.data());
+      const Vector6d predicted = Ymat * standardParameters(param, reflected, viscous);
+      const Vector6d expected = taskForce(param, p, pd, pdd, reflected, viscous);
+      worst = std::max(worst, (predicted - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
+    }
+    std::cout << "[ info ] " << stage->robot.name << ": Y theta against the reduced model, worst relative "
+              << worst << "\n";
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
+// The regressor's J_d output is the task_jacobian kernel's.
+TEST(Regressor, ItsJacobianIsTheKinematicsKernels) {
+  Rng rng(28);
+  const StageModel& m = e1500();
+  const Vector6d p = randomPose(m, rng), pd = randomVector6(rng, 0.5), pdd = randomVector6(rng, 3.0);
+  RowMatrix6d Jd, expected;
+  Eigen::VectorXd Y(6 * kColumns);
+  Vector6d lengths;
+  gen::task_regressor(p.data(), pd.data(), pdd.data(), m.param.data(), Jd.data(), Y.data());
+  gen::task_jacobian(p.data(), m.param.data(), lengths.data(), expected.data());
+  EXPECT_LT((Jd - expected).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+}  // namespace
+}  // namespace gsp::test
