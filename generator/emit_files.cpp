@@ -108,12 +108,7 @@ std::string declaration(const EmittedKernel& e) {
     os << "  static constexpr int " << in.name << "_size = " << in.symbols.size() << ";\n";
   for (const KernelOutput* op : parameter_outputs(k)) {
     const KernelOutput& o = *op;
-    // Entries written at an index (a plate part filling only its share)
-    // still need the whole array.
-    size_t size = o.values.size();
-    for (int i : o.index)
-      size = std::max(size, static_cast<size_t>(i) + 1);
-    os << "  static constexpr int " << o.name << "_size = " << size << ";\n";
+    os << "  static constexpr int " << o.name << "_size = " << stored_size(o) << ";\n";
     if (o.cols == 1) continue;
     os << "  static constexpr int " << o.name << "_rows = " << o.rows << ", " << o.name << "_cols = " << o.cols
        << ";\n";
@@ -208,7 +203,7 @@ std::string registry(const std::vector<EmittedKernel>& kernels) {
       os << (i ? ", " : "") << "\"" << outs[i]->name << "\"";
     os << "}, {";
     for (size_t i = 0; i < outs.size(); ++i)
-      os << (i ? ", " : "") << outs[i]->values.size();
+      os << (i ? ", " : "") << stored_size(*outs[i]);
     os << "}, " << e.ops.total() << "},\n";
   }
   os << "};\ntemplate <typename real>\ninline constexpr KernelCall<real> kKernelCall[kKernelCount] = {\n";
@@ -308,12 +303,7 @@ std::string plate_call(const Kernel& k) {
   return s + "  " + k.name + "_plate<real>(" + args + ");\n";
 }
 
-int packed_size(const KernelOutput& o) {
-  int n = static_cast<int>(o.values.size());
-  for (int i : o.index)
-    n = std::max(n, i + 1);
-  return n;
-}
+int packed_size(const KernelOutput& o) { return static_cast<int>(stored_size(o)); }
 
 // The kernel again, with the leg helper run on Pack::lanes legs at once.
 std::string packed_driver(const EmittedKernel& e) {
@@ -421,7 +411,7 @@ std::string manifest(const std::vector<EmittedKernel>& kernels, const std::strin
       k["outputs"].push_back({{"name", o.name},
                               {"rows", o.rows},
                               {"cols", o.cols},
-                              {"stored", o.values.size()},
+                              {"stored", stored_size(o)},
                               {"lower_triangle_only", o.symmetric},
                               {"doc", o.doc}});
     }

@@ -6,6 +6,7 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -50,6 +51,16 @@ struct KernelOutput {
   bool filled_by_helper = false;  // only the leg helper writes it
   int leg_stride = 0;             // for a leg helper's output: the pointer passed advances by this per leg
 };
+
+// The entries an output's array holds: entries written at an index (a
+// plate part filling only its share of a leg helper's array) still need
+// the whole array.
+inline size_t stored_size(const KernelOutput& o) {
+  size_t n = o.values.size();
+  for (int i : o.index)
+    n = std::max(n, static_cast<size_t>(i) + 1);
+  return n;
+}
 
 struct Binding {
   symbol sym;

@@ -323,6 +323,7 @@ const std::vector<KernelRecipe>& kernel_recipes() {
       {"task_space", task_space_kernel},
       {"task_regressor", task_regressor_kernel},
       {"moving_task_space", moving_task_space_kernel},
+      {"moving_task_regressor", moving_task_regressor_kernel},
   };
   return r;
 }

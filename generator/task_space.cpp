@@ -278,6 +278,29 @@ KernelInput accelerations_input(const StageSymbols& s) {
   return in;
 }
 
+// The base twist's rate (v', w' in base axes): symbols of their own, made
+// once (the moving-base regressor is the only kernel that takes them).
+const std::vector<symbol>& twist_rates() {
+  static const std::vector<symbol> a = [] {
+    std::vector<symbol> v;
+    for (const char* n :
+         {"twist_dot_vx", "twist_dot_vy", "twist_dot_vz", "twist_dot_wx", "twist_dot_wy", "twist_dot_wz"})
+      v.emplace_back(n);
+    return v;
+  }();
+  return a;
+}
+
+KernelInput twist_rate_input(const StageSymbols& s) {
+  KernelInput in{
+      "twist_dot", "its rate in base axes (m/s^2, rad/s^2), as base_twist's A base'' + bias gives it", {}, {}};
+  for (int k = 0; k < 6; ++k) {
+    in.symbols.push_back(twist_rates()[k]);
+    in.element_names.push_back(s.twist[k].name + "_dot (" + s.twist[k].unit + "/s)");
+  }
+  return in;
+}
+
 // One group's task force H^T (M q'' + h + P) differentiated by one of its
 // parameters: the dynamics are linear in them, so this is the parameter's
 // column of the regressor.
@@ -426,7 +449,7 @@ Kernel task_regressor_kernel(const StageDerivation& d) {
   const StageSymbols& s = d.s;
   Kernel k = plate_part(name,
                         "Regressor of a stage on a fixed base: Y(p, p', p'') theta = Mbar p'' + Cbar p' + Pbar = "
-                        "J_d^T U, theta the standard parameters (docs/model.md section 11).",
+                        "J_d^T U, theta the standard parameters (docs/model.md section 12).",
                         d, true, false);
   k.inputs.insert(k.inputs.begin() + 2, accelerations_input(s));
   Kernel leg = leg_part(name, d, true, false);
@@ -472,6 +495,67 @@ Kernel task_regressor_kernel(const StageDerivation& d) {
                                 "column-major, Y[6 * j + row]: per leg (32 columns) its cross, cylinder and piston "
                                 "(10 each, as in param), its reflected mass and viscous friction, then the plate's 10",
                                 plate_columns);
+  Y.index = at;
+  Y.rows = 6 * kRegressorColumns;
+  k.outputs.push_back(Y);
+  finish(k, std::move(leg));
+  return k;
+}
+
+Kernel moving_task_regressor_kernel(const StageDerivation& d) {
+  const std::string name = "moving_task_regressor";
+  const StageSymbols& s = d.s;
+  Kernel k = plate_part(name,
+                        "Regressor of a stage on a moving base, from its twist and the twist's rate: Y theta = "
+                        "J_d^T U, the plate rows of moving_task_space's Mbar [twist' ; p''] + Cbar_pd + Pbar, theta "
+                        "as task_regressor's (docs/model.md section 12).",
+                        d, true, true);
+  k.inputs.insert(k.inputs.begin() + 2, accelerations_input(s));
+  k.inputs.insert(k.inputs.begin() + 4, twist_rate_input(s));
+  Kernel leg = leg_part(name, d, true, true);
+  leg.inputs.insert(leg.inputs.begin() + 2, accelerations_input(s));
+  leg.inputs.insert(leg.inputs.begin() + 4, twist_rate_input(s));
+  const LegKinematics lk = bind_leg_kinematics(leg, d);
+  // (twist, q)' = [E 0; 0 H] (twist, p)', (twist, q)'' = (twist', H p'' + s).
+  ExMatrix H = zeros(9, 12);
+  for (int c = 0; c < 6; ++c)
+    H[c][c] = 1;
+  std::vector<ex> qdd(twist_rates().begin(), twist_rates().end());
+  const char* const accel_names[3] = {"d_ddot", "theta_ddot", "psi_ddot"};
+  for (int r = 0; r < 3; ++r) {
+    ex a = lk.s[r];
+    for (int c = 0; c < 6; ++c) {
+      H[6 + r][6 + c] = lk.H[r][c];
+      a += lk.H[r][c] * plate_accelerations()[c];
+    }
+    qdd.push_back(bind_local(leg, accel_names[r], a));
+  }
+  // The plate rows only: J_d^T U is there (the base rows are the wrench on the base).
+  std::vector<ex> leg_columns;
+  for (int j = L::leg_cross; j < L::kLegStride; ++j) {
+    const std::vector<ex> c = regressor_column(d.twist_leg, s.leg_param(0, j), H, qdd);
+    leg_columns.insert(leg_columns.end(), c.begin() + 6, c.end());
+  }
+  for (const ex& factor : {qdd[6], ex(s.d(0).rate)})
+    for (int a = 0; a < 6; ++a)
+      leg_columns.push_back(lk.H[0][a] * factor);
+  leg.outputs = {jd_row(lk), helper_output(dense_vector("Y", "", leg_columns), kRegressorLegColumns * 6, false)};
+  ExMatrix E = zeros(12, 12);
+  for (int c = 0; c < 12; ++c)
+    E[c][c] = 1;
+  std::vector<ex> plate_qdd(twist_rates().begin(), twist_rates().end());
+  plate_qdd.insert(plate_qdd.end(), plate_accelerations().begin(), plate_accelerations().end());
+  std::vector<ex> plate_columns;
+  std::vector<int> at;
+  for (int j = 0; j < L::kInertial; ++j) {
+    const std::vector<ex> c = regressor_column(d.twist_plate, s.param[L::param_plate + j], E, plate_qdd);
+    for (int a = 0; a < 6; ++a) {
+      plate_columns.push_back(c[6 + a]);
+      at.push_back(6 * (L::kLegs * kRegressorLegColumns + j) + a);
+    }
+  }
+  k.outputs.push_back(jd_output());
+  KernelOutput Y = dense_vector("Y", "column-major, Y[6 * j + row], columns as task_regressor's", plate_columns);
   Y.index = at;
   Y.rows = 6 * kRegressorColumns;
   k.outputs.push_back(Y);

@@ -33,6 +33,9 @@ Kernel moving_task_space_kernel(const StageDerivation& d);
 inline constexpr int kRegressorLegColumns = 3 * 10 + 2;
 inline constexpr int kRegressorColumns = 6 * kRegressorLegColumns + 10;
 Kernel task_regressor_kernel(const StageDerivation& d);
+// The same on a moving base, over (base twist, plate pose) as
+// moving_task_space: Y(p, p', p'', twist, twist') theta = J_d^T U.
+Kernel moving_task_regressor_kernel(const StageDerivation& d);
 // The base frame's twist in its own axes from the base pose and rates:
 // twist = A base', its bias A' base', and world gravity in base axes.
 Kernel base_twist_kernel(const StageDerivation& d);

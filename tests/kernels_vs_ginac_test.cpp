@@ -77,11 +77,11 @@ void evaluate(const D::Kernel& k, const Arrays& in, Arrays& out) {
     values[b.sym] = b.value.subs(values).evalf();
   for (const D::KernelOutput& o : k.outputs) {
     if (o.filled_by_helper) {
-      out[o.name].assign(o.values.size(), 0.0);
+      out[o.name].assign(D::stored_size(o), 0.0);
       continue;
     }
     std::vector<double>& dst = out[o.name];
-    if (dst.empty()) dst.assign(o.values.size(), 0.0);
+    if (dst.empty()) dst.assign(D::stored_size(o), 0.0);
     for (size_t j = 0; j < o.values.size(); ++j) {
       const double v = to_double(o.values[j].subs(values));
       const size_t at = o.index.empty() ? j : o.index[j];

@@ -51,8 +51,7 @@ Vector6d taskForce(const std::vector<double>& param, const Vector6d& p, const Ve
   Vector6d bias;
   core::legLengthBias(p.data(), pd.data(), param.data(), bias.data());
   const Vector6d legs_acc = Jd * pdd + bias, legs_rate = Jd * pd;
-  return M * pdd + cbar + pbar +
-         Jd.transpose() * (reflected.cwiseProduct(legs_acc) + viscous.cwiseProduct(legs_rate));
+  return M * pdd + cbar + pbar + Jd.transpose() * (reflected.cwiseProduct(legs_acc) + viscous.cwiseProduct(legs_rate));
 }
 
 TEST(Regressor, TimesTheStandardParametersIsTheReducedModel) {
@@ -82,10 +81,60 @@ TEST(Regressor, TimesTheStandardParametersIsTheReducedModel) {
       const Vector6d expected = taskForce(param, p, pd, pdd, reflected, viscous);
       worst = std::max(worst, (predicted - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
     }
-    std::cout << "[ info ] " << stage->robot.name << ": Y theta against the reduced model, worst relative "
-              << worst << "\n";
+    std::cout << "[ info ] " << stage->robot.name << ": Y theta against the reduced model, worst relative " << worst
+              << "\n";
     EXPECT_LT(worst, 1e-12);
   }
+}
+
+// On a moving base: the plate rows of moving_task_space's model over (base
+// twist, p), Mbar [twist' ; p''] + Cbar_pd + Pbar, with the drives' terms
+// (stage 2's legs depend on p alone).
+TEST(Regressor, OnAMovingBaseTimesTheStandardParametersIsTheReducedModel) {
+  Rng rng(29);
+  const StageModel& stage = m600();
+  std::vector<double> param(stage.param.begin(), stage.param.end());
+  double worst = 0;
+  for (int n = 0; n < 50; ++n) {
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 30; ++j)
+        param[L::param_leg + i * L::kLegStride + L::leg_cross + j] *= uniform(rng, 0.5, 1.5);
+    for (int j = 0; j < 10; ++j)
+      param[L::param_plate + j] *= uniform(rng, 0.5, 1.5);
+    Vector6d reflected, viscous;
+    for (int i = 0; i < 6; ++i) {
+      reflected[i] = uniform(rng, 0, 300);
+      viscous[i] = uniform(rng, 0, 5000);
+    }
+    const Vector6d p = randomPose(stage, rng), pd = randomVector6(rng, 0.5), pdd = randomVector6(rng, 3.0);
+    const Vector6d twist = randomVector6(rng, 0.5), twist_dot = randomVector6(rng, 3.0);
+    RowMatrix6d Jd, Jd_model;
+    Eigen::VectorXd Y(6 * kColumns);
+    gen::moving_task_regressor(p.data(), pd.data(), pdd.data(), twist.data(), twist_dot.data(), param.data(), Jd.data(),
+                               Y.data());
+    const Eigen::Map<const Eigen::Matrix<double, 6, kColumns>> Ymat(Y.data());
+    const Vector6d predicted = Ymat * standardParameters(param, reflected, viscous);
+
+    double mbar[78];
+    Vector12d cbar, pbar, acc;
+    gen::moving_task_space(p.data(), pd.data(), twist.data(), param.data(), Jd_model.data(), mbar, cbar.data(),
+                           pbar.data());
+    Eigen::Matrix<double, 12, 12> M;
+    for (int k = 0; k < 78; ++k) {
+      const int r = gen::moving_task_space_info::Mbar_row[k], c = gen::moving_task_space_info::Mbar_col[k];
+      M(r, c) = M(c, r) = mbar[k];
+    }
+    acc << twist_dot, pdd;
+    Vector6d bias;
+    core::legLengthBias(p.data(), pd.data(), param.data(), bias.data());
+    const Vector6d expected =
+        (M * acc + cbar + pbar).tail<6>() +
+        Jd.transpose() * (reflected.cwiseProduct(Jd * pdd + bias) + viscous.cwiseProduct(Jd * pd));
+    worst = std::max(worst, (predicted - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
+    ASSERT_LT((Jd - Jd_model).cwiseAbs().maxCoeff(), 1e-14);
+  }
+  std::cout << "[ info ] M600 on a moving base: Y theta against the reduced model, worst relative " << worst << "\n";
+  EXPECT_LT(worst, 1e-12);
 }
 
 // The regressor's J_d output is the task_jacobian kernel's.
