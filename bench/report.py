@@ -80,6 +80,11 @@ def main():
         if ("/driven" in name or name.endswith("_driven/iterations:1")) and ideal:
             print(f"| {name}: with the leg drives vs ideal legs | {fmt_time(ns(b))} | {fmt_time(ns(ideal))} | "
                   f"{ns(b) / ns(ideal):.2f}x the time |")
+    for regressor, model in (("task_regressor", "task_space"), ("moving_task_regressor", "moving_task_space")):
+        b, m = rows.get("kernel/" + regressor), rows.get("kernel/" + model)
+        if b and m:
+            print(f"| {regressor}: the regressor vs its stage's reduced model ({model}) | {fmt_time(ns(b))} | "
+                  f"{fmt_time(ns(m))} | {ns(b) / ns(m):.2f}x the time |")
     for name, b in rows.items():
         if name.startswith("kernel/") and name.endswith("/packed"):
             scalar = rows.get(name[: -len("/packed")])
