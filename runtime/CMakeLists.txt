@@ -23,6 +23,7 @@ add_library(gsp_runtime STATIC
   src/full_coordinates.cpp
   src/kinematics.cpp
   src/leg_drives.cpp
+  src/regressor.cpp
   src/tolerances.cpp
   src/stage_dynamics.cpp
   src/kkt_check.cpp

@@ -5,6 +5,8 @@
 #include "test_robots.h"
 
 #include "gsp/core/reflected_inertia.h"
+#include "gsp/regressor.h"
+#include "gsp/robot_file.h"
 
 #include <gsp_kernels.h>
 
@@ -148,6 +150,38 @@ TEST(Regressor, ItsJacobianIsTheKinematicsKernels) {
   gen::task_regressor(p.data(), pd.data(), pdd.data(), m.param.data(), Jd.data(), Y.data());
   gen::task_jacobian(p.data(), m.param.data(), lengths.data(), expected.data());
   EXPECT_LT((Jd - expected).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+// The base parameters predict what the standard ones do on states they
+// were not found from, the same basis comes out of other samples, and the
+// no-effect columns are zero everywhere.
+TEST(BaseParameters, PredictTheForcesOfTheStandardParameters) {
+  for (const char* name : {"E1500", "M600"}) {
+    const StageModel m = makeStageModel(loadRobot(name));
+    const BaseParameters b = baseParameters(m);
+    const BaseParameters other = baseParameters(m, 200, 99);
+    EXPECT_EQ(b.base.size(), other.base.size()) << name;
+    std::cout << "[ info ] " << name << ": " << b.base.size() << " base parameters of " << kStandardParameters << ", "
+              << b.no_effect.size() << " standard ones with no effect on the leg forces, condition " << b.condition
+              << "\n";
+    const StandardParameters theta = standardParameters(m);
+    const Eigen::VectorXd beta = b.combine(theta);
+    Rng rng(31);
+    double worst = 0;
+    for (int n = 0; n < 20; ++n) {
+      const Vector6d p = randomPose(m, rng, 0.5), pd = randomVector6(rng, 0.3), pdd = randomVector6(rng, 3.0);
+      RegressorMatrix Y;
+      stageRegressor(m, p, pd, pdd, Y);
+      Vector6d base_force = Vector6d::Zero();
+      for (size_t k = 0; k < b.base.size(); ++k)
+        base_force += Y.col(b.base[k]) * beta[static_cast<Eigen::Index>(k)];
+      const Vector6d full = Y * theta;
+      worst = std::max(worst, (base_force - full).cwiseAbs().maxCoeff() / full.cwiseAbs().maxCoeff());
+      for (int j : b.no_effect)
+        EXPECT_EQ(Y.col(j).cwiseAbs().maxCoeff(), 0) << standardParameterName(j);
+    }
+    EXPECT_LT(worst, 1e-9) << name;
+  }
 }
 
 }  // namespace
