@@ -57,6 +57,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   short_type_errors.cpp
   simulate_runs.cpp
   speed_baseline.cpp
+  regressor.cpp
   stage_dynamics.cpp
   warnings.cpp
   workspace_check.cpp)

@@ -13,6 +13,7 @@ void bindRobots(py::module_& m);         // gsp.Robot, gsp.Body, gsp.robot_names
 void bindModels(py::module_& m);         // gsp.Stage, gsp.DualStage
 void bindKinematics(py::module_& m);     // inverse and forward kinematics, the workspace check
 void bindDynamics(py::module_& m);       // task-space model, forward and inverse dynamics (one stage, dual stage)
+void bindRegressor(py::module_& m);      // gsp.regressor, gsp.base_parameters
 void bindShipMotion(py::module_& m);     // gsp.ship_motion
 void bindSimulate(py::module_& m);       // gsp.simulate
 void bindOperability(py::module_& m);    // gsp.operability

@@ -41,6 +41,7 @@ PYBIND11_MODULE(gsp, m) {
   bindModels(m);
   bindKinematics(m);
   bindDynamics(m);
+  bindRegressor(m);
   bindShipMotion(m);
   bindSimulate(m);
   bindOperability(m);
