@@ -444,24 +444,35 @@ Kernel moving_task_space_kernel(const StageDerivation& d) {
   return k;
 }
 
-Kernel task_regressor_kernel(const StageDerivation& d) {
-  const std::string name = "task_regressor";
+// Both regressors: on a fixed base over the leg coordinates q and the plate
+// pose; on a moving base over (twist, q) and (twist, p) as
+// moving_task_space, of whose rows only the plate's (J_d^T U) are kept.
+Kernel regressor_kernel(const StageDerivation& d, const std::string& name, const std::string& doc,
+                        const std::string& y_doc, bool moving) {
   const StageSymbols& s = d.s;
-  Kernel k = plate_part(name,
-                        "Regressor of a stage on a fixed base: Y(p, p', p'') theta = Mbar p'' + Cbar p' + Pbar = "
-                        "J_d^T U, theta the standard parameters (docs/model.md section 12).",
-                        d, true, false);
-  k.inputs.insert(k.inputs.begin() + 2, accelerations_input(s));
-  Kernel leg = leg_part(name, d, true, false);
-  leg.inputs.insert(leg.inputs.begin() + 2, accelerations_input(s));
+  Kernel k = plate_part(name, doc, d, true, moving);
+  Kernel leg = leg_part(name, d, true, moving);
+  for (Kernel* part : {&k, &leg}) {
+    part->inputs.insert(part->inputs.begin() + 2, accelerations_input(s));
+    if (moving) part->inputs.insert(part->inputs.begin() + 4, twist_rate_input(s));
+  }
   const LegKinematics lk = bind_leg_kinematics(leg, d);
-  // q'' = H p'' + s, once per leg.
+  // q'' = H p'' + s, once per leg; on a moving base (twist, q)' = [E 0; 0 H]
+  // (twist, p)' and (twist, q)'' = (twist', H p'' + s).
+  const int base = moving ? 6 : 0;
+  ExMatrix H = zeros(base + 3, base + 6);
   std::vector<ex> qdd;
+  for (int c = 0; c < base; ++c) {
+    H[c][c] = 1;
+    qdd.push_back(twist_rates()[c]);
+  }
   const char* const accel_names[3] = {"d_ddot", "theta_ddot", "psi_ddot"};
   for (int r = 0; r < 3; ++r) {
     ex a = lk.s[r];
-    for (int c = 0; c < 6; ++c)
+    for (int c = 0; c < 6; ++c) {
+      H[base + r][base + c] = lk.H[r][c];
       a += lk.H[r][c] * plate_accelerations()[c];
+    }
     qdd.push_back(bind_local(leg, accel_names[r], a));
   }
   // Per leg: its three bodies' inertial parameters in the param layout's
@@ -469,32 +480,31 @@ Kernel task_regressor_kernel(const StageDerivation& d) {
   // (c_v d'), each a column of six task forces: Y[6 * j + row].
   std::vector<ex> leg_columns;
   for (int j = L::leg_cross; j < L::kLegStride; ++j) {
-    const std::vector<ex> c = regressor_column(d.leg[0], s.leg_param(0, j), lk.H, qdd);
-    leg_columns.insert(leg_columns.end(), c.begin(), c.end());
+    const std::vector<ex> c = regressor_column(moving ? d.twist_leg : d.leg[0], s.leg_param(0, j), H, qdd);
+    leg_columns.insert(leg_columns.end(), c.begin() + base, c.end());
   }
-  for (const ex& factor : {qdd[0], ex(s.d(0).rate)})
+  for (const ex& factor : {qdd[base], ex(s.d(0).rate)})
     for (int a = 0; a < 6; ++a)
       leg_columns.push_back(lk.H[0][a] * factor);
   leg.outputs = {jd_row(lk), helper_output(dense_vector("Y", "", leg_columns), kRegressorLegColumns * 6, false)};
   // The plate with its payload: its own coordinates, H = identity.
-  ExMatrix E = zeros(6, 6);
-  for (int c = 0; c < 6; ++c)
+  ExMatrix E = zeros(base + 6, base + 6);
+  for (int c = 0; c < base + 6; ++c)
     E[c][c] = 1;
-  std::vector<ex> plate_qdd(plate_accelerations().begin(), plate_accelerations().end());
+  std::vector<ex> plate_qdd(qdd.begin(), qdd.begin() + base);
+  plate_qdd.insert(plate_qdd.end(), plate_accelerations().begin(), plate_accelerations().end());
   std::vector<ex> plate_columns;
   std::vector<int> at;
   for (int j = 0; j < L::kInertial; ++j) {
-    const std::vector<ex> c = regressor_column(d.plate, s.param[L::param_plate + j], E, plate_qdd);
+    const std::vector<ex> c =
+        regressor_column(moving ? d.twist_plate : d.plate, s.param[L::param_plate + j], E, plate_qdd);
     for (int a = 0; a < 6; ++a) {
-      plate_columns.push_back(c[a]);
+      plate_columns.push_back(c[base + a]);
       at.push_back(6 * (L::kLegs * kRegressorLegColumns + j) + a);
     }
   }
   k.outputs.push_back(jd_output());
-  KernelOutput Y = dense_vector("Y",
-                                "column-major, Y[6 * j + row]: per leg (32 columns) its cross, cylinder and piston "
-                                "(10 each, as in param), its reflected mass and viscous friction, then the plate's 10",
-                                plate_columns);
+  KernelOutput Y = dense_vector("Y", y_doc, plate_columns);
   Y.index = at;
   Y.rows = 6 * kRegressorColumns;
   k.outputs.push_back(Y);
@@ -502,65 +512,21 @@ Kernel task_regressor_kernel(const StageDerivation& d) {
   return k;
 }
 
+Kernel task_regressor_kernel(const StageDerivation& d) {
+  return regressor_kernel(d, "task_regressor",
+                          "Regressor of a stage on a fixed base: Y(p, p', p'') theta = Mbar p'' + Cbar p' + Pbar = "
+                          "J_d^T U, theta the standard parameters (docs/model.md section 12).",
+                          "column-major, Y[6 * j + row]: per leg (32 columns) its cross, cylinder and piston (10 "
+                          "each, as in param), its reflected mass and viscous friction, then the plate's 10",
+                          false);
+}
+
 Kernel moving_task_regressor_kernel(const StageDerivation& d) {
-  const std::string name = "moving_task_regressor";
-  const StageSymbols& s = d.s;
-  Kernel k = plate_part(name,
-                        "Regressor of a stage on a moving base, from its twist and the twist's rate: Y theta = "
-                        "J_d^T U, the plate rows of moving_task_space's Mbar [twist' ; p''] + Cbar_pd + Pbar, theta "
-                        "as task_regressor's (docs/model.md section 12).",
-                        d, true, true);
-  k.inputs.insert(k.inputs.begin() + 2, accelerations_input(s));
-  k.inputs.insert(k.inputs.begin() + 4, twist_rate_input(s));
-  Kernel leg = leg_part(name, d, true, true);
-  leg.inputs.insert(leg.inputs.begin() + 2, accelerations_input(s));
-  leg.inputs.insert(leg.inputs.begin() + 4, twist_rate_input(s));
-  const LegKinematics lk = bind_leg_kinematics(leg, d);
-  // (twist, q)' = [E 0; 0 H] (twist, p)', (twist, q)'' = (twist', H p'' + s).
-  ExMatrix H = zeros(9, 12);
-  for (int c = 0; c < 6; ++c)
-    H[c][c] = 1;
-  std::vector<ex> qdd(twist_rates().begin(), twist_rates().end());
-  const char* const accel_names[3] = {"d_ddot", "theta_ddot", "psi_ddot"};
-  for (int r = 0; r < 3; ++r) {
-    ex a = lk.s[r];
-    for (int c = 0; c < 6; ++c) {
-      H[6 + r][6 + c] = lk.H[r][c];
-      a += lk.H[r][c] * plate_accelerations()[c];
-    }
-    qdd.push_back(bind_local(leg, accel_names[r], a));
-  }
-  // The plate rows only: J_d^T U is there (the base rows are the wrench on the base).
-  std::vector<ex> leg_columns;
-  for (int j = L::leg_cross; j < L::kLegStride; ++j) {
-    const std::vector<ex> c = regressor_column(d.twist_leg, s.leg_param(0, j), H, qdd);
-    leg_columns.insert(leg_columns.end(), c.begin() + 6, c.end());
-  }
-  for (const ex& factor : {qdd[6], ex(s.d(0).rate)})
-    for (int a = 0; a < 6; ++a)
-      leg_columns.push_back(lk.H[0][a] * factor);
-  leg.outputs = {jd_row(lk), helper_output(dense_vector("Y", "", leg_columns), kRegressorLegColumns * 6, false)};
-  ExMatrix E = zeros(12, 12);
-  for (int c = 0; c < 12; ++c)
-    E[c][c] = 1;
-  std::vector<ex> plate_qdd(twist_rates().begin(), twist_rates().end());
-  plate_qdd.insert(plate_qdd.end(), plate_accelerations().begin(), plate_accelerations().end());
-  std::vector<ex> plate_columns;
-  std::vector<int> at;
-  for (int j = 0; j < L::kInertial; ++j) {
-    const std::vector<ex> c = regressor_column(d.twist_plate, s.param[L::param_plate + j], E, plate_qdd);
-    for (int a = 0; a < 6; ++a) {
-      plate_columns.push_back(c[6 + a]);
-      at.push_back(6 * (L::kLegs * kRegressorLegColumns + j) + a);
-    }
-  }
-  k.outputs.push_back(jd_output());
-  KernelOutput Y = dense_vector("Y", "column-major, Y[6 * j + row], columns as task_regressor's", plate_columns);
-  Y.index = at;
-  Y.rows = 6 * kRegressorColumns;
-  k.outputs.push_back(Y);
-  finish(k, std::move(leg));
-  return k;
+  return regressor_kernel(d, "moving_task_regressor",
+                          "Regressor of a stage on a moving base, from its twist and the twist's rate: Y theta = "
+                          "J_d^T U, the plate rows of moving_task_space's Mbar [twist' ; p''] + Cbar_pd + Pbar, "
+                          "theta as task_regressor's (docs/model.md section 12).",
+                          "column-major, Y[6 * j + row], columns as task_regressor's", true);
 }
 
 Kernel base_twist_kernel(const StageDerivation& d) {

@@ -16,24 +16,21 @@ namespace gsp::test {
 namespace {
 
 namespace L = gen::layout;
-constexpr int kLegColumns = 32, kColumns = 6 * kLegColumns + 10;
+constexpr int kColumns = kStandardParameters;
 static_assert(gen::task_regressor_info::Y_size == 6 * kColumns);
 
-// theta in the regressor's column order: per leg its three bodies' inertial
-// parameters as param holds them, its reflected mass and viscous friction,
-// then the plate's.
-Eigen::VectorXd standardParameters(const std::vector<double>& param, const Vector6d& reflected,
-                                   const Vector6d& viscous) {
-  Eigen::VectorXd theta(kColumns);
-  for (int i = 0; i < 6; ++i) {
+// Other parameters each time (the regressor must not depend on them): every
+// inertial entry scaled by a factor in [0.5, 1.5], the drive terms drawn.
+void perturb(Rng& rng, std::vector<double>& param, Vector6d& reflected, Vector6d& viscous) {
+  for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 30; ++j)
-      theta[kLegColumns * i + j] = param[L::param_leg + i * L::kLegStride + L::leg_cross + j];
-    theta[kLegColumns * i + 30] = reflected[i];
-    theta[kLegColumns * i + 31] = viscous[i];
-  }
+      param[L::param_leg + i * L::kLegStride + L::leg_cross + j] *= uniform(rng, 0.5, 1.5);
   for (int j = 0; j < 10; ++j)
-    theta[6 * kLegColumns + j] = param[L::param_plate + j];
-  return theta;
+    param[L::param_plate + j] *= uniform(rng, 0.5, 1.5);
+  for (int i = 0; i < 6; ++i) {
+    reflected[i] = uniform(rng, 0, 300);
+    viscous[i] = uniform(rng, 0, 5000);
+  }
 }
 
 // J_d^T U as the reduced model has it, with the drives' reflected mass and
@@ -62,24 +59,14 @@ TEST(Regressor, TimesTheStandardParametersIsTheReducedModel) {
     std::vector<double> param(stage->param.begin(), stage->param.end());
     double worst = 0;
     for (int n = 0; n < 50; ++n) {
-      // Other parameters each time (the regressor must not depend on them):
-      // every inertial entry and every drive term perturbed.
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 30; ++j)
-          param[L::param_leg + i * L::kLegStride + L::leg_cross + j] *= uniform(rng, 0.5, 1.5);
-      for (int j = 0; j < 10; ++j)
-        param[L::param_plate + j] *= uniform(rng, 0.5, 1.5);
       Vector6d reflected, viscous;
-      for (int i = 0; i < 6; ++i) {
-        reflected[i] = uniform(rng, 0, 300);
-        viscous[i] = uniform(rng, 0, 5000);
-      }
+      perturb(rng, param, reflected, viscous);
       const Vector6d p = randomPose(*stage, rng), pd = randomVector6(rng, 0.5), pdd = randomVector6(rng, 3.0);
       RowMatrix6d Jd;
       Eigen::VectorXd Y(6 * kColumns);
       gen::task_regressor(p.data(), pd.data(), pdd.data(), param.data(), Jd.data(), Y.data());
       const Eigen::Map<const Eigen::Matrix<double, 6, kColumns>> Ymat(Y.data());
-      const Vector6d predicted = Ymat * standardParameters(param, reflected, viscous);
+      const Vector6d predicted = Ymat * standardParameters(param.data(), reflected, viscous);
       const Vector6d expected = taskForce(param, p, pd, pdd, reflected, viscous);
       worst = std::max(worst, (predicted - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
     }
@@ -98,16 +85,8 @@ TEST(Regressor, OnAMovingBaseTimesTheStandardParametersIsTheReducedModel) {
   std::vector<double> param(stage.param.begin(), stage.param.end());
   double worst = 0;
   for (int n = 0; n < 50; ++n) {
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 30; ++j)
-        param[L::param_leg + i * L::kLegStride + L::leg_cross + j] *= uniform(rng, 0.5, 1.5);
-    for (int j = 0; j < 10; ++j)
-      param[L::param_plate + j] *= uniform(rng, 0.5, 1.5);
     Vector6d reflected, viscous;
-    for (int i = 0; i < 6; ++i) {
-      reflected[i] = uniform(rng, 0, 300);
-      viscous[i] = uniform(rng, 0, 5000);
-    }
+    perturb(rng, param, reflected, viscous);
     const Vector6d p = randomPose(stage, rng), pd = randomVector6(rng, 0.5), pdd = randomVector6(rng, 3.0);
     const Vector6d twist = randomVector6(rng, 0.5), twist_dot = randomVector6(rng, 3.0);
     RowMatrix6d Jd, Jd_model;
@@ -115,7 +94,7 @@ TEST(Regressor, OnAMovingBaseTimesTheStandardParametersIsTheReducedModel) {
     gen::moving_task_regressor(p.data(), pd.data(), pdd.data(), twist.data(), twist_dot.data(), param.data(), Jd.data(),
                                Y.data());
     const Eigen::Map<const Eigen::Matrix<double, 6, kColumns>> Ymat(Y.data());
-    const Vector6d predicted = Ymat * standardParameters(param, reflected, viscous);
+    const Vector6d predicted = Ymat * standardParameters(param.data(), reflected, viscous);
 
     double mbar[78];
     Vector12d cbar, pbar, acc;

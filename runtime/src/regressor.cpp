@@ -20,17 +20,25 @@ void stageRegressor(const StageModel& m, const Vector6d& p, const Vector6d& pd, 
   if (Jd) *Jd = J;
 }
 
-StandardParameters standardParameters(const StageModel& m) {
+StandardParameters standardParameters(const double* param, const Vector6d& reflected_mass, const Vector6d& viscous) {
   StandardParameters theta;
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 30; ++j)
-      theta[kRegressorLegColumns * i + j] = m.param[L::param_leg + i * L::kLegStride + L::leg_cross + j];
-    theta[kRegressorLegColumns * i + 30] = m.reflected_mass[i];
-    theta[kRegressorLegColumns * i + 31] = m.robot.has_actuators ? m.robot.actuators[i].viscous : 0.0;
+      theta[kRegressorLegColumns * i + j] = param[L::param_leg + i * L::kLegStride + L::leg_cross + j];
+    theta[kRegressorLegColumns * i + 30] = reflected_mass[i];
+    theta[kRegressorLegColumns * i + 31] = viscous[i];
   }
   for (int j = 0; j < 10; ++j)
-    theta[6 * kRegressorLegColumns + j] = m.param[L::param_plate + j];
+    theta[6 * kRegressorLegColumns + j] = param[L::param_plate + j];
   return theta;
+}
+
+StandardParameters standardParameters(const StageModel& m) {
+  Vector6d viscous = Vector6d::Zero();
+  if (m.robot.has_actuators)
+    for (int i = 0; i < 6; ++i)
+      viscous[i] = m.robot.actuators[i].viscous;
+  return standardParameters(m.param.data(), Eigen::Map<const Vector6d>(m.reflected_mass.data()), viscous);
 }
 
 std::string standardParameterName(int j) {

@@ -146,10 +146,15 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
                 ", " + std::to_string(steps.size()) + "},\n";
     first += static_cast<int>(steps.size());
   };
-  for (const MainJobRecording& r : recordings) {
+  // Every `every`-th tick of a recording, as it was measured and commanded.
+  const auto stepsAlong = [](const MainJobRecording& r, size_t every) {
     Steps steps;
-    for (size_t k = 0; k < r.ticks.size(); k += 4000)
+    for (size_t k = 0; k < r.ticks.size(); k += every)
       steps.push_back({arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2)});
+    return steps;
+  };
+  for (const MainJobRecording& r : recordings) {
+    Steps steps = stepsAlong(r, 4000);
     const auto good = steps.back();
     auto nan_measurement = good, inf_measurement = good, nan_reference = good, far = good, fast = good, planar = good;
     auto far_f = good, fast_f = good;
@@ -188,9 +193,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
   for (const MainJobRecording& r : deck) {
     gsp_controller_config config = cAbiConfig<gsp_controller_config>(on_deck, r.law, r.gains);
     config.upper_limits = cAbiLimits<gsp_stage_limits>(on_deck.upper);
-    Steps steps;
-    for (size_t k = 0; k < r.ticks.size(); k += 250)
-      steps.push_back({arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2)});
+    Steps steps = stepsAlong(r, 250);
     const auto good = steps.back();
     auto nan_accel = good, raised = good;
     nan_accel.measurement[24 + 3] = firmware_cases::kNaN;  // the deck's roll acceleration
@@ -203,9 +206,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
   // law has no model to carry them).
   for (const MainJobRecording& r : recordings) {
     if (r.law != ControlLaw::computed_torque) continue;
-    Steps steps;
-    for (size_t k = 0; k < r.ticks.size(); k += 4000)
-      steps.push_back({arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2)});
+    Steps steps = stepsAlong(r, 4000);
     add_sequence(cAbiConfig<gsp_controller_config>(driven, r.law, r.gains), r.gains, arrayOf(r.start), steps);
   }
   for (const MainJobRecording& r : deck) {
@@ -214,9 +215,7 @@ inline std::string casesHeader(const DualStageModel& m, const std::vector<MainJo
     config.upper_limits = cAbiLimits<gsp_stage_limits>(on_deck.upper);
     for (int i = 0; i < 6; ++i)
       config.upper_reflected_mass[i] = driven.upper.reflected_mass[i];
-    Steps steps;
-    for (size_t k = 0; k < r.ticks.size(); k += 250)
-      steps.push_back({arrayOf(r.ticks[k].measurement), arrayOf(r.ticks[k].reference1, r.goal2)});
+    Steps steps = stepsAlong(r, 250);
     add_sequence(config, r.gains, arrayOf(r.start), steps);
   }
   std::string text =

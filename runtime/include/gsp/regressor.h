@@ -30,6 +30,8 @@ void stageRegressor(const StageModel& m, const Vector6d& p, const Vector6d& pd, 
 // theta of a stage: its parameters as the kernels hold them, its drives'
 // reflected mass and viscous friction (zero for ideal legs).
 StandardParameters standardParameters(const StageModel& m);
+// The same from a param array (layout of generated/gsp_kernels.h) and the drives' terms per leg.
+StandardParameters standardParameters(const double* param, const Vector6d& reflected_mass, const Vector6d& viscous);
 
 // What column j of the regressor is: "leg 3 piston I_xy (kg m^2)", "plate m (kg)".
 std::string standardParameterName(int j);
