@@ -24,6 +24,11 @@ add_library(gsp_runtime STATIC
   src/kinematics.cpp
   src/leg_drives.cpp
   src/regressor.cpp
+  src/excitation.cpp
+  src/identification.cpp
+  src/physical_consistency.cpp
+  src/robot_file_writer.cpp
+  src/zero_phase_filter.cpp
   src/tolerances.cpp
   src/stage_dynamics.cpp
   src/kkt_check.cpp
