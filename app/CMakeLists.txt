@@ -8,6 +8,7 @@ add_library(gsp_app STATIC
   dynamics/dynamics_command.cpp
   dynamics/dynamics_evaluation.cpp
   flag_checks.cpp
+  identify_command.cpp
   json_input.cpp
   kinematics_commands.cpp
   operability/operability_command.cpp

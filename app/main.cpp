@@ -2,6 +2,7 @@
 // paper's scenario). Run `gsp --help` for units and frames.
 #include "dynamics_command.h"
 #include "flag_checks.h"
+#include "identify_command.h"
 #include "kinematics_commands.h"
 #include "operability_command.h"
 #include "robot_command.h"
@@ -117,6 +118,7 @@ int run(int argc, char** argv) {
   gsp::app::addSensitivityCommand(app);
   gsp::app::addRobustnessCommand(app);
   gsp::app::addRobotCommand(app);
+  gsp::app::addIdentifyCommand(app);
   gsp::app::checkNumericFlags(app);
   if (argc > 1 && argv[1][0] != '-' && !isSubcommand(app, argv[1])) {
     std::cerr << "gsp: unknown subcommand \"" << argv[1] << "\"; the subcommands are " << subcommandList(app)

@@ -1,4 +1,5 @@
 find_package(tomlplusplus REQUIRED)
+find_package(NLopt REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 file(GLOB GSP_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.toml)
@@ -27,6 +28,7 @@ add_library(gsp_runtime STATIC
   src/excitation.cpp
   src/identification.cpp
   src/physical_consistency.cpp
+  src/recorded_run.cpp
   src/robot_file_writer.cpp
   src/zero_phase_filter.cpp
   src/tolerances.cpp
@@ -50,5 +52,5 @@ set_target_properties(gsp_runtime PROPERTIES EXPORT_NAME runtime POSITION_INDEPE
 target_include_directories(gsp_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gsp_runtime PUBLIC gsp::core PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto)
+target_link_libraries(gsp_runtime PUBLIC gsp::core PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto NLopt::nlopt)
 target_compile_options(gsp_runtime PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

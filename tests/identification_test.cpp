@@ -5,6 +5,7 @@
 // noise: its estimates against the plant's own base parameters within the
 // deviations it reports, and those deviations against the scatter over
 // seeds.
+#include "identification_records.h"
 #include "test_robots.h"
 
 #include "gsp/excitation.h"
@@ -77,71 +78,10 @@ TEST(FourierExcitation, StartsAtRestAndItsDerivativesAreItsPoses) {
   }
 }
 
-// The plant of the check: the E1500 with its drives, its pistons
-// 30 % heavier, its plate's inertia changed, a payload the nominal robot
-// does not know and its friction set (no Stribeck rise: the estimator
-// models Coulomb and viscous friction, not the rise).
-RobotDescription changed_plant(const RobotDescription& nominal) {
-  RobotDescription r = nominal;
-  for (LegBodies& leg : r.legs)
-    leg.piston.mass *= 1.3;
-  r.plate.inertia(0, 0) *= 1.15;
-  r.plate.inertia(2, 2) *= 0.9;
-  r.payload.mass = 180;
-  r.payload.com = Eigen::Vector3d(0.06, -0.04, 0.35);
-  r.payload.inertia = Eigen::Vector3d(14, 11, 9).asDiagonal();
-  for (int i = 0; i < kLegs; ++i) {
-    r.actuators[i].viscous = 500 + 40 * i;
-    r.actuators[i].coulomb = r.actuators[i].breakaway = 180 + 10 * i;
-  }
-  return r;
-}
-
-// A hand-set excitation, all six axes, inside the E1500's strokes.
-FourierExcitation test_excitation(const StageModel& m) {
-  FourierExcitation x;
-  x.centre = m.home;
-  Rng rng(11);
-  for (int k = 0; k < 6; ++k)
-    for (int l = 2; l <= x.harmonics; ++l) {
-      const double size = (k < 3 ? 0.08 : 0.08) / (l * 1.2);
-      x.a[k][l - 2] = uniform(rng, -size, size);
-      x.b[k][l - 2] = uniform(rng, -size, size) / l;
-    }
-  return x;
-}
-
-// What the rig records following x exactly for `seconds`: lengths by
-// inverse kinematics, forces from the plant's own model, plus noise.
-StageRecord record_of(const StageModel& plant, const FourierExcitation& x, double seconds, double rate,
-                      double encoder_noise, double force_noise, std::uint64_t seed) {
-  Rng rng(seed);
-  std::normal_distribution<double> normal(0, 1);
-  StageRecord r;
-  const long n = std::lround(seconds * rate) + 1;
-  for (long k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) / rate;
-    Vector6d p, pd, pdd, U;
-    x.sample(t, p, pd, pdd);
-    StageKinematics kin;
-    EXPECT_TRUE(inverseKinematics(plant, p, pd, kin).ok());
-    predictedForces(plant, p, pd, pdd, U);
-    Vector6d lengths = kin.lengths;
-    for (int i = 0; i < 6; ++i) {
-      lengths[i] += encoder_noise * normal(rng);
-      U[i] += force_noise * normal(rng);
-    }
-    r.time.push_back(t);
-    r.lengths.push_back(lengths);
-    r.forces.push_back(U);
-  }
-  return r;
-}
-
 TEST(Identification, RecoversAChangedPlantWithinItsOwnDeviations) {
   const StageModel nominal = makeStageModel(loadRobot("E1500"));
-  const StageModel plant = makeStageModel(changed_plant(nominal.robot));
-  const FourierExcitation x = test_excitation(nominal);
+  const StageModel plant = makeStageModel(changedPlant(nominal.robot));
+  const FourierExcitation x = testExcitation(nominal);
   // The plant's own base parameters and Coulomb forces: the truth.
   const BaseParameters basis = baseParameters(nominal);
   Eigen::VectorXd truth(basis.base.size() + 6);
@@ -158,7 +98,7 @@ TEST(Identification, RecoversAChangedPlantWithinItsOwnDeviations) {
   IdentifiedStage last;
   double nees = 0;  // mean over the seeds of the normalised squared error: nu when the covariance is right
   for (int s = 0; s < kSeeds; ++s) {
-    last = identifyStage(nominal, record_of(plant, x, 40, 500, 1e-6, 20, 100 + s));
+    last = identifyStage(nominal, recordOf(plant, x, 40, 500, 1e-6, 20, 100 + s));
     ASSERT_EQ(last.estimate.size(), nu);
     estimates.col(s) = last.estimate;
     sigmas.col(s) = last.sigma;
@@ -182,8 +122,8 @@ TEST(Identification, RecoversAChangedPlantWithinItsOwnDeviations) {
     worst_ratio = std::max({worst_ratio, ratio, 1 / ratio});
   }
   std::cout << "[ info ] " << nu << " unknowns, condition " << last.condition << ", " << last.fitted_samples
-            << " samples fitted at " << last.fit_rate << " Hz; outside 3 sigma: " << outside << " of "
-            << nu * kSeeds << "; claimed/scatter worst " << worst_ratio << "; mean NEES " << nees << "\n";
+            << " samples fitted at " << last.fit_rate << " Hz; outside 3 sigma: " << outside << " of " << nu * kSeeds
+            << "; claimed/scatter worst " << worst_ratio << "; mean NEES " << nees << "\n";
   std::cout << "[ info ] validation rms per leg: nominal " << last.validation_rms_nominal.transpose()
             << " N, identified " << last.validation_rms_identified.transpose() << " N\n";
   // A normal estimator puts 0.27 % outside 3 sigma; the estimates of one
@@ -210,7 +150,7 @@ TEST(Identification, RefusesARecordThatDoesNotExcite) {
   heave.b[2][1] = 0.01;
   for (const FourierExcitation* x : {&still, &heave}) {
     try {
-      identifyStage(nominal, record_of(nominal, *x, 30, 500, 1e-6, 20, 1));
+      identifyStage(nominal, recordOf(nominal, *x, 30, 500, 1e-6, 20, 1));
       ADD_FAILURE() << "a record without excitation was identified";
     } catch (const IdentificationError& e) {
       const std::string what = e.what();

@@ -177,15 +177,15 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   std::vector<long> kept;
   for (long k = first; k <= last; k += stride)
     kept.push_back(k);
-  const size_t n_fit = static_cast<size_t>(std::llround((1 - o.validation_fraction) * static_cast<double>(kept.size())));
+  const size_t n_fit =
+      static_cast<size_t>(std::llround((1 - o.validation_fraction) * static_cast<double>(kept.size())));
   out.fitted_samples = static_cast<int>(n_fit);
   out.validation_samples = static_cast<int>(kept.size() - n_fit);
   if (6 * static_cast<int>(n_fit) < 2 * nu)
-    throw IdentificationError("the record leaves " + std::to_string(n_fit) + " samples to fit at " +
-                              fixed(out.fit_rate, 4) + " Hz, too few for " + std::to_string(nu) +
-                              " unknowns: record longer (at least " +
-                              fixed((2 * nu / 6.0 / out.fit_rate + 2.0 * first / e.rate) / (1 - o.validation_fraction), 3) +
-                              " s)");
+    throw IdentificationError(
+        "the record leaves " + std::to_string(n_fit) + " samples to fit at " + fixed(out.fit_rate, 4) +
+        " Hz, too few for " + std::to_string(nu) + " unknowns: record longer (at least " +
+        fixed((2 * nu / 6.0 / out.fit_rate + 2.0 * first / e.rate) / (1 - o.validation_fraction), 3) + " s)");
 
   // Every sample's rows, forces and the nominal robot's prediction, each
   // added into the kept samples whose window covers it.
@@ -227,8 +227,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
     x = scale.cwiseProduct(xs);
     if (covariance) {
       const Eigen::MatrixXd R = qr.matrixQR().topRows(nu).triangularView<Eigen::Upper>();
-      const Eigen::MatrixXd Rinv =
-          R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(nu, nu));
+      const Eigen::MatrixXd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(nu, nu));
       *covariance = scale.asDiagonal() * (Rinv * Rinv.transpose()) * scale.asDiagonal();
     }
     return Aw;

@@ -18,13 +18,11 @@ std::string quoted(const std::string& s) {
     const auto u = static_cast<unsigned char>(c);
     if (c == '"' || c == '\\')
       out += std::string("\\") + c;
-    else if (u < 0x20 || u == 0x7f)
-    {
+    else if (u < 0x20 || u == 0x7f) {
       char escaped[8];
       std::snprintf(escaped, sizeof escaped, "\\u%04x", u);
       out += escaped;
-    }
-    else
+    } else
       out += c;
   }
   return out + "\"";

@@ -60,11 +60,11 @@ struct EstimatedMotion {
 EstimatedMotion estimateMotion(const StageModel& m, const StageRecord& r, double corner);
 
 struct IdentifiedStage {
-  BaseParameters basis;            // the map from standard to base parameters
-  std::vector<std::string> names;  // of each unknown: the base parameters, then each leg's Coulomb force
-  Eigen::VectorXd estimate, sigma;  // per unknown, in its unit; sigma its standard deviation
-  Eigen::MatrixXd covariance;       // of the estimates, sigma its diagonal's roots
-  Eigen::VectorXd nominal;          // the same combinations of the nominal robot
+  BaseParameters basis;                      // the map from standard to base parameters
+  std::vector<std::string> names;            // of each unknown: the base parameters, then each leg's Coulomb force
+  Eigen::VectorXd estimate, sigma;           // per unknown, in its unit; sigma its standard deviation
+  Eigen::MatrixXd covariance;                // of the estimates, sigma its diagonal's roots
+  Eigen::VectorXd nominal;                   // the same combinations of the nominal robot
   Vector6d residual_rms = Vector6d::Zero();  // N, per leg over the fitted part
   double condition = 0;
   double fit_rate = 0;  // Hz, after thinning

@@ -5,13 +5,15 @@
 //   J = [ tr(I)/2 1 - I , h ; h^T , m ]
 // is positive semidefinite (Wensing, Kim and Slotine 2017): that holds the
 // mass positive, the inertia about the centre of mass positive definite and
-// within the triangle inequality. The set of such parameters is convex, and
-// so is the set that reproduces the base parameters: alternating
-// projections between them (each body's J clipped to eigenvalues >= a
-// floor, then the least correction back onto the base parameters, both in
-// parameters scaled by each body's nominal mass and size) start from the
-// nominal robot and end on the base parameters exactly; where the sets do
-// not meet, what is left is reported body by body.
+// within the triangle inequality. So each body is written as J = L L^T (L
+// lower triangular: every value of L a real body) and the drives' terms as
+// squares, and L is fitted (NLopt's L-BFGS, analytic gradient) to the base
+// parameters in the metric of their inverse covariance, with a faint pull to
+// the nominal robot for what the base parameters leave free. The robot
+// written is therefore always physical; where no physical robot meets the
+// estimates (an unexcited parameter estimated below zero, or base
+// parameters no real bodies have, as the paper's E1500 plate's), the base
+// parameters it misses by more than twice their deviation are named.
 #pragma once
 
 #include "gsp/regressor.h"
@@ -26,21 +28,26 @@ namespace gsp {
 Eigen::Matrix4d pseudoInertia(const double* v);
 
 struct ConsistentParameters {
-  StandardParameters theta;
-  int iterations = 0;
-  double base_mismatch = 0;  // largest |beta(theta) - beta| over max(|beta|, 1e-9)
-  // "leg 3 piston: smallest pseudo-inertia eigenvalue -0.012 kg m^2", one per
-  // body or drive term left inconsistent; empty when every one is physical.
-  std::vector<std::string> violations;
+  StandardParameters theta;  // every body physical, the drives' terms >= 0
+  int iterations = 0;        // the fit's evaluations
+  double misfit = 0;         // r^T C^-1 r per base parameter (about 1 when the estimates are physical)
+  // The largest |beta(theta) - beta| over |beta| (over the body's scale,
+  // its mass in kg, kg m or kg m^2, where beta is about zero).
+  double base_mismatch = 0;
+  // "plate I_zz (kg m^2) (base parameter 98): 130.1 written against 135.6
+  // identified (2.1 sigma)", one per base parameter missed by more than its
+  // deviation (or 1e-9 relative without deviations); empty when all are met.
+  std::vector<std::string> unmet;
 };
 
 // `nominal` in the robot's standard parameters; `offsets` what the written
 // robot keeps apart from each body (the top cross fixed to each piston: its
 // written piston is theta minus it), so that the bodies written are the
-// ones held physical.
+// ones held physical; `covariance` the estimates' (its leading block for
+// beta), or null for base parameters known exactly.
 ConsistentParameters consistentParameters(const StandardParameters& nominal, const StandardParameters& offsets,
                                           const BaseParameters& basis, const Eigen::VectorXd& beta,
-                                          int max_iterations = 2000);
+                                          const Eigen::MatrixXd* covariance = nullptr);
 
 // The robot `nominal` with its bodies and drives from theta (the top
 // cross and the payload as `nominal` has them: theta's piston and plate
@@ -48,6 +55,12 @@ ConsistentParameters consistentParameters(const StandardParameters& nominal, con
 // Stribeck rise and the force loop stay as `nominal` states them.
 RobotDescription robotWithParameters(const RobotDescription& nominal, const StandardParameters& theta,
                                      const Vector6d& coulomb);
+
+// The top cross a robot written from theta keeps: the nominal one, its
+// two smaller principal moments raised to meet the triangle inequality
+// where they break it (the M600's: theta's piston holds the sum, so this
+// moves nothing the dynamics see).
+BodyInertia physicalTopCross(const BodyInertia& b);
 
 // What the robot keeps apart from theta's bodies (see consistentParameters).
 StandardParameters writtenOffsets(const RobotDescription& nominal);
