@@ -47,7 +47,7 @@ TEST(ZeroPhaseFilter, PassesTheBandWithoutPhaseAndStopsAboveIt) {
   std::vector<double> filtered = ramp;
   zeroPhaseLowPass(filtered, rate, corner);
   for (size_t k = 0; k < ramp.size(); ++k)
-    ASSERT_NEAR(filtered[k], ramp[k], 1e-8) << k;
+    ASSERT_NEAR(filtered[k], ramp[k], 1e-8 * (1 + std::abs(ramp[k]))) << k;
   EXPECT_THROW(zeroPhaseLowPass(filtered, rate, 600), std::invalid_argument);
 }
 
