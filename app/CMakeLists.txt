@@ -7,6 +7,7 @@ add_subdirectory(output)
 add_library(gsp_app STATIC
   dynamics/dynamics_command.cpp
   dynamics/dynamics_evaluation.cpp
+  excite_command.cpp
   flag_checks.cpp
   identify_command.cpp
   json_input.cpp

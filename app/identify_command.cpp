@@ -48,14 +48,18 @@ void print_report(const Options& o, const IdentifyResult& r) {
   fmt::print(
       "nominal robot {}: {} base parameters{}; zero-phase low-pass at {:g} Hz, {} samples fitted at {:.4g} Hz, "
       "{} kept for validation; condition number {:.4g}\n\n",
-      printable(r.nominal.name), nb, o.coulomb ? " and six Coulomb forces" : "", o.corner, f.fitted_samples, f.fit_rate,
-      f.validation_samples, f.condition);
+      printable(r.nominal.name), nb,
+      f.dry_friction_terms == 2   ? " and each leg's Coulomb force and Stribeck rise"
+      : f.dry_friction_terms == 1 ? " and each leg's Coulomb force"
+                                  : "",
+      o.corner, f.fitted_samples, f.fit_rate, f.validation_samples, f.condition);
   // The plate's (with its payload) and the drives' terms: what a controller needs most.
   fmt::print("{:<58} {:>12} {:>24} {:>12}\n", "parameter", "nominal", "identified +- sigma", "written");
   for (int k = 0; k < static_cast<int>(f.estimate.size()); ++k) {
     const std::string& name = f.names[static_cast<size_t>(k)];
     const bool shown = name.rfind("plate ", 0) == 0 || name.find("Coulomb") != std::string::npos ||
-                       name.find("reflected") != std::string::npos || name.find("viscous") != std::string::npos;
+                       name.find("Stribeck") != std::string::npos || name.find("reflected") != std::string::npos ||
+                       name.find("viscous") != std::string::npos;
     if (!shown) continue;
     fmt::print("{:<58} {:>12.5g} {:>12.5g} +- {:<9.2g} {:>12.5g}\n", name.substr(0, 58), f.nominal[k], f.estimate[k],
                f.sigma[k], r.written_base[k]);

@@ -1,6 +1,7 @@
 // gsp: the command-line front end (dynamics, kinematics, ship motion and the
 // paper's scenario). Run `gsp --help` for units and frames.
 #include "dynamics_command.h"
+#include "excite_command.h"
 #include "flag_checks.h"
 #include "identify_command.h"
 #include "kinematics_commands.h"
@@ -118,6 +119,7 @@ int run(int argc, char** argv) {
   gsp::app::addSensitivityCommand(app);
   gsp::app::addRobustnessCommand(app);
   gsp::app::addRobotCommand(app);
+  gsp::app::addExciteCommand(app);
   gsp::app::addIdentifyCommand(app);
   gsp::app::checkNumericFlags(app);
   if (argc > 1 && argv[1][0] != '-' && !isSubcommand(app, argv[1])) {

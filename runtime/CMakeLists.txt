@@ -26,6 +26,7 @@ add_library(gsp_runtime STATIC
   src/leg_drives.cpp
   src/regressor.cpp
   src/excitation.cpp
+  src/excitation_design.cpp
   src/identification.cpp
   src/physical_consistency.cpp
   src/recorded_run.cpp

@@ -14,6 +14,7 @@ add_library(gsp_studies STATIC
   operability_options.cpp
   operability_sweep.cpp
   operability_workability.cpp
+  excite_study.cpp
   identify_study.cpp
   option_table.cpp
   parallel_cases.cpp

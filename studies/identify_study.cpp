@@ -126,24 +126,30 @@ IdentifyResult runIdentify(const IdentifyOptions& o) {
   const Eigen::VectorXd beta = out.fit.estimate.head(nb);
   out.written = consistentParameters(standardParameters(nominal), writtenOffsets(out.nominal), out.fit.basis, beta,
                                      &out.fit.covariance);
-  Vector6d coulomb = Vector6d::Zero();
-  for (int i = 0; i < 6; ++i)
-    coulomb[i] = o.coulomb ? out.fit.estimate[nb + i]
-                           : (out.nominal.has_actuators ? out.nominal.actuators[static_cast<size_t>(i)].coulomb : 0.0);
-  out.identified = robotWithParameters(out.nominal, out.written.theta, coulomb);
+  const int dry = out.fit.dry_friction_terms;
+  Vector6d coulomb = Vector6d::Zero(), rise = Vector6d::Zero();
+  for (int i = 0; i < 6; ++i) {
+    const LegActuator& a = out.nominal.actuators[static_cast<size_t>(i)];
+    coulomb[i] = dry >= 1 ? out.fit.estimate[nb + i] : (out.nominal.has_actuators ? a.coulomb : 0.0);
+    rise[i] = dry == 2 ? out.fit.estimate[nb + 6 + i] : a.breakaway - a.coulomb;
+  }
+  out.identified = robotWithParameters(out.nominal, out.written.theta, coulomb, &rise);
   out.identified.name = out.nominal.name + " identified";
   out.robot_file_name = out.nominal.name + "_identified.toml";
   out.written_base = out.fit.estimate;
   out.written_base.head(nb) = out.fit.basis.combine(out.written.theta);
-  for (int i = 0; o.coulomb && i < 6; ++i)
-    out.written_base[nb + i] = out.identified.actuators[static_cast<size_t>(i)].coulomb;
+  for (int i = 0; i < 6; ++i) {
+    const LegActuator& a = out.identified.actuators[static_cast<size_t>(i)];
+    if (dry >= 1) out.written_base[nb + i] = a.coulomb;
+    if (dry == 2) out.written_base[nb + 6 + i] = a.breakaway - a.coulomb;
+  }
   out.robot_file_text = robotFileText(
       out.identified, fmt::format("{}: identified by gsp identify from {} ({}),\n"
                                   "{:.1f} s at {:.6g} Hz, stage {}; the nominal robot {}.\n"
                                   "Bodies and drives per leg; the top cross as the nominal one (made physical), the\n"
                                   "piston holding what the record says of both; the payload in the plate. Bodies and\n"
                                   "terms the record cannot identify keep the nominal robot's values (or the nearest\n"
-                                  "physical ones). The screw lead, the Stribeck rise, the force loop and the\n"
+                                  "physical ones). The screw lead, the Stribeck speed, the force loop and the\n"
                                   "torque-speed curve are the nominal robot's: identification does not see them.",
                                   out.identified.name, o.record, out.record_sha256, out.record_seconds, out.record_rate,
                                   stage, out.nominal.source.empty() ? out.nominal.name : out.nominal.source));

@@ -146,6 +146,11 @@ OptionTable<O> make_table() {
           "motion.file", "--motion", &O::motion_file,
           "recorded motion CSV instead (time_s,x_m,y_m,z_m,roll,pitch,yaw; at most 1 GiB); it must cover the whole "
           "run"),
+      inputFileRow<O>(
+          "motion.upper_file", "--upper-motion", &O::upper_motion_file,
+          "plate 2 follows this motion CSV about the upper stage's home on plate 1 (gsp excite's "
+          "excitation.csv; x, y, z and roll, pitch, yaw as alpha, beta, gamma) instead of holding its world "
+          "goal; plate 2's error is against it; it must cover the whole run"),
       scale_row(),
       numberRow<O>("motion.margin", "--margin", &O::margin, openHigh(0, 0.5), "",
                    "fraction of each stroke the reference keeps free at both ends"),

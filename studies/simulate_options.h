@@ -87,6 +87,9 @@ struct SimulateOptions {
   int components = 200;
   std::uint64_t seed = 1;
   std::string motion_file;  // a recorded motion CSV instead of the generated sea
+  // Plate 2's pose about the upper stage's home on plate 1, a motion CSV
+  // (gsp excite's), instead of plate 2 holding its world goal.
+  std::string upper_motion_file;
   std::vector<double> goal{kPlate2Goal[0],
                            kPlate2Goal[1],
                            kPlate2Goal[2],

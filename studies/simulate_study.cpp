@@ -1,5 +1,7 @@
 #include "simulate_study.h"
 
+#include "gsp/motion_csv.h"
+
 #include "gsp/tolerances.h"
 
 #include "named_model.h"
@@ -101,6 +103,13 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
                              "'s robot file sets no legs.force_limit, so its leg forces are not limited",
                          false);
   p.motion = makeMotion(o, p.motion_description);
+  if (!o.upper_motion_file.empty()) {
+    auto upper = std::make_unique<RecordedMotion>(readRecordedMotion(o.upper_motion_file));
+    if (!(upper->startTime() <= 0 && upper->endTime() >= o.duration))
+      throw MotionFileError(fmt::format("{}: plate 2's motion covers {:g} to {:g} s, the run 0 to {:g} s",
+                                        o.upper_motion_file, upper->startTime(), upper->endTime(), o.duration));
+    p.upper_motion = std::move(upper);
+  }
   for (RunKind run : o.runs) {
     ScenarioRun r;
     r.run = run;
@@ -137,6 +146,7 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
     // The plant, and the controllers' model when it is not the plant.
     SimulationOptions run_options = r.options;
     if (p.plant) run_options.controller_model = &m;
+    run_options.upper_motion = p.upper_motion.get();
     simulate(
         p.plant ? *p.plant : m, reference_at, p.reference.home1, run_options, r.result,
         [&](const SimulationSample& row) { observer.sample(r, row); },

@@ -37,6 +37,8 @@ struct ScenarioPlan {
   std::shared_ptr<const DualStageModel> plant;
   std::unique_ptr<MotionSource> motion;
   std::string motion_description;
+  // Plate 2's motion on plate 1 (--upper-motion): null when it holds its world goal.
+  std::unique_ptr<MotionSource> upper_motion;
   ReferencePlan plan;
   PlateReference reference;  // its samples are held only for a short run
 };

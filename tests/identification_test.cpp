@@ -9,6 +9,7 @@
 #include "test_robots.h"
 
 #include "gsp/excitation.h"
+#include "gsp/excitation_design.h"
 #include "gsp/identification.h"
 #include "gsp/kinematics.h"
 #include "gsp/robot_file.h"
@@ -82,9 +83,11 @@ TEST(Identification, RecoversAChangedPlantWithinItsOwnDeviations) {
   const StageModel nominal = makeStageModel(loadRobot("E1500"));
   const StageModel plant = makeStageModel(changedPlant(nominal.robot));
   const FourierExcitation x = testExcitation(nominal);
-  // The plant's own base parameters and Coulomb forces: the truth.
+  // The plant's own base parameters, Coulomb forces and Stribeck rises
+  // (none: its breakaway is its Coulomb force; the nominal robot's drives
+  // have a Stribeck speed, so the estimator fits the rise too): the truth.
   const BaseParameters basis = baseParameters(nominal);
-  Eigen::VectorXd truth(basis.base.size() + 6);
+  Eigen::VectorXd truth = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(basis.base.size()) + 12);
   truth.head(basis.base.size()) = basis.combine(standardParameters(plant));
   for (int i = 0; i < 6; ++i)
     truth[static_cast<Eigen::Index>(basis.base.size()) + i] = plant.robot.actuators[i].coulomb;
@@ -158,6 +161,34 @@ TEST(Identification, RefusesARecordThatDoesNotExcite) {
       EXPECT_NE(what.find("condition number"), std::string::npos) << what;
       EXPECT_NE(what.find("least excited directions"), std::string::npos) << what;
     }
+  }
+}
+
+}  // namespace
+}  // namespace gsp::test
+
+namespace gsp::test {
+namespace {
+
+// The search lowers the condition from its start and keeps every limit,
+// checked again here on a finer grid than the search's own samples.
+TEST(ExcitationDesign, LowersTheConditionInsideTheLimits) {
+  for (const char* name : {"E1500", "M600"}) {
+    const StageModel m = makeStageModel(loadRobot(name));
+    ExcitationDesignOptions o;
+    o.evaluations = 600;
+    const ExcitationDesign d = designExcitation(m, o);
+    std::cout << "[ info ] " << name << ": condition " << d.start_condition << " -> " << d.condition << " in "
+              << d.evaluations << " evaluations; stroke use " << d.stroke_use << ", speed " << d.max_speed << " of "
+              << d.speed_limit << " m/s, force " << d.max_force << " of " << d.force_limit << " N\n";
+    EXPECT_TRUE(d.within_limits);
+    EXPECT_LT(d.condition, d.start_condition);
+    ExcitationDesignOptions fine = o;
+    fine.samples = 1000;
+    const ExcitationDesign again = assessExcitation(m, d.excitation, fine);
+    EXPECT_LT(again.stroke_use, 1.02);
+    EXPECT_LT(again.max_speed, 1.02 * d.speed_limit);
+    EXPECT_LT(again.max_force, 1.02 * d.force_limit);
   }
 }
 

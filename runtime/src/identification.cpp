@@ -46,8 +46,9 @@ double band_of(const StageModel& m, int leg) {
 }
 
 // The rows of one sample: per leg, the base columns through J_d^-T and,
-// with Coulomb, that leg's shape; false where J_d is singular.
-bool leg_rows(const StageModel& m, const BaseParameters& basis, bool coulomb, const Vector6d& p, const Vector6d& pd,
+// for `dry` >= 1, that leg's Coulomb shape, for `dry` = 2 its Stribeck
+// shape too (the nominal robot's speed); false where J_d is singular.
+bool leg_rows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p, const Vector6d& pd,
               const Vector6d& pdd, Eigen::Ref<Eigen::MatrixXd> rows) {
   RegressorMatrix Y;
   RowMatrix6d Jd;
@@ -59,11 +60,17 @@ bool leg_rows(const StageModel& m, const BaseParameters& basis, bool coulomb, co
   for (int b = 0; b < nb; ++b)
     Yb.col(b) = Y.col(basis.base[b]);
   rows.leftCols(nb) = lu.solve(Yb);
-  if (coulomb) {
+  if (dry > 0) {
     const Vector6d rates = Jd * pd;
-    rows.rightCols(6).setZero();
-    for (int i = 0; i < 6; ++i)
-      rows(i, nb + i) = std::tanh(rates[i] / band_of(m, i));
+    rows.rightCols(6 * dry).setZero();
+    for (int i = 0; i < 6; ++i) {
+      const double shape = std::tanh(rates[i] / band_of(m, i));
+      rows(i, nb + i) = shape;
+      if (dry == 2) {
+        const double r = rates[i] / m.robot.actuators[i].stribeck_speed;
+        rows(i, nb + 6 + i) = shape * std::exp(-r * r);
+      }
+    }
   }
   return true;
 }
@@ -152,7 +159,14 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   IdentifiedStage out;
   out.basis = baseParameters(m);
   const BaseParameters& basis = out.basis;
-  const int nb = out.base_count(), nu = nb + (o.coulomb ? 6 : 0);
+  // Dry friction: Coulomb per leg, and the Stribeck rise where the nominal
+  // robot's drives give its speed on every leg.
+  bool stribeck = o.coulomb && m.robot.has_actuators;
+  for (int i = 0; stribeck && i < 6; ++i)
+    stribeck = m.robot.actuators[i].stribeck_speed > 0 && m.robot.actuators[i].breakaway > m.robot.actuators[i].coulomb;
+  out.dry_friction_terms = o.coulomb ? (stribeck ? 2 : 1) : 0;
+  const int dry = out.dry_friction_terms;
+  const int nb = out.base_count(), nu = nb + 6 * dry;
 
   // The parallel filter: a Blackman-windowed sinc of corner `corner`,
   // +-2 corner periods long, unit DC gain; thinned to twice the corner.
@@ -195,7 +209,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   Eigen::Matrix<double, 6, Eigen::Dynamic> rows(6, nu);
   for (long n = kept.front() - half; n <= kept.back() + half; ++n) {
     const size_t k = static_cast<size_t>(n);
-    if (!leg_rows(m, basis, o.coulomb, e.p[k], e.pd[k], e.pdd[k], rows))
+    if (!leg_rows(m, basis, dry, e.p[k], e.pd[k], e.pdd[k], rows))
       throw IdentificationError("sample " + std::to_string(k + 1) + " (t = " + fixed(e.time[k], 9) +
                                 " s) is at a singular pose");
     Vector6d U_nominal;
@@ -260,9 +274,10 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   out.names.clear();
   for (int b = 0; b < nb; ++b)
     out.names.push_back(base_name(basis, b));
-  if (o.coulomb)
-    for (int i = 0; i < 6; ++i)
-      out.names.push_back("leg " + std::to_string(i + 1) + " Coulomb friction (N)");
+  for (int i = 0; dry >= 1 && i < 6; ++i)
+    out.names.push_back("leg " + std::to_string(i + 1) + " Coulomb friction (N)");
+  for (int i = 0; dry == 2 && i < 6; ++i)
+    out.names.push_back("leg " + std::to_string(i + 1) + " Stribeck rise (N)");
   if (!(out.condition <= o.max_condition)) {
     // The least excited directions, each by its largest components.
     std::string what;
@@ -293,9 +308,11 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   }
   out.nominal.resize(nu);
   out.nominal.head(nb) = basis.combine(standardParameters(m));
-  if (o.coulomb)
-    for (int i = 0; i < 6; ++i)
-      out.nominal[nb + i] = m.robot.has_actuators ? m.robot.actuators[i].coulomb : 0.0;
+  for (int i = 0; i < 6; ++i) {
+    const LegActuator& a = m.robot.actuators[i];
+    if (dry >= 1) out.nominal[nb + i] = m.robot.has_actuators ? a.coulomb : 0.0;
+    if (dry == 2) out.nominal[nb + 6 + i] = a.breakaway - a.coulomb;
+  }
 
   // Validation: the nominal robot's prediction (its whole friction law) and the identified one.
   if (out.validation_samples > 0) {

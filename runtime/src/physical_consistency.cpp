@@ -17,11 +17,6 @@ constexpr int kBodies = 6 * 3 + 1;  // each leg's cross, cylinder and piston; th
 
 int body_start(int b) { return b < 18 ? kRegressorLegColumns * (b / 3) + 10 * (b % 3) : 6 * kRegressorLegColumns; }
 
-std::string body_name(int b) {
-  static const char* kinds[3] = {"cross", "cylinder", "piston"};
-  return b < 18 ? "leg " + std::to_string(b / 3 + 1) + " " + kinds[b % 3] : std::string("plate");
-}
-
 // The ten parameters of J (the inverse of pseudoInertia).
 void from_pseudo_inertia(const Eigen::Matrix4d& J, double* v) {
   const Eigen::Matrix3d S = J.topLeftCorner<3, 3>();
@@ -275,7 +270,7 @@ ConsistentParameters consistentParameters(const StandardParameters& nominal, con
 }
 
 RobotDescription robotWithParameters(const RobotDescription& nominal, const StandardParameters& theta,
-                                     const Vector6d& coulomb) {
+                                     const Vector6d& coulomb, const Vector6d* stribeck_rise) {
   RobotDescription r = nominal;
   r.warnings.clear();
   const StandardParameters offsets = writtenOffsets(nominal);
@@ -296,7 +291,7 @@ RobotDescription robotWithParameters(const RobotDescription& nominal, const Stan
     const double turn = a.screw_lead / (2 * 3.14159265358979323846);
     a.rotor_inertia = std::max(0.0, theta[kRegressorLegColumns * i + 30]) * turn * turn;
     a.viscous = std::max(0.0, theta[kRegressorLegColumns * i + 31]);
-    const double rise = std::max(0.0, a.breakaway - a.coulomb);
+    const double rise = std::max(0.0, stribeck_rise ? (*stribeck_rise)[i] : a.breakaway - a.coulomb);
     a.coulomb = std::max(0.0, coulomb[i]);
     a.breakaway = a.coulomb + rise;
   }

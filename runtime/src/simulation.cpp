@@ -282,9 +282,22 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   reference1(0, r0);
   PoseMotion start1 = r0;
   PoseMotion goal_rel;
+  // Plate 2's desired motion in its base frame at time t, where it follows one.
+  PoseMotion upper_goal;
+  const auto sample_upper = [&](double t) {
+    MotionSample u;
+    o.upper_motion->sample(t, u);
+    upper_goal = PoseMotion{Vector6d(m.upper.home + u.pose), u.rate, u.accel};
+  };
+  if (o.upper_motion) {
+    if (!(o.upper_motion->startTime() <= 0 && o.upper_motion->endTime() >= o.duration))
+      throw std::invalid_argument("plate 2's motion must cover the whole run (0 to the duration)");
+    sample_upper(0);
+    ctrl->relative_goal2 = &upper_goal;
+  }
   for (int it = 0; it < 20; ++it) {
     const FrameMotion base0 = mountedMotion(frameMotion(start1), m.mount);
-    goal_rel = poseMotion(relativeMotion(base0, frameMotion(stillPose(o.plate2_goal))));
+    goal_rel = o.upper_motion ? upper_goal : poseMotion(relativeMotion(base0, frameMotion(stillPose(o.plate2_goal))));
     x << start1.p, goal_rel.p, start1.pd, goal_rel.pd;
     if (o.law != ControlLaw::paper_pd || !o.coupled_plant || deck || preload) break;
     const Vector6d next = r0.p - paperLawSag(m, x.head<12>(), o.gains.kp1);
@@ -337,6 +350,7 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
   for (int k = 0; k <= ticks; ++k) {
     const double t = k * o.control_period;
     ref = next;
+    if (o.upper_motion) sample_upper(t);
     PlateMeasurement truth = measurePlates(m, x);
     if (deck) truth.p1dd = ref.pdd;  // what the deck's motion sensor gives
     // The plant's legs must stay inside their strokes (on the deck only
@@ -357,7 +371,9 @@ Status simulate(const DualStageModel& m, const ReferenceAt& reference1, const Ve
     const Transform T1 = poseTransform(truth.p1), T2 = poseTransform(truth.p2_world);
     const Transform R1 = poseTransform(ref.p);
     const double e1p = (R1.t - T1.t).norm(), e1a = rotationAngle(R1.R, T1.R);
-    const double e2p = (goal.t - T2.t).norm(), e2a = rotationAngle(goal.R, T2.R);
+    // Plate 2 against its world goal, or against its motion on plate 1 as plate 1 is.
+    const Transform goal_now = o.upper_motion ? compose(compose(T1, m.mount), poseTransform(upper_goal.p)) : goal;
+    const double e2p = (goal_now.t - T2.t).norm(), e2a = rotationAngle(goal_now.R, T2.R);
     acc1.add(result.stage[0], e1p, e1a);
     acc2.add(result.stage[1], e2p, e2a);
     const double d1p = (T1.t - home.t).norm(), d1a = rotationAngle(home.R, T1.R);

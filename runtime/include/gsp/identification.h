@@ -5,9 +5,12 @@
 //   2. the pose through a zero-phase low-pass (gsp/zero_phase_filter.h),
 //      the rate and acceleration by central differences of the filtered
 //      pose;
-//   3. per leg and sample, U_i = (J_d^-T Y_base)_i beta + F_c,i tanh(l'_i /
-//      band): the base parameters (gsp/regressor.h) and each leg's Coulomb
-//      friction; these rows and the measured forces both through one
+//   3. per leg and sample, U_i = (J_d^-T Y_base)_i beta + (F_c,i + R_i
+//      exp(-(l'_i / v_s)^2)) tanh(l'_i / band): the base parameters
+//      (gsp/regressor.h), each leg's Coulomb friction and, where the
+//      nominal robot's drives have a Stribeck speed v_s, its rise R (the
+//      breakaway over the Coulomb force), the shapes as the plant's friction
+//      law has them (gsp/leg_drives.h) with the nominal speeds; these rows and the measured forces both through one
 //      windowed-sinc low-pass of the same corner (parallel filtering: the
 //      equations are linear in the unknowns, so a filter on both sides
 //      leaves them exact and only takes the noise off), evaluated at
@@ -45,7 +48,7 @@ struct IdentificationOptions {
   double validation_fraction = 0.25;  // the record's last part, not fitted
   double edge = 1.0;                  // s left out at the record's ends (the filter's transients)
   double max_condition = 1e6;         // of the column-scaled weighted regressor; refused above
-  bool coulomb = true;                // a Coulomb force per leg among the unknowns
+  bool coulomb = true;                // dry friction per leg among the unknowns (Coulomb, and the Stribeck rise)
 };
 
 // The plate's motion, filtered, at every sample.
@@ -60,8 +63,11 @@ struct EstimatedMotion {
 EstimatedMotion estimateMotion(const StageModel& m, const StageRecord& r, double corner);
 
 struct IdentifiedStage {
-  BaseParameters basis;                      // the map from standard to base parameters
-  std::vector<std::string> names;            // of each unknown: the base parameters, then each leg's Coulomb force
+  BaseParameters basis;  // the map from standard to base parameters
+  // Of each unknown: the base parameters, then each leg's Coulomb force,
+  // then (dry_friction_terms 2) each leg's Stribeck rise.
+  std::vector<std::string> names;
+  int dry_friction_terms = 0;                // per leg: 0, 1 (Coulomb) or 2 (and the Stribeck rise)
   Eigen::VectorXd estimate, sigma;           // per unknown, in its unit; sigma its standard deviation
   Eigen::MatrixXd covariance;                // of the estimates, sigma its diagonal's roots
   Eigen::VectorXd nominal;                   // the same combinations of the nominal robot

@@ -51,10 +51,12 @@ ConsistentParameters consistentParameters(const StandardParameters& nominal, con
 
 // The robot `nominal` with its bodies and drives from theta (the top
 // cross and the payload as `nominal` has them: theta's piston and plate
-// hold them too) and each leg's Coulomb force; the screw lead, the
-// Stribeck rise and the force loop stay as `nominal` states them.
+// hold them too), each leg's Coulomb force and, when given, its Stribeck
+// rise (the breakaway over the Coulomb force; null: the nominal's); the
+// screw lead, the Stribeck speed and the force loop stay as `nominal`
+// states them.
 RobotDescription robotWithParameters(const RobotDescription& nominal, const StandardParameters& theta,
-                                     const Vector6d& coulomb);
+                                     const Vector6d& coulomb, const Vector6d* stribeck_rise = nullptr);
 
 // The top cross a robot written from theta keeps: the nominal one, its
 // two smaller principal moments raised to meet the triangle inequality

@@ -15,6 +15,7 @@
 
 #include "gsp/controller.h"
 #include "gsp/leg_drives.h"
+#include "gsp/motion_source.h"
 #include "gsp/sensing.h"
 
 #include <array>
@@ -63,6 +64,11 @@ struct SimulationOptions {
   // parameters); null: the plant's own, the model controlling itself. It
   // must have the plant's mounting and mount.
   const DualStageModel* controller_model = nullptr;
+  // Plate 2's desired pose about the upper stage's home in its base frame
+  // (an excitation, gsp excite), its rate and acceleration, sampled at each
+  // tick from t = 0; null: plate 2 holds plate2_goal in the world. Plate
+  // 2's error is then against it, composed with plate 1's true pose.
+  const MotionSource* upper_motion = nullptr;
 };
 
 // One row of the time series.

@@ -63,6 +63,11 @@ struct ControllerData {
   // carried from step to step by whoever integrates it (the runtime's
   // integrateErrors); zero, as the firmware leaves it: a plain PD.
   Vec12<real> integral = Vec12<real>::Zero();
+  // When set, stage 2's desired motion in its base frame (an excitation,
+  // gsp excite) instead of plate 2's world goal seen from its base; the
+  // caller keeps it alive and current. Null: the world goal, as the firmware
+  // leaves it.
+  const PoseMotion<real>* relative_goal2 = nullptr;
 };
 
 namespace detail {
@@ -200,7 +205,7 @@ Status<real> paperPd(const DualStageParameters<real>& m, const ControllerLimits<
   // Stage 2 on its own, gravity in its base frame from plate 1's measured
   // orientation (`base`, plate 1's measured motion composed with the
   // mount); the base's motion is not compensated.
-  d.goal2 = relativeGoal(base, goal2);
+  d.goal2 = d.relative_goal2 ? *d.relative_goal2 : relativeGoal(base, goal2);
   for (int k = 0; k < layout::kParam; ++k)
     d.dyn.upper_param[k] = m.upper_param[k];
   setBaseGravity<real>(d.dyn.upper_param, base.T.R.transpose() * m.gravity);
@@ -225,7 +230,8 @@ GSP_NOINLINE void commandedAccelerations(const DualStageParameters<real>& m, con
     a.template head<6>() = p1dd;
   else
     a.template head<6>() = ref1.pdd + g.kd1 * (ref1.pd - p1d) + g.kp1 * (ref1.p - p1) + d.integral.template head<6>();
-  d.goal2 = relativeGoal(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())), goal2);
+  d.goal2 = d.relative_goal2 ? *d.relative_goal2
+                             : relativeGoal(upperBaseMotion<real>(m, p1, p1d, Vec6<real>(a.template head<6>())), goal2);
   a.template tail<6>() =
       d.goal2.pdd + g.kd2 * (d.goal2.pd - p2d) + g.kp2 * (d.goal2.p - p2) + d.integral.template tail<6>();
 }
