@@ -1,5 +1,6 @@
 #include "identify_command.h"
 
+#include "gnuplot_figures.h"
 #include "identify_study.h"
 #include "simulate_flags.h"
 #include "study_command.h"
@@ -96,10 +97,11 @@ void run(const Options& o) {
   print_report(o, r);
   manifest.removeEarlierFiles();
   const std::filesystem::path dir(o.out);
+  const std::string robot_file = fileNamePart(r.nominal.name) + "_identified.toml";  // "E1500_identified.toml"
   writeRecorded(manifest, [&](std::vector<std::string>& written, std::string&) {
-    for (const auto& [name, text] : {std::pair{std::string("parameters.csv"), parameters_csv(r)},
-                                     std::pair{std::string("validation.csv"), validation_csv(r)},
-                                     std::pair{r.robot_file_name, r.robot_file_text}}) {
+    for (const auto& [name, text] :
+         {std::pair{std::string("parameters.csv"), parameters_csv(r)},
+          std::pair{std::string("validation.csv"), validation_csv(r)}, std::pair{robot_file, r.robot_file_text}}) {
       const std::string path = (dir / name).string();
       writeFileAtomically(path, text);
       written.push_back(path);

@@ -135,7 +135,6 @@ IdentifyResult runIdentify(const IdentifyOptions& o) {
   }
   out.identified = robotWithParameters(out.nominal, out.written.theta, coulomb, &rise);
   out.identified.name = out.nominal.name + " identified";
-  out.robot_file_name = out.nominal.name + "_identified.toml";
   out.written_base = out.fit.estimate;
   out.written_base.head(nb) = out.fit.basis.combine(out.written.theta);
   for (int i = 0; i < 6; ++i) {
@@ -154,7 +153,7 @@ IdentifyResult runIdentify(const IdentifyOptions& o) {
                                   out.identified.name, o.record, out.record_sha256, out.record_seconds, out.record_rate,
                                   stage, out.nominal.source.empty() ? out.nominal.name : out.nominal.source));
   // The text must read back as the robot it says (a file gsp simulate can use).
-  parseRobotText(out.robot_file_text, out.robot_file_name, robot_options);
+  parseRobotText(out.robot_file_text, "the identified robot", robot_options);
   return out;
 }
 

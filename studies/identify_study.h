@@ -53,7 +53,6 @@ struct IdentifyResult {
   ConsistentParameters written;  // theta: the robot file's standard parameters
   RobotDescription identified;
   std::string robot_file_text;
-  std::string robot_file_name;   // "E1500_identified.toml"
   Eigen::VectorXd written_base;  // the written robot's base parameters and Coulomb forces, as fit.estimate
 };
 

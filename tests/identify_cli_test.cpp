@@ -87,9 +87,10 @@ TEST(IdentifyCli, WritesARobotFileThatPredictsThePlant) {
   }
   std::cout << "[ info ] largest leg force error on 30 states: nominal " << err_nominal << " N, identified "
             << err_identified << " N\n";
-  // Off the excitation (random states, all axes) the weakly excited
-  // parameters (the reflected masses, +-500 kg here) show: a fifth.
-  EXPECT_LT(err_identified, 0.2 * err_nominal);
+  // Off the excitation (random states, all axes), where the weakly excited
+  // parameters (the reflected masses, +-500 kg here) rest on the nominal
+  // robot as the prior: measured 11 N against 848 N.
+  EXPECT_LT(err_identified, 0.05 * err_nominal);
 }
 
 // Each damaged record: its problem named with its line, exit 2, no file written.

@@ -49,7 +49,7 @@ double band_of(const StageModel& m, int leg) {
 // for `dry` >= 1, that leg's Coulomb shape, for `dry` = 2 its Stribeck
 // shape too (the nominal robot's speed); false where J_d is singular.
 bool leg_rows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p, const Vector6d& pd,
-              const Vector6d& pdd, Eigen::Ref<Eigen::MatrixXd> rows) {
+              const Vector6d& pdd, const Vector6d& rates, Eigen::Ref<Eigen::MatrixXd> rows) {
   RegressorMatrix Y;
   RowMatrix6d Jd;
   stageRegressor(m, p, pd, pdd, Y, &Jd);
@@ -61,7 +61,6 @@ bool leg_rows(const StageModel& m, const BaseParameters& basis, int dry, const V
     Yb.col(b) = Y.col(basis.base[b]);
   rows.leftCols(nb) = lu.solve(Yb);
   if (dry > 0) {
-    const Vector6d rates = Jd * pd;
     rows.rightCols(6 * dry).setZero();
     for (int i = 0; i < 6; ++i) {
       const double shape = std::tanh(rates[i] / band_of(m, i));
@@ -127,17 +126,24 @@ EstimatedMotion estimateMotion(const StageModel& m, const StageRecord& r, double
     e.p[k] = seed = fk.p;
   }
   // Filter each coordinate and each force, in place, as series.
-  const auto filter = [&](std::vector<Vector6d>& v) {
+  const auto filter = [&](std::vector<Vector6d>& v, double at) {
     std::vector<double> x(n);
     for (int c = 0; c < 6; ++c) {
       for (size_t k = 0; k < n; ++k)
         x[k] = v[k][c];
-      zeroPhaseLowPass(x, e.rate, corner);
+      zeroPhaseLowPass(x, e.rate, at);
       for (size_t k = 0; k < n; ++k)
         v[k][c] = x[k];
     }
   };
-  filter(e.p);
+  filter(e.p, corner);
+  std::vector<Vector6d> lengths = r.lengths;
+  filter(lengths, std::max(corner, std::min(kFrictionCorner, e.rate / 4.5)));
+  e.leg_rates.assign(n, Vector6d::Zero());
+  for (size_t k = 1; k + 1 < n; ++k)
+    e.leg_rates[k] = (lengths[k + 1] - lengths[k - 1]) * (e.rate / 2);
+  e.leg_rates.front() = e.leg_rates[1];
+  e.leg_rates.back() = e.leg_rates[n - 2];
   e.pd.assign(n, Vector6d::Zero());
   e.pdd.assign(n, Vector6d::Zero());
   for (size_t k = 1; k + 1 < n; ++k) {
@@ -209,7 +215,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   Eigen::Matrix<double, 6, Eigen::Dynamic> rows(6, nu);
   for (long n = kept.front() - half; n <= kept.back() + half; ++n) {
     const size_t k = static_cast<size_t>(n);
-    if (!leg_rows(m, basis, dry, e.p[k], e.pd[k], e.pdd[k], rows))
+    if (!leg_rows(m, basis, dry, e.p[k], e.pd[k], e.pdd[k], e.leg_rates[k], rows))
       throw IdentificationError("sample " + std::to_string(k + 1) + " (t = " + fixed(e.time[k], 9) +
                                 " s) is at a singular pose");
     Vector6d U_nominal;

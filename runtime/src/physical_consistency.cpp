@@ -203,9 +203,15 @@ ConsistentParameters consistentParameters(const StandardParameters& nominal, con
   } else {
     W = size.array().inverse().square().matrix().asDiagonal();
   }
-  // A small pull to the nominal robot fixes what the base parameters leave
-  // free (the parameters the record cannot see), far below the misfit.
-  const double pull = (covariance ? 1e-8 : 1e-14) * W.diagonal().minCoeff() * std::pow(size.minCoeff(), 2);
+  // The nominal robot as a prior: each standard parameter within a quarter
+  // of its size of the nominal one (one deviation). It settles what the
+  // base parameters leave free (the masses of the bodies that turn about a
+  // base joint, which leg forces on a still base cannot see but a moving
+  // base carries) and keeps a weakly excited estimate that no real body has
+  // from inflating them; where the record is informative its inverse
+  // covariance outweighs the prior by far. Exact base parameters (no
+  // covariance) get a faint pull only, to settle the free ones.
+  const double pull = covariance ? 1 / (0.25 * 0.25) : 1e-14 * W.diagonal().minCoeff() * std::pow(size.minCoeff(), 2);
 
   struct Problem {
     const Parametrisation* par;

@@ -55,8 +55,14 @@ struct IdentificationOptions {
 struct EstimatedMotion {
   std::vector<double> time;
   std::vector<Vector6d> p, pd, pdd;
+  // Each leg's rate for the dry friction's shapes, from the lengths through
+  // a wider low-pass (kFrictionCorner): a 4 Hz filter rounds off how fast a
+  // leg reverses, where the friction law switches within a few mm/s.
+  std::vector<Vector6d> leg_rates;
   double rate = 0;  // Hz
 };
+
+inline constexpr double kFrictionCorner = 25;  // Hz (at most a quarter of the record's rate)
 
 // Steps 1 and 2. Throws IdentificationError for a record that is too short,
 // not uniformly sampled, or whose lengths have no pose.

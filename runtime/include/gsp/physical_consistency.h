@@ -8,8 +8,9 @@
 // within the triangle inequality. So each body is written as J = L L^T (L
 // lower triangular: every value of L a real body) and the drives' terms as
 // squares, and L is fitted (NLopt's L-BFGS, analytic gradient) to the base
-// parameters in the metric of their inverse covariance, with a faint pull to
-// the nominal robot for what the base parameters leave free. The robot
+// parameters in the metric of their inverse covariance, with the nominal
+// robot as a prior (each standard parameter within a quarter of its body's
+// size of it) for what the base parameters leave free or hardly determine. The robot
 // written is therefore always physical; where no physical robot meets the
 // estimates (an unexcited parameter estimated below zero, or base
 // parameters no real bodies have, as the paper's E1500 plate's), the base
