@@ -143,3 +143,7 @@ set_tests_properties(soak_DayOfTheMainJob PROPERTIES LABELS soak TIMEOUT 14400)
 gsp_test(identify_cli_test identify_cli_test.cpp)
 target_compile_definitions(identify_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>")
 add_dependencies(identify_cli_test gsp)
+gsp_test(identification_loop_test identification_loop_test.cpp)
+target_link_libraries(identification_loop_test PRIVATE gsp_app)  # for nlohmann_json
+target_compile_definitions(identification_loop_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(identification_loop_test gsp)
