@@ -64,6 +64,11 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
         printable(m.lower.robot.name), printable(m.upper.robot.name), plan.plate2_goal[0], plan.plate2_goal[1],
         plan.plate2_goal[2], o.control_rate, o.dt * 1e3);
   }
+  if (!o.upper_motion_file.empty())
+    fmt::print(
+        "plate 2 follows {} about {}'s home on its base (--upper-motion), not the world pose above; its "
+        "errors are against that motion\n",
+        printable(o.upper_motion_file), printable(m.upper.robot.name));
   fmt::print("{}\n", describeReference(o, reference));
   fmt::print("{}\n", describeMeasurement(o));
   if (const std::string integral = studies::describeIntegralAction(o); !integral.empty()) fmt::print("{}\n", integral);
@@ -77,7 +82,8 @@ void reportRunProblems(const SimulateRun& r) {
                              r.result.controller_faults);
 }
 
-void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario) {
+void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario,
+                  bool plate2_follows_motion) {
   fmt::print("\n{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n", "stage", "", "mean |e_p|", "mean e_R",
              "max |e_p|", "max e_R", "max |U|", "U noise");
   fmt::print("{:<7} {:<34} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n", "", "", "(cm)", "(deg)", "(cm)", "(deg)", "(N)",
@@ -100,6 +106,8 @@ void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m,
                  sm.leg_force_noise);
     }
   }
+  // Plate 2 moving on purpose compensates nothing.
+  if (plate2_follows_motion) return;
   // A rate is 1 - the ratio of the rms motions: above 1 it is said as an amplification, not a negative rate.
   fmt::print("\ncompensation rate (1 - rms of plate 2's world motion / rms of {}):\n",
              m.mounting == Mounting::deck ? "the deck's" : "plate 1's");

@@ -23,7 +23,9 @@ void reportRunProblems(const SimulateRun& r);
 // The metrics of every run, under the paper's for its scenario
 // (docs/model.md section 8), and the compensation rates.
 // On the deck there is no stage 1 to report.
-void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario);
+// No compensation rates when plate 2 follows a motion (--upper-motion).
+void printResults(const std::vector<SimulateRun>& runs, const DualStageModel& m, bool paper_scenario,
+                  bool plate2_follows_motion);
 
 // The files written (the scenario as run, each run's, the manifest) and the wall time.
 void printFiles(const std::vector<std::string>& files, size_t run_count, double duration, double wall_seconds);

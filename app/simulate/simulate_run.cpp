@@ -183,7 +183,8 @@ int runSimulate(const SimulateOptions& o, OutputManifest& manifest) {
     std::cerr << "gsp simulate: " << gsp::printable(e.what()) << "\n";
     return 3;
   }
-  printResults(renderer.runs(), outcome.plan.model, studies::isPapersScenario(outcome.plan.options));
+  printResults(renderer.runs(), outcome.plan.model, studies::isPapersScenario(outcome.plan.options),
+               !outcome.plan.options.upper_motion_file.empty());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   printFiles(manifest.files(), renderer.runs().size(), o.duration, wall);
   return 0;
