@@ -35,8 +35,10 @@ void run(const ExciteOptions& o) {
       d.within_limits ? "" : " (NOT within them)");
   fmt::print("play it: {}\n",
              o.stage == RecordedStage::lower
-                 ? "gsp simulate --motion excitation.csv --scale 1 (plate 2 held on plate 1: --upper-motion none)"
-                 : "gsp simulate --upper-motion excitation.csv (plate 1 held at its home)");
+                 ? "as the plate's motion on the machine; gsp simulate --motion excitation.csv --scale 1 plays it "
+                   "under the M600, whose reactions gsp identify's still-base equations do not hold"
+                 : "gsp simulate --upper-motion excitation.csv --mounting deck --sea-state 0 (the M600 on a still "
+                   "foundation), or in the lab with --sea-state 0 (on a still plate 1)");
   manifest.removeEarlierFiles();
   const std::filesystem::path dir(o.out);
   writeRecorded(manifest, [&](std::vector<std::string>& written, std::string&) {
