@@ -49,8 +49,8 @@ TEST(IdentificationLoop, TheIdentifiedRobotHoldsPlate2NearlyAsTheTrueOne) {
   const std::string examples = std::string(GSP_SOURCE_DIR) + "/examples/identification/";
   const std::string nominal = examples + "M600_payload.toml", plant = examples + "M600_payload_plant.toml";
   std::string out;
-  ASSERT_EQ(gsp("excite --stage upper --robot " + nominal + " --periods 4 --evaluations 1000 --out " + dir + "/ex", out),
-            0)
+  ASSERT_EQ(
+      gsp("excite --stage upper --robot " + nominal + " --periods 4 --evaluations 1000 --out " + dir + "/ex", out), 0)
       << out;
   ASSERT_EQ(gsp("simulate --mounting deck --sea-state 0 --upper-motion " + dir + "/ex/excitation.csv --upper " +
                     nominal + " --plant-upper " + plant +
@@ -74,7 +74,8 @@ TEST(IdentificationLoop, TheIdentifiedRobotHoldsPlate2NearlyAsTheTrueOne) {
     const std::string run = dir + "/run_" + names[k];
     ASSERT_EQ(gsp("simulate --upper " + robots[k] + " --plant-upper " + plant +
                       " --runs computed-torque --actuators robot --friction-compensation desired --duration 30 "
-                      "--no-plots --out " + run,
+                      "--no-plots --out " +
+                      run,
                   out),
               0)
         << out;

@@ -26,7 +26,7 @@ struct Outcome {
 };
 
 std::string scratch() {
-  const std::string dir = ::testing::TempDir() + "gsp_identify_cli/" + std::to_string(getpid());
+  std::string dir = ::testing::TempDir() + "gsp_identify_cli/" + std::to_string(getpid());
   fs::create_directories(dir);
   return dir;
 }
@@ -47,7 +47,7 @@ Outcome gsp(const std::string& args) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = scratch() + "/" + name;
+  std::string path = scratch() + "/" + name;
   std::ofstream(path) << text;
   return path;
 }

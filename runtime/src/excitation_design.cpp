@@ -143,9 +143,10 @@ ExcitationDesign designExcitation(const StageModel& m, const ExcitationDesignOpt
   const int per = o.harmonics - 1;
   for (int k = 0; k < 6; ++k)
     for (int l = 0; l < per; ++l) {
-      const double harmonic = l + 2, size = (k < 3 ? 0.05 : 0.05) / (harmonic * harmonic);
-      x0[static_cast<size_t>(2 * per * k + l)] = size * unit(rng);
-      x0[static_cast<size_t>(2 * per * k + per + l)] = size * unit(rng);
+      // 5 cm and 0.05 rad at the second harmonic, falling as l^-2.
+      const double harmonic = l + 2, size = 0.05 / (harmonic * harmonic);
+      x0[static_cast<size_t>(2 * per * k) + static_cast<size_t>(l)] = size * unit(rng);
+      x0[static_cast<size_t>(2 * per * k) + static_cast<size_t>(per + l)] = size * unit(rng);
     }
   FourierExcitation trial = c.x;
   ExcitationDesign start;

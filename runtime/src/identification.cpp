@@ -186,7 +186,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
       const double x = pi * (j + half) / half;  // 0 .. 2 pi over the window
       const double window = 0.42 - 0.5 * std::cos(x) + 0.08 * std::cos(2 * x);
       const double sinc = j == 0 ? wc / pi : std::sin(wc * j) / (pi * j);
-      sum += taps[static_cast<size_t>(j + half)] = window * sinc;
+      sum += taps[static_cast<size_t>(j) + static_cast<size_t>(half)] = window * sinc;
     }
     for (double& h : taps)
       h /= sum;
@@ -241,7 +241,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
     scale[j] = norm > 0 ? 1 / norm : 1;
   }
   const auto solve = [&](const Eigen::VectorXd& row_weight, Eigen::VectorXd& x, Eigen::MatrixXd* covariance) {
-    const Eigen::MatrixXd Aw = row_weight.asDiagonal() * A * scale.asDiagonal();
+    Eigen::MatrixXd Aw = row_weight.asDiagonal() * A * scale.asDiagonal();
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Aw);
     const Eigen::VectorXd xs = qr.solve(row_weight.cwiseProduct(y));
     x = scale.cwiseProduct(xs);
@@ -275,7 +275,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   for (int j = 0; j < nu; ++j)
     if (const double norm = Aw.col(j).norm(); norm > 0) Aw.col(j) /= norm;
   const Eigen::BDCSVD<Eigen::MatrixXd> svd(Aw, Eigen::ComputeThinV);
-  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::VectorXd& sv = svd.singularValues();
   out.condition = sv[0] / sv[nu - 1];
   out.names.clear();
   for (int b = 0; b < nb; ++b)

@@ -29,7 +29,7 @@ FourierExcitation testExcitation(const StageModel& m) {
   Rng rng(11);
   for (int k = 0; k < 6; ++k)
     for (int l = 2; l <= x.harmonics; ++l) {
-      const double size = (k < 3 ? 0.08 : 0.08) / (l * 1.2);
+      const double size = 0.08 / (l * 1.2);  // m and rad
       x.a[k][l - 2] = uniform(rng, -size, size);
       x.b[k][l - 2] = uniform(rng, -size, size) / l;
     }
