@@ -4,7 +4,11 @@
 
 #include "operability_case.h"
 
+#include "gsp/excitation_design.h"
+#include "gsp/identification.h"
+#include "gsp/kinematics.h"
 #include "gsp/operability.h"
+#include "gsp/robot_file.h"
 #include "gsp/scenario.h"
 #include "gsp/ship_motion.h"
 #include "gsp/simulation.h"
@@ -99,6 +103,40 @@ BENCHMARK_CAPTURE(BM_OperabilityCase, deck, true)
     ->Name("operability/deck_case_60s_workable")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
+
+// gsp identify's estimator on 60 s of one stage recorded at 1 kHz (issue
+// 27: under 2 s on one core): the E1500 with its drives following a
+// designed excitation (a short search), the design and the record made
+// outside the timing; beside the 60 s runs above in the same binary.
+void BM_IdentifyStage(benchmark::State& state) {
+  const StageModel m = makeStageModel(loadRobot("E1500"));
+  ExcitationDesignOptions design;
+  design.evaluations = 400;
+  const FourierExcitation x = designExcitation(m, design).excitation;
+  StageRecord r;
+  for (int n = 0; n <= 60000; ++n) {
+    const double t = n * 1e-3;
+    Vector6d p, pd, pdd, U;
+    x.sample(t, p, pd, pdd);
+    StageKinematics k;
+    if (!inverseKinematics(m, p, pd, k).ok()) {
+      state.SkipWithError("the excitation leaves the workspace");
+      return;
+    }
+    predictedForces(m, p, pd, pdd, U);
+    r.time.push_back(t);
+    r.lengths.push_back(k.lengths);
+    r.forces.push_back(U);
+  }
+  IdentifiedStage id;
+  for (auto _ : state) {
+    id = identifyStage(m, r);
+    benchmark::DoNotOptimize(id.estimate.data());
+  }
+  state.counters["unknowns"] = static_cast<double>(id.estimate.size());
+  state.counters["samples"] = static_cast<double>(r.time.size());
+}
+BENCHMARK(BM_IdentifyStage)->Name("identify/e1500_60s_1kHz")->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 
