@@ -58,6 +58,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   simulate_runs.cpp
   speed_baseline.cpp
   regressor.cpp
+  identification.cpp
   stage_dynamics.cpp
   warnings.cpp
   workspace_check.cpp)

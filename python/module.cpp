@@ -42,6 +42,7 @@ PYBIND11_MODULE(gsp, m) {
   bindKinematics(m);
   bindDynamics(m);
   bindRegressor(m);
+  bindIdentification(m);
   bindShipMotion(m);
   bindSimulate(m);
   bindOperability(m);

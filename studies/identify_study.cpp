@@ -92,6 +92,46 @@ std::string nominalRobotName(const IdentifyOptions& o) {
   return o.stage == RecordedStage::lower ? "E1500" : "M600";
 }
 
+void identifyRecord(const RobotDescription& nominal, const StageRecord& record, const IdentificationOptions& io,
+                    const std::string& source, IdentifyResult& out) {
+  const StageModel model = makeStageModel(nominal);
+  out.nominal = nominal;
+  out.record_seconds = record.time.back() - record.time.front();
+  out.record_rate = static_cast<double>(record.time.size() - 1) / out.record_seconds;
+  out.fit = identifyStage(model, record, io);
+
+  const int nb = out.fit.base_count();
+  const Eigen::VectorXd beta = out.fit.estimate.head(nb);
+  out.written = consistentParameters(standardParameters(model), writtenOffsets(out.nominal), out.fit.basis, beta,
+                                     &out.fit.covariance);
+  const int dry = out.fit.dry_friction_terms;
+  Vector6d coulomb = Vector6d::Zero(), rise = Vector6d::Zero();
+  for (int i = 0; i < 6; ++i) {
+    const LegActuator& a = out.nominal.actuators[static_cast<size_t>(i)];
+    coulomb[i] = dry >= 1 ? out.fit.estimate[nb + i] : (out.nominal.has_actuators ? a.coulomb : 0.0);
+    rise[i] = dry == 2 ? out.fit.estimate[nb + 6 + i] : a.breakaway - a.coulomb;
+  }
+  out.identified = robotWithParameters(out.nominal, out.written.theta, coulomb, &rise);
+  out.identified.name = out.nominal.name + " identified";
+  out.written_base = out.fit.estimate;
+  out.written_base.head(nb) = out.fit.basis.combine(out.written.theta);
+  for (int i = 0; i < 6; ++i) {
+    const LegActuator& a = out.identified.actuators[static_cast<size_t>(i)];
+    if (dry >= 1) out.written_base[nb + i] = a.coulomb;
+    if (dry == 2) out.written_base[nb + 6 + i] = a.breakaway - a.coulomb;
+  }
+  out.robot_file_text = robotFileText(
+      out.identified, fmt::format("{}: identified by gsp identify from {},\n"
+                                  "{:.1f} s at {:.6g} Hz; the nominal robot {}.\n"
+                                  "Bodies and drives per leg; the top cross as the nominal one (made physical), the\n"
+                                  "piston holding what the record says of both; the payload in the plate. Bodies and\n"
+                                  "terms the record cannot identify keep the nominal robot's values (or the nearest\n"
+                                  "physical ones). The screw lead, the Stribeck speed, the force loop and the\n"
+                                  "torque-speed curve are the nominal robot's: identification does not see them.",
+                                  out.identified.name, source, out.record_seconds, out.record_rate,
+                                  out.nominal.source.empty() ? out.nominal.name : out.nominal.source));
+}
+
 IdentifyResult runIdentify(const IdentifyOptions& o) {
   IdentifyResult out;
   RobotFileOptions robot_options;
@@ -112,46 +152,13 @@ IdentifyResult runIdentify(const IdentifyOptions& o) {
   }
   out.columns.force_constant = o.force_constant;
   const StageRecord record = parseStageRecord(*text, o.record, out.columns, nominal);
-  out.record_seconds = record.time.back() - record.time.front();
-  out.record_rate = static_cast<double>(record.time.size() - 1) / out.record_seconds;
 
   IdentificationOptions io;
   io.corner = o.corner;
   io.validation_fraction = o.validation;
   io.max_condition = o.max_condition;
   io.coulomb = o.coulomb;
-  out.fit = identifyStage(nominal, record, io);
-
-  const int nb = out.fit.base_count();
-  const Eigen::VectorXd beta = out.fit.estimate.head(nb);
-  out.written = consistentParameters(standardParameters(nominal), writtenOffsets(out.nominal), out.fit.basis, beta,
-                                     &out.fit.covariance);
-  const int dry = out.fit.dry_friction_terms;
-  Vector6d coulomb = Vector6d::Zero(), rise = Vector6d::Zero();
-  for (int i = 0; i < 6; ++i) {
-    const LegActuator& a = out.nominal.actuators[static_cast<size_t>(i)];
-    coulomb[i] = dry >= 1 ? out.fit.estimate[nb + i] : (out.nominal.has_actuators ? a.coulomb : 0.0);
-    rise[i] = dry == 2 ? out.fit.estimate[nb + 6 + i] : a.breakaway - a.coulomb;
-  }
-  out.identified = robotWithParameters(out.nominal, out.written.theta, coulomb, &rise);
-  out.identified.name = out.nominal.name + " identified";
-  out.written_base = out.fit.estimate;
-  out.written_base.head(nb) = out.fit.basis.combine(out.written.theta);
-  for (int i = 0; i < 6; ++i) {
-    const LegActuator& a = out.identified.actuators[static_cast<size_t>(i)];
-    if (dry >= 1) out.written_base[nb + i] = a.coulomb;
-    if (dry == 2) out.written_base[nb + 6 + i] = a.breakaway - a.coulomb;
-  }
-  out.robot_file_text = robotFileText(
-      out.identified, fmt::format("{}: identified by gsp identify from {} ({}),\n"
-                                  "{:.1f} s at {:.6g} Hz, stage {}; the nominal robot {}.\n"
-                                  "Bodies and drives per leg; the top cross as the nominal one (made physical), the\n"
-                                  "piston holding what the record says of both; the payload in the plate. Bodies and\n"
-                                  "terms the record cannot identify keep the nominal robot's values (or the nearest\n"
-                                  "physical ones). The screw lead, the Stribeck speed, the force loop and the\n"
-                                  "torque-speed curve are the nominal robot's: identification does not see them.",
-                                  out.identified.name, o.record, out.record_sha256, out.record_seconds, out.record_rate,
-                                  stage, out.nominal.source.empty() ? out.nominal.name : out.nominal.source));
+  identifyRecord(out.nominal, record, io, fmt::format("{} ({})", o.record, out.record_sha256), out);
   // The text must read back as the robot it says (a file gsp simulate can use).
   parseRobotText(out.robot_file_text, "the identified robot", robot_options);
   return out;

@@ -59,4 +59,10 @@ struct IdentifyResult {
 // Throws RecordFileError, IdentificationError, RobotFileError.
 IdentifyResult runIdentify(const IdentifyOptions& o);
 
+// The same from a record in memory (Python's gsp.identify): the fit, the
+// physical robot and its file's text, `source` named in the file's
+// comment. Throws IdentificationError.
+void identifyRecord(const RobotDescription& nominal, const StageRecord& record, const IdentificationOptions& io,
+                    const std::string& source, IdentifyResult& out);
+
 }  // namespace gsp::studies
