@@ -9,8 +9,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <filesystem>
-
 namespace gsp::app {
 
 using namespace gsp::studies;  // the study this file renders
@@ -40,15 +38,7 @@ void run(const ExciteOptions& o) {
                  : "gsp simulate --upper-motion excitation.csv --mounting deck --sea-state 0 (the M600 on a still "
                    "foundation), or in the lab with --sea-state 0 (on a still plate 1)");
   manifest.removeEarlierFiles();
-  const std::filesystem::path dir(o.out);
-  writeRecorded(manifest, [&](std::vector<std::string>& written, std::string&) {
-    for (const auto& [name, text] :
-         {std::pair{"excitation.csv", &r.motion_csv}, std::pair{"coefficients.csv", &r.coefficients_csv}}) {
-      const std::string path = (dir / name).string();
-      writeFileAtomically(path, *text);
-      written.push_back(path);
-    }
-  });
+  writeTextFiles(manifest, o.out, {{"excitation.csv", r.motion_csv}, {"coefficients.csv", r.coefficients_csv}});
 }
 
 }  // namespace

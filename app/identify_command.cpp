@@ -10,8 +10,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <filesystem>
-
 namespace gsp::app {
 
 using namespace gsp::studies;  // the study this file renders
@@ -96,17 +94,10 @@ void run(const Options& o) {
   const IdentifyResult r = runIdentify(o);  // everything checked before a file is written
   print_report(o, r);
   manifest.removeEarlierFiles();
-  const std::filesystem::path dir(o.out);
   const std::string robot_file = fileNamePart(r.nominal.name) + "_identified.toml";  // "E1500_identified.toml"
-  writeRecorded(manifest, [&](std::vector<std::string>& written, std::string&) {
-    for (const auto& [name, text] :
-         {std::pair{std::string("parameters.csv"), parameters_csv(r)},
-          std::pair{std::string("validation.csv"), validation_csv(r)}, std::pair{robot_file, r.robot_file_text}}) {
-      const std::string path = (dir / name).string();
-      writeFileAtomically(path, text);
-      written.push_back(path);
-    }
-  });
+  writeTextFiles(
+      manifest, o.out,
+      {{"parameters.csv", parameters_csv(r)}, {"validation.csv", validation_csv(r)}, {robot_file, r.robot_file_text}});
 }
 
 }  // namespace

@@ -14,10 +14,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gsp::app {
@@ -72,6 +74,19 @@ inline void writeRecorded(OutputManifest& manifest,
   fmt::print("\nfiles:\n");
   for (const std::string& f : manifest.files())
     fmt::print("  {}\n", printable(f));
+}
+
+// Texts as files under `directory` (name, text), each written atomically
+// and recorded as writeRecorded records them.
+inline void writeTextFiles(OutputManifest& manifest, const std::string& directory,
+                           const std::vector<std::pair<std::string, std::string>>& files) {
+  writeRecorded(manifest, [&](std::vector<std::string>& written, std::string&) {
+    for (const auto& [name, text] : files) {
+      const std::string path = (std::filesystem::path(directory) / name).string();
+      writeFileAtomically(path, text);
+      written.push_back(path);
+    }
+  });
 }
 
 }  // namespace gsp::app

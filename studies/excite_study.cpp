@@ -19,10 +19,8 @@ using O = ExciteOptions;
 
 OptionTable<O> make_table() {
   OptionTable<O> table{
-      choiceRow<O, RecordedStage>("", "--stage", &O::stage,
-                                  {{"lower", RecordedStage::lower}, {"upper", RecordedStage::upper}},
-                                  "the stage to excite, on a still base: lower (stage 1) or upper (stage 2)"),
-      robotRow<O>("", "--robot", &O::robot, "the nominal robot the design works on"),
+      recordedStageRow<O>(&O::stage, "the stage to excite, on a still base: lower (stage 1) or upper (stage 2)"),
+      stageRobotRow<O>(&O::robot, "the nominal robot the design works on"),
       numberRow<O>("", "--period", &O::period, closed(1, 600), "s",
                    "the series' period: its lowest harmonic is 1/period (10 s: 0.1 to 0.5 Hz with 5 harmonics, the "
                    "band of a ship's motion, well below the estimator's 4 Hz corner and the force loops)"),
@@ -40,10 +38,6 @@ OptionTable<O> make_table() {
       strictInertiaRow<O>("", &O::strict_inertia),
       outDirectoryRow<O>(&O::out),
   };
-  OptionRow<O>& robot = table[1];
-  robot.default_words = "E1500 for the lower stage, M600 for the upper";
-  const auto written = robot.format;
-  robot.format = [written](const O& o) { return o.robot.empty() ? std::vector<std::string>{} : written(o); };
   return table;
 }
 

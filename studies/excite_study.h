@@ -6,8 +6,8 @@
 // stage on a still plate 1) read it, and as a machine's motion file.
 #pragma once
 
-#include "identify_study.h"
 #include "option_table.h"
+#include "stage_rows.h"
 
 #include "gsp/excitation_design.h"
 #include "gsp/robot_description.h"

@@ -43,12 +43,10 @@ OptionTable<O> make_table() {
       inputFileRow<O>("", "--record", &O::record,
                       "the recorded run: a CSV with a header (gsp simulate's time_series.csv, or a rig's log with "
                       "--length-columns and --force-columns)"),
-      choiceRow<O, RecordedStage>("", "--stage", &O::stage,
-                                  {{"lower", RecordedStage::lower}, {"upper", RecordedStage::upper}},
-                                  "the stage recorded, on a still base: lower (stage 1) or upper (stage 2)"),
-      robotRow<O>("", "--robot", &O::robot,
-                  "the nominal robot: its geometry, its first guess of the parameters and the prediction compared "
-                  "against"),
+      recordedStageRow<O>(&O::stage, "the stage recorded, on a still base: lower (stage 1) or upper (stage 2)"),
+      stageRobotRow<O>(&O::robot,
+                       "the nominal robot: its geometry, its first guess of the parameters and the prediction "
+                       "compared against"),
       numberRow<O>("", "--corner", &O::corner, openLow(0, 1000), "Hz",
                    "the zero-phase low-pass on the plate's motion and the parallel filter on the equations (below a "
                    "quarter of the record's rate; the excitation's band well below it)"),
@@ -67,10 +65,6 @@ OptionTable<O> make_table() {
       strictInertiaRow<O>("", &O::strict_inertia),
       outDirectoryRow<O>(&O::out),
   };
-  OptionRow<O>& robot = table[2];
-  robot.default_words = "E1500 for the lower stage, M600 for the upper";
-  const auto written = robot.format;
-  robot.format = [written](const O& o) { return o.robot.empty() ? std::vector<std::string>{} : written(o); };
   return table;
 }
 
@@ -85,11 +79,6 @@ std::optional<OptionProblem> findIdentifyProblem(const IdentifyOptions& o) {
   if (auto p = findRowProblem(identifyOptionTable(), o)) return OptionProblem{{p->first}, p->second};
   if (o.record.empty()) return OptionProblem{{"--record"}, "is required: the recorded run to identify from"};
   return std::nullopt;
-}
-
-std::string nominalRobotName(const IdentifyOptions& o) {
-  if (!o.robot.empty()) return o.robot;
-  return o.stage == RecordedStage::lower ? "E1500" : "M600";
 }
 
 void identifyRecord(const RobotDescription& nominal, const StageRecord& record, const IdentificationOptions& io,
@@ -136,7 +125,7 @@ IdentifyResult runIdentify(const IdentifyOptions& o) {
   IdentifyResult out;
   RobotFileOptions robot_options;
   robot_options.strict_inertia = o.strict_inertia;
-  out.nominal = loadRobot(nominalRobotName(o), robot_options);
+  out.nominal = loadRobot(stageRobotName(o.stage, o.robot), robot_options);
   const StageModel nominal = makeStageModel(out.nominal);
 
   std::string problem;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "option_table.h"
+#include "stage_rows.h"
 
 #include "gsp/identification.h"
 #include "gsp/physical_consistency.h"
@@ -18,8 +19,6 @@
 #include <vector>
 
 namespace gsp::studies {
-
-enum class RecordedStage { lower = 1, upper = 2 };
 
 struct IdentifyOptions {
   std::string record;  // the CSV
@@ -40,9 +39,6 @@ struct IdentifyOptions {
 
 const OptionTable<IdentifyOptions>& identifyOptionTable();
 std::optional<OptionProblem> findIdentifyProblem(const IdentifyOptions& o);
-
-// The nominal robot's name or file for the options ("E1500" for the lower stage).
-std::string nominalRobotName(const IdentifyOptions& o);
 
 struct IdentifyResult {
   RobotDescription nominal;
