@@ -6,14 +6,13 @@
 // nominal, the true and the identified robot: the identified one must hold
 // plate 2 within twice the error the true parameters reach, and far better
 // than the nominal one.
+#include "run_command.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,18 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The arguments are the test's own paths and numbers: no user text reaches the shell.
 int gsp(const std::string& args, std::string& output) {
-  const std::string command = std::string(GSP_EXE) + " " + args + " 2>&1";
-  output.clear();
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  const gsp::test::CommandOutcome o = gsp::test::runCommand(std::string(GSP_EXE) + " " + args);
+  output = o.output;
+  return o.exit_code;
 }
 
 double plate2_max_error(const std::string& run_dir) {

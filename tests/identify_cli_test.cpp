@@ -5,12 +5,10 @@
 #include "identification_records.h"
 
 #include "gsp/robot_file.h"
+#include "run_command.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,31 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
-
 std::string scratch() {
   std::string dir = ::testing::TempDir() + "gsp_identify_cli/" + std::to_string(getpid());
   fs::create_directories(dir);
   return dir;
 }
 
-// The paths are the test's own (no user text reaches the shell).
-Outcome gsp(const std::string& args) {
-  const std::string command = std::string(GSP_EXE) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    o.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return o;
-}
+CommandOutcome gsp(const std::string& args) { return runCommand(std::string(GSP_EXE) + " " + args); }
 
 std::string write(const std::string& name, const std::string& text) {
   std::string path = scratch() + "/" + name;
@@ -63,7 +43,7 @@ const std::string& record_text() {
 
 TEST(IdentifyCli, WritesARobotFileThatPredictsThePlant) {
   const std::string record = write("record.csv", record_text()), out = scratch() + "/out";
-  const Outcome o = gsp("identify --record " + record + " --out " + out);
+  const CommandOutcome o = gsp("identify --record " + record + " --out " + out);
   std::cout << o.output;
   ASSERT_EQ(o.exit_code, 0) << o.output;
   for (const char* f : {"parameters.csv", "validation.csv", "E1500_identified.toml", "gsp-manifest.json"})
@@ -144,7 +124,7 @@ TEST(IdentifyCli, RefusesADamagedRecordWithItsLine) {
   }
   for (const Damage& d : damaged) {
     const std::string record = write(d.name + ".csv", joined(d.lines)), out = scratch() + "/out_" + d.name;
-    const Outcome o = gsp("identify --record " + record + " --out " + out);
+    const CommandOutcome o = gsp("identify --record " + record + " --out " + out);
     EXPECT_EQ(o.exit_code, 2) << d.name << ": " << o.output;
     EXPECT_NE(o.output.find(d.expected), std::string::npos) << d.name << ": " << o.output;
     EXPECT_FALSE(fs::exists(fs::path(out) / "parameters.csv")) << d.name;
