@@ -32,7 +32,7 @@ double sample_rate(const std::vector<double>& t) {
   const double h = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   if (!(h > 0)) throw IdentificationError("the record's times do not increase");
   for (size_t k = 1; k < t.size(); ++k)
-    if (!(std::abs(t[k] - t[k - 1] - h) <= 1e-3 * h))
+    if (!(std::abs(t[k] - t[k - 1] - h) <= 1e-2 * h))  // as the record reader allows
       throw IdentificationError("the record is not uniformly sampled: " + fixed(t[k] - t[k - 1], 6) +
                                 " s between samples " + std::to_string(k) + " and " + std::to_string(k + 1) +
                                 " against " + fixed(h, 6) + " s on average");
