@@ -86,7 +86,7 @@ TEST(ConsistentParameters, ReproduceTheBaseParametersWithRealBodies) {
 
     const ConsistentParameters c =
         consistentParameters(standardParameters(nominal), writtenOffsets(nominal.robot), basis, beta);
-    std::cout << "[ info ] " << name << ": " << c.iterations << " projections, base mismatch " << c.base_mismatch
+    std::cout << "[ info ] " << name << ": " << c.iterations << " evaluations of the fit, base mismatch " << c.base_mismatch
               << ", " << c.unmet.size() << " base parameters unmet\n";
     EXPECT_LT(c.base_mismatch, 1e-6);
     EXPECT_TRUE(c.unmet.empty()) << c.unmet.front();
@@ -124,7 +124,7 @@ TEST(ConsistentParameters, SayWhichBaseParametersNoRealBodyMeets) {
   const Eigen::VectorXd beta = basis.combine(standardParameters(nominal));
   const ConsistentParameters c =
       consistentParameters(standardParameters(nominal), writtenOffsets(nominal.robot), basis, beta);
-  std::cout << "[ info ] " << c.iterations << " projections, " << c.unmet.size() << " unmet\n";
+  std::cout << "[ info ] " << c.iterations << " evaluations of the fit, " << c.unmet.size() << " unmet\n";
   ASSERT_FALSE(c.unmet.empty());
   bool plate = false;
   for (const std::string& s : c.unmet) {

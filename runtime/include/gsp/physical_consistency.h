@@ -10,8 +10,8 @@
 // squares, and L is fitted (NLopt's L-BFGS, analytic gradient) to the base
 // parameters in the metric of their inverse covariance, with the nominal
 // robot as a prior (each standard parameter within a quarter of its body's
-// size of it) for what the base parameters leave free or hardly determine. The robot
-// written is therefore always physical; where no physical robot meets the
+// size of it) for what the base parameters leave free or hardly determine.
+// The robot written is therefore always physical; where no physical robot meets the
 // estimates (an unexcited parameter estimated below zero, or base
 // parameters no real bodies have, as the paper's E1500 plate's), the base
 // parameters it misses by more than twice their deviation are named.
