@@ -21,7 +21,11 @@
 #   the MainJob.* tests (the float controller against double over the whole
 #   60 s main job, 90 to 135 s per law under ASan: numerical agreement
 #   checks whose code paths the short core, fault and simulation tests
-#   already run under the sanitizers);
+#   already run under the sanitizers), and the identification's statistics
+#   over 20 seeds and its closed loop (150 and 185 s under ASan: the
+#   estimator, the robot file's fit and gsp excite, identify and simulate
+#   --upper-motion run there in IdentifyCli.*, Identification.Refuses* and
+#   ExcitationDesign.*);
 # - leaves the soak out, as the plain ctest does (ctest -C soak -L soak).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,7 +45,7 @@ echo "== robustness: sanitizer build done after $((SECONDS - start)) s"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.'
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.|^Identification\.RecoversAChangedPlantWithinItsOwnDeviations$|^IdentificationLoop\.'
 echo "== robustness: sanitizer tests done after $((SECONDS - start)) s"
 
 fuzz/run_fuzzers.sh "$build" "$fuzz_seconds" "$jobs"

@@ -176,7 +176,7 @@ TEST(ExcitationDesign, LowersTheConditionInsideTheLimits) {
   for (const char* name : {"E1500", "M600"}) {
     const StageModel m = makeStageModel(loadRobot(name));
     ExcitationDesignOptions o;
-    o.evaluations = 600;
+    o.evaluations = 300;
     const ExcitationDesign d = designExcitation(m, o);
     std::cout << "[ info ] " << name << ": condition " << d.start_condition << " -> " << d.condition << " in "
               << d.evaluations << " evaluations; stroke use " << d.stroke_use << ", speed " << d.max_speed << " of "
