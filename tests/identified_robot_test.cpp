@@ -86,8 +86,8 @@ TEST(ConsistentParameters, ReproduceTheBaseParametersWithRealBodies) {
 
     const ConsistentParameters c =
         consistentParameters(standardParameters(nominal), writtenOffsets(nominal.robot), basis, beta);
-    std::cout << "[ info ] " << name << ": " << c.iterations << " evaluations of the fit, base mismatch " << c.base_mismatch
-              << ", " << c.unmet.size() << " base parameters unmet\n";
+    std::cout << "[ info ] " << name << ": " << c.iterations << " evaluations of the fit, base mismatch "
+              << c.base_mismatch << ", " << c.unmet.size() << " base parameters unmet\n";
     EXPECT_LT(c.base_mismatch, 1e-6);
     EXPECT_TRUE(c.unmet.empty()) << c.unmet.front();
 
