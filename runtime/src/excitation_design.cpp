@@ -20,6 +20,7 @@ struct Context {
   const StageModel* m;
   const ExcitationDesignOptions* o;
   BaseParameters basis;
+  int dry;  // the dry friction terms gsp identify fits on this robot
   double speed_limit, force_limit;
   FourierExcitation x;
   // The search's limits are this much inside the true ones: its optimum
@@ -42,13 +43,11 @@ double default_force(const StageModel& m) {
 // The figures of one excitation and its penalty (0 inside every limit).
 double evaluate(const Context& c, const FourierExcitation& x, ExcitationDesign* out) {
   const StageModel& m = *c.m;
-  const int nb = static_cast<int>(c.basis.base.size()), nu = nb + 6;
+  const int nb = static_cast<int>(c.basis.base.size()), nu = nb + 6 * c.dry;
   const double usable = (m.leg_max - m.leg_min) * (1 - 2 * c.o->limits.margin) * c.design_margin;
   const double centre = 0.5 * (m.leg_min + m.leg_max);
   Eigen::MatrixXd A(6 * c.o->samples, nu);
   double excess = 0, stroke_use = 0, speed = 0, force = 0;
-  RegressorMatrix Y;
-  RowMatrix6d Jd;
   for (int n = 0; n < c.o->samples; ++n) {
     const double t = x.period * (n + 0.5) / c.o->samples;
     Vector6d p, pd, pdd;
@@ -73,16 +72,10 @@ double evaluate(const Context& c, const FourierExcitation& x, ExcitationDesign* 
       continue;
     }
     force = std::max(force, U.cwiseAbs().maxCoeff());
-    stageRegressor(m, p, pd, pdd, Y, &Jd);
-    const Eigen::PartialPivLU<Matrix6d> lu(Jd.transpose());
-    Eigen::Matrix<double, 6, Eigen::Dynamic> Yb(6, nb);
-    for (int b = 0; b < nb; ++b)
-      Yb.col(b) = Y.col(c.basis.base[static_cast<size_t>(b)]);
-    A.block(6 * n, 0, 6, nb) = lu.solve(Yb);
-    A.block(6 * n, nb, 6, 6).setZero();
-    const Vector6d rates = Jd * pd;
-    for (int i = 0; i < 6; ++i)
-      A(6 * n + i, nb + i) = std::tanh(rates[i] / (m.robot.has_actuators ? m.robot.actuators[i].friction_band : 1e-3));
+    if (!identificationRows(m, c.basis, c.dry, p, pd, pdd, k.Jd * pd, A.middleRows(6 * n, 6))) {
+      excess += 10;
+      A.middleRows(6 * n, 6).setZero();
+    }
   }
   excess += std::max(0.0, speed / (c.design_margin * c.speed_limit) - 1) +
             std::max(0.0, force / (c.design_margin * c.force_limit) - 1);
@@ -112,6 +105,7 @@ Context context(const StageModel& m, const ExcitationDesignOptions& o) {
   Context c{&m,
             &o,
             baseParameters(m),
+            dryFrictionTerms(m, true),
             o.limits.speed > 0 ? o.limits.speed : default_speed(m),
             o.limits.force > 0 ? o.limits.force : default_force(m),
             FourierExcitation{}};

@@ -39,17 +39,40 @@ double sample_rate(const std::vector<double>& t) {
   return 1 / h;
 }
 
+// "leg 2 piston I_xy (kg m^2) + 0.31 leg 2 cylinder I_xy ...": a base
+// parameter named by its standard column and its largest dependent terms.
+std::string base_name(const BaseParameters& b, int r) {
+  std::string s = standardParameterName(b.base[r]);
+  std::vector<int> order(b.dependent.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return std::abs(b.K(r, x)) > std::abs(b.K(r, y)); });
+  int shown = 0;
+  for (int d : order) {
+    if (!(std::abs(b.K(r, d)) > 1e-9) || shown == 2) break;
+    s += (b.K(r, d) > 0 ? " + " : " - ") + fixed(std::abs(b.K(r, d)), 3) + " " + standardParameterName(b.dependent[d]);
+    ++shown;
+  }
+  return s;
+}
+
 // Each leg's Coulomb shape: the friction law's regularisation, from the
 // nominal robot's band (1 mm/s when it has no drives).
 double band_of(const StageModel& m, int leg) {
   return m.robot.has_actuators ? m.robot.actuators[leg].friction_band : 1e-3;
 }
 
-// The rows of one sample: per leg, the base columns through J_d^-T and,
-// for `dry` >= 1, that leg's Coulomb shape, for `dry` = 2 its Stribeck
-// shape too (the nominal robot's speed); false where J_d is singular.
-bool leg_rows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p, const Vector6d& pd,
-              const Vector6d& pdd, const Vector6d& rates, Eigen::Ref<Eigen::MatrixXd> rows) {
+// Each leg's rms of a residual stacked by sample (6 rows each) over n samples, over `dof` of them.
+Vector6d per_leg_rms(const Eigen::VectorXd& residual, size_t n, double dof) {
+  Vector6d sum = Vector6d::Zero();
+  for (size_t s = 0; s < n; ++s)
+    sum += residual.segment<6>(static_cast<Eigen::Index>(6 * s)).cwiseAbs2();
+  return (sum / std::max(1.0, dof)).cwiseSqrt();
+}
+
+}  // namespace
+
+bool identificationRows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p,
+                        const Vector6d& pd, const Vector6d& pdd, const Vector6d& rates, Eigen::Ref<Eigen::MatrixXd> rows) {
   RegressorMatrix Y;
   RowMatrix6d Jd;
   stageRegressor(m, p, pd, pdd, Y, &Jd);
@@ -74,23 +97,13 @@ bool leg_rows(const StageModel& m, const BaseParameters& basis, int dry, const V
   return true;
 }
 
-// "leg 2 piston I_xy (kg m^2) + 0.31 leg 2 cylinder I_xy ...": a base
-// parameter named by its standard column and its largest dependent terms.
-std::string base_name(const BaseParameters& b, int r) {
-  std::string s = standardParameterName(b.base[r]);
-  std::vector<int> order(b.dependent.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int x, int y) { return std::abs(b.K(r, x)) > std::abs(b.K(r, y)); });
-  int shown = 0;
-  for (int d : order) {
-    if (!(std::abs(b.K(r, d)) > 1e-9) || shown == 2) break;
-    s += (b.K(r, d) > 0 ? " + " : " - ") + fixed(std::abs(b.K(r, d)), 3) + " " + standardParameterName(b.dependent[d]);
-    ++shown;
-  }
-  return s;
+int dryFrictionTerms(const StageModel& m, bool coulomb) {
+  if (!coulomb) return 0;
+  bool stribeck = m.robot.has_actuators;
+  for (int i = 0; stribeck && i < 6; ++i)
+    stribeck = m.robot.actuators[i].stribeck_speed > 0 && m.robot.actuators[i].breakaway > m.robot.actuators[i].coulomb;
+  return stribeck ? 2 : 1;
 }
-
-}  // namespace
 
 void predictedForces(const StageModel& m, const Vector6d& p, const Vector6d& pd, const Vector6d& pdd, Vector6d& U) {
   StageData data;
@@ -125,7 +138,7 @@ EstimatedMotion estimateMotion(const StageModel& m, const StageRecord& r, double
                                 " s): no plate pose has these leg lengths: " + describe(s));
     e.p[k] = seed = fk.p;
   }
-  // Filter each coordinate and each force, in place, as series.
+  // Filter each coordinate of a series in place.
   const auto filter = [&](std::vector<Vector6d>& v, double at) {
     std::vector<double> x(n);
     for (int c = 0; c < 6; ++c) {
@@ -165,12 +178,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   IdentifiedStage out;
   out.basis = baseParameters(m);
   const BaseParameters& basis = out.basis;
-  // Dry friction: Coulomb per leg, and the Stribeck rise where the nominal
-  // robot's drives give its speed on every leg.
-  bool stribeck = o.coulomb && m.robot.has_actuators;
-  for (int i = 0; stribeck && i < 6; ++i)
-    stribeck = m.robot.actuators[i].stribeck_speed > 0 && m.robot.actuators[i].breakaway > m.robot.actuators[i].coulomb;
-  out.dry_friction_terms = o.coulomb ? (stribeck ? 2 : 1) : 0;
+  out.dry_friction_terms = dryFrictionTerms(m, o.coulomb);
   const int dry = out.dry_friction_terms;
   const int nb = out.base_count(), nu = nb + 6 * dry;
 
@@ -215,7 +223,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   Eigen::Matrix<double, 6, Eigen::Dynamic> rows(6, nu);
   for (long n = kept.front() - half; n <= kept.back() + half; ++n) {
     const size_t k = static_cast<size_t>(n);
-    if (!leg_rows(m, basis, dry, e.p[k], e.pd[k], e.pdd[k], e.leg_rates[k], rows))
+    if (!identificationRows(m, basis, dry, e.p[k], e.pd[k], e.pdd[k], e.leg_rates[k], rows))
       throw IdentificationError("sample " + std::to_string(k + 1) + " (t = " + fixed(e.time[k], 9) +
                                 " s) is at a singular pose");
     Vector6d U_nominal;
@@ -257,14 +265,8 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   Eigen::VectorXd x;
   solve(Eigen::VectorXd::Ones(A.rows()), x, nullptr);
   Eigen::VectorXd residual = y - A * x;
-  Vector6d sigma_leg;
-  const double dof = static_cast<double>(n_fit) - static_cast<double>(nu) / 6;
-  for (int i = 0; i < 6; ++i) {
-    double sum = 0;
-    for (size_t s = 0; s < n_fit; ++s)
-      sum += residual[static_cast<Eigen::Index>(6 * s + i)] * residual[static_cast<Eigen::Index>(6 * s + i)];
-    sigma_leg[i] = std::sqrt(sum / std::max(1.0, dof));
-  }
+  const Vector6d sigma_leg =
+      per_leg_rms(residual, n_fit, static_cast<double>(n_fit) - static_cast<double>(nu) / 6);
   const double least = 1e-9 * std::max(1.0, y.cwiseAbs().maxCoeff());
   Eigen::VectorXd weight(A.rows());
   for (Eigen::Index row = 0; row < A.rows(); ++row)
@@ -305,13 +307,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   out.estimate = x;
   out.sigma = covariance.diagonal().cwiseSqrt();
   out.covariance = std::move(covariance);
-  residual = y - A * x;
-  for (int i = 0; i < 6; ++i) {
-    double sum = 0;
-    for (size_t s = 0; s < n_fit; ++s)
-      sum += residual[static_cast<Eigen::Index>(6 * s + i)] * residual[static_cast<Eigen::Index>(6 * s + i)];
-    out.residual_rms[i] = std::sqrt(sum / static_cast<double>(n_fit));
-  }
+  out.residual_rms = per_leg_rms(y - A * x, n_fit, static_cast<double>(n_fit));
   out.nominal.resize(nu);
   out.nominal.head(nb) = basis.combine(standardParameters(m));
   for (int i = 0; i < 6; ++i) {

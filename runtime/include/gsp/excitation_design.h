@@ -1,8 +1,8 @@
 // The design of an excitation for identification (gsp excite, docs/model.md
 // section 13): the Fourier coefficients of gsp/excitation.h that minimise
 // the condition number of the stacked, column-scaled rows the estimator
-// fits (gsp/identification.h: the base parameters through J_d^-T and each
-// leg's Coulomb shape) over one period, while the legs keep inside their
+// fits (gsp/identification.h, identificationRows: the base parameters
+// through J_d^-T and each leg's dry friction shapes) over one period, while the legs keep inside their
 // strokes with a margin at both ends, below a leg speed and below a drive
 // force, and J_d stays conditioned, on the nominal robot. A derivative-free
 // search (NLopt's subplex) on log(cond) plus a penalty on every limit's

@@ -91,6 +91,17 @@ struct IdentifiedStage {
 // its prediction for comparison).
 IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const IdentificationOptions& o = {});
 
+// Dry friction among the unknowns: 0 (none), 1 (each leg's Coulomb force)
+// or 2 (and its Stribeck rise, where the nominal robot's drives state a
+// Stribeck speed and a breakaway above the Coulomb force on every leg).
+int dryFrictionTerms(const StageModel& m, bool coulomb);
+
+// One sample's rows of step 3 (6 x (base parameters + 6 dry)): per leg the
+// base columns through J_d^-T, then the dry friction's shapes at the legs'
+// `rates`; false where J_d is singular. gsp excite designs on the same rows.
+bool identificationRows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p,
+                        const Vector6d& pd, const Vector6d& pdd, const Vector6d& rates, Eigen::Ref<Eigen::MatrixXd> rows);
+
 // The drive forces a stage's robot predicts along an estimated motion: the
 // reduced model with the drives' reflected inertia and their friction law.
 void predictedForces(const StageModel& m, const Vector6d& p, const Vector6d& pd, const Vector6d& pdd, Vector6d& U);
