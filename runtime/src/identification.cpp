@@ -72,7 +72,8 @@ Vector6d per_leg_rms(const Eigen::VectorXd& residual, size_t n, double dof) {
 }  // namespace
 
 bool identificationRows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p,
-                        const Vector6d& pd, const Vector6d& pdd, const Vector6d& rates, Eigen::Ref<Eigen::MatrixXd> rows) {
+                        const Vector6d& pd, const Vector6d& pdd, const Vector6d& rates,
+                        Eigen::Ref<Eigen::MatrixXd> rows) {
   RegressorMatrix Y;
   RowMatrix6d Jd;
   stageRegressor(m, p, pd, pdd, Y, &Jd);
@@ -265,8 +266,7 @@ IdentifiedStage identifyStage(const StageModel& m, const StageRecord& r, const I
   Eigen::VectorXd x;
   solve(Eigen::VectorXd::Ones(A.rows()), x, nullptr);
   Eigen::VectorXd residual = y - A * x;
-  const Vector6d sigma_leg =
-      per_leg_rms(residual, n_fit, static_cast<double>(n_fit) - static_cast<double>(nu) / 6);
+  const Vector6d sigma_leg = per_leg_rms(residual, n_fit, static_cast<double>(n_fit) - static_cast<double>(nu) / 6);
   const double least = 1e-9 * std::max(1.0, y.cwiseAbs().maxCoeff());
   Eigen::VectorXd weight(A.rows());
   for (Eigen::Index row = 0; row < A.rows(); ++row)

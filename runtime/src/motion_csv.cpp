@@ -1,5 +1,7 @@
 #include "gsp/motion_csv.h"
 
+#include "csv_fields.h"
+
 #include "gsp/content_hash.h"
 
 #include "gsp/input_file.h"
@@ -31,25 +33,7 @@ constexpr std::array<const char*, kColumns> kFixedNames = {"time_s", "x_m", "y_m
 // the message there (what() is a C string) and an escape would reach the terminal.
 std::string quoted(std::string_view text) { return "\"" + printable(text) + "\""; }
 
-std::string_view trim(std::string_view s) {
-  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!s.empty() && space(s.front()))
-    s.remove_prefix(1);
-  while (!s.empty() && space(s.back()))
-    s.remove_suffix(1);
-  return s;
-}
-
-// Fields between commas, trimmed.
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  for (;;) {
-    const std::size_t comma = line.find(',');
-    fields.push_back(trim(line.substr(0, comma)));
-    if (comma == std::string_view::npos) return fields;
-    line.remove_prefix(comma + 1);
-  }
-}
+using csv::trimmed;
 
 // The column names of a header, and which angles are in degrees.
 struct Header {
@@ -172,9 +156,9 @@ MotionRecord parseMotionCsv(std::string_view text, const std::string& source_nam
     const std::string_view raw = text.substr(0, nl);
     text.remove_prefix(nl == std::string_view::npos ? text.size() : nl + 1);
     ++line_no;
-    const std::string_view line = trim(raw);
+    const std::string_view line = trimmed(raw);
     if (line.empty() || line.front() == '#') continue;
-    const std::vector<std::string_view> fields = split(line);
+    const std::vector<std::string_view> fields = csv::fields(line);
     if (!have_header) {
       header = parse_header(fields, source_name, line_no);
       have_header = true;

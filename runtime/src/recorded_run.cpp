@@ -1,5 +1,7 @@
 #include "gsp/recorded_run.h"
 
+#include "csv_fields.h"
+
 #include "gsp/closest_names.h"
 #include "gsp/printable_text.h"
 
@@ -11,25 +13,8 @@ namespace gsp {
 
 namespace {
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> fields(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = line.find(',', start);
-    out.push_back(
-        trimmed(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
-}
+using csv::fields;
+using csv::trimmed;
 
 // Calls f(line_number, line) for each line that is not blank or a comment.
 template <class F>

@@ -1,5 +1,7 @@
 #include "gsp/scatter_diagram.h"
 
+#include "csv_fields.h"
+
 #include "gsp/input_file.h"
 #include "gsp/printable_text.h"
 
@@ -14,24 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> cells(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t from = 0;
-  while (true) {
-    const size_t comma = line.find(',', from);
-    out.push_back(trim(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
-    if (comma == std::string_view::npos) return out;
-    from = comma + 1;
-  }
-}
+using csv::trimmed;
 
 std::optional<double> number(std::string_view s) {
   double v = 0;
@@ -65,15 +50,15 @@ ScatterDiagram parseScatterDiagram(std::string_view text, const std::string& sou
   };
   while (!text.empty()) {
     const size_t nl = text.find('\n');
-    const std::string_view line = trim(text.substr(0, nl));
+    const std::string_view line = trimmed(text.substr(0, nl));
     text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
     ++line_no;
     if (line.empty()) continue;
     if (line.front() == '#') {
-      d.source += (d.source.empty() ? "" : "\n") + std::string(trim(line.substr(1)));
+      d.source += (d.source.empty() ? "" : "\n") + std::string(trimmed(line.substr(1)));
       continue;
     }
-    const std::vector<std::string_view> c = cells(line);
+    const std::vector<std::string_view> c = csv::fields(line);
     if (!header) {
       if (c[0] != "hs_m/tz_s" && c[0] != "hs_m/tp_s")
         fail("the header must start with hs_m/tz_s or hs_m/tp_s (the period's kind), got \"" + std::string(c[0]) +
