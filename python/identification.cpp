@@ -5,6 +5,10 @@
 #include "bindings.h"
 #include "errors.h"
 #include "models.h"
+#include "option_keywords.h"
+
+#include "excite_study.h"
+#include "option_merge.h"
 
 #include "identify_study.h"
 
@@ -33,34 +37,39 @@ py::array_t<double> rows_of(const std::vector<Vector6d>& v) {
 
 py::array_t<double> vector_of(const Eigen::VectorXd& v) { return vectorArray(v.data(), v.size()); }
 
-py::dict excite(py::handle stage, double period, int harmonics, int periods, double rate, double margin, double speed,
-                double force, int evaluations, std::uint64_t seed) {
+// The CLI's own: the stage is the positional argument, the files are the CLI's.
+const std::vector<std::string> kExciteRefused{"stage", "robot", "strict_inertia", "out"};
+const std::vector<std::string> kIdentifyRefused{"record",         "stage",          "robot",
+                                                "time_column",    "length_columns", "force_columns",
+                                                "force_constant", "strict_inertia", "out"};
+
+// `kwargs` read and checked through `table`, as the CLI's flags are.
+template <class Options, class FindProblem>
+Options optionsOf(const char* function, const studies::OptionTable<Options>& table, const py::kwargs& kwargs,
+                  const std::vector<std::string>& refused, FindProblem find_problem) {
+  Options o;
+  std::vector<studies::GivenRow<Options>> rows;
+  readKeywords(function, table, kwargs, refused, o, rows);
+  try {
+    studies::checkGivenOptions(table, o, rows, find_problem);
+  } catch (const studies::OptionError& e) {
+    throw studies::OptionError(std::string(function) + "(): " + e.source(), e.problem());
+  }
+  return o;
+}
+
+py::dict excite(py::handle stage, const py::kwargs& kwargs) {
   const StageModel m = stageOf(stage);
-  const auto in = [](double v, double lo, double hi, const char* name, const char* unit) {
-    if (!(v >= lo && v <= hi))
-      throw InputError(std::string(name) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] " +
-                       unit + ", got " + std::to_string(v));
-  };
-  in(period, 1, 600, "period", "s");
-  in(harmonics, 2, FourierExcitation::kMaxHarmonics, "harmonics", "");
-  in(periods, 1, 1000, "periods", "");
-  in(rate, 10, 10000, "rate", "Hz");
-  in(margin, 0, 0.499, "margin", "(of the stroke)");
-  in(speed, 0, 100, "speed", "m/s");
-  in(force, 0, 1e8, "force", "N");
-  in(evaluations, 0, 1000000, "evaluations", "");
-  ExcitationDesignOptions o;
-  o.period = period;
-  o.harmonics = harmonics;
-  o.evaluations = evaluations;
-  o.seed = seed;
-  o.limits = {margin, speed, force};
+  const studies::ExciteOptions o =
+      optionsOf("excite", studies::exciteOptionTable(), kwargs, kExciteRefused, studies::findExciteProblem);
+  const double period = o.period, rate = o.rate;
+  const int periods = o.periods;
   ExcitationDesign d;
   std::vector<double> t;
   std::vector<Vector6d> p, pd, pdd;
   {
     py::gil_scoped_release release;
-    d = designExcitation(m, o);
+    d = designExcitation(m, studies::designOptions(o));
     const long n = std::lround(periods * period * rate);
     for (long k = 0; k <= n; ++k) {
       Vector6d a, b, c;
@@ -87,8 +96,9 @@ py::dict excite(py::handle stage, double period, int harmonics, int periods, dou
   return out;
 }
 
-py::dict identify(py::handle stage, py::handle t, py::handle lengths, py::handle forces, double corner,
-                  double validation, double max_condition, bool coulomb) {
+py::dict identify(py::handle stage, py::handle t, py::handle lengths, py::handle forces, const py::kwargs& kwargs) {
+  const studies::IdentifyOptions o =
+      optionsOf("identify", studies::identifyOptionTable(), kwargs, kIdentifyRefused, studies::findIdentifyProblem);
   const StageModel m = stageOf(stage);
   const DoubleArray T = DoubleArray::ensure(t);
   if (!T || T.ndim() != 1) throw InputError("t must be a 1-D array of times (s)");
@@ -108,14 +118,7 @@ py::dict identify(py::handle stage, py::handle t, py::handle lengths, py::handle
     if (Status s = checkLegStrokes(m, r.lengths.back()); !s.ok())
       throw InputError("row " + std::to_string(k) + ": " + describe(s));
   }
-  if (!(corner > 0 && corner <= 1000)) throw InputError("corner must be in (0, 1000] Hz");
-  if (!(validation >= 0 && validation <= 0.8)) throw InputError("validation must be in [0, 0.8]");
-  if (!(max_condition >= 10 && max_condition <= 1e12)) throw InputError("max_condition must be in [10, 1e12]");
-  IdentificationOptions io;
-  io.corner = corner;
-  io.validation_fraction = validation;
-  io.max_condition = max_condition;
-  io.coulomb = coulomb;
+  const IdentificationOptions io = studies::identificationOptions(o);
   studies::IdentifyResult res;
   {
     py::gil_scoped_release release;
@@ -153,31 +156,39 @@ py::dict identify(py::handle stage, py::handle t, py::handle lengths, py::handle
 }  // namespace
 
 void bindIdentification(py::module_& m) {
-  py::options options;
-  options.disable_function_signatures();
-  m.def("excite", &excite, py::arg("stage"), py::kw_only(), py::arg("period") = 10.0, py::arg("harmonics") = 5,
-        py::arg("periods") = 6, py::arg("rate") = 1000.0, py::arg("margin") = 0.1, py::arg("speed") = 0.0,
-        py::arg("force") = 0.0, py::arg("evaluations") = 4000, py::arg("seed") = 1,
-        "excite(stage, *, period=10, harmonics=5, periods=6, rate=1000, margin=0.1, speed=0, force=0, "
-        "evaluations=4000, seed=1) -> dict\n\n"
+  {
+    std::vector<std::string> names{"stage"};
+    std::vector<py::object> defaults{py::none()};
+    std::string keywords;
+    keywordsOf(studies::exciteOptionTable(), kExciteRefused, names, defaults, keywords);
+    const std::string doc =
         "An excitation for identifying one stage on a still base, as gsp excite designs it (docs/model.md "
         "section 13): a Fourier series per plate coordinate minimising the condition number of gsp.identify's "
-        "rows inside the strokes (margin at both ends), a leg speed (m/s) and a drive force (N; 0: the drives'). "
-        "Returns t (s), p, pd, pdd ((N, 6), the plate in its base frame, `periods` periods at `rate` Hz), "
-        "condition, start_condition, stroke_use, max_speed, max_force, speed_limit, force_limit, within_limits.");
-  m.def("identify", &identify, py::arg("stage"), py::arg("t"), py::arg("lengths"), py::arg("forces"), py::kw_only(),
-        py::arg("corner") = 4.0, py::arg("validation") = 0.25, py::arg("max_condition") = 1e6,
-        py::arg("coulomb") = true,
-        "identify(stage, t, lengths, forces, *, corner=4, validation=0.25, max_condition=1e6, coulomb=True) "
-        "-> dict\n\n"
-        "One stage's parameters from a record on a still base, as gsp identify finds them (docs/model.md section "
-        "13): t (N,) in s, uniformly spaced; lengths (N, 6) in m, inside the stroke; forces (N, 6), each drive's "
-        "force in N. `stage` is the nominal robot. Returns names, estimate, sigma, covariance, nominal and "
-        "written (the robot file's) per unknown (the base parameters, then each leg's Coulomb force and Stribeck "
-        "rise), base (their standard columns), condition, fit_rate, fitted_samples, validation_samples, "
-        "residual_rms, validation_rms_nominal, validation_rms_identified (N per leg), unmet, robot (a gsp.Robot "
-        "with physical bodies) and robot_file_text. A record that does not excite every base parameter raises "
-        "ValueError with the condition number and the least excited directions.");
+        "rows inside the strokes, a leg speed and a drive force. stage: a gsp.Stage, a gsp.Robot or a robot's "
+        "name or file (the nominal robot). Returns t (s), p, pd, pdd ((N, 6), the plate in its base frame, "
+        "`periods` periods at `rate` Hz), condition, start_condition, stroke_use, max_speed, max_force, "
+        "speed_limit, force_limit, within_limits.\n\nKeywords (gsp excite's flags, in their units):\n" +
+        keywords;
+    m.attr("excite") = withSignature(py::cpp_function(&excite), "excite", names, defaults, doc, 1);
+  }
+  {
+    std::vector<std::string> names{"stage", "t", "lengths", "forces"};
+    std::vector<py::object> defaults{py::none(), py::none(), py::none(), py::none()};
+    std::string keywords;
+    keywordsOf(studies::identifyOptionTable(), kIdentifyRefused, names, defaults, keywords);
+    const std::string doc =
+        "One stage's parameters from a record on a still base, as gsp identify finds them (docs/model.md "
+        "section 13): t (N,) in s, uniformly spaced; lengths (N, 6) in m, inside the stroke; forces (N, 6), each "
+        "drive's force in N. `stage` is the nominal robot. Returns names, estimate, sigma, covariance, nominal "
+        "and written (the robot file's) per unknown (the base parameters, then each leg's Coulomb force and "
+        "Stribeck rise), base (their standard columns), condition, fit_rate, fitted_samples, "
+        "validation_samples, residual_rms, validation_rms_nominal, validation_rms_identified (N per leg), "
+        "unmet, robot (a gsp.Robot with physical bodies) and robot_file_text. A record that does not excite "
+        "every base parameter raises ValueError with the condition number and the least excited "
+        "directions.\n\nKeywords (gsp identify's flags, in their units):\n" +
+        keywords;
+    m.attr("identify") = withSignature(py::cpp_function(&identify), "identify", names, defaults, doc, 4);
+  }
 }
 
 }  // namespace gsp::python

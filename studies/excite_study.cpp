@@ -53,13 +53,7 @@ std::optional<OptionProblem> findExciteProblem(const ExciteOptions& o) {
   return std::nullopt;
 }
 
-ExciteResult runExcite(const ExciteOptions& o) {
-  ExciteResult out;
-  RobotFileOptions robot_options;
-  robot_options.strict_inertia = o.strict_inertia;
-  out.robot =
-      loadRobot(o.robot.empty() ? (o.stage == RecordedStage::lower ? "E1500" : "M600") : o.robot, robot_options);
-  const StageModel m = makeStageModel(out.robot);
+ExcitationDesignOptions designOptions(const ExciteOptions& o) {
   ExcitationDesignOptions d;
   d.period = o.period;
   d.harmonics = o.harmonics;
@@ -68,11 +62,21 @@ ExciteResult runExcite(const ExciteOptions& o) {
   d.limits.margin = o.margin;
   d.limits.speed = o.speed;
   d.limits.force = o.force;
-  out.design = designExcitation(m, d);
+  return d;
+}
+
+ExciteResult runExcite(const ExciteOptions& o) {
+  ExciteResult out;
+  RobotFileOptions robot_options;
+  robot_options.strict_inertia = o.strict_inertia;
+  out.robot =
+      loadRobot(o.robot.empty() ? (o.stage == RecordedStage::lower ? "E1500" : "M600") : o.robot, robot_options);
+  const StageModel m = makeStageModel(out.robot);
+  out.design = designExcitation(m, designOptions(o));
 
   std::ostringstream motion;
   motion << "# gsp excite: " << (o.stage == RecordedStage::lower ? "the lower" : "the upper") << " stage ("
-         << out.robot.name << "), its plate's pose about its home in its base frame\n"
+         << printable(out.robot.name) << "), its plate's pose about its home in its base frame\n"
          << "# (x, y, z, and alpha, beta, gamma as roll, pitch, yaw): " << o.periods << " periods of " << o.period
          << " s, " << o.harmonics << " harmonics, at rest at the home at each period's start\n";
   writeMotionCsvHeader(motion);

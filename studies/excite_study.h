@@ -43,6 +43,9 @@ struct ExciteResult {
   std::string coefficients_csv;  // the series: coordinate, harmonic, a, b
 };
 
+// The design's options of these (--period, --harmonics, --evaluations, --seed, the limits).
+ExcitationDesignOptions designOptions(const ExciteOptions& o);
+
 ExciteResult runExcite(const ExciteOptions& o);
 
 }  // namespace gsp::studies

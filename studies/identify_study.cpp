@@ -77,8 +77,16 @@ const OptionTable<IdentifyOptions>& identifyOptionTable() {
 
 std::optional<OptionProblem> findIdentifyProblem(const IdentifyOptions& o) {
   if (auto p = findRowProblem(identifyOptionTable(), o)) return OptionProblem{{p->first}, p->second};
-  if (o.record.empty()) return OptionProblem{{"--record"}, "is required: the recorded run to identify from"};
   return std::nullopt;
+}
+
+IdentificationOptions identificationOptions(const IdentifyOptions& o) {
+  IdentificationOptions io;
+  io.corner = o.corner;
+  io.validation_fraction = o.validation;
+  io.max_condition = o.max_condition;
+  io.coulomb = o.coulomb;
+  return io;
 }
 
 void identifyRecord(const RobotDescription& nominal, const StageRecord& record, const IdentificationOptions& io,
@@ -122,6 +130,7 @@ void identifyRecord(const RobotDescription& nominal, const StageRecord& record, 
 }
 
 IdentifyResult runIdentify(const IdentifyOptions& o) {
+  if (o.record.empty()) throw OptionError("--record", "is required: the recorded run to identify from");
   IdentifyResult out;
   RobotFileOptions robot_options;
   robot_options.strict_inertia = o.strict_inertia;
@@ -142,12 +151,8 @@ IdentifyResult runIdentify(const IdentifyOptions& o) {
   out.columns.force_constant = o.force_constant;
   const StageRecord record = parseStageRecord(*text, o.record, out.columns, nominal);
 
-  IdentificationOptions io;
-  io.corner = o.corner;
-  io.validation_fraction = o.validation;
-  io.max_condition = o.max_condition;
-  io.coulomb = o.coulomb;
-  identifyRecord(out.nominal, record, io, fmt::format("{} ({})", o.record, out.record_sha256), out);
+  identifyRecord(out.nominal, record, identificationOptions(o), fmt::format("{} ({})", o.record, out.record_sha256),
+                 out);
   // The text must read back as the robot it says (a file gsp simulate can use).
   parseRobotText(out.robot_file_text, "the identified robot", robot_options);
   return out;

@@ -52,7 +52,11 @@ struct IdentifyResult {
   Eigen::VectorXd written_base;  // the written robot's base parameters and Coulomb forces, as fit.estimate
 };
 
-// Throws RecordFileError, IdentificationError, RobotFileError.
+// The estimator's options of these (--corner, --validation, --max-condition, --coulomb).
+IdentificationOptions identificationOptions(const IdentifyOptions& o);
+
+// Throws RecordFileError, IdentificationError, RobotFileError; an empty
+// `record` is an OptionError (--record is required).
 IdentifyResult runIdentify(const IdentifyOptions& o);
 
 // The same from a record in memory (Python's gsp.identify): the fit, the
