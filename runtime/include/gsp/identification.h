@@ -100,7 +100,8 @@ int dryFrictionTerms(const StageModel& m, bool coulomb);
 // base columns through J_d^-T, then the dry friction's shapes at the legs'
 // `rates`; false where J_d is singular. gsp excite designs on the same rows.
 bool identificationRows(const StageModel& m, const BaseParameters& basis, int dry, const Vector6d& p,
-                        const Vector6d& pd, const Vector6d& pdd, const Vector6d& rates, Eigen::Ref<Eigen::MatrixXd> rows);
+                        const Vector6d& pd, const Vector6d& pdd, const Vector6d& rates,
+                        Eigen::Ref<Eigen::MatrixXd> rows);
 
 // The drive forces a stage's robot predicts along an estimated motion: the
 // reduced model with the drives' reflected inertia and their friction law.
