@@ -1,5 +1,6 @@
 find_package(tomlplusplus REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(fmt REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 file(GLOB GSP_ROBOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/robots/*.toml)
@@ -46,6 +47,9 @@ add_library(gsp_runtime STATIC
   src/scatter_diagram.cpp
   src/scenario.cpp
   src/ship_motion.cpp
+  src/vessel_files.cpp
+  src/vessel_rao.cpp
+  src/vessel_rao_table.cpp
   src/toml_table_reader.cpp
   ${embedded})
 add_library(gsp::runtime ALIAS gsp_runtime)
@@ -53,5 +57,5 @@ set_target_properties(gsp_runtime PROPERTIES EXPORT_NAME runtime POSITION_INDEPE
 target_include_directories(gsp_runtime
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gsp_runtime PUBLIC gsp::core PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto NLopt::nlopt)
+target_link_libraries(gsp_runtime PUBLIC gsp::core PRIVATE tomlplusplus::tomlplusplus OpenSSL::Crypto NLopt::nlopt fmt::fmt)
 target_compile_options(gsp_runtime PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

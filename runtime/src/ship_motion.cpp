@@ -139,6 +139,8 @@ void validateShipMotionOptions(const ShipMotionOptions& o) {
     reject("spreading_exponent", "a number in (0, 100]", o.spreading_exponent);
   if (o.components < 1 || o.components > kMaxComponents) reject("components", "an integer 1..100000", o.components);
   const ShipParticulars& s = o.ship;
+  if (o.vessel && s.speed != 0)
+    reject("ship.speed", "0 with a vessel's RAO table (its RAOs are for zero speed)", s.speed);
   require_within("ship.length", s.length, R::kMinLength, R::kMaxLength, "m");
   require_within("ship.beam", s.beam, R::kMinBeam, R::kMaxBeam, "m");
   require_within("ship.depth", s.depth, R::kMinDepth, R::kMaxDepth, "m");
@@ -203,6 +205,7 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
   const int n = options_.components;
   const double m0 = hs_ * hs_ / 16, amplitude = std::sqrt(2 * m0 / n);
   const bool short_crested = options_.crests == Crests::short_crested;
+  int beyond = 0;  // components above the vessel's RAO table
   std::mt19937_64 rng(options_.seed);
   components_.reserve(n);
   for (int j = 0; j < n; ++j) {
@@ -212,7 +215,8 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
     c.frequency = bretschneiderFrequencyAt((j + r) / n, tp_);
     c.phase = 2 * kPi * uniform_open(rng);
     c.heading = options_.heading + (short_crested ? spreading_angle(rng, options_.spreading_exponent) : 0.0);
-    const ShipResponse h = shipResponse(options_.ship, c.frequency, c.heading);
+    const ShipResponse h = options_.vessel ? vessel_response(c.frequency, c.heading, beyond)
+                                           : shipResponse(options_.ship, c.frequency, c.heading);
     c.encounter_frequency = h.encounter_frequency;
     c.elevation = std::polar(amplitude, c.phase);
     for (int d = 0; d < 6; ++d)
@@ -224,6 +228,35 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
                                 " rad/s came out non-finite");
     components_.push_back(c);
   }
+  energy_beyond_raos_ = static_cast<double>(beyond) / n;
+}
+
+ShipResponse ShipMotion::vessel_response(double w, double beta, int& beyond) const {
+  const VesselRaos& v = *options_.vessel;
+  VesselRange range = VesselRange::inside;
+  ShipResponse r;
+  r.encounter_frequency = w;  // zero speed
+  r.rao = vesselResponse(v, w, beta, range);
+  if (range == VesselRange::outside_headings) {
+    std::ostringstream os;
+    os << "a wave component travels at " << beta * kRadToDeg << " deg, outside the headings of " << v.name
+       << "'s RAO table (" << vesselHeadingCoverText(v) << ")";
+    throw InvalidShipOption("heading", os.str());
+  }
+  if (range == VesselRange::too_short) {
+    ++beyond;
+    if (v.short_waves == ShortWaves::refuse) {
+      const double w_max = v.frequencies.back();
+      std::ostringstream os;
+      os << "the sea (Tp " << tp_ << " s) has " << 100 * (1 - bretschneiderEnergyFraction(w_max, tp_))
+         << " % of its energy in waves shorter than the " << 2 * kPi / w_max << " s that " << v.name << "'s RAO table ("
+         << v.source << ") reaches, and its components run to " << 2 * kPi / w
+         << " s: give the table shorter periods, or short_waves = \"zero\" in the vessel file to give those waves "
+            "no response";
+      throw InvalidShipOption("vessel", os.str());
+    }
+  }
+  return r;
 }
 
 double ShipMotion::startTime() const { return -std::numeric_limits<double>::infinity(); }

@@ -55,10 +55,12 @@
 #pragma once
 
 #include "gsp/motion_source.h"
+#include "gsp/vessel_rao.h"
 
 #include <array>
 #include <complex>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -167,6 +169,10 @@ struct ShipMotionOptions {
   // bit with the same maths library.
   std::uint64_t seed = 1;
   ShipParticulars ship;
+  // A vessel's RAO table (vessel_rao.h) in place of the closed-form ship:
+  // each component through its own heading's interpolated RAOs. Zero speed
+  // only (ship.speed must be 0); the other particulars are not read.
+  std::shared_ptr<const VesselRaos> vessel;
 };
 
 // Throws std::invalid_argument naming the option and the value, e.g.
@@ -208,6 +214,10 @@ class ShipMotion final : public MotionSource {
   double significantHeight() const { return hs_; }  // m
   double peakPeriod() const { return tp_; }         // s
   const std::vector<WaveComponent>& components() const { return components_; }
+  // With a vessel whose short_waves is zero: the fraction of the sea's
+  // energy (m0) in components above the RAO table's highest frequency,
+  // which were given no response. 0 otherwise.
+  double energyBeyondRaos() const { return energy_beyond_raos_; }
 
   double startTime() const override;  // -infinity
   double endTime() const override;    // +infinity
@@ -218,7 +228,10 @@ class ShipMotion final : public MotionSource {
 
  private:
   ShipMotionOptions options_;
-  double hs_ = 0, tp_ = 0;
+  // The vessel's RAOs at one component; counts those above its table.
+  ShipResponse vessel_response(double w, double beta, int& beyond) const;
+
+  double hs_ = 0, tp_ = 0, energy_beyond_raos_ = 0;
   std::vector<WaveComponent> components_;
 };
 
