@@ -7,6 +7,7 @@
 #include "gsp/motion_csv.h"
 #include "gsp/ship_motion.h"
 #include "gsp/units.h"
+#include "simulate_motion.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -41,9 +42,12 @@ std::string summary(const ShipMotion& m, const ShipMotionRecordOptions& o, long 
                   mo.crests == Crests::short_crested ? fmt::format("short-crested (s = {:g})", mo.spreading_exponent)
                                                      : std::string("long-crested"),
                   mo.components, mo.seed);
-  text +=
-      fmt::format("ship {:g} x {:g} x {:g} m, draft {:g} m, C_B {:g}, speed {:g} m/s, roll period {:g} s\n",
-                  ship.length, ship.beam, ship.depth, ship.draft, ship.block_coefficient, ship.speed, ship.roll_period);
+  if (mo.vessel)
+    text += studies::shipText(m) + "\n";
+  else
+    text += fmt::format("ship {:g} x {:g} x {:g} m, draft {:g} m, C_B {:g}, speed {:g} m/s, roll period {:g} s\n",
+                        ship.length, ship.beam, ship.depth, ship.draft, ship.block_coefficient, ship.speed,
+                        ship.roll_period);
   text += fmt::format("{} samples, {:g} s at {:g} s, to {}\n", samples, o.duration, o.step,
                       o.out.empty() ? "stdout" : o.out);
   const char* names[6] = {"surge x", "sway y", "heave z", "roll", "pitch", "yaw"};
@@ -61,7 +65,13 @@ void run(const ShipMotionFlags& flags) {
   const ShipMotionRequest request = checkedShipMotionRequest(flags);
   const ShipMotionRecordOptions& o = request.options;
   const ShipMotionOptions& mo = request.motion;
-  auto motion = std::make_unique<ShipMotion>(mo);
+  std::unique_ptr<ShipMotion> motion;
+  try {
+    motion = std::make_unique<ShipMotion>(mo);
+  } catch (const InvalidShipOption& e) {  // what only the vessel's table shows
+    std::cerr << "gsp ship-motion: --" << e.option << ": " << printable(e.what()) << "\n";
+    throw CLI::RuntimeError(2);
+  }
 
   // --out is written atomically: the rows go to the file in chunks, and the
   // file takes its name only once complete; a write error is exit 3.
@@ -80,9 +90,11 @@ void run(const ShipMotionFlags& flags) {
     chunk.str({});
   };
   const AngleUnit angles = o.degrees ? AngleUnit::deg : AngleUnit::rad;
-  out << fmt::format("# gsp ship-motion: sea state {}, Hs {} m, Tp {} s, heading {} deg, {}, {} components, seed {}\n",
-                     mo.sea_state, motion->significantHeight(), motion->peakPeriod(), o.heading_deg,
-                     mo.crests == Crests::short_crested ? "short-crested" : "long-crested", mo.components, mo.seed);
+  out << fmt::format(
+      "# gsp ship-motion: sea state {}, Hs {} m, Tp {} s, heading {} deg, {}, {} components, seed {}{}\n", mo.sea_state,
+      motion->significantHeight(), motion->peakPeriod(), o.heading_deg,
+      mo.crests == Crests::short_crested ? "short-crested" : "long-crested", mo.components, mo.seed,
+      mo.vessel ? "; " + studies::shipText(*motion) : std::string());
   writeMotionCsvHeader(out, angles);
 
   // Times as n / rate when the step divides a second evenly (0.01 s prints
@@ -122,7 +134,8 @@ void addShipMotionCommand(CLI::App& app) {
   auto flags = std::make_shared<ShipMotionFlags>();
   auto* cmd = app.add_subcommand(
       "ship-motion",
-      "Ship motion at sea for the lower plate: a Bretschneider sea and closed-form ship responses, written as a\n"
+      "Ship motion at sea for the lower plate: a Bretschneider sea and closed-form ship responses (or a vessel's\n"
+      "RAO table: --vessel), written as a\n"
       "motion CSV (time_s, x_m, y_m, z_m, roll, pitch, yaw) with a summary on stderr. Ship frame: x forward,\n"
       "y to port, z up; roll port up, pitch bow down, yaw bow to port. Defaults: the paper's HMS Norfolk\n"
       "in sea state 6, long-crested head seas.");

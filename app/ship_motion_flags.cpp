@@ -2,6 +2,9 @@
 
 #include "option_merge.h"
 
+#include "gsp/printable_text.h"
+#include "gsp/vessel_rao.h"
+
 #include <CLI/CLI.hpp>
 
 namespace gsp::app {
@@ -20,7 +23,11 @@ ShipMotionRequest checkedShipMotionRequest(const ShipMotionFlags& flags) {
     throw CLI::ValidationError(e.source(), e.problem());
   }
   ShipMotionRequest request;
-  static_cast<studies::ShipMotionRecord&>(request) = studies::shipMotionRecord(o);
+  try {
+    static_cast<studies::ShipMotionRecord&>(request) = studies::shipMotionRecord(o);
+  } catch (const VesselFileError& e) {
+    throw CLI::ValidationError("--vessel", printable(e.what()));
+  }
   request.options = o;
   return request;
 }

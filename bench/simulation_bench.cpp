@@ -86,7 +86,7 @@ void BM_OperabilityCase(benchmark::State& state, bool on_deck) {
     setup.state = StateSource::exact;
   }
   std::vector<std::string> warnings;
-  studies::loadSweepRobots(setup, warnings);  // as the sweep does: once
+  studies::loadSweepInputs(setup, warnings);  // as the sweep does: once
   CaseOutcome outcome;
   for (auto _ : state) {
     outcome = studies::runOperabilityCase(setup, {1.0, 6.0, 180.0, 1});

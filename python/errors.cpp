@@ -9,6 +9,7 @@
 #include "gsp/motion_csv.h"
 #include "gsp/robot_file.h"
 #include "gsp/scatter_diagram.h"
+#include "gsp/vessel_rao.h"
 
 #include "operability_grid.h"
 
@@ -69,6 +70,8 @@ void bindErrors(py::module_& m) {
     } catch (const ToleranceFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const ScatterFileError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const VesselFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const studies::ScenarioFileError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());

@@ -90,7 +90,7 @@ py::dict operability(const py::kwargs& kwargs) {
   std::optional<ScatterDiagram> diagram;
   {
     py::gil_scoped_release release;
-    studies::loadSweepRobots(o, warnings);  // once: no case reads a file
+    studies::loadSweepInputs(o, warnings);  // once: no case reads a file
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     studies::runSweep(o, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case

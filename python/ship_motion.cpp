@@ -96,7 +96,7 @@ void bindShipMotion(py::module_& m) {
   keywordsOf(studies::shipMotionOptionTable(), kRefused, names, defaults, keywords);
   const std::string doc =
       R"(A ship's motion at sea (docs/model.md section 8): a Bretschneider sea, long- or short-crested, through
-closed-form responses of the ship; the options of `gsp ship-motion`, as keywords of the same names.
+closed-form responses of the ship (or a vessel's RAO table: vessel=); the options of `gsp ship-motion`, as keywords of the same names.
 
 Ship frame: origin midships at the calm waterline, x forward, y to port, z up. Components: surge x,
 sway y, heave z (m); roll about x (port up > 0), pitch about y (bow down > 0), yaw about z (bow to

@@ -1,6 +1,7 @@
 #include "operability_case.h"
 
 #include "named_model.h"
+#include "simulate_motion.h"
 #include "simulate_study.h"
 
 #include "gsp/robot_file.h"
@@ -53,7 +54,10 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
   s.heading_deg = c.heading_deg;
   s.seed = c.seed;
   s.crests = o.crests;
+  s.spreading = o.spreading;
   s.components = o.components;
+  s.vessel = o.vessel;
+  s.vessel_raos = o.vessel_raos;
   s.runs = {o.law};
   s.state = o.state;
   s.translation_scale = o.translation_scale;
@@ -79,7 +83,8 @@ CaseOutcome runOperabilityCase(const OperabilityOptions& o, const OperabilityCas
   return out;
 }
 
-void loadSweepRobots(OperabilityOptions& o, std::vector<std::string>& warnings) {
+void loadSweepInputs(OperabilityOptions& o, std::vector<std::string>& warnings) {
+  o.vessel_raos = vesselOf(o.vessel, o.vessel_raos);
   const auto load = [&](const std::string& name, std::shared_ptr<const RobotDescription>& robot) {
     if (robot) return;
     robot = std::make_shared<const RobotDescription>(loadNamedRobot(name, o.strict_inertia, warnings));

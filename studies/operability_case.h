@@ -27,9 +27,10 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
 // of range and RobotFileError for a robot that cannot be loaded.
 CaseOutcome runOperabilityCase(const OperabilityOptions& o, const OperabilityCase& c);
 
-// The robots of the sweep loaded once (into o.robots, so that no case
-// reads a file) and a robot file's findings in `warnings`.
-void loadSweepRobots(OperabilityOptions& o, std::vector<std::string>& warnings);
+// The robots and the vessel of the sweep loaded once (into o.robots and
+// o.vessel_raos, so that no case reads a file) and a robot file's findings
+// in `warnings`. Throws RobotFileError, VesselFileError.
+void loadSweepInputs(OperabilityOptions& o, std::vector<std::string>& warnings);
 
 // The grid's cases: heading, then Tp, then Hs, then seed.
 std::vector<SweepCase> sweepCases(const OperabilityOptions& o);

@@ -57,7 +57,11 @@ OptionTable<O> make_table() {
       strictInertiaRow<O>("case.strict_inertia", &O::strict_inertia),
       actuatorsRow<O>("case.actuators", &O::actuators),
       crestsRow<O>("case.crests", &O::crests,
-                   "short-crested waves (cos^2s spreading, s = 2); the file's crests = \"long\" or \"short\""),
+                   "short-crested waves (cos^2s spreading, s: --spreading); the file's crests = \"long\" or "
+                   "\"short\""),
+      numberRow<O>("case.spreading", "--spreading", &O::spreading, openLow(0, 100), "",
+                   "spreading exponent s of cos^2s, short-crested only"),
+      vesselRow<O>("case.vessel", &O::vessel),
       integerRow<O, int>("case.components", "--components", &O::components, 1, 100000, "wave components per sea"),
       numberRow<O>("limits.stroke_margin", "--stroke-margin", &O::stroke_margin, closed(0, 0.49), "",
                    "fraction of each stroke kept free at both ends"),

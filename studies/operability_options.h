@@ -46,7 +46,12 @@ struct OperabilityOptions {
   bool strict_inertia = false;            // an inertia tensor no real body has is an error, not a warning
   Actuators actuators = Actuators::none;  // the legs' drives (named_model.h)
   Crests crests = Crests::long_crested;
+  double spreading = ShipMotionOptions{}.spreading_exponent;  // s of cos^2s, short-crested only
   int components = 200;
+  // A vessel's RAO table instead of the closed-form frigate: its file, or
+  // the table loaded (loadSweepInputs; set in code it stands for the file).
+  std::string vessel;
+  std::shared_ptr<const VesselRaos> vessel_raos;
   // The limits, in the flags' units (the angle in degrees).
   double stroke_margin = OperabilityLimits{}.stroke_margin;
   double max_leg_speed = OperabilityLimits{}.leg_speed;            // m/s

@@ -27,7 +27,7 @@ std::string caseHeader();
 void readCaseRow(const std::string& row, size_t& index, SweepCase& c);
 
 // Runs every case not yet done on `jobs` threads (runOperabilityCase, the
-// robots loaded once: loadSweepRobots); `finished(index)` is called (under
+// robots loaded once: loadSweepInputs); `finished(index)` is called (under
 // a lock) as each ends, in whatever order they end.
 struct OperabilityOptions;
 void runSweep(const OperabilityOptions& o, std::vector<SweepCase>& cases, int jobs,

@@ -72,6 +72,7 @@ OptionTable<O> make_table() {
                closed(R::kMinRollPeriod, R::kMaxRollPeriod), "s", "natural roll period"),
       ship_row("ship.roll_damping_ratio", "--roll-damping", &ShipParticulars::roll_damping_ratio,
                openLow(0, R::kMaxRollDamping), "", "roll damping ratio (fraction of critical)"),
+      vesselRow<O>("vessel", &O::vessel),
       numberRow<O>("duration", "--duration", &O::duration, openLow(0, 1e9), "s", "length of the record"),
       numberRow<O>("step", "--step", &O::step, openLow(0, 1e9), "s", "sample step"),
       textRow<O>("", "--out", &O::out, "CSV file to write; default: stdout"),
@@ -85,6 +86,20 @@ ShipMotionOptions motion_options(const O& o) {
   return m;
 }
 
+// With a vessel the closed-form ship's particulars are not read: one given
+// is refused, not ignored.
+std::optional<OptionProblem> particular_beside_vessel(const O& o) {
+  if (o.vessel.empty() && !o.vessel_raos) return std::nullopt;
+  const O defaults;
+  for (const OptionRow<O>& r : shipMotionOptionTable())
+    if (r.key.rfind("ship.", 0) == 0 && r.format(o) != r.format(defaults))
+      return OptionProblem{{r.key, "vessel"},
+                           fmt::format("{} is the closed-form ship's: with a vessel's RAO table its hull is the "
+                                       "table's (and its speed zero)",
+                                       r.key)};
+  return std::nullopt;
+}
+
 }  // namespace
 
 const OptionTable<ShipMotionRecordOptions>& shipMotionOptionTable() {
@@ -94,6 +109,7 @@ const OptionTable<ShipMotionRecordOptions>& shipMotionOptionTable() {
 
 std::optional<OptionProblem> findShipMotionProblem(const ShipMotionRecordOptions& o) {
   if (auto p = findRowProblem(shipMotionOptionTable(), o)) return OptionProblem{{p->first}, p->second};
+  if (auto p = particular_beside_vessel(o)) return p;
   try {
     validateShipMotionOptions(motion_options(o));
   } catch (const InvalidShipOption& e) {
@@ -110,6 +126,7 @@ std::optional<OptionProblem> findShipMotionProblem(const ShipMotionRecordOptions
 ShipMotionRecord shipMotionRecord(const ShipMotionRecordOptions& o) {
   ShipMotionRecord r;
   r.motion = motion_options(o);
+  r.motion.vessel = vesselOf(o.vessel, o.vessel_raos);
   r.samples = static_cast<long long>(std::round(o.duration / o.step)) + 1;
   r.step = o.step;
   return r;

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -25,6 +26,10 @@ struct ShipMotionRecordOptions {
   int components = ShipMotionOptions{}.components;
   std::uint64_t seed = ShipMotionOptions{}.seed;
   ShipParticulars ship;
+  // A vessel's RAO table instead of the closed-form ship (whose particulars
+  // then must keep their defaults): its file, or the table loaded.
+  std::string vessel;
+  std::shared_ptr<const VesselRaos> vessel_raos;
   double duration = 60, step = 0.01;  // s: the record's span and spacing
   // The command line's own:
   std::string out;  // empty: stdout
@@ -48,7 +53,8 @@ struct ShipMotionRecord {
 // draft below the depth, a fully developed sea's Tp) and the record's size.
 std::optional<OptionProblem> findShipMotionProblem(const ShipMotionRecordOptions& o);
 
-// The record of checked options (findShipMotionProblem found none).
+// The record of checked options (findShipMotionProblem found none), its
+// vessel read. Throws VesselFileError.
 ShipMotionRecord shipMotionRecord(const ShipMotionRecordOptions& o);
 
 }  // namespace gsp::studies

@@ -16,7 +16,8 @@
 namespace gsp::studies {
 
 // The generated sea of a study's options (its sea_state, hs and tp, NaN
-// for the sea state's; heading_deg, crests, spreading, components, seed).
+// for the sea state's; heading_deg, crests, spreading, components, seed,
+// and vessel_raos, null for the closed-form frigate).
 template <class Options>
 ShipMotionOptions seaOf(const Options& o) {
   ShipMotionOptions s;
@@ -28,8 +29,18 @@ ShipMotionOptions seaOf(const Options& o) {
   s.spreading_exponent = o.spreading;
   s.components = o.components;
   s.seed = o.seed;
+  s.vessel = o.vessel_raos;
   return s;
 }
+
+// The vessel the options name: the one loaded (`loaded`), else read from
+// `path` (readVessel throws VesselFileError), null when neither.
+std::shared_ptr<const VesselRaos> vesselOf(const std::string& path, const std::shared_ptr<const VesselRaos>& loaded);
+
+// "MSS semisubmersible (115 x 80 m; RAOs .../semisub.4)" or the frigate's
+// "ship 137 x 15 m (closed-form RAOs)", with the share of the sea's energy
+// given no response where the vessel's table stops short.
+std::string shipText(const ShipMotion& motion);
 
 // The motion the options name, and a line that describes it for the report.
 // Throws MotionFileError for a bad recorded motion.

@@ -138,6 +138,7 @@ OptionTable<O> make_table() {
       sea(crestsRow<O>("sea.crests", &O::crests,
                        "short-crested waves (cos^2s spreading); the file's crests = \"long\" or \"short\"")),
       sea(numberRow<O>("sea.spreading", "--spreading", &O::spreading, openLow(0, 100), "", "spreading exponent s")),
+      sea(vesselRow<O>("sea.vessel", &O::vessel)),
       sea(integerRow<O, int>("sea.components", "--components", &O::components, 1, 100000, "wave components")),
       sea(integerRow<O, std::uint64_t>("sea.seed", "--seed", &O::seed, 0,
                                        static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),

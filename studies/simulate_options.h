@@ -87,6 +87,10 @@ struct SimulateOptions {
   int components = 200;
   std::uint64_t seed = 1;
   std::string motion_file;  // a recorded motion CSV instead of the generated sea
+  // A vessel's RAO table (gsp/vessel_rao.h) instead of the closed-form
+  // frigate: its file, or the table loaded (set in code; it stands for the file).
+  std::string vessel;
+  std::shared_ptr<const VesselRaos> vessel_raos;
   // Plate 2's pose about the upper stage's home on plate 1, a motion CSV
   // (gsp excite's), instead of plate 2 holding its world goal.
   std::string upper_motion_file;

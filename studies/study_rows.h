@@ -44,6 +44,15 @@ OptionRow<O> inputFileRow(std::string key, std::string flag, std::string O::*fie
   return row;
 }
 
+// A vessel's RAO table instead of the closed-form frigate (gsp/vessel_rao.h).
+template <class O>
+OptionRow<O> vesselRow(std::string key, std::string O::*field) {
+  return inputFileRow<O>(std::move(key), "--vessel", field,
+                         "the ship's responses from a vessel's RAO table instead of the closed-form frigate: a vessel "
+                         "file (TOML naming a WAMIT .4 or a CSV table) or a CSV RAO table (vessels/README.md; zero "
+                         "speed)");
+}
+
 // Integral action's gains (gsp/controller.h, integrateErrors): the paper's
 // law's, per stage (N/(m s)), and computed torque's, both stages (1/s^3).
 template <class O>

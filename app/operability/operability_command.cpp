@@ -17,6 +17,7 @@
 #include "gsp/content_hash.h"
 #include "gsp/robot_file.h"
 #include "gsp/scatter_diagram.h"
+#include "gsp/vessel_rao.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -44,7 +45,8 @@ int exitCodeOf(const std::exception& e) {
   const bool output =
       dynamic_cast<const OutputFileError*>(&e) || dynamic_cast<const std::filesystem::filesystem_error*>(&e);
   const bool input = dynamic_cast<const GridFileError*>(&e) || dynamic_cast<const RobotFileError*>(&e) ||
-                     dynamic_cast<const ScatterFileError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e);
+                     dynamic_cast<const ScatterFileError*>(&e) || dynamic_cast<const VesselFileError*>(&e) ||
+                     dynamic_cast<const std::invalid_argument*>(&e);
   return output ? 3 : input ? 2 : 3;
 }
 
@@ -70,8 +72,9 @@ std::string scale_text(const Options& o) {
 // What decides the results: a resumed sweep must have the same, or its
 // journal is refused. Also recorded in the outputs' provenance.
 std::string sweep_key(const Options& o, const DualStageModel& m) {
-  return fmt::format("gsp {} kernels {} | lower {} {} | upper {} {} | {}", gspVersion(), kernelsInputsHash(),
-                     m.lower.robot.name, m.lower.robot.text_sha256, m.upper.robot.name, m.upper.robot.text_sha256,
+  return fmt::format("gsp {} kernels {} | lower {} {} | upper {} {} | vessel {} | {}", gspVersion(),
+                     kernelsInputsHash(), m.lower.robot.name, m.lower.robot.text_sha256, m.upper.robot.name,
+                     m.upper.robot.text_sha256, o.vessel_raos ? o.vessel_raos->content_sha256 : "closed-form frigate",
                      operabilityOptionsText(o));
 }
 
@@ -135,7 +138,7 @@ void run(const Options& given) {
   if (launchedByMpi()) world = std::make_unique<MpiWorld>();
   Options o = given;
   std::vector<std::string> robot_warnings;
-  loadSweepRobots(o, robot_warnings);  // once: no case reads a file
+  loadSweepInputs(o, robot_warnings);  // once: no case reads a file
   const DualStageModel m =
       namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, robot_warnings, o.actuators);
   std::vector<SweepCase> cases = sweepCases(o);

@@ -49,7 +49,7 @@ void handOutOverRanks(const MpiWorld& world, size_t count, const std::function<b
 // On rank 0: runs the cases not done on the other ranks, calling
 // finished(index) as each comes back. On the others: runs what rank 0 sends
 // until it says stop. Needs at least two ranks.
-// `o` holds the robots loaded (studies::loadSweepRobots).
+// `o` holds the robots loaded and the vessel loaded (studies::loadSweepInputs).
 void runSweepOverRanks(const MpiWorld& world, const studies::OperabilityOptions& o,
                        std::vector<studies::SweepCase>& cases, const std::function<void(size_t)>& finished);
 

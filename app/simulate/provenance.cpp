@@ -37,6 +37,21 @@ Json motion_json(const MotionSource& motion) {
             {"end_s", recorded->endTime()}};
   if (const auto* sea = dynamic_cast<const ShipMotion*>(&motion)) {
     const ShipMotionOptions& s = sea->options();
+    if (s.vessel)
+      return {{"kind", "generated sea (Bretschneider spectrum, a vessel's RAO table)"},
+              {"sea_state", s.sea_state},
+              {"significant_height_m", sea->significantHeight()},
+              {"peak_period_s", sea->peakPeriod()},
+              {"heading_deg", s.heading * kRadToDeg},
+              {"crests", s.crests == Crests::short_crested ? "short" : "long"},
+              {"spreading_exponent", s.spreading_exponent},
+              {"components", s.components},
+              {"seed", s.seed},
+              {"vessel",
+               {{"name", s.vessel->name},
+                {"raos", s.vessel->source},
+                {"content", s.vessel->content_sha256},
+                {"energy_beyond_table", sea->energyBeyondRaos()}}}};
     return {{"kind", "generated sea (Bretschneider spectrum, closed-form ship responses)"},
             {"sea_state", s.sea_state},
             {"significant_height_m", sea->significantHeight()},

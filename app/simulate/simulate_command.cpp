@@ -13,6 +13,7 @@
 #include <exception>
 #include <iostream>
 #include "gsp/tolerances.h"
+#include "gsp/vessel_rao.h"
 
 #include <memory>
 #include <stdexcept>
@@ -26,7 +27,8 @@ namespace {
 bool is_bad_input(const std::exception& e) {
   return dynamic_cast<const studies::ScenarioFileError*>(&e) || dynamic_cast<const studies::RunInputError*>(&e) ||
          dynamic_cast<const RobotFileError*>(&e) || dynamic_cast<const MotionFileError*>(&e) ||
-         dynamic_cast<const ToleranceFileError*>(&e) || dynamic_cast<const std::invalid_argument*>(&e);
+         dynamic_cast<const ToleranceFileError*>(&e) || dynamic_cast<const VesselFileError*>(&e) ||
+         dynamic_cast<const std::invalid_argument*>(&e);
 }
 
 }  // namespace

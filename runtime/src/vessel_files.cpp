@@ -3,6 +3,7 @@
 #include "csv_fields.h"
 #include "vessel_rao_table.h"
 
+#include "gsp/content_hash.h"
 #include "gsp/input_file.h"
 #include "gsp/printable_text.h"
 #include "gsp/toml_table_reader.h"
@@ -373,10 +374,14 @@ VesselRaos read_vessel_toml(const std::string& path) {
         c.short_waves = s == "zero" ? ShortWaves::zero : ShortWaves::refuse;
       }
       raos.noUnknownKeys();
-      v = parseWamit4(read_text(raos_path, "raos.file"), raos_path, length_scale, c);
+      const std::string table = read_text(raos_path, "raos.file");
+      v = parseWamit4(table, raos_path, length_scale, c);
+      v.content_sha256 = sha256Text(text + table);
     } else if (format == "csv") {
       raos.noUnknownKeys();
-      v = parseRaoCsv(read_text(raos_path, "raos.file"), raos_path);
+      const std::string table = read_text(raos_path, "raos.file");
+      v = parseRaoCsv(table, raos_path);
+      v.content_sha256 = sha256Text(text + table);
     } else {
       raos.failAtKey("format", "\"" + printable(format) + "\": use wamit-4 or csv");
     }
@@ -395,7 +400,9 @@ VesselRaos readVessel(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   if (ext == ".toml") return read_vessel_toml(path);
   if (ext == ".csv") {
-    VesselRaos v = parseRaoCsv(read_text(path, "the RAO table"), path);
+    const std::string table = read_text(path, "the RAO table");
+    VesselRaos v = parseRaoCsv(table, path);
+    v.content_sha256 = sha256Text(table);
     if (v.name.empty()) v.name = fs::path(path).stem().string();
     return v;
   }

@@ -61,6 +61,7 @@ enum class ShortWaves { refuse, zero };
 struct VesselRaos {
   std::string name;                       // for the reports
   std::string source;                     // the RAO file read
+  std::string content_sha256;             // of the vessel file and the RAO file as read (content_hash.h)
   double length = 0;                      // m, for the reports and the hull outline; 0: not given
   double beam = 0;                        // m; 0: not given
   bool port_starboard_symmetric = false;  // headings 0..pi stand for their mirror images too
