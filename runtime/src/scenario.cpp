@@ -30,11 +30,6 @@ Status check_pose(const StageModel& s, const Vector6d& p, double margin, bool co
   return conditioning ? checkSingularity(s, Jd) : Status::success();
 }
 
-// Stage 2's relative pose holding plate 2 at its goal over plate 1 at p1.
-Vector6d upper_pose(const DualStageModel& m, const Vector6d& p1, const Vector6d& goal) {
-  return poseOf(compose(inverse(compose(poseTransform(p1), m.mount)), poseTransform(goal)));
-}
-
 struct Scales {
   double translations = 1, rotations = 1;
 };
@@ -57,6 +52,10 @@ struct Check {
 };
 
 }  // namespace
+
+Vector6d upperStagePose(const DualStageModel& m, const Vector6d& p1, const Vector6d& goal) {
+  return poseOf(compose(inverse(compose(poseTransform(p1), m.mount)), poseTransform(goal)));
+}
 
 // The motion at start + k step for k = 0, 1, ... in order: a generated sea
 // through ShipMotionSampler (within 1e-12 of each component's peak of
@@ -155,7 +154,7 @@ Check check_reference(const DualStageModel& m, const PlanSamples& motion, const 
       s.stage = 1;
       return {s, k};
     }
-    s = check_pose(m.upper, upper_pose(m, r.p, plan.plate2_goal), plan.stroke_margin, cond);
+    s = check_pose(m.upper, upperStagePose(m, r.p, plan.plate2_goal), plan.stroke_margin, cond);
     if (!s.ok()) {
       s.stage = 2;
       return {s, k};

@@ -100,6 +100,10 @@ class PlateReferenceStream {
   std::unique_ptr<MotionCursor> cursor_;
 };
 
+// Stage 2's pose relative to its base that holds plate 2 at `goal` (world)
+// over plate 1 at p1: what the plan checks and the screening linearises.
+Vector6d upperStagePose(const DualStageModel& m, const Vector6d& p1, const Vector6d& goal);
+
 // The paper's law's static error of plate 1 at `p` on the coupled plant:
 // K_P^-1 (Pbar_coupled - Pbar_own) over plate 1's rows.
 Vector6d paperLawSag(const DualStageModel& m, const Vector12d& p, double kp1);
