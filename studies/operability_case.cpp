@@ -1,10 +1,12 @@
 #include "operability_case.h"
 
 #include "named_model.h"
+#include "operability_screening.h"
 #include "simulate_motion.h"
 #include "simulate_study.h"
 
 #include "gsp/robot_file.h"
+#include "gsp/scatter_diagram.h"
 
 #include <memory>
 #include <optional>
@@ -34,6 +36,23 @@ class CaseWatch : public ScenarioObserver {
   CaseOutcome& out_;
   std::optional<OperabilityMonitor> monitor_;
 };
+
+// The case by its time-domain run.
+CaseOutcome simulate_case(const OperabilityOptions& o, const OperabilityCase& c) {
+  CaseOutcome out;
+  CaseWatch watch(operabilityLimits(o), out);
+  ScenarioOutcome run;
+  try {
+    run = runScenario(operabilityScenario(o, c), watch);
+  } catch (const OperabilityLimitReached&) {
+    watch.finish();
+    return out;
+  }
+  watch.finish();
+  const SimulationResult& r = run.runs.front().result;
+  if (!r.status.ok()) takeCaseStatus(out, limitOfRunFailure(r.status), r.status, r.failure_time);
+  return out;
+}
 
 }  // namespace
 
@@ -68,29 +87,30 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
 }
 
 CaseOutcome runOperabilityCase(const OperabilityOptions& o, const OperabilityCase& c) {
-  CaseOutcome out;
-  CaseWatch watch(operabilityLimits(o), out);
-  ScenarioOutcome run;
-  try {
-    run = runScenario(operabilityScenario(o, c), watch);
-  } catch (const OperabilityLimitReached&) {
-    watch.finish();
-    return out;
-  }
-  watch.finish();
-  const SimulationResult& r = run.runs.front().result;
-  if (!r.status.ok()) takeCaseStatus(out, limitOfRunFailure(r.status), r.status, r.failure_time);
-  return out;
+  if (o.method == SweepMethod::time) return simulate_case(o, c);
+  const CaseOutcome screened = screenOperabilityCase(o, c);
+  if (o.method == SweepMethod::screen || screened.screened_use > 1 + o.band) return screened;
+  CaseOutcome simulated = simulate_case(o, c);
+  simulated.screened_use = screened.screened_use;
+  return simulated;
 }
 
 void loadSweepInputs(OperabilityOptions& o, std::vector<std::string>& warnings) {
   o.vessel_raos = vesselOf(o.vessel, o.vessel_raos);
+  if (o.bins) {
+    const ScatterDiagram d = readScatterDiagram(o.scatter);
+    o.hs = d.hs;
+    o.tp.clear();
+    for (std::size_t t = 0; t < d.period.size(); ++t)
+      o.tp.push_back(d.peakPeriod(t));
+  }
   const auto load = [&](const std::string& name, std::shared_ptr<const RobotDescription>& robot) {
     if (robot) return;
     robot = std::make_shared<const RobotDescription>(loadNamedRobot(name, o.strict_inertia, warnings));
   };
   if (o.mounting == Mounting::lab) load(o.lower, o.robots.lower);
   load(o.upper, o.robots.upper);
+  if (o.method != SweepMethod::time && !o.linear_legs) o.linear_legs = sweepLinearLegs(o);
 }
 
 std::vector<SweepCase> sweepCases(const OperabilityOptions& o) {

@@ -55,6 +55,8 @@ const std::vector<CaseColumn>& caseColumns() {
       number("max_leg_force_N", [](const C& c) { return c.outcome.max_leg_force; }),
       number("max_stroke_use", [](const C& c) { return c.outcome.max_stroke_use; }),
       number("simulated_s", [](const C& c) { return c.outcome.simulated; }),
+      text("method", CaseColumn::Kind::word, [](const C& c) { return std::string(toString(c.outcome.method)); }),
+      number("screened_use", [](const C& c) { return c.outcome.screened_use; }),
       text("limit", CaseColumn::Kind::word, [](const C& c) { return std::string(toString(c.outcome.limit)); }),
       text("cause", CaseColumn::Kind::free_text, [](const C& c) { return c.outcome.cause; }),
   };

@@ -28,6 +28,16 @@ OptionRow<O> scatter_row() {
   return row;
 }
 
+}  // namespace
+
+const std::vector<std::pair<std::string, SweepMethod>>& sweepMethodWords() {
+  static const std::vector<std::pair<std::string, SweepMethod>> words{
+      {"time", SweepMethod::time}, {"screen", SweepMethod::screen}, {"auto", SweepMethod::automatic}};
+  return words;
+}
+
+namespace {
+
 OptionTable<O> make_table() {
   using S = ShipOptionRanges;
   OptionTable<O> t{
@@ -40,6 +50,18 @@ OptionTable<O> make_table() {
                          "seeds per sea state (1..N); a sea state works only if every seed does"),
       numberRow<O>("grid.duration", "--duration", &O::duration, closed(B::kMinDuration, B::kMaxDuration), "s",
                    "simulated time per case"),
+      choiceRow<O, SweepMethod>(
+          "grid.method", "--method", &O::method, sweepMethodWords(),
+          "how a case is decided: time (its time-domain run), screen (the frequency-domain screening of the strokes "
+          "and leg speeds alone over --sea-duration; plate 2's tracking is not checked), auto (screened where the "
+          "screening is beyond those limits by more than --band, else its run)"),
+      numberRow<O>("grid.band", "--band", &O::band, openLow(0, 1), "",
+                   "auto: a case is screened out when its screened stroke or speed use exceeds 1 + band"),
+      numberRow<O>("grid.sea_duration", "--sea-duration", &O::sea_duration, closed(60, B::kMaxSeaDuration), "s",
+                   "the sea state's duration over which the screening takes the most probable largest excursion and "
+                   "speed (3 h: offshore practice's short-term reference)"),
+      flagRow<O>("grid.bins", "--bins", &O::bins,
+                 "the cases are the scatter diagram's bins (its Hs and peak-period centres) instead of --hs and --tp"),
       mountingRow<O>("case.mounting", &O::mounting,
                      "lab: the lower stage reproduces the ship's motion; deck: the upper stage alone on the ship"),
       leverArmRow<O>("case.lever_arm", &O::lever_arm),
@@ -104,6 +126,8 @@ std::optional<OptionProblem> findOperabilityProblem(const OperabilityOptions& o)
                    fmt::format("the grid is {} Hs x {} Tp x {} headings x {} seeds = {:.0f} cases, more than the "
                                "limit of {}",
                                o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, cases, B::kMaxCases));
+  if (o.bins && o.scatter.empty())
+    return problem({"grid.bins", "workability.scatter"}, "the cases are a scatter diagram's bins: name it (--scatter)");
   if (o.mounting != Mounting::deck) return std::nullopt;
   // What only the lab has: said, not silently ignored.
   if (o.law == RunKind::paper_decoupled)

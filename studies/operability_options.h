@@ -9,6 +9,7 @@
 #include "simulate_options.h"
 
 #include "gsp/operability.h"
+#include "gsp/sea_screening.h"
 
 #include <cstddef>
 #include <optional>
@@ -24,12 +25,31 @@ struct OperabilityBounds {
   static constexpr int kMaxSeeds = 1000;
   static constexpr std::size_t kMaxCases = 100000;                   // about 3 core-days of 60 s cases
   static constexpr double kMinDuration = 0.01, kMaxDuration = 3600;  // s per case
+  static constexpr double kMaxSeaDuration = 7 * 86400;               // s: a week's storm at most
 };
+
+// How the sweep decides a case (gsp/sea_screening.h for the screening).
+enum class SweepMethod {
+  time,       // every case by its time-domain run
+  screen,     // every case by the screening of the strokes and leg speeds alone (plate 2's tracking unchecked)
+  automatic,  // screened where the screening is beyond those limits by more than the band, else its run
+};
+
+const std::vector<std::pair<std::string, SweepMethod>>& sweepMethodWords();  // time, screen, auto
 
 struct OperabilityOptions {
   std::vector<double> hs{1, 2, 3, 4, 5}, tp{6, 8, 10, 12}, headings{180, 150, 120, 90};  // m, s, deg
   int seeds = 1;
   double duration = 60;  // s per case
+  SweepMethod method = SweepMethod::time;
+  // auto: a case whose screened use exceeds 1 + band is decided by the
+  // screening; the MPM's error against the time domain (6 % on the 32
+  // sea states of tests/sea_screening_test.cpp) and one record's largest
+  // below its MPM by more than 17 % (probability about 1e-5 over 3 h)
+  // both stay inside 0.2.
+  double band = 0.2;
+  double sea_duration = 10800;  // s: the sea state's, over which the screening takes its MPM (3 h)
+  bool bins = false;            // the cases are the scatter diagram's bins, not the hs and tp lists
   Mounting mounting = Mounting::lab;
   // Deck: stage 2's base in the ship frame (m; x forward, y to port, z up
   // from the motion reference point, midships at the waterline).
@@ -52,6 +72,9 @@ struct OperabilityOptions {
   // the table loaded (loadSweepInputs; set in code it stands for the file).
   std::string vessel;
   std::shared_ptr<const VesselRaos> vessel_raos;
+  // The stack linearised at home for the screening (loadSweepInputs, when
+  // the method screens): its legs per unit of the ship's motion.
+  std::shared_ptr<const LinearLegModel> linear_legs;
   // The limits, in the flags' units (the angle in degrees).
   double stroke_margin = OperabilityLimits{}.stroke_margin;
   double max_leg_speed = OperabilityLimits{}.leg_speed;            // m/s

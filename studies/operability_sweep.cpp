@@ -41,7 +41,7 @@ double to_double(const std::string& s) {
   return v;
 }
 
-constexpr size_t kFields = 21;
+constexpr size_t kFields = 23;
 
 }  // namespace
 
@@ -54,10 +54,11 @@ std::string caseHeader() {
 std::string caseRow(size_t index, const SweepCase& c) {
   const CaseOutcome& o = c.outcome;
   const OperabilityCase& s = c.sea;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", index, s.hs, s.tp, s.heading_deg,
-                     s.seed, o.workable() ? "workable" : "not workable", o.time, o.stage, o.leg, o.value, o.bound,
-                     o.max_position_error, o.max_angle_error, o.rms_position_error, o.rms_angle_error, o.max_leg_speed,
-                     o.max_leg_force, o.max_stroke_use, o.simulated, toString(o.limit), quoted(o.cause));
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", index, s.hs, s.tp,
+                     s.heading_deg, s.seed, o.workable() ? "workable" : "not workable", o.time, o.stage, o.leg, o.value,
+                     o.bound, o.max_position_error, o.max_angle_error, o.rms_position_error, o.rms_angle_error,
+                     o.max_leg_speed, o.max_leg_force, o.max_stroke_use, o.simulated, toString(o.method),
+                     o.screened_use, toString(o.limit), quoted(o.cause));
 }
 
 void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
@@ -81,18 +82,22 @@ void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
   o.max_leg_force = to_double(f[16]);
   o.max_stroke_use = to_double(f[17]);
   o.simulated = to_double(f[18]);
+  if (f[19] != toString(CaseMethod::simulated) && f[19] != toString(CaseMethod::screened))
+    throw std::invalid_argument("unknown method \"" + f[19] + "\"");
+  o.method = f[19] == toString(CaseMethod::screened) ? CaseMethod::screened : CaseMethod::simulated;
+  o.screened_use = to_double(f[20]);
   o.limit = OperabilityLimit::fault;
   bool known = false;
   for (OperabilityLimit l :
        {OperabilityLimit::none, OperabilityLimit::reference, OperabilityLimit::stroke, OperabilityLimit::leg_speed,
         OperabilityLimit::leg_force, OperabilityLimit::condition, OperabilityLimit::plate2_position,
         OperabilityLimit::plate2_angle, OperabilityLimit::fault})
-    if (f[19] == toString(l)) {
+    if (f[21] == toString(l)) {
       o.limit = l;
       known = true;
     }
-  if (!known) throw std::invalid_argument("unknown limit \"" + f[19] + "\"");
-  const std::string& q = f[20];
+  if (!known) throw std::invalid_argument("unknown limit \"" + f[21] + "\"");
+  const std::string& q = f[22];
   if (q.size() < 2 || q.front() != '"' || q.back() != '"') throw std::invalid_argument("the cause is not quoted");
   o.cause.clear();
   for (size_t k = 1; k + 1 < q.size(); ++k) {

@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace gsp::app {
@@ -37,6 +39,20 @@ const char* short_name(OperabilityLimit l) {
   return "?";
 }
 
+// The cell's method: screened when the case that decides it was (the
+// limiting seed's, or the first's when all are workable).
+bool screened(const OperabilityReport& r, const SweepCase* limiting, std::size_t h, std::size_t t, std::size_t i) {
+  if (limiting) return limiting->outcome.method == CaseMethod::screened;
+  const std::size_t first = ((h * r.options.tp.size() + t) * r.options.hs.size() + i) * r.options.seeds;
+  return r.cases[first].outcome.method == CaseMethod::screened;
+}
+
+// A cell of the table: the limit's short name, "*" where screened.
+std::string cell_text(const OperabilityReport& r, std::size_t h, std::size_t t, std::size_t i) {
+  const SweepCase* c = limitingSeed(r.options, r.cases, h, t, i);
+  return std::string(c ? short_name(c->outcome.limit) : "ok") + (screened(r, c, h, t, i) ? "*" : "");
+}
+
 // The colour of a sea state's cell in the figures (0xRRGGBB).
 int colour(const SweepCase* limiting) {
   if (!limiting) return 0x2ca02c;  // workable: green
@@ -54,13 +70,14 @@ int colour(const SweepCase* limiting) {
 
 // sea_states.csv: one row per sea state and heading, the table's cells.
 std::string sea_states_csv(const OperabilityReport& r) {
-  std::string csv = "heading_index,heading_deg,hs_m,tp_s,outcome,colour\n";
+  std::string csv = "heading_index,heading_deg,hs_m,tp_s,outcome,colour,method\n";
   for (size_t h = 0; h < r.options.headings.size(); ++h)
     for (size_t t = 0; t < r.options.tp.size(); ++t)
       for (size_t i = 0; i < r.options.hs.size(); ++i) {
         const SweepCase* c = limitingSeed(r.options, r.cases, h, t, i);
-        csv += fmt::format("{},{},{},{},{},{}\n", h, r.options.headings[h], r.options.hs[i], r.options.tp[t],
-                           c ? short_name(c->outcome.limit) : "ok", colour(c));
+        csv += fmt::format("{},{},{},{},{},{},{}\n", h, r.options.headings[h], r.options.hs[i], r.options.tp[t],
+                           c ? short_name(c->outcome.limit) : "ok", colour(c),
+                           toString(screened(r, c, h, t, i) ? CaseMethod::screened : CaseMethod::simulated));
       }
   return csv;
 }
@@ -78,7 +95,8 @@ void printOperabilityTable(const OperabilityReport& r) {
   fmt::print(
       "\noutcome per sea state (ok = workable; else the first limit: ref = the commanded motion leaves a\n"
       "stroke, strk = a leg's stroke, spd = leg speed, frc = leg force, cond = cond(J_d), pos / ang = plate\n"
-      "2's position / angle from its goal, flt = a fault)\n");
+      "2's position / angle from its goal, flt = a fault; * = decided by the frequency-domain screening over\n"
+      "the sea state's duration, the others by their time-domain run)\n");
   for (size_t h = 0; h < r.options.headings.size(); ++h) {
     fmt::print("\nheading {:g} deg{}\n", r.options.headings[h],
                w.empty() ? std::string()
@@ -86,13 +104,12 @@ void printOperabilityTable(const OperabilityReport& r) {
                                        w[h].percent, w[h].beyond_grid_percent));
     fmt::print("  {:>8}", "Hs \\ Tp");
     for (double tp : r.options.tp)
-      fmt::print(" {:>6g}", tp);
+      fmt::print(" {:>6.4g}", tp);
     fmt::print("\n");
     for (size_t i = 0; i < r.options.hs.size(); ++i) {
       fmt::print("  {:>8g}", r.options.hs[i]);
       for (size_t t = 0; t < r.options.tp.size(); ++t) {
-        const SweepCase* c = limitingSeed(r.options, r.cases, h, t, i);
-        fmt::print(" {:>6}", c ? short_name(c->outcome.limit) : "ok");
+        fmt::print(" {:>6}", cell_text(r, h, t, i));
       }
       fmt::print("\n");
     }
@@ -175,20 +192,35 @@ void plotOperability(const OperabilityReport& r, const std::string& out, const s
     const std::string heading = fmt::format("heading {:g} deg", r.options.headings[h]);
     const std::string share = w.empty() ? "" : fmt::format(": workable {:.1f} % of the time", w[h].percent);
     gp.figure(fmt::format("outcome_heading_{}", fileNamePart(fmt::format("{:g}", r.options.headings[h]))),
-              fmt::format("set title {}\nset xlabel 'Tp (s)'\nset ylabel 'Hs (m)'\nset offsets 1, 1, 0.5, 0.5\n"
-                          "plot 'sea_states.csv' using ($1 == {} ? $4 : 1/0):3:6 with points pt 5 ps 7 lc rgb "
-                          "variable, '' using ($1 == {} ? $4 : 1/0):3:5 with labels font ',9'\n",
-                          gnuplotString(heading + share + " (ok = workable; else the first limit reached)"), h, h));
+              fmt::format("set title {0}\nset xlabel 'Tp (s)'\nset ylabel 'Hs (m)'\nset offsets 1, 1, 0.5, 0.5\n"
+                          "plot 'sea_states.csv' using ($1 == {1} && strcol(7) eq 'simulated' ? $4 : 1/0):3:6 with "
+                          "points pt 5 ps 7 lc rgb variable, '' using ($1 == {1} && strcol(7) eq 'screened' ? $4 : "
+                          "1/0):3:6 with points pt 4 ps 7 lw 3 lc rgb variable, '' using ($1 == {1} ? $4 : 1/0):3:5 "
+                          "with labels font ',9'\n",
+                          gnuplotString(heading + share +
+                                        " (ok = workable; else the first limit reached; filled = simulated, open = "
+                                        "screened)"),
+                          h));
   }
-  if (r.scatter)
+  if (r.scatter) {
+    // The radius fitted to the values (a tenth of the range per ring, in
+    // whole percent), the headings where the waves come from as seen from
+    // above the ship: head seas (180) at the bow, on top; 90 (waves from
+    // starboard, gsp ship-motion --help) on the right.
+    double largest = 0;
+    for (const Workability& x : w)
+      largest = std::max(largest, x.percent);
+    const double top = largest <= 0 ? 1 : std::min(100.0, std::ceil(largest * 1.1));
     gp.figure("workability_polar",
               fmt::format("set title {}\nunset xlabel\nunset ylabel\nset offsets 0, 0, 0, 0\nset polar\n"
-                          "set angles degrees\nset theta bottom clockwise\nset size square\n"
-                          "unset border\nunset xtics\nunset ytics\nset rrange [0:100]\nset rtics 20\n"
+                          "set angles degrees\nset theta bottom counterclockwise\nset size square\n"
+                          "unset border\nunset xtics\nunset ytics\nset rrange [0:{:g}]\nset rtics {:g}\n"
                           "set ttics 0, 30\nset grid polar 30\n"
                           "plot 'workability.csv' using 1:2 with linespoints lw 2 pt 7 lc rgb '#2ca02c'\n",
-                          gnuplotString("workable (% of the time) over the wave heading (180 = head seas, on "
-                                        "top)")));
+                          gnuplotString("workable (% of the time) by the heading the waves come from: 180 = head "
+                                        "seas at the bow (top), 90 from starboard (right)"),
+                          top, std::max(0.1, top / 5)));
+  }
   gp.draw(out, "operability.gp", written, problem);
 }
 

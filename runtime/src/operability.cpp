@@ -112,6 +112,8 @@ OperabilityLimit limitOfRunFailure(const Status& s) {
   }
 }
 
+const char* toString(CaseMethod m) { return m == CaseMethod::screened ? "screened" : "simulated"; }
+
 const char* toString(OperabilityLimit l) {
   switch (l) {
     case OperabilityLimit::none: return "workable";

@@ -47,6 +47,12 @@ enum class OperabilityLimit {
 
 const char* toString(OperabilityLimit l);  // "workable", "reference", "stroke", ...
 
+// How a case was decided: its time-domain run, or the frequency-domain
+// screening of its kinematic limits (gsp/sea_screening.h).
+enum class CaseMethod { simulated, screened };
+
+const char* toString(CaseMethod m);  // "simulated", "screened"
+
 struct OperabilityCase {
   double hs = 0, tp = 0;     // m, s
   double heading_deg = 180;  // wave heading in the ship frame; 180 = head seas
@@ -65,6 +71,11 @@ struct CaseOutcome {
   double max_leg_speed = 0, max_leg_force = 0;  // either stage (m/s, N)
   double max_stroke_use = 0;                    // largest |leg - mid-stroke| / half its stroke, either stage
   double simulated = 0;                         // s actually run
+  CaseMethod method = CaseMethod::simulated;
+  // Where screened: the largest of each leg's most probable largest
+  // excursion over its room to the margin-reduced stroke (lab: at the
+  // case's scale) and of its speed's over the speed limit; 0 when not.
+  double screened_use = 0;
   bool workable() const { return limit == OperabilityLimit::none; }
 };
 

@@ -1,0 +1,74 @@
+#include "operability_screening.h"
+
+#include "named_model.h"
+#include "operability_case.h"
+#include "simulate_motion.h"
+
+#include "gsp/units.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gsp::studies {
+
+std::shared_ptr<const LinearLegModel> sweepLinearLegs(const OperabilityOptions& o) {
+  std::vector<std::string> warnings;  // the sweep's loading reports them
+  const DualStageModel m =
+      namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, warnings, o.actuators);
+  const Vector6d goal = o.mounting == Mounting::deck ? deckGoal(m) : Vector6d(kPlate2Goal.data());
+  return std::make_shared<const LinearLegModel>(linearLegModel(m, goal, o.stroke_margin));
+}
+
+LegScreening screenedLegs(const OperabilityOptions& o, const OperabilityCase& c) {
+  if (!o.linear_legs) throw std::logic_error("screenedLegs: the sweep's legs are not linearised (loadSweepInputs)");
+  LinearLegModel lin = *o.linear_legs;
+  lin.per_motion.leftCols<3>() *= o.translation_scale;
+  lin.per_motion.rightCols<3>() *= o.rotation_scale;
+  const ShipMotionOptions sea = seaOf(operabilityScenario(o, c));
+  const ShipRaoSource ship(sea);
+  return legScreening(legMoments(lin, ship, c.tp, sea.heading, sea.crests, sea.spreading_exponent), c.hs,
+                      o.sea_duration);
+}
+
+CaseOutcome screenOperabilityCase(const OperabilityOptions& o, const OperabilityCase& c) {
+  const LegScreening s = screenedLegs(o, c);
+  const LinearLegModel& lin = *o.linear_legs;
+  CaseOutcome out;
+  out.method = CaseMethod::screened;
+  int worst = -1;
+  bool speed = false;
+  for (int i = lin.deck ? 6 : 0; i < 12; ++i) {
+    const double stroke_use = s.excursion_mpm[i] / lin.room[i], speed_use = s.speed_mpm[i] / o.max_leg_speed;
+    out.max_stroke_use = std::max(out.max_stroke_use, (std::abs(lin.home[i] - lin.mid[i]) + s.excursion_mpm[i]) /
+                                                          lin.half[i]);
+    out.max_leg_speed = std::max(out.max_leg_speed, s.speed_mpm[i]);
+    if (stroke_use > out.screened_use) out.screened_use = stroke_use, worst = i, speed = false;
+    if (speed_use > out.screened_use) out.screened_use = speed_use, worst = i, speed = true;
+  }
+  if (out.screened_use <= 1 || worst < 0) return out;
+  out.stage = worst < 6 ? 1 : 2;
+  out.leg = worst % 6 + 1;
+  const std::string over = fmt::format("screened over {:g} h", o.sea_duration / 3600);
+  if (speed) {
+    out.limit = OperabilityLimit::leg_speed;
+    out.value = s.speed_mpm[worst];
+    out.bound = o.max_leg_speed;
+    out.cause = fmt::format("{}: stage {} leg {}'s most probable largest speed {:.3g} m/s, over {:g} m/s", over,
+                            out.stage, out.leg, out.value, out.bound);
+    return out;
+  }
+  out.limit = OperabilityLimit::reference;
+  const double kept = 2 * lin.half[worst] * lin.stroke_margin;
+  const double lo = lin.mid[worst] - lin.half[worst] + kept, hi = lin.mid[worst] + lin.half[worst] - kept;
+  const bool low = lin.home[worst] - lo < hi - lin.home[worst];
+  out.value = low ? lin.home[worst] - s.excursion_mpm[worst] : lin.home[worst] + s.excursion_mpm[worst];
+  out.bound = low ? lo : hi;
+  out.cause = fmt::format("{}: stage {} leg {}'s most probable largest excursion {:.3g} m leaves its stroke ({:.3g} m "
+                          "of room from home)",
+                          over, out.stage, out.leg, s.excursion_mpm[worst], lin.room[worst]);
+  return out;
+}
+
+}  // namespace gsp::studies
