@@ -98,6 +98,11 @@ OptionTable<O> make_table() {
       numberRow<O>("limits.angle_error", "--max-angle-error", &O::max_angle_error_deg, openLow(0, 180), "deg",
                    "plate 2's largest rotation from its goal"),
       scatter_row(),
+      flagRow<O>("workability.size", "--size", &O::size,
+                 "from the screening of every bin of --scatter: the workability over the upper stage's stroke (and, "
+                 "on the deck, along the ship), and the smallest stroke reaching --target"),
+      numberRow<O>("workability.target", "--target", &O::target, openLow(0, 100), "%",
+                   "the share of the time the stroke --size gives must be workable"),
       integerRow<O, int>("", "--jobs", &O::jobs, 0, 4096, "threads; 0: every core"),
       outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the figures (PNG)"),
@@ -126,6 +131,9 @@ std::optional<OptionProblem> findOperabilityProblem(const OperabilityOptions& o)
                    fmt::format("the grid is {} Hs x {} Tp x {} headings x {} seeds = {:.0f} cases, more than the "
                                "limit of {}",
                                o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, cases, B::kMaxCases));
+  if (o.size && o.scatter.empty())
+    return problem({"workability.size", "workability.scatter"},
+                   "the stroke's workability is over a scatter diagram's bins: name it (--scatter)");
   if (o.bins && o.scatter.empty())
     return problem({"grid.bins", "workability.scatter"}, "the cases are a scatter diagram's bins: name it (--scatter)");
   if (o.mounting != Mounting::deck) return std::nullopt;

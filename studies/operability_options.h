@@ -83,6 +83,8 @@ struct OperabilityOptions {
   double max_position_error = OperabilityLimits{}.position_error;  // m
   double max_angle_error_deg = 0.5;
   std::string scatter;  // a wave scatter diagram, empty when none
+  bool size = false;    // the workability over the upper stage's stroke (operability_sizing.h)
+  double target = 90;   // percent of the time the sizing asks for
   // The command line's own (no grid key):
   std::string out = "gsp-operability";
   int jobs = 0;  // threads, 0: every core

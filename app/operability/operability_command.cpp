@@ -56,6 +56,17 @@ std::string where_text(const Options& o) {
   return fmt::format("deck at {:g}, {:g}, {:g} m", o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
 }
 
+// "60 s cases", "screened over 3 h", "60 s cases, screened over 3 h beyond the band".
+std::string cases_text(const Options& o) {
+  const std::string screened = fmt::format("screened over {:g} h", o.sea_duration / 3600);
+  switch (o.method) {
+    case SweepMethod::time: return fmt::format("{:g} s cases", o.duration);
+    case SweepMethod::screen: return screened;
+    case SweepMethod::automatic: return fmt::format("{:g} s cases, {} beyond the band", o.duration, screened);
+  }
+  return "";
+}
+
 // What the controllers were fed, as the report says it.
 std::string state_text(const Options& o) {
   if (o.state == StateSource::exact) return "on the exact state";
@@ -181,8 +192,8 @@ void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>&
     throw CLI::ValidationError("--out", journal + " holds an interrupted sweep: --resume goes on with it");
   }
   manifest.removeEarlierFiles();
-  fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds) of {:g} s, {}, {} {}, on {} {}{}\n",
-             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, o.duration, where_text(o),
+  fmt::print("gsp operability: {} cases ({} Hs x {} Tp x {} headings x {} seeds), {}, {}, {} {}, on {} {}{}\n",
+             cases.size(), o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, cases_text(o), where_text(o),
              runKey(o.law), state_text(o), jobs, ranks ? "MPI ranks (and a coordinating one)" : "threads",
              resumed ? fmt::format(", {} resumed from {}", resumed, printable(journal)) : "");
   std::fflush(stdout);
@@ -210,7 +221,8 @@ void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>&
   out.close();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  OperabilityReport report{o, key, scatter, cases};
+  OperabilityReport report{o, key, scatter, cases, std::nullopt};
+  if (o.size) report.sizing = sizeUpperStroke(o, *scatter);
   printOperabilityTable(report);
   // The manifest lists what was written, also when a file fails.
   try {
@@ -220,13 +232,12 @@ void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>&
       std::string problem;
       const std::string stages =
           m.mounting == Mounting::deck
-              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {} {}; {:g} s cases", m.upper.robot.name,
+              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {} {}; {}", m.upper.robot.name,
                             o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law),
-                            o.state == StateSource::exact ? "on exact state" : "on estimated state", o.duration)
-              : fmt::format("{} below, {} above, {} {}; {:g} s cases at scale {}", m.lower.robot.name,
-                            m.upper.robot.name, runKey(o.law),
-                            o.state == StateSource::exact ? "on exact state" : "on estimated state", o.duration,
-                            scale_text(o));
+                            o.state == StateSource::exact ? "on exact state" : "on estimated state", cases_text(o))
+              : fmt::format("{} below, {} above, {} {}; {} at scale {}", m.lower.robot.name, m.upper.robot.name,
+                            runKey(o.law), o.state == StateSource::exact ? "on exact state" : "on estimated state",
+                            cases_text(o), scale_text(o));
       const std::string title =
           stages + (o.scatter.empty() ? "" : "; " + std::filesystem::path(o.scatter).filename().string());
       std::vector<std::string> figures;

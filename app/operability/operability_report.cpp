@@ -88,6 +88,73 @@ std::vector<Workability> workability_of(const OperabilityReport& r) {
   return workabilityByHeading(r.options, *r.scatter, r.cases);
 }
 
+// "needs 0.52 m (1.7 x today's)", or "is out of reach at any stroke".
+std::string stroke_text(const StrokeSizing& s, double factor) {
+  if (std::isinf(factor)) return "is out of reach at any stroke";
+  return fmt::format("needs {:.3f} m ({:.2f} x today's)", factor * s.stroke, factor);
+}
+
+void print_sizing(const OperabilityReport& r) {
+  const StrokeSizing& s = *r.sizing;
+  fmt::print("\nthe upper stage's stroke, from the screening of every bin over {:g} h (today {:.3f} m; a longer "
+             "stroke scaled\nabout each leg's mid-stroke; leg speeds and the lower stage as today; plate 2's "
+             "tracking not screened):\n",
+             r.options.sea_duration / 3600, s.stroke);
+  for (std::size_t h = 0; h < r.options.headings.size(); ++h)
+    fmt::print("  heading {:>5g} deg: {:.1f} % workable today, {:.1f} % with any stroke (the leg speed limit{}); {:g} "
+               "% {}\n",
+               r.options.headings[h],
+               s.today[h],
+               s.any_stroke[h], r.options.mounting == Mounting::lab ? " and the lower stage" : "", s.target,
+               stroke_text(s, s.needed_factor[h]));
+  if (!s.lever_x.empty()) {
+    fmt::print("  along the ship at today's stroke (lever arm x, m; workable %):\n  {:>8}", "heading");
+    for (double x : s.lever_x)
+      fmt::print(" {:>6.1f}", x);
+    fmt::print("\n");
+    for (std::size_t h = 0; h < r.options.headings.size(); ++h) {
+      fmt::print("  {:>8g}", r.options.headings[h]);
+      for (double w : s.workable_along[h])
+        fmt::print(" {:>6.1f}", w);
+      fmt::print("\n");
+    }
+  }
+}
+
+// stroke.csv: the workability per heading over the stroke; along.csv over x.
+std::vector<std::pair<std::string, std::string>> sizing_files(const OperabilityReport& r) {
+  const StrokeSizing& s = *r.sizing;
+  std::string stroke = "stroke_m,stroke_factor";
+  for (double h : r.options.headings)
+    stroke += fmt::format(",workable_percent_heading_{:g}", h);
+  stroke += "\n";
+  for (std::size_t k = 0; k < s.factors.size(); ++k) {
+    stroke += fmt::format("{},{}", s.factors[k] * s.stroke, s.factors[k]);
+    for (const auto& row : s.workable)
+      stroke += fmt::format(",{}", row[k]);
+    stroke += "\n";
+  }
+  std::string needed = "heading_deg,target_percent,needed_stroke_m,needed_factor,any_stroke_percent\n";
+  for (std::size_t h = 0; h < r.options.headings.size(); ++h)
+    needed += fmt::format("{},{},{},{},{}\n", r.options.headings[h], s.target, s.needed_factor[h] * s.stroke,
+                          s.needed_factor[h], s.any_stroke[h]);
+  std::vector<std::pair<std::string, std::string>> files{{"stroke.csv", stroke}, {"stroke_needed.csv", needed}};
+  if (!s.lever_x.empty()) {
+    std::string along = "lever_arm_x_m";
+    for (double h : r.options.headings)
+      along += fmt::format(",workable_percent_heading_{:g}", h);
+    along += "\n";
+    for (std::size_t k = 0; k < s.lever_x.size(); ++k) {
+      along += fmt::format("{}", s.lever_x[k]);
+      for (const auto& row : s.workable_along)
+        along += fmt::format(",{}", row[k]);
+      along += "\n";
+    }
+    files.emplace_back("along.csv", along);
+  }
+  return files;
+}
+
 }  // namespace
 
 void printOperabilityTable(const OperabilityReport& r) {
@@ -115,6 +182,7 @@ void printOperabilityTable(const OperabilityReport& r) {
     }
   }
   if (r.scatter) fmt::print("\nscatter diagram: {}\n", printable(r.options.scatter));
+  if (r.sizing) print_sizing(r);
 }
 
 std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const std::string& out) {
@@ -178,6 +246,11 @@ std::vector<std::string> writeOperabilityFiles(const OperabilityReport& r, const
     files.push_back((fs::path(out) / "workability.csv").string());
     writeFileAtomically(files.back(), text);
   }
+  if (r.sizing)
+    for (const auto& [name, text] : sizing_files(r)) {
+      files.push_back((fs::path(out) / name).string());
+      writeFileAtomically(files.back(), text);
+    }
   return files;
 }
 
@@ -202,6 +275,32 @@ void plotOperability(const OperabilityReport& r, const std::string& out, const s
                                         "screened)"),
                           h));
   }
+  if (r.sizing) {
+    std::string lines;
+    for (std::size_t h = 0; h < r.options.headings.size(); ++h)
+      lines += fmt::format("{}'stroke.csv' using 1:{} with lines lw 2 title '{:g} deg'", h ? ", " : "", h + 3,
+                           r.options.headings[h]);
+    gp.figure("stroke_workability",
+              fmt::format("set title {}\nset offsets 0, 0, 0, 0\nset xlabel \"the upper stage's stroke (m)\"\nset ylabel 'workable (% of "
+                          "the time)'\nset key on bottom right\nset yrange [0:100]\nset arrow from graph 0, first "
+                          "{:g} to graph 1, first {:g} nohead dt 2\nset arrow from first {:g}, graph 0 to first {:g}, "
+                          "graph 1 nohead dt 3\nplot {}\n",
+                          gnuplotString(fmt::format("workability over the upper stage's stroke (screened, {:g} h; "
+                                                    "dashed: the {:g} % target, dotted: today's stroke)",
+                                                    r.options.sea_duration / 3600, r.sizing->target)),
+                          r.sizing->target, r.sizing->target, r.sizing->stroke, r.sizing->stroke, lines));
+    if (!r.sizing->lever_x.empty()) {
+      std::string along;
+      for (std::size_t h = 0; h < r.options.headings.size(); ++h)
+        along += fmt::format("{}'along.csv' using 1:{} with linespoints lw 2 title '{:g} deg'", h ? ", " : "", h + 2,
+                             r.options.headings[h]);
+      gp.figure("along_workability",
+                fmt::format("unset arrow\nset title {}\nset offsets 0, 0, 0, 0\nset xlabel 'lever arm x along the ship (m, bow > 0)'\nset ylabel "
+                            "'workable (% of the time)'\nset key on outside right\nset yrange [0:100]\nplot {}\n",
+                            gnuplotString("workability along the ship at today's stroke (screened)"), along));
+    }
+  }
+  // Last: the polar settings would carry over into a figure after it.
   if (r.scatter) {
     // The radius fitted to the values (a tenth of the range per ring, in
     // whole percent), the headings where the waves come from as seen from

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "operability_options.h"
+#include "operability_sizing.h"
 #include "operability_sweep.h"
 
 #include "gsp/scatter_diagram.h"
@@ -19,6 +20,7 @@ struct OperabilityReport {
   std::string sweep_key;                       // what decided the results (operability_command.cpp)
   std::optional<ScatterDiagram> scatter;
   const std::vector<studies::SweepCase>& cases;  // in sweepCases' order: heading, then Tp, then Hs, then seed
+  std::optional<studies::StrokeSizing> sizing;    // --size
 };
 
 void printOperabilityTable(const OperabilityReport& r);
