@@ -41,8 +41,8 @@ CaseOutcome screenOperabilityCase(const OperabilityOptions& o, const Operability
   bool speed = false;
   for (int i = lin.deck ? 6 : 0; i < 12; ++i) {
     const double stroke_use = s.excursion_mpm[i] / lin.room[i], speed_use = s.speed_mpm[i] / o.max_leg_speed;
-    out.max_stroke_use = std::max(out.max_stroke_use, (std::abs(lin.home[i] - lin.mid[i]) + s.excursion_mpm[i]) /
-                                                          lin.half[i]);
+    out.max_stroke_use =
+        std::max(out.max_stroke_use, (std::abs(lin.home[i] - lin.mid[i]) + s.excursion_mpm[i]) / lin.half[i]);
     out.max_leg_speed = std::max(out.max_leg_speed, s.speed_mpm[i]);
     if (stroke_use > out.screened_use) out.screened_use = stroke_use, worst = i, speed = false;
     if (speed_use > out.screened_use) out.screened_use = speed_use, worst = i, speed = true;
@@ -65,9 +65,10 @@ CaseOutcome screenOperabilityCase(const OperabilityOptions& o, const Operability
   const bool low = lin.home[worst] - lo < hi - lin.home[worst];
   out.value = low ? lin.home[worst] - s.excursion_mpm[worst] : lin.home[worst] + s.excursion_mpm[worst];
   out.bound = low ? lo : hi;
-  out.cause = fmt::format("{}: stage {} leg {}'s most probable largest excursion {:.3g} m leaves its stroke ({:.3g} m "
-                          "of room from home)",
-                          over, out.stage, out.leg, s.excursion_mpm[worst], lin.room[worst]);
+  out.cause = fmt::format(
+      "{}: stage {} leg {}'s most probable largest excursion {:.3g} m leaves its stroke ({:.3g} m "
+      "of room from home)",
+      over, out.stage, out.leg, s.excursion_mpm[worst], lin.room[worst]);
   return out;
 }
 

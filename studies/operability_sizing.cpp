@@ -15,7 +15,7 @@ namespace {
 // times), in kFactors steps.
 constexpr int kFactors = 100;
 constexpr double kFirstFactor = 0.5, kMinLastFactor = 2, kMaxLastFactor = 50;
-constexpr int kLeverPoints = 11;               // along the ship, stern to bow
+constexpr int kLeverPoints = 11;  // along the ship, stern to bow
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Bin {
@@ -105,8 +105,7 @@ StrokeSizing sizeUpperStroke(const OperabilityOptions& o, const ScatterDiagram& 
   for (const std::vector<Bin>& bins : by_heading)
     s.today.push_back(workable_percent(bins, 1.0, total));
   if (o.mounting != Mounting::deck) return s;
-  const double length =
-      o.vessel_raos && o.vessel_raos->length > 0 ? o.vessel_raos->length : ShipParticulars{}.length;
+  const double length = o.vessel_raos && o.vessel_raos->length > 0 ? o.vessel_raos->length : ShipParticulars{}.length;
   for (int k = 0; k < kLeverPoints; ++k)
     s.lever_x.push_back(-0.5 * length + length * k / (kLeverPoints - 1));
   s.workable_along.assign(o.headings.size(), {});

@@ -24,17 +24,17 @@
 namespace gsp::studies {
 
 struct StrokeSizing {
-  double stroke = 0;                           // m: the upper stage's stroke today (its leg_max - leg_min)
-  double target = 90;                          // percent of the time
-  std::vector<double> factors;                 // strokes as multiples of today's, increasing
-  std::vector<std::vector<double>> workable;   // [heading][factor] percent of the time
-  std::vector<double> needed_factor;           // [heading]: the smallest multiple reaching the target (inf: none)
+  double stroke = 0;                          // m: the upper stage's stroke today (its leg_max - leg_min)
+  double target = 90;                         // percent of the time
+  std::vector<double> factors;                // strokes as multiples of today's, increasing
+  std::vector<std::vector<double>> workable;  // [heading][factor] percent of the time
+  std::vector<double> needed_factor;          // [heading]: the smallest multiple reaching the target (inf: none)
   // [heading]: the workability with any stroke, which the leg speed limit
   // (and in the lab the lower stage) caps.
   std::vector<double> any_stroke;
-  std::vector<double> today;                   // [heading]: the workability at today's stroke
+  std::vector<double> today;  // [heading]: the workability at today's stroke
   // On the deck: the lever arm's x along the ship at today's stroke (y, z as the sweep's).
-  std::vector<double> lever_x;                 // m
+  std::vector<double> lever_x;                      // m
   std::vector<std::vector<double>> workable_along;  // [heading][x] percent
 };
 

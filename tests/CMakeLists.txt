@@ -151,3 +151,6 @@ gsp_test(identification_loop_test identification_loop_test.cpp)
 target_link_libraries(identification_loop_test PRIVATE gsp_app)  # for nlohmann_json
 target_compile_definitions(identification_loop_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(identification_loop_test gsp)
+gsp_test(sea_state_cli_test sea_state_cli_test.cpp)
+target_compile_definitions(sea_state_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sea_state_cli_test gsp)

@@ -185,7 +185,7 @@ TEST(OperabilityCli, AGridFileIsTheFlagsWrittenDown) {
   const GspOutcome shorter = runGsp(
       GSP_EXE, {"operability", "--grid", dir + "/grid.toml", "--out", dir + "/shorter", "--hs", "0.5", "--no-plots"});
   ASSERT_EQ(shorter.exit_code, 0) << shorter.output;
-  EXPECT_NE(shorter.output.find("4 cases (1 Hs x 2 Tp x 2 headings x 1 seeds) of 3 s"), std::string::npos)
+  EXPECT_NE(shorter.output.find("4 cases (1 Hs x 2 Tp x 2 headings x 1 seeds), 3 s cases"), std::string::npos)
       << shorter.output;
 
   std::ofstream(dir + "/bad.toml") << "[grid]\nhs = [1]\n[limits]\nleg_sped = 2\n";

@@ -232,8 +232,8 @@ void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>&
       std::string problem;
       const std::string stages =
           m.mounting == Mounting::deck
-              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {} {}; {}", m.upper.robot.name,
-                            o.lever_arm[0], o.lever_arm[1], o.lever_arm[2], runKey(o.law),
+              ? fmt::format("{} on the deck at ({:g}, {:g}, {:g}) m, {} {}; {}", m.upper.robot.name, o.lever_arm[0],
+                            o.lever_arm[1], o.lever_arm[2], runKey(o.law),
                             o.state == StateSource::exact ? "on exact state" : "on estimated state", cases_text(o))
               : fmt::format("{} below, {} above, {} {}; {} at scale {}", m.lower.robot.name, m.upper.robot.name,
                             runKey(o.law), o.state == StateSource::exact ? "on exact state" : "on estimated state",

@@ -96,17 +96,18 @@ std::string stroke_text(const StrokeSizing& s, double factor) {
 
 void print_sizing(const OperabilityReport& r) {
   const StrokeSizing& s = *r.sizing;
-  fmt::print("\nthe upper stage's stroke, from the screening of every bin over {:g} h (today {:.3f} m; a longer "
-             "stroke scaled\nabout each leg's mid-stroke; leg speeds and the lower stage as today; plate 2's "
-             "tracking not screened):\n",
-             r.options.sea_duration / 3600, s.stroke);
+  fmt::print(
+      "\nthe upper stage's stroke, from the screening of every bin over {:g} h (today {:.3f} m; a longer "
+      "stroke scaled\nabout each leg's mid-stroke; leg speeds and the lower stage as today; plate 2's "
+      "tracking not screened):\n",
+      r.options.sea_duration / 3600, s.stroke);
   for (std::size_t h = 0; h < r.options.headings.size(); ++h)
-    fmt::print("  heading {:>5g} deg: {:.1f} % workable today, {:.1f} % with any stroke (the leg speed limit{}); {:g} "
-               "% {}\n",
-               r.options.headings[h],
-               s.today[h],
-               s.any_stroke[h], r.options.mounting == Mounting::lab ? " and the lower stage" : "", s.target,
-               stroke_text(s, s.needed_factor[h]));
+    fmt::print(
+        "  heading {:>5g} deg: {:.1f} % workable today, {:.1f} % with any stroke (the leg speed limit{}); {:g} "
+        "% {}\n",
+        r.options.headings[h], s.today[h], s.any_stroke[h],
+        r.options.mounting == Mounting::lab ? " and the lower stage" : "", s.target,
+        stroke_text(s, s.needed_factor[h]));
   if (!s.lever_x.empty()) {
     fmt::print("  along the ship at today's stroke (lever arm x, m; workable %):\n  {:>8}", "heading");
     for (double x : s.lever_x)
@@ -281,7 +282,8 @@ void plotOperability(const OperabilityReport& r, const std::string& out, const s
       lines += fmt::format("{}'stroke.csv' using 1:{} with lines lw 2 title '{:g} deg'", h ? ", " : "", h + 3,
                            r.options.headings[h]);
     gp.figure("stroke_workability",
-              fmt::format("set title {}\nset offsets 0, 0, 0, 0\nset xlabel \"the upper stage's stroke (m)\"\nset ylabel 'workable (% of "
+              fmt::format("set title {}\nset offsets 0, 0, 0, 0\nset xlabel \"the upper stage's stroke (m)\"\nset "
+                          "ylabel 'workable (% of "
                           "the time)'\nset key on bottom right\nset yrange [0:100]\nset arrow from graph 0, first "
                           "{:g} to graph 1, first {:g} nohead dt 2\nset arrow from first {:g}, graph 0 to first {:g}, "
                           "graph 1 nohead dt 3\nplot {}\n",
@@ -295,7 +297,8 @@ void plotOperability(const OperabilityReport& r, const std::string& out, const s
         along += fmt::format("{}'along.csv' using 1:{} with linespoints lw 2 title '{:g} deg'", h ? ", " : "", h + 2,
                              r.options.headings[h]);
       gp.figure("along_workability",
-                fmt::format("unset arrow\nset title {}\nset offsets 0, 0, 0, 0\nset xlabel 'lever arm x along the ship (m, bow > 0)'\nset ylabel "
+                fmt::format("unset arrow\nset title {}\nset offsets 0, 0, 0, 0\nset xlabel 'lever arm x along the ship "
+                            "(m, bow > 0)'\nset ylabel "
                             "'workable (% of the time)'\nset key on outside right\nset yrange [0:100]\nplot {}\n",
                             gnuplotString("workability along the ship at today's stroke (screened)"), along));
     }

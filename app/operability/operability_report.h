@@ -20,7 +20,7 @@ struct OperabilityReport {
   std::string sweep_key;                       // what decided the results (operability_command.cpp)
   std::optional<ScatterDiagram> scatter;
   const std::vector<studies::SweepCase>& cases;  // in sweepCases' order: heading, then Tp, then Hs, then seed
-  std::optional<studies::StrokeSizing> sizing;    // --size
+  std::optional<studies::StrokeSizing> sizing;   // --size
 };
 
 void printOperabilityTable(const OperabilityReport& r);
