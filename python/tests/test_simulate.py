@@ -106,7 +106,7 @@ def test_operability_is_the_clis(tmp_path):
     assert list(cli[0]) == [name for name in ours if name not in ("workable", "workability")]
     for k, row in enumerate(cli):
         for name, value in row.items():
-            if name in ("outcome", "limit", "cause"):
+            if name in ("outcome", "limit", "cause", "method"):
                 assert value == ours[name][k], (k, name)
             else:
                 assert float(value) == ours[name][k], (k, name)
