@@ -69,7 +69,8 @@ py::dict reference(const studies::ScenarioPlan& p) {
   d["motion_peak"] = vectorArray(r.motion_peak.data(), 6);
   d["full_scale_limit"] = r.full_scale_limit.ok() ? py::object(py::none()) : py::str(describe(r.full_scale_limit));
   d["full_scale_limit_time"] = r.full_scale_limit_time;
-  d["description"] = studies::describeReference(p.options, r);
+  d["description"] = studies::describeReference(p.options, p.plan, r);
+  d["scale_cap"] = p.plan.scale_cap ? py::object(py::float_(*p.plan.scale_cap)) : py::object(py::none());
   return d;
 }
 

@@ -82,6 +82,7 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
   s.translation_scale = o.translation_scale;
   s.rotation_scale = o.rotation_scale;
   s.margin = o.stroke_margin;
+  s.sea_duration = o.sea_duration;
   s.max_condition = o.max_condition;
   return s;
 }

@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "gsp/sea_screening.h"
+#include "gsp/ship_motion.h"
+
 #include <algorithm>
 
 #include <cmath>
@@ -57,7 +60,7 @@ std::string describeMeasurement(const SimulateOptions& o) {
       m.estimator_corner_hz, m.latency * 1e3);
 }
 
-std::string describeReference(const SimulateOptions& o, const PlateReference& reference) {
+std::string describeReference(const SimulateOptions& o, const ReferencePlan& plan, const PlateReference& reference) {
   const Vector6d& peak = reference.motion_peak;
   std::string text = fmt::format(
       "the motion's peaks: surge {:.3f} m, sway {:.3f} m, heave {:.3f} m, roll {:.2f} deg, pitch {:.2f} deg, yaw "
@@ -72,11 +75,23 @@ std::string describeReference(const SimulateOptions& o, const PlateReference& re
   text += ts == 1 && rs == 1 ? std::string("plate 1's reference: the motion at full scale")
                              : fmt::format("plate 1's reference: translations x {:.4f}, rotations x {:.4f}", ts, rs);
   const bool fitted = std::isnan(o.translation_scale) || std::isnan(o.rotation_scale);
-  if (fitted && !reference.full_scale_limit.ok())
+  const bool capped = plan.scale_cap && plan.scale_cap_source && reference.scale_limit.ok() &&
+                      std::abs(ts - *plan.scale_cap) <= 1e-12 * std::max(1.0, ts);
+  if (fitted && capped) {
+    const ReferencePlan::CapSource& c = *plan.scale_cap_source;
+    text += fmt::format(
+        ", the sea state's: stage {} leg {}'s most probable largest excursion over {:g} h fills its {:.4g} m of room "
+        "at this scale ({:.4g} m at full scale, linearised; --sea-duration: the same for any run of this sea state)",
+        c.stage, c.leg, c.duration / 3600, c.room, c.excursion);
+  } else if (fitted && !reference.scale_limit.ok()) {
+    text += fmt::format(", the largest this run's motion allows (just above it, at t = {:.3f} s: {})",
+                        reference.scale_limit_time, describe(reference.scale_limit));
+  } else if (fitted && !reference.full_scale_limit.ok()) {
     text += fmt::format(", the largest feasible (at full scale, at t = {:.3f} s: {})", reference.full_scale_limit_time,
                         describe(reference.full_scale_limit));
-  else if (!fitted)
+  } else if (!fitted) {
     text += " (--scale)";
+  }
   text += fmt::format("; each stroke kept {:.0f} % clear at both ends", 100 * o.margin);
   return text;
 }
@@ -104,6 +119,32 @@ ReferencePlan referencePlan(const SimulateOptions& o, const MotionSource& motion
   if (!std::isnan(o.rotation_scale)) plan.rotation_scale = o.rotation_scale;
   plan.stroke_margin = o.margin;
   return plan;
+}
+
+void capBySeaState(const SimulateOptions& o, const DualStageModel& m, const MotionSource& motion, ReferencePlan& plan) {
+  const auto* sea = dynamic_cast<const ShipMotion*>(&motion);
+  if (!sea || o.mounting == Mounting::deck || o.sea_duration <= 0 || plan.translation_scale || plan.rotation_scale)
+    return;
+  if (sea->significantHeight() == 0) return;
+  LinearLegModel lin;
+  try {
+    lin = linearLegModel(m, plan.plate2_goal, plan.stroke_margin);
+  } catch (const std::invalid_argument&) {
+    return;  // home outside a stroke: the plan's own check says where
+  }
+  const ShipMotionOptions& s = sea->options();
+  const ShipRaoSource ship(s);
+  const LegScreening legs =
+      legScreening(legMoments(lin, ship, sea->peakPeriod(), s.heading, s.crests, s.spreading_exponent),
+                   sea->significantHeight(), o.sea_duration);
+  int worst = 0;
+  for (int i = 1; i < 12; ++i)
+    if (legs.excursion_mpm[i] / lin.room[i] > legs.excursion_mpm[worst] / lin.room[worst]) worst = i;
+  const double use = legs.excursion_mpm[worst] / lin.room[worst];
+  if (!(use > 0)) return;
+  plan.scale_cap = std::min(1.0, 1 / use);
+  plan.scale_cap_source = ReferencePlan::CapSource{worst / 6 + 1, worst % 6 + 1, legs.excursion_mpm[worst],
+                                                   lin.room[worst], o.sea_duration};
 }
 
 // A recorded motion must cover the whole run; the span check of

@@ -31,8 +31,10 @@ std::string describeMeasurement(const SimulateOptions& o);
 // "integral action: ..." with each law's K_I, or empty when there is none.
 std::string describeIntegralAction(const SimulateOptions& o);
 
-// The motion's peaks and plate 1's reference scale, and why it is not 1:1.
-std::string describeReference(const SimulateOptions& o, const PlateReference& reference);
+// The motion's peaks and plate 1's reference scale, and what set it: the
+// sea state's statistics (plan.scale_cap_source), or the limit the run's
+// samples reach just above it, and when.
+std::string describeReference(const SimulateOptions& o, const ReferencePlan& plan, const PlateReference& reference);
 
 // "workable", or "not workable: <the first limit reached> at t = <s>".
 std::string runOutcome(const SimulationResult& r);
@@ -43,6 +45,13 @@ bool isPapersScenario(const SimulateOptions& o);
 
 // One plan for every run: the motion and the robots alone set it.
 ReferencePlan referencePlan(const SimulateOptions& o, const MotionSource& motion);
+
+// In the lab with both scales fitted and a generated sea: the plan's
+// scale capped at the sea state's own (gsp/sea_screening.h): the largest
+// at which every leg's most probable largest excursion over o.sea_duration
+// fits its margin-reduced room, so every run of the sea state shares it;
+// the run's samples may lower it still. Nothing for sea_duration 0.
+void capBySeaState(const SimulateOptions& o, const DualStageModel& m, const MotionSource& motion, ReferencePlan& plan);
 
 // A recorded motion must cover the whole run (RunInputError otherwise).
 void checkMotionSpan(const SimulateOptions& o, const MotionSource& motion, const ReferencePlan& plan);

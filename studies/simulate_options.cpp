@@ -139,6 +139,9 @@ OptionTable<O> make_table() {
                        "short-crested waves (cos^2s spreading); the file's crests = \"long\" or \"short\"")),
       sea(numberRow<O>("sea.spreading", "--spreading", &O::spreading, openLow(0, 100), "", "spreading exponent s")),
       sea(vesselRow<O>("sea.vessel", &O::vessel)),
+      sea(numberRow<O>("sea.duration", "--sea-duration", &O::sea_duration, closed(0, 7 * 86400), "s",
+                       "lab, scale auto: the sea state's duration whose most probable largest leg excursions cap the "
+                       "scale, so every run of one sea state shares it (0: the run's own motion alone)")),
       sea(integerRow<O, int>("sea.components", "--components", &O::components, 1, 100000, "wave components")),
       sea(integerRow<O, std::uint64_t>("sea.seed", "--seed", &O::seed, 0,
                                        static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),

@@ -86,6 +86,10 @@ struct SimulateOptions {
   Crests crests = Crests::long_crested;
   int components = 200;
   std::uint64_t seed = 1;
+  // The sea state's duration (s) whose statistics cap a fitted scale
+  // (capBySeaState): 3 h, offshore practice's short-term reference; 0:
+  // the run's own samples alone (then the scale depends on the run's length).
+  double sea_duration = 10800;
   std::string motion_file;  // a recorded motion CSV instead of the generated sea
   // A vessel's RAO table (gsp/vessel_rao.h) instead of the closed-form
   // frigate: its file, or the table loaded (set in code; it stands for the file).

@@ -119,6 +119,7 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
     out.runs.push_back(std::move(r));
   }
   p.plan = referencePlan(o, *p.motion);
+  capBySeaState(o, m, *p.motion, p.plan);
   checkMotionSpan(o, *p.motion, p.plan);
   // A short run holds its reference, planned once for all runs; a longer
   // one (past kPlanSamplesHeld) samples it from the motion as each run goes.

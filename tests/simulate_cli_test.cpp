@@ -118,13 +118,27 @@ TEST(SimulateCli, AReferencePastAStrokeAtASetScaleNamesTheTimeStageAndLeg) {
 
 // Left to fit, the scale is the largest feasible one, printed with the
 // limit that full scale reaches; set per component, it is what was asked.
-TEST(SimulateCli, TheReferenceScaleIsPrintedWithWhatStopsFullScale) {
+TEST(SimulateCli, TheReferenceScaleIsPrintedWithWhatSetsIt) {
+  // By default the sea state's statistics set it, the same for a 2 s and
+  // a 4 s run; on the run's own motion alone, the limit just above it.
   const Outcome fitted = gsp_simulate("fitted_scale", quick(2));
   EXPECT_EQ(fitted.exit_code, 0) << fitted.output;
+  const std::regex sea_state(
+      R"(plate 1's reference: translations x (0\.[0-9]{4}), rotations x 0\.[0-9]{4}, the sea state's: stage [12] leg )"
+      R"([1-6]'s most probable largest excursion over 3 h fills its)");
+  std::smatch two, four;
+  EXPECT_TRUE(std::regex_search(fitted.output, two, sea_state)) << fitted.output;
+  const Outcome longer = gsp_simulate("fitted_longer", quick(4));
+  EXPECT_TRUE(std::regex_search(longer.output, four, sea_state)) << longer.output;
+  if (!two.empty() && !four.empty()) {
+    EXPECT_EQ(two[1], four[1]);
+  }
+  const Outcome own = gsp_simulate("own_motion", quick(2) + " --sea-duration 0");
+  EXPECT_EQ(own.exit_code, 0) << own.output;
   const std::regex largest(
-      R"(plate 1's reference: translations x 0\.[0-9]{4}, rotations x 0\.[0-9]{4}, the largest feasible \(at full )"
-      R"(scale, at t = [0-9.]+ s: stage 1 leg [1-6] is)");
-  EXPECT_TRUE(std::regex_search(fitted.output, largest)) << fitted.output;
+      R"(plate 1's reference: translations x 0\.[0-9]{4}, rotations x 0\.[0-9]{4}, the largest this run's motion )"
+      R"(allows \(just above it, at t = [0-9.]+ s: stage [12] leg [1-6] is)");
+  EXPECT_TRUE(std::regex_search(own.output, largest)) << own.output;
   const Outcome set = gsp_simulate("set_scale", quick(2) + " --scale 0.05,auto");
   EXPECT_EQ(set.exit_code, 0) << set.output;
   EXPECT_OUTPUT_HAS(set, "plate 1's reference: translations x 0.0500, rotations x ");

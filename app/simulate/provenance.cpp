@@ -86,7 +86,9 @@ Json reference_json(const SimulateOptions& o, const PlateReference& r) {
   Json j = {{"translation_scale", r.translation_scale},
             {"rotation_scale", r.rotation_scale},
             {"scale_asked", referenceScaleText(o.translation_scale, o.rotation_scale)},
-            {"stroke_margin", o.margin}};
+            {"stroke_margin", o.margin},
+            {"sea_duration_s", o.sea_duration}};
+  if (!r.scale_limit.ok()) j["scale_limit"] = {{"time_s", r.scale_limit_time}, {"cause", describe(r.scale_limit)}};
   if (!r.full_scale_limit.ok())
     j["full_scale_limit"] = {{"time_s", r.full_scale_limit_time}, {"cause", describe(r.full_scale_limit)}};
   Vector6d scaled = r.motion_peak;

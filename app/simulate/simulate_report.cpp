@@ -69,7 +69,7 @@ void printPlan(const SimulateOptions& o, const DualStageModel& m, const std::str
         "plate 2 follows {} about {}'s home on its base (--upper-motion), not the world pose above; its "
         "errors are against that motion\n",
         printable(o.upper_motion_file), printable(m.upper.robot.name));
-  fmt::print("{}\n", describeReference(o, reference));
+  fmt::print("{}\n", describeReference(o, plan, reference));
   fmt::print("{}\n", describeMeasurement(o));
   if (const std::string integral = studies::describeIntegralAction(o); !integral.empty()) fmt::print("{}\n", integral);
 }

@@ -67,7 +67,9 @@ def test_a_scenario_file_and_keywords_merge_as_on_the_command_line(tmp_path):
 
 
 def test_a_run_that_reaches_a_limit_is_a_result():
-    result = gsp.simulate(duration=2, runs=["paper"])  # the paper's law lets the E1500 sag (README)
+    # Scaled to this run's own motion (no sea-state reference), the paper's
+    # law lets the E1500 sag into a stroke (README).
+    result = gsp.simulate(duration=2, runs=["paper"], sea_duration=0)
     run = result["runs"]["paper"]
     assert run["metrics"]["status"] == "not workable"
     assert run["metrics"]["limit"]["code"] in ("leg_too_long", "leg_too_short")

@@ -3,6 +3,7 @@
 #include "gsp/core/fast_kernels.h"
 #include "gsp/ship_motion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -203,23 +204,35 @@ Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferenceP
     return check_reference(m, samples, reference.home1, plan, scales_at(plan, s), stride, conditioning);
   };
   const bool fitted = !deck && (!plan.translation_scale || !plan.rotation_scale);
+  const double cap = fitted && plan.scale_cap ? std::clamp(*plan.scale_cap, 0.0, 1.0) : 1.0;
   double scale = 1.0;
   Check c = check(1.0, 1, true);
   if (!c.status.ok() && fitted) {
     reference.full_scale_limit = c.status;
     reference.full_scale_limit_time = c.index * plan.period;
-    c = check(0.0, 1, true);
-    if (c.status.ok()) {
-      // Largest scale that keeps the strokes, by bisection on every 10th
-      // sample, then backed off until every sample passes every check.
-      double lo = 0, hi = 1;
-      for (int it = 0; it < 30; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (check(mid, 10, false).status.ok() ? lo : hi) = mid;
+  }
+  if (fitted && (cap < 1 || !c.status.ok())) {
+    // The cap where the run's samples allow it, else the largest below.
+    if (cap < 1) c = check(cap, 1, true);
+    scale = cap;
+    if (!c.status.ok()) {
+      c = check(0.0, 1, true);
+      if (c.status.ok()) {
+        // Largest scale that keeps the strokes, by bisection on every 10th
+        // sample, then backed off until every sample passes every check.
+        double lo = 0, hi = cap;
+        for (int it = 0; it < 30; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (check(mid, 10, false).status.ok() ? lo : hi) = mid;
+        }
+        while (!(c = check(lo, 1, true)).status.ok())
+          lo *= 0.98;
+        scale = lo;
+        // What sets it: the first limit just above.
+        const Check above = check(std::min(cap, scale * 1.001), 1, true);
+        reference.scale_limit = above.status;
+        reference.scale_limit_time = above.index * plan.period;
       }
-      while (!(c = check(lo, 1, true)).status.ok())
-        lo *= 0.98;
-      scale = lo;
     }
   }
   if (!c.status.ok()) {

@@ -33,6 +33,18 @@ struct ReferencePlan {
   // stage 2 is checked.
   std::optional<double> translation_scale, rotation_scale;
   double stroke_margin = 0.1;  // fraction of each stroke kept free at both ends
+  // The most a fitted scale may be (both fitted): the sea state's own
+  // reference (studies' seaStateScale), so runs of one sea state share it
+  // whatever their duration; the run's samples may still lower it.
+  std::optional<double> scale_cap;
+  // What set the cap, for the reports: the leg (stage 1 or 2, leg 1..6)
+  // whose most probable largest excursion over `duration` (s) at full
+  // scale, `excursion` (m), exceeds its `room` (m) the most.
+  struct CapSource {
+    int stage = 0, leg = 0;
+    double excursion = 0, room = 0, duration = 0;
+  };
+  std::optional<CapSource> scale_cap_source;
 };
 
 // The most motion samples a plan holds while it fits (about 38 MB, 4.4 min at
@@ -49,6 +61,11 @@ struct PlateReference {
   // reference reaches, and its time (s); success otherwise.
   Status full_scale_limit;
   double full_scale_limit_time = 0;
+  // When a fitted scale is below its cap (1 or plan.scale_cap): the first
+  // limit the run's samples reach just above it (0.1 % more), which sets
+  // it, and its time (s); success when the cap set the scale.
+  Status scale_limit;
+  double scale_limit_time = 0;
   // The motion's largest |component| over the plan at full scale (m, rad).
   Vector6d motion_peak = Vector6d::Zero();
 };
