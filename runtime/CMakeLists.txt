@@ -47,6 +47,7 @@ add_library(gsp_runtime STATIC
   src/scatter_diagram.cpp
   src/scenario.cpp
   src/sea_screening.cpp
+  src/extreme_value.cpp
   src/ship_motion.cpp
   src/vessel_files.cpp
   src/vessel_rao.cpp

@@ -18,14 +18,15 @@ namespace {
 // Checks each row of the case's one run; the monitor ends it at a limit.
 class CaseWatch : public ScenarioObserver {
  public:
-  CaseWatch(const OperabilityLimits& limits, CaseOutcome& out) : limits_(limits), out_(out) {}
+  CaseWatch(const OperabilityLimits& limits, CaseOutcome& out, std::optional<ExtremeEstimate> extremes)
+      : limits_(limits), out_(out), extremes_(extremes) {}
 
   void referenceRefused(const ScenarioPlan&, const Status& s, double failure_time) override {
     takeCaseStatus(out_, OperabilityLimit::reference, s, failure_time);
     out_.cause = "the commanded motion: " + out_.cause;
     throw OperabilityLimitReached{};
   }
-  void planned(const ScenarioPlan& plan) override { monitor_.emplace(plan.model, limits_, out_); }
+  void planned(const ScenarioPlan& plan) override { monitor_.emplace(plan.model, limits_, out_, extremes_); }
   void sample(const ScenarioRun&, const SimulationSample& row) override { monitor_->add(row); }
   void finish() {
     if (monitor_) monitor_->finish();
@@ -34,13 +35,16 @@ class CaseWatch : public ScenarioObserver {
  private:
   OperabilityLimits limits_;
   CaseOutcome& out_;
+  std::optional<ExtremeEstimate> extremes_;
   std::optional<OperabilityMonitor> monitor_;
 };
 
 // The case by its time-domain run.
 CaseOutcome simulate_case(const OperabilityOptions& o, const OperabilityCase& c) {
   CaseOutcome out;
-  CaseWatch watch(operabilityLimits(o), out);
+  std::optional<ExtremeEstimate> extremes;
+  if (o.windows >= 2) extremes = ExtremeEstimate{o.windows, o.duration, o.sea_duration};
+  CaseWatch watch(operabilityLimits(o), out, extremes);
   ScenarioOutcome run;
   try {
     run = runScenario(operabilityScenario(o, c), watch);

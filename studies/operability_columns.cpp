@@ -57,6 +57,13 @@ const std::vector<CaseColumn>& caseColumns() {
       number("simulated_s", [](const C& c) { return c.outcome.simulated; }),
       text("method", CaseColumn::Kind::word, [](const C& c) { return std::string(toString(c.outcome.method)); }),
       number("screened_use", [](const C& c) { return c.outcome.screened_use; }),
+      number("windows", [](const C& c) { return c.outcome.windows; }),
+      number("largest_stroke_use", [](const C& c) { return c.outcome.largest[kStrokeUse]; }),
+      number("estimated_stroke_use", [](const C& c) { return c.outcome.estimate[kStrokeUse]; }),
+      number("estimated_leg_speed_m_s", [](const C& c) { return c.outcome.estimate[kLegSpeed]; }),
+      number("estimated_leg_force_N", [](const C& c) { return c.outcome.estimate[kLegForce]; }),
+      number("estimated_position_error_m", [](const C& c) { return c.outcome.estimate[kPositionError]; }),
+      number("estimated_angle_error_deg", [](const C& c) { return c.outcome.estimate[kAngleError] * kRadToDeg; }),
       text("limit", CaseColumn::Kind::word, [](const C& c) { return std::string(toString(c.outcome.limit)); }),
       text("cause", CaseColumn::Kind::free_text, [](const C& c) { return c.outcome.cause; }),
   };

@@ -24,7 +24,8 @@ struct OperabilityBounds {
   static constexpr std::size_t kMaxListValues = 1000;  // Hs, Tp or headings
   static constexpr int kMaxSeeds = 1000;
   static constexpr std::size_t kMaxCases = 100000;                   // about 3 core-days of 60 s cases
-  static constexpr double kMinDuration = 0.01, kMaxDuration = 3600;  // s per case
+  static constexpr double kMinDuration = 0.01, kMaxDuration = 86400;  // s per case: up to a day's sea
+  static constexpr int kMaxWindows = 1000;
   static constexpr double kMaxSeaDuration = 7 * 86400;               // s: a week's storm at most
 };
 
@@ -50,6 +51,10 @@ struct OperabilityOptions {
   double band = 0.2;
   double sea_duration = 10800;  // s: the sea state's, over which the screening takes its MPM (3 h)
   bool bins = false;            // the cases are the scatter diagram's bins, not the hs and tp lists
+  // >= 2: a case runs its whole duration cut into this many windows and
+  // its outcome is the Gumbel estimate over sea_duration of each limit
+  // (gsp/extreme_value.h); 0: the first limit reached ends it.
+  int windows = 0;
   Mounting mounting = Mounting::lab;
   // Deck: stage 2's base in the ship frame (m; x forward, y to port, z up
   // from the motion reference point, midships at the waterline).

@@ -41,24 +41,28 @@ double to_double(const std::string& s) {
   return v;
 }
 
-constexpr size_t kFields = 23;
+constexpr size_t kFields = 34;
 
 }  // namespace
 
 std::string caseHeader() {
   return "case,hs_m,tp_s,heading_deg,seed,outcome,time_s,stage,leg,value,bound,max_position_error_m,"
          "max_angle_error_rad,rms_position_error_m,rms_angle_error_rad,max_leg_speed_m_s,max_leg_force_N,"
-         "max_stroke_use,simulated_s,limit,cause";
+         "max_stroke_use,simulated_s,method,screened_use,windows,largest_stroke_use,largest_leg_speed_m_s,"
+         "largest_leg_force_N,largest_position_error_m,largest_angle_error_rad,estimated_stroke_use,"
+         "estimated_leg_speed_m_s,estimated_leg_force_N,estimated_position_error_m,estimated_angle_error_rad,limit,"
+         "cause";
 }
 
 std::string caseRow(size_t index, const SweepCase& c) {
   const CaseOutcome& o = c.outcome;
   const OperabilityCase& s = c.sea;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", index, s.hs, s.tp,
-                     s.heading_deg, s.seed, o.workable() ? "workable" : "not workable", o.time, o.stage, o.leg, o.value,
-                     o.bound, o.max_position_error, o.max_angle_error, o.rms_position_error, o.rms_angle_error,
-                     o.max_leg_speed, o.max_leg_force, o.max_stroke_use, o.simulated, toString(o.method),
-                     o.screened_use, toString(o.limit), quoted(o.cause));
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", index, s.hs,
+                     s.tp, s.heading_deg, s.seed, o.workable() ? "workable" : "not workable", o.time, o.stage, o.leg,
+                     o.value, o.bound, o.max_position_error, o.max_angle_error, o.rms_position_error,
+                     o.rms_angle_error, o.max_leg_speed, o.max_leg_force, o.max_stroke_use, o.simulated,
+                     toString(o.method), o.screened_use, o.windows, fmt::join(o.largest, ","),
+                     fmt::join(o.estimate, ","), toString(o.limit), quoted(o.cause));
 }
 
 void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
@@ -86,18 +90,23 @@ void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
     throw std::invalid_argument("unknown method \"" + f[19] + "\"");
   o.method = f[19] == toString(CaseMethod::screened) ? CaseMethod::screened : CaseMethod::simulated;
   o.screened_use = to_double(f[20]);
+  o.windows = std::stoi(f[21]);
+  for (int q = 0; q < kEstimatedLimits; ++q) {
+    o.largest[static_cast<std::size_t>(q)] = to_double(f[22 + static_cast<std::size_t>(q)]);
+    o.estimate[static_cast<std::size_t>(q)] = to_double(f[27 + static_cast<std::size_t>(q)]);
+  }
   o.limit = OperabilityLimit::fault;
   bool known = false;
   for (OperabilityLimit l :
        {OperabilityLimit::none, OperabilityLimit::reference, OperabilityLimit::stroke, OperabilityLimit::leg_speed,
         OperabilityLimit::leg_force, OperabilityLimit::condition, OperabilityLimit::plate2_position,
         OperabilityLimit::plate2_angle, OperabilityLimit::fault})
-    if (f[21] == toString(l)) {
+    if (f[32] == toString(l)) {
       o.limit = l;
       known = true;
     }
-  if (!known) throw std::invalid_argument("unknown limit \"" + f[21] + "\"");
-  const std::string& q = f[22];
+  if (!known) throw std::invalid_argument("unknown limit \"" + f[32] + "\"");
+  const std::string& q = f[33];
   if (q.size() < 2 || q.front() != '"' || q.back() != '"') throw std::invalid_argument("the cause is not quoted");
   o.cause.clear();
   for (size_t k = 1; k + 1 < q.size(); ++k) {

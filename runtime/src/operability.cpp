@@ -1,8 +1,11 @@
 #include "gsp/operability.h"
 
+#include "gsp/extreme_value.h"
 #include "gsp/units.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <string>
 
@@ -20,8 +23,16 @@ std::string number(double v) {
 
 }  // namespace
 
-OperabilityMonitor::OperabilityMonitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out)
-    : limits_(limits), out_(out), first_leg_(m.mounting == Mounting::deck ? 6 : 0) {
+OperabilityMonitor::OperabilityMonitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out,
+                                       std::optional<ExtremeEstimate> extremes)
+    : limits_(limits), out_(out), first_leg_(m.mounting == Mounting::deck ? 6 : 0), extremes_(extremes) {
+  if (extremes_) {
+    if (extremes_->windows < 2 || !(extremes_->duration > 0) || !(extremes_->sea_duration > 0))
+      throw std::invalid_argument("an extreme estimate needs two windows or more and durations > 0");
+    for (auto& w : window_max_)
+      w.assign(static_cast<std::size_t>(extremes_->windows), 0.0);
+    out_.windows = extremes_->windows;
+  }
   const StageModel* stages[2] = {&m.lower, &m.upper};
   for (int k = 0; k < 2; ++k) {
     const double range = stages[k]->leg_max - stages[k]->leg_min;
@@ -44,6 +55,22 @@ void OperabilityMonitor::add(const SimulationSample& row) {
     out_.max_leg_speed = std::max(out_.max_leg_speed, std::abs(row.leg_rates[j]));
     out_.max_leg_force = std::max(out_.max_leg_force, std::abs(row.U[j]));
     out_.max_stroke_use = std::max(out_.max_stroke_use, std::abs(row.legs[j] - mid_[k]) / half_[k]);
+  }
+  if (extremes_) {
+    // The row's window (the last takes the final row at t = duration).
+    window_ = std::min(extremes_->windows - 1,
+                       static_cast<int>(std::floor(row.t / extremes_->duration * extremes_->windows)));
+    for (int j = first_leg_; j < 12; ++j) {
+      const int k = j / 6;
+      const double use = row.legs[j] >= mid_[k] ? (row.legs[j] - mid_[k]) / (hi_[k] - mid_[k])
+                                                : (mid_[k] - row.legs[j]) / (mid_[k] - lo_[k]);
+      track(kStrokeUse, use, row.t, k + 1, j % 6 + 1);
+      track(kLegSpeed, std::abs(row.leg_rates[j]), row.t, k + 1, j % 6 + 1);
+      track(kLegForce, std::abs(row.U[j]), row.t, k + 1, j % 6 + 1);
+    }
+    track(kPositionError, row.error2_position, row.t, 2, 0);
+    track(kAngleError, row.error2_angle, row.t, 2, 0);
+    return;
   }
   // The first limit in the order of OperabilityLimit, per leg within each.
   for (int j = first_leg_; j < 12; ++j) {
@@ -79,6 +106,47 @@ void OperabilityMonitor::finish() {
   if (rows_ == 0) return;
   out_.rms_position_error = std::sqrt(sum_p_ / static_cast<double>(rows_));
   out_.rms_angle_error = std::sqrt(sum_a_ / static_cast<double>(rows_));
+  if (extremes_ && out_.limit == OperabilityLimit::none) estimate();
+}
+
+void OperabilityMonitor::track(int quantity, double value, double t, int stage, int leg) {
+  double& w = window_max_[quantity][static_cast<std::size_t>(window_)];
+  w = std::max(w, value);
+  if (value > out_.largest[quantity]) {
+    out_.largest[quantity] = value;
+    largest_time_[quantity] = t;
+    largest_stage_[quantity] = stage;
+    largest_leg_[quantity] = leg;
+  }
+}
+
+void OperabilityMonitor::estimate() {
+  const ExtremeEstimate& e = *extremes_;
+  const double window = e.duration / e.windows, spans = e.sea_duration / window;
+  const double bounds[kEstimatedLimits] = {1.0, limits_.leg_speed, limits_.leg_force, limits_.position_error,
+                                           limits_.angle_error};
+  const OperabilityLimit limits[kEstimatedLimits] = {OperabilityLimit::stroke, OperabilityLimit::leg_speed,
+                                                     OperabilityLimit::leg_force, OperabilityLimit::plate2_position,
+                                                     OperabilityLimit::plate2_angle};
+  const char* names[kEstimatedLimits] = {"stroke use", "leg speed", "leg force", "plate 2's distance from its goal",
+                                         "plate 2's turn from its goal"};
+  const char* units[kEstimatedLimits] = {"of the margin-reduced half-stroke", "m/s", "N", "m", "rad"};
+  int first = -1;
+  for (int q = 0; q < kEstimatedLimits; ++q) {
+    out_.estimate[q] = fitGumbel(window_max_[q]).mostProbableMaximum(spans);
+    if (first < 0 && out_.estimate[q] > bounds[q]) first = q;
+  }
+  if (first < 0) return;
+  out_.limit = limits[first];
+  out_.time = largest_time_[first];
+  out_.stage = largest_stage_[first];
+  out_.leg = largest_leg_[first];
+  out_.value = out_.estimate[first];
+  out_.bound = bounds[first];
+  out_.cause = "estimated over " + number(e.sea_duration / 3600) + " h (a Gumbel fit to the largest of each of " +
+               std::to_string(e.windows) + " windows of " + number(window) + " s): " + names[first] + " " +
+               number(out_.estimate[first]) + " " + units[first] + ", over " + number(bounds[first]) +
+               " (the run's largest " + number(out_.largest[first]) + ")";
 }
 
 void OperabilityMonitor::reach(OperabilityLimit limit, double t, int stage, int leg, double value, double bound,

@@ -17,7 +17,10 @@
 #include "gsp/ship_motion.h"
 #include "gsp/simulation.h"
 
+#include <array>
 #include <cstdint>
+#include <optional>
+#include <vector>
 #include <string>
 
 namespace gsp {
@@ -76,7 +79,28 @@ struct CaseOutcome {
   // excursion over its room to the margin-reduced stroke (lab: at the
   // case's scale) and of its speed's over the speed limit; 0 when not.
   double screened_use = 0;
+  // With extremes estimated (OperabilityMonitor's ExtremeEstimate): the
+  // windows fitted (0: none, the case ended at its first limit), and per
+  // EstimatedLimit the largest over the run and the most probable largest
+  // over the sea state's duration (stroke use as a fraction of the
+  // margin-reduced half-stroke on the side reached; m/s, N, m, rad).
+  int windows = 0;
+  std::array<double, 5> largest{}, estimate{};
   bool workable() const { return limit == OperabilityLimit::none; }
+};
+
+// The limits whose extremes a long case estimates, in OperabilityLimit's order.
+enum EstimatedLimit { kStrokeUse, kLegSpeed, kLegForce, kPositionError, kAngleError, kEstimatedLimits };
+
+// A case's extremes estimated from its run cut into windows: the largest
+// of each limit's quantity per window, a Gumbel fit over them
+// (gsp/extreme_value.h), and the most probable largest over the sea
+// state's duration; the case's outcome is the first limit whose estimate
+// exceeds its bound.
+struct ExtremeEstimate {
+  int windows = 10;             // >= 2, of duration / windows each
+  double duration = 60;         // s: the run's
+  double sea_duration = 10800;  // s: the span the estimate is for
 };
 
 // Thrown by OperabilityMonitor::add at a case's first limit: the rest of
@@ -88,10 +112,14 @@ struct OperabilityLimitReached {};
 // case (studies/operability_case.h) feeds it the rows.
 class OperabilityMonitor {
  public:
-  OperabilityMonitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out);
+  // With `extremes`, add() never ends the case at the five estimated
+  // limits: finish() takes the outcome from their estimates.
+  OperabilityMonitor(const DualStageModel& m, const OperabilityLimits& limits, CaseOutcome& out,
+                     std::optional<ExtremeEstimate> extremes = std::nullopt);
   // Throws OperabilityLimitReached with `out` set to the first limit the row reaches.
   void add(const SimulationSample& row);
-  // The rms over the rows seen, once the case has ended.
+  // The rms over the rows seen, once the case has ended; with extremes the
+  // fit and the outcome.
   void finish();
 
  private:
@@ -101,8 +129,17 @@ class OperabilityMonitor {
   CaseOutcome& out_;
   int first_leg_;  // on the deck stage 1's six are not legs
   double lo_[2], hi_[2], mid_[2], half_[2];
+  void track(int quantity, double value, double t, int stage, int leg);
+  void estimate();
+
   long rows_ = 0;
   double sum_p_ = 0, sum_a_ = 0;
+  std::optional<ExtremeEstimate> extremes_;
+  // Per estimated limit: each window's largest, and where the run's largest was.
+  std::array<std::vector<double>, kEstimatedLimits> window_max_;
+  std::array<double, kEstimatedLimits> largest_time_{};
+  std::array<int, kEstimatedLimits> largest_stage_{}, largest_leg_{};
+  int window_ = 0;
 };
 
 // A case ended by a status (the reference refused, the run failed): `out`
