@@ -3,6 +3,7 @@
 #include "bench_support.h"
 
 #include "operability_case.h"
+#include "operability_screening.h"
 
 #include "gsp/excitation_design.h"
 #include "gsp/identification.h"
@@ -108,6 +109,44 @@ BENCHMARK_CAPTURE(BM_OperabilityCase, deck, true)
 // 27: under 2 s on one core): the E1500 with its drives following a
 // designed excitation (a short search), the design and the record made
 // outside the timing; beside the 60 s runs above in the same binary.
+// Screening every bin of the IACS North Atlantic diagram (17 Hs x 18 Tp) at
+// 12 headings, the deck stack, as gsp operability --method screen --bins
+// does (each period and heading's moments once, every height from them).
+void BM_ScreenNorthAtlantic(benchmark::State& state, bool semisub, bool short_crested) {
+  studies::OperabilityOptions o;
+  o.mounting = Mounting::deck;
+  o.lever_arm = {0, 0, 10.5};
+  o.method = studies::SweepMethod::screen;
+  o.scatter = std::string(GSP_SOURCE_DIR) + "/scatter/north_atlantic_iacs34.csv";
+  o.bins = true;
+  o.crests = short_crested ? Crests::short_crested : Crests::long_crested;
+  if (semisub) o.vessel = std::string(GSP_SOURCE_DIR) + "/vessels/mss_semisub/semisub.toml";
+  o.headings.clear();
+  for (int h = 0; h < 12; ++h)
+    o.headings.push_back(30.0 * h);
+  std::vector<std::string> warnings;
+  studies::loadSweepInputs(o, warnings);
+  std::size_t cases = 0;
+  for (auto _ : state) {
+    o.screening_moments = std::make_shared<studies::ScreeningMoments>();  // nothing carried over
+    const std::vector<studies::SweepCase> all = studies::sweepCases(o);
+    for (const studies::SweepCase& c : all) {
+      CaseOutcome out = studies::runOperabilityCase(o, c.sea);
+      benchmark::DoNotOptimize(out);
+    }
+    cases = all.size();
+  }
+  state.counters["cases"] = static_cast<double>(cases);
+}
+BENCHMARK_CAPTURE(BM_ScreenNorthAtlantic, frigate_long, false, false)
+    ->Name("screen/north_atlantic_12_headings/frigate_long_crested")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_ScreenNorthAtlantic, semisub_short, true, true)
+    ->Name("screen/north_atlantic_12_headings/semisub_short_crested")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
 void BM_IdentifyStage(benchmark::State& state) {
   const StageModel m = makeStageModel(loadRobot("E1500"));
   ExcitationDesignOptions design;

@@ -116,6 +116,7 @@ void loadSweepInputs(OperabilityOptions& o, std::vector<std::string>& warnings) 
   if (o.mounting == Mounting::lab) load(o.lower, o.robots.lower);
   load(o.upper, o.robots.upper);
   if (o.method != SweepMethod::time && !o.linear_legs) o.linear_legs = sweepLinearLegs(o);
+  if (o.method != SweepMethod::time && !o.screening_moments) o.screening_moments = std::make_shared<ScreeningMoments>();
 }
 
 std::vector<SweepCase> sweepCases(const OperabilityOptions& o) {

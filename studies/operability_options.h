@@ -23,10 +23,10 @@ namespace gsp::studies {
 struct OperabilityBounds {
   static constexpr std::size_t kMaxListValues = 1000;  // Hs, Tp or headings
   static constexpr int kMaxSeeds = 1000;
-  static constexpr std::size_t kMaxCases = 100000;                   // about 3 core-days of 60 s cases
+  static constexpr std::size_t kMaxCases = 100000;                    // about 3 core-days of 60 s cases
   static constexpr double kMinDuration = 0.01, kMaxDuration = 86400;  // s per case: up to a day's sea
   static constexpr int kMaxWindows = 1000;
-  static constexpr double kMaxSeaDuration = 7 * 86400;               // s: a week's storm at most
+  static constexpr double kMaxSeaDuration = 7 * 86400;  // s: a week's storm at most
 };
 
 // How the sweep decides a case (gsp/sea_screening.h for the screening).
@@ -37,6 +37,8 @@ enum class SweepMethod {
 };
 
 const std::vector<std::pair<std::string, SweepMethod>>& sweepMethodWords();  // time, screen, auto
+
+class ScreeningMoments;
 
 struct OperabilityOptions {
   std::vector<double> hs{1, 2, 3, 4, 5}, tp{6, 8, 10, 12}, headings{180, 150, 120, 90};  // m, s, deg
@@ -80,6 +82,10 @@ struct OperabilityOptions {
   // The stack linearised at home for the screening (loadSweepInputs, when
   // the method screens): its legs per unit of the ship's motion.
   std::shared_ptr<const LinearLegModel> linear_legs;
+  // The legs' spectral moments per (Tp, heading) at Hs 1 m, shared by the
+  // sweep's threads (operability_screening.h): a sweep over many heights
+  // screens each period and heading once.
+  std::shared_ptr<ScreeningMoments> screening_moments;
   // The limits, in the flags' units (the angle in degrees).
   double stroke_margin = OperabilityLimits{}.stroke_margin;
   double max_leg_speed = OperabilityLimits{}.leg_speed;            // m/s

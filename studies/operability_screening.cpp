@@ -13,6 +13,17 @@
 
 namespace gsp::studies {
 
+LegMoments ScreeningMoments::at(double tp, double heading_deg, const std::function<LegMoments()>& compute) {
+  const std::pair<double, double> key{tp, heading_deg};
+  {
+    const std::lock_guard<std::mutex> g(lock_);
+    if (const auto it = moments_.find(key); it != moments_.end()) return it->second;
+  }
+  const LegMoments m = compute();  // outside the lock: the threads screen other entries meanwhile
+  const std::lock_guard<std::mutex> g(lock_);
+  return moments_.emplace(key, m).first->second;
+}
+
 std::shared_ptr<const LinearLegModel> sweepLinearLegs(const OperabilityOptions& o) {
   std::vector<std::string> warnings;  // the sweep's loading reports them
   const DualStageModel m =
@@ -27,9 +38,12 @@ LegScreening screenedLegs(const OperabilityOptions& o, const OperabilityCase& c)
   lin.per_motion.leftCols<3>() *= o.translation_scale;
   lin.per_motion.rightCols<3>() *= o.rotation_scale;
   const ShipMotionOptions sea = seaOf(operabilityScenario(o, c));
-  const ShipRaoSource ship(sea);
-  return legScreening(legMoments(lin, ship, c.tp, sea.heading, sea.crests, sea.spreading_exponent), c.hs,
-                      o.sea_duration);
+  const auto compute = [&] {
+    const ShipRaoSource ship(sea);
+    return legMoments(lin, ship, c.tp, sea.heading, sea.crests, sea.spreading_exponent);
+  };
+  const LegMoments unit = o.screening_moments ? o.screening_moments->at(c.tp, c.heading_deg, compute) : compute();
+  return legScreening(unit, c.hs, o.sea_duration);
 }
 
 CaseOutcome screenOperabilityCase(const OperabilityOptions& o, const OperabilityCase& c) {

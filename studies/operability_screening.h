@@ -12,9 +12,25 @@
 #include "gsp/operability.h"
 #include "gsp/sea_screening.h"
 
+#include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <utility>
 
 namespace gsp::studies {
+
+// The moments of each (Tp, heading) a sweep screens, computed once:
+// thread-safe, and read back bit for bit, so a case's outcome does not
+// depend on which thread filled the entry.
+class ScreeningMoments {
+ public:
+  LegMoments at(double tp, double heading_deg, const std::function<LegMoments()>& compute);
+
+ private:
+  std::mutex lock_;
+  std::map<std::pair<double, double>, LegMoments> moments_;
+};
 
 // The stack of the sweep linearised at its home (the robots loaded):
 // on the deck about plate 2's goal over the mount, in the lab about the

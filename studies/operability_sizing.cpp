@@ -27,6 +27,7 @@ std::vector<Bin> bins_at(const OperabilityOptions& o, const LinearLegModel& lin,
                          double heading_deg) {
   OperabilityOptions one = o;
   one.linear_legs = std::make_shared<const LinearLegModel>(lin);
+  one.screening_moments = nullptr;  // the sweep's are for its own lever arm; each period is screened once here
   std::vector<Bin> bins;
   for (std::size_t t = 0; t < d.period.size(); ++t) {
     OperabilityCase c;

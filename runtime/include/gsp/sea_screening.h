@@ -1,5 +1,5 @@
-// Frequency-domain screening of sea states (docs/model.md section 8.5): the
-// legs' lengths linearised about the home pose, driven by the ship's six
+// Frequency-domain screening of sea states (docs/model.md section 8,
+// "Frequency-domain screening"): the legs' lengths linearised about the home pose, driven by the ship's six
 // motions through its RAOs (closed-form or a vessel's table), give each
 // leg's excursion and speed spectrum in a sea state and, from their moments,
 // the most probable maximum (MPM) over the sea state's duration, in

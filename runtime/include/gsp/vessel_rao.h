@@ -1,5 +1,5 @@
 // A named vessel's motion RAOs from a diffraction code (docs/model.md
-// section 8.4): read from WAMIT's numeric output (.4) or a plain CSV table,
+// section 8, "Vessel RAOs from files"): read from WAMIT's numeric output (.4) or a plain CSV table,
 // held in this project's conventions and interpolated in frequency and
 // heading for each wave component of a generated sea (ship_motion.h).
 //
