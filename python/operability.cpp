@@ -13,6 +13,7 @@
 
 #include "operability_columns.h"
 #include "operability_grid.h"
+#include "operability_sizing.h"
 #include "operability_case.h"
 #include "operability_sweep.h"
 #include "operability_workability.h"
@@ -86,18 +87,37 @@ py::dict operability(const py::kwargs& kwargs) {
     throw studies::OptionError("operability(): " + e.source(), e.problem());
   }
   std::vector<std::string> warnings;
-  std::vector<studies::SweepCase> cases = studies::sweepCases(o);
+  std::vector<studies::SweepCase> cases;
   std::optional<ScatterDiagram> diagram;
+  std::optional<studies::StrokeSizing> sizing;
   {
     py::gil_scoped_release release;
-    studies::loadSweepInputs(o, warnings);  // once: no case reads a file
+    studies::loadSweepInputs(o, warnings);  // once: no case reads a file (with bins, the grid is the diagram's)
+    cases = studies::sweepCases(o);
     if (!o.scatter.empty()) diagram = readScatterDiagram(o.scatter);
+    if (o.size) sizing = studies::sizeUpperStroke(o, *diagram);
     const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     studies::runSweep(o, cases, threads, [](size_t) { stopOnInterrupt(); });  // after each case
   }
   warnAboutRobot(warnings);
   py::dict out = outcomes(cases);
   if (diagram) out["workability"] = workability_list(o, *diagram, cases);
+  if (sizing) {
+    py::dict s;
+    s["stroke_m"] = sizing->stroke;
+    s["target_percent"] = sizing->target;
+    s["factors"] = sizing->factors;
+    s["workable_percent"] = sizing->workable;  // [heading][factor]
+    std::vector<double> needed;
+    for (double f : sizing->needed_factor)
+      needed.push_back(f * sizing->stroke);
+    s["needed_stroke_m"] = needed;  // inf where out of reach
+    s["any_stroke_percent"] = sizing->any_stroke;
+    s["today_percent"] = sizing->today;
+    s["lever_arm_x_m"] = sizing->lever_x;
+    s["workable_along_percent"] = sizing->workable_along;
+    out["stroke"] = s;
+  }
   return out;
 }
 
@@ -131,7 +151,10 @@ per case in the CLI's order (heading, then tp, then hs, then seed): )" +
 as arrays, outcome, limit and cause as lists of str (limit: "workable", "reference", "stroke", "leg_speed",
 "leg_force", "condition", "plate2_position", "plate2_angle", "fault"); value and bound in the limit's
 unit; workable (bool array); with a scatter diagram, workability: per heading a dict of heading_deg,
-workable_percent (of the time it works) and beyond_grid_percent. A value of the wrong type is
+workable_percent (of the time it works) and beyond_grid_percent; with size=True, stroke: the
+upper stage's stroke_m, the factors of it, workable_percent per heading over them, needed_stroke_m
+(inf: out of reach) for target_percent, any_stroke_percent, today_percent and, on the deck,
+lever_arm_x_m with workable_along_percent per heading. A value of the wrong type is
 TypeError, a bad one ValueError, each naming the keyword. Runs on `jobs` threads without the GIL.
 
 Keywords (the CLI's flags, in their units; a value of None keeps the default; lower and upper also take
