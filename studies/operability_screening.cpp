@@ -38,10 +38,7 @@ LegScreening screenedLegs(const OperabilityOptions& o, const OperabilityCase& c)
   lin.per_motion.leftCols<3>() *= o.translation_scale;
   lin.per_motion.rightCols<3>() *= o.rotation_scale;
   const ShipMotionOptions sea = seaOf(operabilityScenario(o, c));
-  const auto compute = [&] {
-    const ShipRaoSource ship(sea);
-    return legMoments(lin, ship, c.tp, sea.heading, sea.crests, sea.spreading_exponent);
-  };
+  const auto compute = [&] { return legMoments(lin, sea, c.tp, sea.heading, sea.crests, sea.spreading_exponent); };
   const LegMoments unit = o.screening_moments ? o.screening_moments->at(c.tp, c.heading_deg, compute) : compute();
   return legScreening(unit, c.hs, o.sea_duration);
 }

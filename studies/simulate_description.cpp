@@ -133,9 +133,8 @@ void capBySeaState(const SimulateOptions& o, const DualStageModel& m, const Moti
     return;  // home outside a stroke: the plan's own check says where
   }
   const ShipMotionOptions& s = sea->options();
-  const ShipRaoSource ship(s);
   const LegScreening legs =
-      legScreening(legMoments(lin, ship, sea->peakPeriod(), s.heading, s.crests, s.spreading_exponent),
+      legScreening(legMoments(lin, s, sea->peakPeriod(), s.heading, s.crests, s.spreading_exponent),
                    sea->significantHeight(), o.sea_duration);
   int worst = 0;
   for (int i = 1; i < 12; ++i)

@@ -162,8 +162,7 @@ TEST(SeaScreening, AgreesWithTheTimeDomainOn32SeaStates) {
     // is otherwise a few components' lottery).
     o.components = c.short_crested ? 2000 : 400;
     if (c.semisub) o.vessel = semisub;
-    const ShipRaoSource ship(o);
-    const LegMoments unit = legMoments(lin, ship, c.tp, o.heading, o.crests, o.spreading_exponent);
+    const LegMoments unit = legMoments(lin, o, c.tp, o.heading, o.crests, o.spreading_exponent);
     // At the height whose screened MPM just fills the stroke: the sea states
     // near the limits, where the screening must decide and the legs are in
     // their stroke (far beyond it the exact legs bend away from the linear).

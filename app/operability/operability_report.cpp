@@ -276,11 +276,16 @@ void plotOperability(const OperabilityReport& r, const std::string& out, const s
                                         "screened)"),
                           h));
   }
-  if (r.sizing) {
+  // One line per heading of a CSV whose first heading is column `first`.
+  const auto per_heading = [&](const char* file, std::size_t first, const char* style) {
     std::string lines;
     for (std::size_t h = 0; h < r.options.headings.size(); ++h)
-      lines += fmt::format("{}'stroke.csv' using 1:{} with lines lw 2 title '{:g} deg'", h ? ", " : "", h + 3,
+      lines += fmt::format("{}'{}' using 1:{} with {} lw 2 title '{:g} deg'", h ? ", " : "", file, h + first, style,
                            r.options.headings[h]);
+    return lines;
+  };
+  if (r.sizing) {
+    const std::string lines = per_heading("stroke.csv", 3, "lines");
     gp.figure("stroke_workability",
               fmt::format("set title {}\nset offsets 0, 0, 0, 0\nset xlabel \"the upper stage's stroke (m)\"\nset "
                           "ylabel 'workable (% of "
@@ -292,10 +297,7 @@ void plotOperability(const OperabilityReport& r, const std::string& out, const s
                                                     r.options.sea_duration / 3600, r.sizing->target)),
                           r.sizing->target, r.sizing->target, r.sizing->stroke, r.sizing->stroke, lines));
     if (!r.sizing->lever_x.empty()) {
-      std::string along;
-      for (std::size_t h = 0; h < r.options.headings.size(); ++h)
-        along += fmt::format("{}'along.csv' using 1:{} with linespoints lw 2 title '{:g} deg'", h ? ", " : "", h + 2,
-                             r.options.headings[h]);
+      const std::string along = per_heading("along.csv", 2, "linespoints");
       gp.figure("along_workability",
                 fmt::format("unset arrow\nset title {}\nset offsets 0, 0, 0, 0\nset xlabel 'lever arm x along the ship "
                             "(m, bow > 0)'\nset ylabel "

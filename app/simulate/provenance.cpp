@@ -37,8 +37,8 @@ Json motion_json(const MotionSource& motion) {
             {"end_s", recorded->endTime()}};
   if (const auto* sea = dynamic_cast<const ShipMotion*>(&motion)) {
     const ShipMotionOptions& s = sea->options();
-    if (s.vessel)
-      return {{"kind", "generated sea (Bretschneider spectrum, a vessel's RAO table)"},
+    Json j = {{"kind", s.vessel ? "generated sea (Bretschneider spectrum, a vessel's RAO table)"
+                                : "generated sea (Bretschneider spectrum, closed-form ship responses)"},
               {"sea_state", s.sea_state},
               {"significant_height_m", sea->significantHeight()},
               {"peak_period_s", sea->peakPeriod()},
@@ -46,29 +46,22 @@ Json motion_json(const MotionSource& motion) {
               {"crests", s.crests == Crests::short_crested ? "short" : "long"},
               {"spreading_exponent", s.spreading_exponent},
               {"components", s.components},
-              {"seed", s.seed},
-              {"vessel",
-               {{"name", s.vessel->name},
-                {"raos", s.vessel->source},
-                {"content", s.vessel->content_sha256},
-                {"energy_beyond_table", sea->energyBeyondRaos()}}}};
-    return {{"kind", "generated sea (Bretschneider spectrum, closed-form ship responses)"},
-            {"sea_state", s.sea_state},
-            {"significant_height_m", sea->significantHeight()},
-            {"peak_period_s", sea->peakPeriod()},
-            {"heading_deg", s.heading * kRadToDeg},
-            {"crests", s.crests == Crests::short_crested ? "short" : "long"},
-            {"components", s.components},
-            {"seed", s.seed},
-            {"ship",
-             {{"length_m", s.ship.length},
-              {"beam_m", s.ship.beam},
-              {"depth_m", s.ship.depth},
-              {"draft_m", s.ship.draft},
-              {"block_coefficient", s.ship.block_coefficient},
-              {"speed_m_s", s.ship.speed},
-              {"roll_period_s", s.ship.roll_period},
-              {"roll_damping_ratio", s.ship.roll_damping_ratio}}}};
+              {"seed", s.seed}};
+    if (s.vessel)
+      j["vessel"] = {{"name", s.vessel->name},
+                     {"raos", s.vessel->source},
+                     {"content", s.vessel->content_sha256},
+                     {"energy_beyond_table", sea->energyBeyondRaos()}};
+    else
+      j["ship"] = {{"length_m", s.ship.length},
+                   {"beam_m", s.ship.beam},
+                   {"depth_m", s.ship.depth},
+                   {"draft_m", s.ship.draft},
+                   {"block_coefficient", s.ship.block_coefficient},
+                   {"speed_m_s", s.ship.speed},
+                   {"roll_period_s", s.ship.roll_period},
+                   {"roll_damping_ratio", s.ship.roll_damping_ratio}};
+    return j;
   }
   return {{"kind", "other"}};
 }

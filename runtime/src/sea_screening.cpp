@@ -83,36 +83,9 @@ LinearLegModel linearLegModel(const DualStageModel& m, const Vector6d& plate2_go
   return out;
 }
 
-ShipRaoSource::ShipRaoSource(const ShipMotionOptions& ship) : ship_(ship) { validateShipMotionOptions(ship_); }
-
-ShipResponse ShipRaoSource::at(double w, double beta, bool& beyond) const {
-  beyond = false;
-  if (!ship_.vessel) return shipResponse(ship_.ship, w, beta);
-  const VesselRaos& v = *ship_.vessel;
-  VesselRange range = VesselRange::inside;
-  ShipResponse r;
-  r.encounter_frequency = w;
-  r.rao = vesselResponse(v, w, beta, range);
-  if (range == VesselRange::outside_headings) {
-    std::ostringstream os;
-    os << "waves at " << beta * kRadToDeg << " deg are outside the headings of " << v.name << "'s RAO table ("
-       << vesselHeadingCoverText(v) << ")";
-    throw InvalidShipOption("heading", os.str());
-  }
-  if (range == VesselRange::too_short) {
-    beyond = true;
-    if (v.short_waves == ShortWaves::refuse) {
-      std::ostringstream os;
-      os << "the sea has waves shorter than the " << 2 * kPi / v.frequencies.back() << " s that " << v.name
-         << "'s RAO table reaches (short_waves = \"zero\" in the vessel file gives them no response)";
-      throw InvalidShipOption("vessel", os.str());
-    }
-  }
-  return r;
-}
-
-LegMoments legMoments(const LinearLegModel& model, const ShipRaoSource& ship, double tp, double heading, Crests crests,
-                      double spreading_exponent) {
+LegMoments legMoments(const LinearLegModel& model, const ShipMotionOptions& ship, double tp, double heading,
+                      Crests crests, double spreading_exponent) {
+  validateShipMotionOptions(ship);
   // The directions and their weights (cos^2s, normalised over the midpoints).
   std::vector<std::pair<double, double>> directions;
   if (crests == Crests::short_crested) {
@@ -136,7 +109,7 @@ LegMoments legMoments(const LinearLegModel& model, const ShipRaoSource& ship, do
     const double w = bretschneiderFrequencyAt((f + 0.5) / kScreeningFrequencies, tp);
     for (const auto& [psi, weight] : directions) {
       bool past_table = false;
-      const ShipResponse h = ship.at(w, heading + psi, past_table);
+      const ShipResponse h = shipMotionResponse(ship, w, heading + psi, past_table);
       if (past_table) {
         beyond += 1;
         continue;

@@ -206,6 +206,19 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
   const double m0 = hs_ * hs_ / 16, amplitude = std::sqrt(2 * m0 / n);
   const bool short_crested = options_.crests == Crests::short_crested;
   int beyond = 0;  // components above the vessel's RAO table
+  if (options_.vessel && options_.vessel->short_waves == ShortWaves::refuse) {
+    // Every sea reaches past a table's short end (its last band runs to
+    // infinity): said with the share of the energy there, not per component.
+    const VesselRaos& v = *options_.vessel;
+    const double w_max = v.frequencies.back();
+    std::ostringstream os;
+    os << "the sea (Tp " << tp_ << " s) has " << 100 * (1 - bretschneiderEnergyFraction(w_max, tp_))
+       << " % of its energy in waves shorter than the " << 2 * kPi / w_max << " s that " << v.name << "'s RAO table ("
+       << v.source
+       << ") reaches: give the table shorter periods, or short_waves = \"zero\" in the vessel file to give those "
+          "waves no response";
+    throw InvalidShipOption("vessel", os.str());
+  }
   std::mt19937_64 rng(options_.seed);
   components_.reserve(n);
   for (int j = 0; j < n; ++j) {
@@ -215,8 +228,9 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
     c.frequency = bretschneiderFrequencyAt((j + r) / n, tp_);
     c.phase = 2 * kPi * uniform_open(rng);
     c.heading = options_.heading + (short_crested ? spreading_angle(rng, options_.spreading_exponent) : 0.0);
-    const ShipResponse h = options_.vessel ? vessel_response(c.frequency, c.heading, beyond)
-                                           : shipResponse(options_.ship, c.frequency, c.heading);
+    bool past_table = false;
+    const ShipResponse h = shipMotionResponse(options_, c.frequency, c.heading, past_table);
+    beyond += past_table ? 1 : 0;
     c.encounter_frequency = h.encounter_frequency;
     c.elevation = std::polar(amplitude, c.phase);
     for (int d = 0; d < 6; ++d)
@@ -231,28 +245,28 @@ ShipMotion::ShipMotion(const ShipMotionOptions& options) : options_(options) {
   energy_beyond_raos_ = static_cast<double>(beyond) / n;
 }
 
-ShipResponse ShipMotion::vessel_response(double w, double beta, int& beyond) const {
-  const VesselRaos& v = *options_.vessel;
+ShipResponse shipMotionResponse(const ShipMotionOptions& o, double w, double beta, bool& beyond) {
+  beyond = false;
+  if (!o.vessel) return shipResponse(o.ship, w, beta);
+  const VesselRaos& v = *o.vessel;
   VesselRange range = VesselRange::inside;
   ShipResponse r;
   r.encounter_frequency = w;  // zero speed
   r.rao = vesselResponse(v, w, beta, range);
   if (range == VesselRange::outside_headings) {
     std::ostringstream os;
-    os << "a wave component travels at " << beta * kRadToDeg << " deg, outside the headings of " << v.name
-       << "'s RAO table (" << vesselHeadingCoverText(v) << ")";
+    os << "waves at " << beta * kRadToDeg << " deg are outside the headings of " << v.name << "'s RAO table ("
+       << vesselHeadingCoverText(v) << ")";
     throw InvalidShipOption("heading", os.str());
   }
   if (range == VesselRange::too_short) {
-    ++beyond;
+    beyond = true;
     if (v.short_waves == ShortWaves::refuse) {
-      const double w_max = v.frequencies.back();
       std::ostringstream os;
-      os << "the sea (Tp " << tp_ << " s) has " << 100 * (1 - bretschneiderEnergyFraction(w_max, tp_))
-         << " % of its energy in waves shorter than the " << 2 * kPi / w_max << " s that " << v.name << "'s RAO table ("
-         << v.source << ") reaches, and its components run to " << 2 * kPi / w
-         << " s: give the table shorter periods, or short_waves = \"zero\" in the vessel file to give those waves "
-            "no response";
+      os << "the sea has waves shorter than the " << 2 * kPi / v.frequencies.back() << " s that " << v.name
+         << "'s RAO table (" << v.source
+         << ") reaches: give the table shorter periods, or short_waves = \"zero\" in the vessel file to give those "
+            "waves no response";
       throw InvalidShipOption("vessel", os.str());
     }
   }

@@ -81,20 +81,6 @@ struct LegScreening {
   double energy_beyond_raos = 0;
 };
 
-// The six motions' RAOs of a ship: the closed-form ship's, or a vessel's
-// table when `ship.vessel` is set (a heading it does not cover, or a wave
-// it refuses as too short, throws InvalidShipOption).
-class ShipRaoSource {
- public:
-  explicit ShipRaoSource(const ShipMotionOptions& ship);
-  // The response at wave frequency w (rad/s) and heading beta (rad);
-  // `beyond` is set when the wave is beyond a zero-short-wave table.
-  ShipResponse at(double w, double beta, bool& beyond) const;
-
- private:
-  ShipMotionOptions ship_;
-};
-
 // Per unit Hs^2 the moments scale, so a caller screening many heights at
 // one (Tp, heading) screens once and scales (LegMoments::scaled).
 struct LegMoments {
@@ -103,8 +89,10 @@ struct LegMoments {
 };
 
 // The moments at Hs = 1 m.
-LegMoments legMoments(const LinearLegModel& model, const ShipRaoSource& ship, double tp, double heading, Crests crests,
-                      double spreading_exponent);
+// The ship's responses are shipMotionResponse's (the closed-form ship or
+// ship.vessel's table; validated first: std::invalid_argument).
+LegMoments legMoments(const LinearLegModel& model, const ShipMotionOptions& ship, double tp, double heading,
+                      Crests crests, double spreading_exponent);
 
 // The statistics of moments at Hs (m) over `duration` (s).
 LegScreening legScreening(const LegMoments& unit, double hs, double duration);

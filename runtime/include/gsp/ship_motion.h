@@ -191,6 +191,13 @@ struct ShipResponse {
 // w: wave frequency (rad/s) > 0; beta: wave heading (rad).
 ShipResponse shipResponse(const ShipParticulars& ship, double w, double beta);
 
+// The responses the options give: the closed-form ship's, or o.vessel's
+// table (zero speed). `beyond` is set for a wave shorter than the table
+// reaches (zero response); throws InvalidShipOption ("heading") for a
+// heading the table does not cover and, when the table refuses short
+// waves, ("vessel") for a wave beyond it.
+ShipResponse shipMotionResponse(const ShipMotionOptions& o, double w, double beta, bool& beyond);
+
 // One wave component and the ship's response to it: motion_j(t) =
 // Re{response[j] e^{i w_e t}}, elevation(t) = Re{elevation e^{i w_e t}} at
 // the ship frame's origin.
@@ -228,9 +235,6 @@ class ShipMotion final : public MotionSource {
 
  private:
   ShipMotionOptions options_;
-  // The vessel's RAOs at one component; counts those above its table.
-  ShipResponse vessel_response(double w, double beta, int& beyond) const;
-
   double hs_ = 0, tp_ = 0, energy_beyond_raos_ = 0;
   std::vector<WaveComponent> components_;
 };
