@@ -25,7 +25,10 @@
 #   over 20 seeds and its closed loop (150 and 185 s under ASan: the
 #   estimator, the robot file's fit and gsp excite, identify and simulate
 #   --upper-motion run there in IdentifyCli.*, Identification.Refuses* and
-#   ExcitationDesign.*);
+#   ExcitationDesign.*), and the screening's agreement with 32 hour-long
+#   time-domain records (numbers over long records; the screening runs
+#   under the sanitizers in SeaScreening.Linear*, SeaStateCli.* and the
+#   RAO readers in VesselRaos.* and fuzz_rao_table);
 # - leaves the soak out, as the plain ctest does (ctest -C soak -L soak).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,7 +48,7 @@ echo "== robustness: sanitizer build done after $((SECONDS - start)) s"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.|^Identification\.RecoversAChangedPlantWithinItsOwnDeviations$|^IdentificationLoop\.'
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.|^Identification\.RecoversAChangedPlantWithinItsOwnDeviations$|^IdentificationLoop\.|^SeaScreening\.AgreesWithTheTimeDomainOn32SeaStates$'
 echo "== robustness: sanitizer tests done after $((SECONDS - start)) s"
 
 fuzz/run_fuzzers.sh "$build" "$fuzz_seconds" "$jobs"

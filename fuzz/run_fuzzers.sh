@@ -14,7 +14,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:?usage: $0 BUILD_DIR [SECONDS_EACH] [PARALLEL]}" && pwd)
 seconds=${2:-25}
 parallel=${3:-2}
-targets=(robot_file scenario_file motion_csv dynamics_json simulate_flags ship_motion_flags ship_motion_options output_path)
+targets=(robot_file scenario_file motion_csv dynamics_json simulate_flags ship_motion_flags ship_motion_options output_path rao_table)
 work="$build/fuzz-work"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
