@@ -93,7 +93,7 @@ SimulateOptions operabilityScenario(const OperabilityOptions& o, const Operabili
 
 CaseOutcome runOperabilityCase(const OperabilityOptions& o, const OperabilityCase& c) {
   if (o.method == SweepMethod::time) return simulate_case(o, c);
-  const CaseOutcome screened = screenOperabilityCase(o, c);
+  CaseOutcome screened = screenOperabilityCase(o, c);
   if (o.method == SweepMethod::screen || screened.screened_use > 1 + o.band) return screened;
   CaseOutcome simulated = simulate_case(o, c);
   simulated.screened_use = screened.screened_use;

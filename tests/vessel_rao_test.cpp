@@ -48,7 +48,7 @@ void ExpectPolar(std::complex<double> c, double amplitude, double phase_deg, con
 }
 
 std::string temp_file(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("gsp_vessel_" + name)).string();
+  std::string path = (std::filesystem::temp_directory_path() / ("gsp_vessel_" + name)).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -240,8 +240,8 @@ TEST(VesselRaos, ASeaThroughTheTable) {
   strict->short_waves = ShortWaves::refuse;
   o.vessel = strict;
   try {
-    ShipMotion{o};
-    ADD_FAILURE() << "accepted";
+    const ShipMotion refused(o);
+    ADD_FAILURE() << "accepted " << refused.components().size() << " components";
   } catch (const InvalidShipOption& e) {
     EXPECT_EQ(e.option, "vessel");
     EXPECT_THAT(e.what(), ::testing::HasSubstr("4.5 s"));

@@ -58,7 +58,7 @@ std::string where_text(const Options& o) {
 
 // "60 s cases", "screened over 3 h", "60 s cases, screened over 3 h beyond the band".
 std::string cases_text(const Options& o) {
-  const std::string screened = fmt::format("screened over {:g} h", o.sea_duration / 3600);
+  std::string screened = fmt::format("screened over {:g} h", o.sea_duration / 3600);
   switch (o.method) {
     case SweepMethod::time: return fmt::format("{:g} s cases", o.duration);
     case SweepMethod::screen: return screened;
