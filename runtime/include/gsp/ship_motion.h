@@ -1,6 +1,7 @@
 // Ship motion at sea for the lower plate (docs/model.md section 8): a Bretschneider
 // sea, long- or short-crested, turned into the ship's six linear responses by
-// closed-form response amplitude operators (RAOs). The result is a
+// closed-form response amplitude operators (RAOs), or by a named vessel's
+// RAO table (ShipMotionOptions::vessel, gsp/vessel_rao.h). The result is a
 // deterministic sum of sinusoids, so it has exact derivatives of any order.
 //
 // Ship frame: origin midships on the centreline at the calm waterline, moving
