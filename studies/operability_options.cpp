@@ -61,7 +61,8 @@ OptionTable<O> make_table() {
                    "the sea state's duration over which the screening takes the most probable largest excursion and "
                    "speed (3 h: offshore practice's short-term reference)"),
       integerRow<O, int>("grid.windows", "--windows", &O::windows, 0, B::kMaxWindows,
-                         "0: a case ends at its first limit; 2 or more (windows of about 2 minutes, 20 wave peaks, fit best): it runs its whole duration in this many "
+                         "0: a case ends at its first limit; 2 or more (windows of about 2 minutes, 20 wave peaks, fit "
+                         "best): it runs its whole duration in this many "
                          "windows and each limit's outcome is the Gumbel estimate (over the windows' largest) of its "
                          "most probable largest over --sea-duration"),
       flagRow<O>("grid.bins", "--bins", &O::bins,
@@ -135,8 +136,7 @@ std::optional<OptionProblem> findOperabilityProblem(const OperabilityOptions& o)
                    fmt::format("the grid is {} Hs x {} Tp x {} headings x {} seeds = {:.0f} cases, more than the "
                                "limit of {}",
                                o.hs.size(), o.tp.size(), o.headings.size(), o.seeds, cases, B::kMaxCases));
-  if (o.windows == 1)
-    return problem({"grid.windows"}, "a Gumbel fit needs two windows or more (0: no estimate)");
+  if (o.windows == 1) return problem({"grid.windows"}, "a Gumbel fit needs two windows or more (0: no estimate)");
   if (o.size && o.scatter.empty())
     return problem({"workability.size", "workability.scatter"},
                    "the stroke's workability is over a scatter diagram's bins: name it (--scatter)");

@@ -57,12 +57,12 @@ std::string caseHeader() {
 std::string caseRow(size_t index, const SweepCase& c) {
   const CaseOutcome& o = c.outcome;
   const OperabilityCase& s = c.sea;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", index, s.hs,
-                     s.tp, s.heading_deg, s.seed, o.workable() ? "workable" : "not workable", o.time, o.stage, o.leg,
-                     o.value, o.bound, o.max_position_error, o.max_angle_error, o.rms_position_error,
-                     o.rms_angle_error, o.max_leg_speed, o.max_leg_force, o.max_stroke_use, o.simulated,
-                     toString(o.method), o.screened_use, o.windows, fmt::join(o.largest, ","),
-                     fmt::join(o.estimate, ","), toString(o.limit), quoted(o.cause));
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", index, s.hs, s.tp,
+                     s.heading_deg, s.seed, o.workable() ? "workable" : "not workable", o.time, o.stage, o.leg, o.value,
+                     o.bound, o.max_position_error, o.max_angle_error, o.rms_position_error, o.rms_angle_error,
+                     o.max_leg_speed, o.max_leg_force, o.max_stroke_use, o.simulated, toString(o.method),
+                     o.screened_use, o.windows, fmt::join(o.largest, ","), fmt::join(o.estimate, ","),
+                     toString(o.limit), quoted(o.cause));
 }
 
 void readCaseRow(const std::string& row, size_t& index, SweepCase& c) {
