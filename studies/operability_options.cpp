@@ -86,8 +86,7 @@ OptionTable<O> make_table() {
       crestsRow<O>("case.crests", &O::crests,
                    "short-crested waves (cos^2s spreading, s: --spreading); the file's crests = \"long\" or "
                    "\"short\""),
-      numberRow<O>("case.spreading", "--spreading", &O::spreading, openLow(0, 100), "",
-                   "spreading exponent s of cos^2s, short-crested only"),
+      spreadingRow<O>("case.spreading", &O::spreading),
       vesselRow<O>("case.vessel", &O::vessel),
       integerRow<O, int>("case.components", "--components", &O::components, 1, 100000, "wave components per sea"),
       numberRow<O>("limits.stroke_margin", "--stroke-margin", &O::stroke_margin, closed(0, 0.49), "",

@@ -48,16 +48,16 @@ CaseOutcome screenOperabilityCase(const OperabilityOptions& o, const Operability
   const LinearLegModel& lin = *o.linear_legs;
   CaseOutcome out;
   out.method = CaseMethod::screened;
-  int worst = -1;
-  bool speed = false;
+  const StrokeUse stroke = largestStrokeUse(lin, s);
+  int fastest = -1;
   for (int i = lin.deck ? 6 : 0; i < 12; ++i) {
-    const double stroke_use = s.excursion_mpm[i] / lin.room[i], speed_use = s.speed_mpm[i] / o.max_leg_speed;
     out.max_stroke_use =
         std::max(out.max_stroke_use, (std::abs(lin.home[i] - lin.mid[i]) + s.excursion_mpm[i]) / lin.half[i]);
-    out.max_leg_speed = std::max(out.max_leg_speed, s.speed_mpm[i]);
-    if (stroke_use > out.screened_use) out.screened_use = stroke_use, worst = i, speed = false;
-    if (speed_use > out.screened_use) out.screened_use = speed_use, worst = i, speed = true;
+    if (s.speed_mpm[i] > out.max_leg_speed) out.max_leg_speed = s.speed_mpm[i], fastest = i;
   }
+  const bool speed = out.max_leg_speed / o.max_leg_speed > stroke.use;
+  const int worst = speed ? fastest : stroke.leg;
+  out.screened_use = speed ? out.max_leg_speed / o.max_leg_speed : stroke.use;
   if (out.screened_use <= 1 || worst < 0) return out;
   out.stage = worst < 6 ? 1 : 2;
   out.leg = worst % 6 + 1;

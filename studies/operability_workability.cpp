@@ -2,10 +2,14 @@
 
 namespace gsp::studies {
 
+std::size_t firstSeedIndex(const OperabilityOptions& o, std::size_t heading, std::size_t tp, std::size_t hs) {
+  return ((heading * o.tp.size() + tp) * o.hs.size() + hs) * static_cast<std::size_t>(o.seeds);
+}
+
 const SweepCase* limitingSeed(const OperabilityOptions& o, const std::vector<SweepCase>& cases, std::size_t heading,
                               std::size_t tp, std::size_t hs) {
   const auto seeds = static_cast<std::size_t>(o.seeds);
-  const std::size_t first = ((heading * o.tp.size() + tp) * o.hs.size() + hs) * seeds;
+  const std::size_t first = firstSeedIndex(o, heading, tp, hs);
   for (std::size_t s = 0; s < seeds; ++s)
     if (!cases[first + s].outcome.workable()) return &cases[first + s];
   return nullptr;

@@ -14,6 +14,9 @@
 
 namespace gsp::studies {
 
+// The index of a sea state's first seed in `cases` (sweepCases' order).
+std::size_t firstSeedIndex(const OperabilityOptions& o, std::size_t heading, std::size_t tp, std::size_t hs);
+
 // The first seed (in case order) of a sea state that is not workable, or
 // null when every seed is; `cases` in sweepCases' order for `o`.
 const SweepCase* limitingSeed(const OperabilityOptions& o, const std::vector<SweepCase>& cases, std::size_t heading,

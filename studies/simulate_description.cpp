@@ -136,12 +136,10 @@ void capBySeaState(const SimulateOptions& o, const DualStageModel& m, const Moti
   const LegScreening legs =
       legScreening(legMoments(lin, s, sea->peakPeriod(), s.heading, s.crests, s.spreading_exponent),
                    sea->significantHeight(), o.sea_duration);
-  int worst = 0;
-  for (int i = 1; i < 12; ++i)
-    if (legs.excursion_mpm[i] / lin.room[i] > legs.excursion_mpm[worst] / lin.room[worst]) worst = i;
-  const double use = legs.excursion_mpm[worst] / lin.room[worst];
-  if (!(use > 0)) return;
-  plan.scale_cap = std::min(1.0, 1 / use);
+  const StrokeUse u = largestStrokeUse(lin, legs);
+  if (u.leg < 0) return;
+  const int worst = u.leg;
+  plan.scale_cap = std::min(1.0, 1 / u.use);
   plan.scale_cap_source = ReferencePlan::CapSource{worst / 6 + 1, worst % 6 + 1, legs.excursion_mpm[worst],
                                                    lin.room[worst], o.sea_duration};
 }

@@ -137,7 +137,7 @@ OptionTable<O> make_table() {
                        "wave heading in the ship frame; 180 = head seas")),
       sea(crestsRow<O>("sea.crests", &O::crests,
                        "short-crested waves (cos^2s spreading); the file's crests = \"long\" or \"short\"")),
-      sea(numberRow<O>("sea.spreading", "--spreading", &O::spreading, openLow(0, 100), "", "spreading exponent s")),
+      sea(spreadingRow<O>("sea.spreading", &O::spreading)),
       sea(vesselRow<O>("sea.vessel", &O::vessel)),
       sea(numberRow<O>("sea.duration", "--sea-duration", &O::sea_duration, closed(0, 7 * 86400), "s",
                        "lab, scale auto: the sea state's duration whose most probable largest leg excursions cap the "

@@ -7,6 +7,7 @@
 #include "simulate_options.h"
 
 #include "gsp/robot_file.h"
+#include "gsp/ship_motion.h"
 
 #include <filesystem>
 #include <string>
@@ -42,6 +43,13 @@ OptionRow<O> inputFileRow(std::string key, std::string flag, std::string O::*fie
     return (o.*field).empty() ? std::vector<std::string>{} : std::vector<std::string>{absolutePath(o.*field)};
   };
   return row;
+}
+
+// The spreading exponent s of cos^(2s) (gsp/ship_motion.h), short-crested only.
+template <class O>
+OptionRow<O> spreadingRow(std::string key, double O::*field) {
+  return numberRow<O>(std::move(key), "--spreading", field, openLow(0, ShipOptionRanges::kMaxSpreading), "",
+                      "spreading exponent s of cos^(2s), short-crested only");
 }
 
 // A vessel's RAO table instead of the closed-form frigate (gsp/vessel_rao.h).

@@ -16,8 +16,6 @@
 #include "gsp/ship_motion.h"
 #include "gsp/vessel_rao.h"
 
-#include "gsp/core/fast_kernels.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,35 +34,19 @@ DualStageModel deck_stack() {
   return makeDeckModel(fixtures::m600(), lever);
 }
 
-Vector6d legs_of(const StageModel& s, const Vector6d& p) {
-  Vector6d l;
-  RowMatrix6d Jd;
-  core::taskJacobian(p.data(), s.param.data(), l.data(), Jd.data());
-  return l;
-}
-
-// The exact legs with the ship at xi, as the plan checks them.
-LegVector exact_legs(const DualStageModel& m, const Vector6d& goal, const Vector6d& home1, const Vector6d& xi) {
-  LegVector l = LegVector::Zero();
-  const Vector6d p1 = home1 + xi;
-  if (m.mounting == Mounting::lab) l.head<6>() = legs_of(m.lower, p1);
-  l.tail<6>() = legs_of(m.upper, upperStagePose(m, p1, goal));
-  return l;
-}
-
 TEST(SeaScreening, LinearLegsAreTheKinematicsDerivative) {
   for (const DualStageModel& m : {deck_stack(), fixtures::dual()}) {
     const bool deck = m.mounting == Mounting::deck;
     const Vector6d goal = deck ? deckGoal(m) : Vector6d(kPlate2Goal.data());
     const LinearLegModel lin = linearLegModel(m, goal, 0.05);
     const Vector6d home1 = deck ? Vector6d::Zero() : Vector6d(dualHome(m, goal).head<6>());
-    EXPECT_LT((exact_legs(m, goal, home1, Vector6d::Zero()) - lin.home).norm(), 1e-15);
+    EXPECT_LT((stackLegLengths(m, home1, goal, Vector6d::Zero()) - lin.home).norm(), 1e-15);
     // The linear legs' error falls with the square of the motion: a
     // derivative, not a secant (100 times smaller for a motion 10 times).
     Vector6d xi;
     xi << 1e-2, -2e-2, 1.5e-2, 1e-2, -1e-2, 2e-2;
     const auto error = [&](double f) {
-      return (exact_legs(m, goal, home1, f * xi) - lin.home - lin.per_motion * (f * xi)).cwiseAbs().maxCoeff();
+      return (stackLegLengths(m, home1, goal, f * xi) - lin.home - lin.per_motion * (f * xi)).cwiseAbs().maxCoeff();
     };
     EXPECT_GT(error(1) / error(0.1), 70) << deck;
     EXPECT_LT(error(1) / error(0.1), 130) << deck;
@@ -114,7 +96,7 @@ TimeDomain time_domain(const DualStageModel& m, const Vector6d& goal, const Line
   MotionSample s;
   for (long k = 0; k < n; ++k) {
     sampler.next(s);
-    x[k] = exact_legs(m, goal, home1, s.pose) - lin.home;
+    x[k] = stackLegLengths(m, home1, goal, s.pose) - lin.home;
     sum += x[k];
   }
   const LegVector mean = sum / static_cast<double>(n);
@@ -167,17 +149,12 @@ TEST(SeaScreening, AgreesWithTheTimeDomainOn32SeaStates) {
     // near the limits, where the screening must decide and the legs are in
     // their stroke (far beyond it the exact legs bend away from the linear).
     const LegScreening at1 = legScreening(unit, 1.0, duration);
-    double use = 0;
-    for (int i = c.deck ? 6 : 0; i < 12; ++i)
-      use = std::max(use, at1.excursion_mpm[i] / lin.room[i]);
-    const double hs = 1 / use;
+    const double hs = 1 / largestStrokeUse(lin, at1).use;
     o.significant_height = hs;
     const LegScreening fd = legScreening(unit, hs, duration);
     const TimeDomain td = time_domain(m, goal, lin, o, duration);
     // The stroke-deciding leg: the largest screened excursion over room.
-    int leg = c.deck ? 6 : 0;
-    for (int i = 0; i < 12; ++i)
-      if ((!c.deck || i >= 6) && fd.excursion_mpm[i] / lin.room[i] > fd.excursion_mpm[leg] / lin.room[leg]) leg = i;
+    const int leg = largestStrokeUse(lin, fd).leg;
     const double mpm_error = std::abs(fd.excursion_mpm[leg] / td.mpm[leg] - 1);
     const double variance_error = std::abs(fd.excursion_rms[leg] * fd.excursion_rms[leg] / td.variance[leg] - 1);
     std::printf("%-8s %-4s %-5s Hs %.2f Tp %4.1f %5.0f deg  leg %2d  MPM fd %.4f td %.4f (%+.1f %%), largest %.4f\n",

@@ -43,8 +43,7 @@ const char* short_name(OperabilityLimit l) {
 // limiting seed's, or the first's when all are workable).
 bool screened(const OperabilityReport& r, const SweepCase* limiting, std::size_t h, std::size_t t, std::size_t i) {
   if (limiting) return limiting->outcome.method == CaseMethod::screened;
-  const std::size_t first = ((h * r.options.tp.size() + t) * r.options.hs.size() + i) * r.options.seeds;
-  return r.cases[first].outcome.method == CaseMethod::screened;
+  return r.cases[firstSeedIndex(r.options, h, t, i)].outcome.method == CaseMethod::screened;
 }
 
 // A cell of the table: the limit's short name, "*" where screened.

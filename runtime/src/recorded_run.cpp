@@ -5,7 +5,6 @@
 #include "gsp/closest_names.h"
 #include "gsp/printable_text.h"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -97,12 +96,10 @@ StageRecord parseStageRecord(std::string_view text, const std::string& source_na
       throw RecordFileError(at + std::to_string(f.size()) + " fields where the header has " +
                             std::to_string(header.size()));
     const auto value = [&](size_t k) {
-      double v = 0;
-      const std::string_view s = f[k];
-      const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
-        throw RecordFileError(at + header[k] + ": \"" + printable(std::string(s)) + "\" is not a finite number");
-      return v;
+      const std::optional<double> v = csv::finiteNumber(f[k]);
+      if (!v)
+        throw RecordFileError(at + header[k] + ": \"" + printable(std::string(f[k])) + "\" is not a finite number");
+      return *v;
     };
     const double t = value(time_column);
     if (!r.time.empty()) {

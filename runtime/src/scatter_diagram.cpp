@@ -5,7 +5,6 @@
 #include "gsp/input_file.h"
 #include "gsp/printable_text.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -17,13 +16,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 using csv::trimmed;
-
-std::optional<double> number(std::string_view s) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 }  // namespace
 
@@ -65,7 +57,7 @@ ScatterDiagram parseScatterDiagram(std::string_view text, const std::string& sou
              "\"");
       d.zero_crossing = c[0] == "hs_m/tz_s";
       for (size_t k = 1; k < c.size(); ++k) {
-        const auto v = number(c[k]);
+        const auto v = csv::finiteNumber(c[k]);
         if (!v || *v <= 0) fail("column " + std::to_string(k + 1) + ": a period must be a number > 0 (s)");
         if (!d.period.empty() && *v <= d.period.back()) fail("the periods must increase");
         d.period.push_back(*v);
@@ -77,13 +69,13 @@ ScatterDiagram parseScatterDiagram(std::string_view text, const std::string& sou
     if (c.size() != d.period.size() + 1)
       fail("expected " + std::to_string(d.period.size() + 1) + " cells (Hs and one per period), got " +
            std::to_string(c.size()));
-    const auto hs = number(c[0]);
+    const auto hs = csv::finiteNumber(c[0]);
     if (!hs || *hs <= 0) fail("column 1: Hs must be a number > 0 (m)");
     if (!d.hs.empty() && *hs <= d.hs.back()) fail("the Hs bins must increase");
     d.hs.push_back(*hs);
     std::vector<double> row;
     for (size_t k = 1; k < c.size(); ++k) {
-      const auto v = number(c[k]);
+      const auto v = csv::finiteNumber(c[k]);
       if (!v || *v < 0) fail("column " + std::to_string(k + 1) + ": an occurrence must be a number >= 0");
       row.push_back(*v);
     }

@@ -22,15 +22,6 @@ Vector6d leg_lengths(const StageModel& s, const Vector6d& p) {
   return lengths;
 }
 
-// Both stages' legs with the ship's motion at xi (plate 1 at home1 + xi).
-LegVector stack_legs(const DualStageModel& m, const Vector6d& home1, const Vector6d& goal, const Vector6d& xi) {
-  const Vector6d p1 = home1 + xi;
-  LegVector l = LegVector::Zero();
-  if (m.mounting == Mounting::lab) l.head<6>() = leg_lengths(m.lower, p1);
-  l.tail<6>() = leg_lengths(m.upper, upperStagePose(m, p1, goal));
-  return l;
-}
-
 // The mode of the largest of n independent Rayleigh peaks of unit scale:
 // the root of 1/u - u + (n - 1) u e^{-u^2/2} / (1 - e^{-u^2/2}) (the
 // derivative of the log of n f F^(n-1)), which tends to sqrt(2 ln n).
@@ -50,17 +41,34 @@ double rayleigh_max_mode(double n) {
 
 }  // namespace
 
+LegVector stackLegLengths(const DualStageModel& m, const Vector6d& home1, const Vector6d& plate2_goal,
+                          const Vector6d& xi) {
+  const Vector6d p1 = home1 + xi;
+  LegVector l = LegVector::Zero();
+  if (m.mounting == Mounting::lab) l.head<6>() = leg_lengths(m.lower, p1);
+  l.tail<6>() = leg_lengths(m.upper, upperStagePose(m, p1, plate2_goal));
+  return l;
+}
+
+StrokeUse largestStrokeUse(const LinearLegModel& model, const LegScreening& legs) {
+  StrokeUse u;
+  for (int i = model.deck ? 6 : 0; i < 12; ++i)
+    if (legs.excursion_mpm[i] / model.room[i] > u.use) u = {i, legs.excursion_mpm[i] / model.room[i]};
+  return u;
+}
+
 LinearLegModel linearLegModel(const DualStageModel& m, const Vector6d& plate2_goal, double stroke_margin) {
   LinearLegModel out;
   out.deck = m.mounting == Mounting::deck;
   out.stroke_margin = stroke_margin;
   const Vector6d home1 = out.deck ? Vector6d::Zero() : Vector6d(dualHome(m, plate2_goal).head<6>());
-  out.home = stack_legs(m, home1, plate2_goal, Vector6d::Zero());
+  out.home = stackLegLengths(m, home1, plate2_goal, Vector6d::Zero());
   for (int j = 0; j < 6; ++j) {
     Vector6d step = Vector6d::Zero();
     step[j] = kDifferenceStep;
     out.per_motion.col(j) =
-        (stack_legs(m, home1, plate2_goal, step) - stack_legs(m, home1, plate2_goal, -step)) / (2 * kDifferenceStep);
+        (stackLegLengths(m, home1, plate2_goal, step) - stackLegLengths(m, home1, plate2_goal, -step)) /
+        (2 * kDifferenceStep);
   }
   if (out.deck) out.per_motion.topRows<6>().setZero();
   for (int i = 0; i < 12; ++i) {

@@ -16,7 +16,6 @@ namespace {
 
 constexpr int kSeaStates = 9;
 constexpr double kSeaStateHeight[kSeaStates] = {0.0, 0.05, 0.3, 0.875, 1.875, 3.25, 5.0, 7.5, 11.5};
-constexpr double kMaxSpreading = 100;  // rejection sampling of cos^(2s) needs ~sqrt(pi s) draws
 constexpr int kMaxComponents = 100000;
 constexpr double kMinAlphaSquared = 0.04;  // caps Omega = 1/alpha^2 of the unrestrained modes at 25
 
@@ -135,7 +134,8 @@ void validateShipMotionOptions(const ShipMotionOptions& o) {
                " m for a fully developed sea (Tp >= 0.5 s), or give the peak period",
            hs);
   require_within("heading", o.heading, -2 * kPi, 2 * kPi, "rad");
-  if (!(std::isfinite(o.spreading_exponent) && o.spreading_exponent > 0 && o.spreading_exponent <= kMaxSpreading))
+  if (!(std::isfinite(o.spreading_exponent) && o.spreading_exponent > 0 &&
+        o.spreading_exponent <= ShipOptionRanges::kMaxSpreading))
     reject("spreading_exponent", "a number in (0, 100]", o.spreading_exponent);
   if (o.components < 1 || o.components > kMaxComponents) reject("components", "an integer 1..100000", o.components);
   const ShipParticulars& s = o.ship;

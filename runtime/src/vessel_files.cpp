@@ -11,11 +11,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 
 namespace gsp {
 
@@ -31,14 +31,6 @@ constexpr double kMaxPhaseDeg = 360;
 // a relative part for the rounding and an absolute floor for the modes
 // that are zero but for noise (WAMIT prints their phase as +-90 deg).
 constexpr double kReImRelative = 2e-4, kReImFloor = 1e-10;
-
-std::optional<double> number(std::string_view s) {
-  double v = 0;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> out;
@@ -79,7 +71,7 @@ class LineError {
 };
 
 double field_number(std::string_view text, const std::string& field, const LineError& fail) {
-  const auto v = number(text);
+  const auto v = csv::finiteNumber(text);
   if (!v) fail(field, fmt::format("\"{}\" is not a finite number", printable(text)));
   return *v;
 }
@@ -183,15 +175,18 @@ const std::vector<std::string>& known_csv_keys() {
   return keys;
 }
 
-template <class Enum>
+// One of a few words, or `fail(key, problem)` (which does not return):
+// the CSV's header and the vessel file read each key's words from one list.
+template <class Enum, class Fail>
 Enum choice(const std::string& value, const std::string& key, const std::vector<std::pair<std::string, Enum>>& words,
-            const LineError& fail) {
+            const Fail& fail) {
   std::string list;
   for (const auto& [word, e] : words) {
     if (value == word) return e;
     list += (list.empty() ? "" : " or ") + word;
   }
   fail(key, fmt::format("\"{}\": use {}", printable(value), list));
+  throw std::logic_error("choice: fail returned");  // unreachable: fail throws
 }
 
 std::array<double, 3> point_of(const std::string& value, const LineError& fail) {
@@ -203,12 +198,14 @@ std::array<double, 3> point_of(const std::string& value, const LineError& fail) 
   return p;
 }
 
-ShortWaves short_waves_of(const std::string& value, const std::string& key, const LineError& fail) {
-  return choice<ShortWaves>(value, key, {{"refuse", ShortWaves::refuse}, {"zero", ShortWaves::zero}}, fail);
+template <class Fail>
+ShortWaves short_waves_of(const std::string& value, const Fail& fail) {
+  return choice<ShortWaves>(value, "short_waves", {{"refuse", ShortWaves::refuse}, {"zero", ShortWaves::zero}}, fail);
 }
 
-bool symmetry_of(const std::string& value, const std::string& key, const LineError& fail) {
-  return choice<bool>(value, key, {{"port-starboard", true}, {"none", false}}, fail);
+template <class Fail>
+bool symmetry_of(const std::string& value, const Fail& fail) {
+  return choice<bool>(value, "symmetry", {{"port-starboard", true}, {"none", false}}, fail);
 }
 
 }  // namespace
@@ -289,9 +286,9 @@ VesselRaos parseRaoCsv(std::string_view text, const std::string& source_name) {
       const auto point = stated("reference_point", "x, y, z (m, in the ship frame)");
       s.description.reference_point = point_of(point.first, at_line(point));
       if (const auto it = keys.values.find("symmetry"); it != keys.values.end())
-        s.description.port_starboard_symmetric = symmetry_of(it->second.first, "symmetry", at_line(it->second));
+        s.description.port_starboard_symmetric = symmetry_of(it->second.first, at_line(it->second));
       if (const auto it = keys.values.find("short_waves"); it != keys.values.end())
-        s.description.short_waves = short_waves_of(it->second.first, "short_waves", at_line(it->second));
+        s.description.short_waves = short_waves_of(it->second.first, at_line(it->second));
       return;
     }
     if (f.size() != column.size())
@@ -364,15 +361,9 @@ VesselRaos read_vessel_toml(const std::string& path) {
       RaoTableDescription c;  // WAMIT's own phase and heading conventions
       const Eigen::Vector3d r = raos.vector3(raos.require("reference_point"), "reference_point");
       c.reference_point = {r.x(), r.y(), r.z()};
-      const std::string symmetry = raos.string("symmetry");
-      if (symmetry != "port-starboard" && symmetry != "none")
-        raos.failAtKey("symmetry", "\"" + printable(symmetry) + "\": use port-starboard or none");
-      c.port_starboard_symmetric = symmetry == "port-starboard";
-      if (raos.find("short_waves")) {
-        const std::string s = raos.string("short_waves");
-        if (s != "refuse" && s != "zero") raos.failAtKey("short_waves", "\"" + printable(s) + "\": use refuse or zero");
-        c.short_waves = s == "zero" ? ShortWaves::zero : ShortWaves::refuse;
-      }
+      const auto at_key = [&raos](const std::string& key, const std::string& problem) { raos.failAtKey(key, problem); };
+      c.port_starboard_symmetric = symmetry_of(raos.string("symmetry"), at_key);
+      if (raos.find("short_waves")) c.short_waves = short_waves_of(raos.string("short_waves"), at_key);
       raos.noUnknownKeys();
       const std::string table = read_text(raos_path, "raos.file");
       v = parseWamit4(table, raos_path, length_scale, c);

@@ -1,5 +1,7 @@
 #include "gsp/vessel_rao.h"
 
+#include "vessel_rao_table.h"
+
 #include "gsp/units.h"
 
 #include <fmt/format.h>
@@ -105,11 +107,7 @@ VesselResponse vesselResponse(const VesselRaos& v, double w, double beta, Vessel
     at_h1 = lerp(v.at(k - 1, h1), v.at(k, h1), t);
   }
   VesselResponse r = lerp(at_h0, at_h1, th);
-  if (mirrored) {
-    r[1] = -r[1];
-    r[3] = -r[3];
-    r[5] = -r[5];
-  }
+  if (mirrored) detail::mirrorPortStarboard(r);
   return r;
 }
 

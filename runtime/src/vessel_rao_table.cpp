@@ -32,13 +32,6 @@ double normalised_deg(double deg) {
   return d >= 360 - kHeadingTolerance ? 0.0 : d;
 }
 
-// Rotations sway, roll, yaw change sign in the mirror image y -> -y.
-void mirror(VesselResponse& r) {
-  r[1] = -r[1];
-  r[3] = -r[3];
-  r[5] = -r[5];
-}
-
 // x_O = x_R - theta x r: the translations at the origin from those at r.
 void move_to_origin(VesselResponse& h, const std::array<double, 3>& r) {
   const std::complex<double> tx = h[3], ty = h[4], tz = h[5];
@@ -104,8 +97,7 @@ std::vector<std::size_t> group_starts(const std::vector<RaoBlock>& blocks, const
 // conventions give must hold: a lag table read as lead shows its surge
 // phase at -90 deg, deg/m read as rad/m (or WAMIT rotations without their
 // length scale) a pitch many times the wave slope.
-void check_long_waves(const VesselRaos& v, const std::vector<RaoBlock>& blocks, const std::vector<std::size_t>& starts,
-                      std::size_t longest_group, const RaoTableSource& s) {
+void check_long_waves(const VesselRaos& v, const std::vector<std::size_t>& lines, const RaoTableSource& s) {
   const double w = v.frequencies.front();
   if (2 * kPi / w < kLongWavePeriod) return;
   std::size_t h_best = v.headings.size();
@@ -116,15 +108,7 @@ void check_long_waves(const VesselRaos& v, const std::vector<RaoBlock>& blocks, 
   }
   if (h_best == v.headings.size()) return;
   const VesselResponse& r = v.at(0, h_best);
-  // The block this came from, for its line.
-  const std::size_t group_size = v.headings.size();
-  std::size_t line = blocks[starts[longest_group]].line;
-  for (std::size_t k = 0; k < group_size; ++k) {
-    const RaoBlock& b = blocks[starts[longest_group] + k];
-    double deg = normalised_deg(b.heading_deg + (s.description.heading == HeadingConvention::from ? 180 : 0));
-    if (s.description.port_starboard_symmetric && deg > 180) deg = 360 - deg;
-    if (std::abs(deg - v.headings[h_best] * kRadToDeg) < 1e-6) line = b.line;
-  }
+  const std::size_t line = lines[h_best];  // the longest period's block of that heading
   const double period = 2 * kPi / w, heading = v.headings[h_best] * kRadToDeg;
   const double heave = std::abs(r[2]);
   if (heave < kMinLongHeave || heave > kMaxLongHeave)
@@ -195,6 +179,8 @@ VesselRaos assembleVesselRaos(const std::vector<RaoBlock>& blocks, const RaoTabl
   if (starts.size() > 1 && blocks[starts[1]].frequency < blocks[0].frequency)
     std::reverse(groups.begin(), groups.end());
   v.raos.reserve(blocks.size());
+  std::vector<std::size_t> lines;  // of each entry, as v.raos
+  lines.reserve(blocks.size());
   for (std::size_t g : groups) {
     v.frequencies.push_back(blocks[starts[g]].frequency);
     for (std::size_t k : order) {
@@ -203,11 +189,12 @@ VesselRaos assembleVesselRaos(const std::vector<RaoBlock>& blocks, const RaoTabl
         for (auto& c : h)
           c = std::conj(c);
       move_to_origin(h, s.description.reference_point);
-      if (mirrored[k]) mirror(h);
+      if (mirrored[k]) mirrorPortStarboard(h);
       v.raos.push_back(h);
+      lines.push_back(blocks[starts[g] + k].line);
     }
   }
-  check_long_waves(v, blocks, starts, groups.front(), s);
+  check_long_waves(v, lines, s);
   return v;
 }
 

@@ -21,6 +21,13 @@ struct RaoBlock {
   VesselResponse rao{};
 };
 
+// The mirror image y -> -y of a response: sway, roll and yaw change sign.
+inline void mirrorPortStarboard(VesselResponse& r) {
+  r[1] = -r[1];
+  r[3] = -r[3];
+  r[5] = -r[5];
+}
+
 struct RaoTableSource {
   std::string file;
   RaoTableDescription description;

@@ -55,6 +55,13 @@ struct LinearLegModel {
   double stroke_margin = 0;                                     // fraction of each stroke kept free at both ends
 };
 
+// Both stages' legs, exactly, with the ship's motion at xi: plate 1 at
+// home1 + xi (on the deck home1 is zero: plate 1 is the ship's frame), the
+// upper stage holding plate 2's goal over it; on the deck the lower six
+// are zero. What the linear model differentiates.
+LegVector stackLegLengths(const DualStageModel& m, const Vector6d& home1, const Vector6d& plate2_goal,
+                          const Vector6d& xi);
+
 // Throws std::invalid_argument when the home pose is outside a stroke (no
 // room) or its kinematics is not finite.
 LinearLegModel linearLegModel(const DualStageModel& m, const Vector6d& plate2_goal, double stroke_margin);
@@ -96,6 +103,14 @@ LegMoments legMoments(const LinearLegModel& model, const ShipMotionOptions& ship
 
 // The statistics of moments at Hs (m) over `duration` (s).
 LegScreening legScreening(const LegMoments& unit, double hs, double duration);
+
+// The leg (0..11; the upper stage's only on the deck) whose MPM excursion
+// over its room is largest, and that use; leg -1 when no leg moves.
+struct StrokeUse {
+  int leg = -1;
+  double use = 0;
+};
+StrokeUse largestStrokeUse(const LinearLegModel& model, const LegScreening& legs);
 
 // The most probable largest of a Rayleigh-peaked process of variance m0
 // and mean up-crossing period tz over a duration (0 for N < 1 crossing).

@@ -121,6 +121,9 @@ struct ShipOptionRanges {
   static constexpr double kMaxSpeed = 30;                           // m/s
   static constexpr double kMinRollPeriod = 1, kMaxRollPeriod = 60;  // s
   static constexpr double kMaxRollDamping = 1;                      // fraction of critical
+  // The spreading exponent s: rejection sampling of cos^(2s) needs about
+  // sqrt(pi s) draws per direction.
+  static constexpr double kMaxSpreading = 100;
 };
 
 // Default: the paper's HMS Norfolk, "137 x 15 x 16 m", read as length x beam
