@@ -1,5 +1,5 @@
 // The run in memory independent of its duration: the fitted reference
-// sampled as the run goes equals the planned one sample for sample, the
+// streamed as the run goes equals the planned one sample for sample, the
 // streamed rows equal the stored ones, and a failed run keeps the metrics of
 // the ticks it ran.
 #include "test_robots.h"
@@ -29,6 +29,9 @@ bool same_row(const SimulationSample& a, const SimulationSample& b) {
          a.error1_position == b.error1_position && a.error2_angle == b.error2_angle;
 }
 
+// Sample k at random (plateReferenceAt: ShipMotion::sample) is within 1e-12
+// of each component's peak of the planned samples, which step through the
+// sea as ShipMotionSampler does.
 TEST(StreamingSimulation, TheFittedReferenceEqualsThePlannedSamples) {
   const ShipMotion sea{ShipMotionOptions{}};
   const ReferencePlan plan = main_job_plan(3.0);
@@ -40,30 +43,30 @@ TEST(StreamingSimulation, TheFittedReferenceEqualsThePlannedSamples) {
   EXPECT_EQ(fitted.translation_scale, planned.translation_scale);
   EXPECT_EQ(fitted.home1, planned.home1);
   ASSERT_EQ(planned.samples.size(), 3001u);
+  double worst = 0;
   for (long k = 0; k < 3001; ++k) {
     const PoseMotion r = plateReferenceAt(sea, plan, fitted, k);
     const PoseMotion& p = planned.samples[static_cast<size_t>(k)];
-    ASSERT_TRUE(r.p == p.p && r.pd == p.pd && r.pdd == p.pdd) << "sample " << k;
+    worst = std::max({worst, (r.p - p.p).cwiseAbs().maxCoeff(), (r.pd - p.pd).cwiseAbs().maxCoeff(),
+                      (r.pdd - p.pdd).cwiseAbs().maxCoeff()});
   }
+  EXPECT_LT(worst, 1e-12);
 }
 
-// The stream a long run takes its reference from samples a generated sea
-// with ShipMotionSampler: within 1e-12 of each component's peak of the
-// planned samples (ShipMotion::sample).
-TEST(StreamingSimulation, TheReferenceStreamFollowsThePlannedSamples) {
+// A long run's stream and a short run's planned samples are the same
+// numbers: both step through the sea with ShipMotionSampler.
+TEST(StreamingSimulation, TheReferenceStreamIsThePlannedSamples) {
   const ShipMotion sea{ShipMotionOptions{}};
   const ReferencePlan plan = main_job_plan(3.0);
   PlateReference planned;
   double t = 0;
   ASSERT_TRUE(planPlateReference(dual(), sea, plan, planned, t).ok());
   PlateReferenceStream stream(sea, plan, planned);
-  double worst = 0;
   for (const PoseMotion& p : planned.samples) {
     PoseMotion r;
     stream.next(r);
-    worst = std::max({worst, (r.p - p.p).cwiseAbs().maxCoeff(), (r.pd - p.pd).cwiseAbs().maxCoeff()});
+    ASSERT_TRUE(r.p == p.p && r.pd == p.pd && r.pdd == p.pdd);
   }
-  EXPECT_LT(worst, 1e-12);
   EXPECT_GT(planned.samples.back().pd.norm(), 0) << "a moving reference";
 }
 
@@ -81,11 +84,12 @@ TEST(StreamingSimulation, StreamedRowsEqualTheStoredOnes) {
   ASSERT_TRUE(simulate(dual(), ref.samples, ref.home1, o, stored).ok());
   std::vector<SimulationSample> rows;
   long asked = 0;
+  PlateReferenceStream stream(sea, plan, ref);
   const Status s = simulate(
       dual(),
       [&](long k, PoseMotion& r) {
         EXPECT_EQ(k, asked++) << "the reference is asked for in order";
-        r = plateReferenceAt(sea, plan, ref, k);
+        stream.next(r);
       },
       ref.home1, o, streamed, [&](const SimulationSample& row) { rows.push_back(row); });
   ASSERT_TRUE(s.ok()) << describe(s);

@@ -1,5 +1,6 @@
 #include "gsp/kinematics.h"
 
+#include "gsp/core/control_laws.h"
 #include "gsp/core/fast_kernels.h"
 #include "gsp/core/forward_kinematics.h"
 
@@ -50,6 +51,10 @@ double conditionNumber(const RowMatrix6d& Jd) {
 }
 
 Status checkSingularity(const StageModel& m, const RowMatrix6d& Jd) {
+  // cond_2 <= ||J_d||_F ||J_d^-1||_F: the LU's bound decides a pose well
+  // inside the limit (the plan's poses nearly all) without the SVD.
+  const Eigen::PartialPivLU<Matrix6d> lu(Jd.transpose());
+  if (Jd.norm() * core::detail::inverseFrobenius<double>(lu) <= m.max_condition) return Status::success();
   const double c = conditionNumber(Jd);
   if (!(c <= m.max_condition)) return Status::failure(StatusCode::near_singularity, -1, c, m.max_condition);
   return Status::success();

@@ -13,14 +13,16 @@ namespace gsp {
 
 namespace {
 
-// Legs inside [min + margin, max - margin], and J_d well conditioned when
-// `conditioning` (an SVD: the fit checks it on every 10th sample, as the
-// condition number changes slowly along a motion).
-Status check_pose(const StageModel& s, const Vector6d& p, double margin, bool conditioning) {
+// Legs inside [min + margin, max - margin] with the plate at T, and J_d at
+// the pose well conditioned when `conditioning` (the fit checks it on every
+// 10th sample, as the condition number changes slowly along a motion). The
+// lengths are six norms from T; only the condition needs the kinematics
+// kernel, at the pose `pose()` gives.
+template <class Pose>
+Status check_stage(const StageModel& s, const Transform& T, const Pose& pose, double margin, bool conditioning) {
   Vector6d lengths;
-  RowMatrix6d Jd;
-  core::taskJacobian(p.data(), s.param.data(), lengths.data(), Jd.data());
-  if (!lengths.allFinite() || !Jd.allFinite()) return Status::failure(StatusCode::unreachable);
+  core::legLengths(s.param.data(), T, lengths);
+  if (!lengths.allFinite()) return Status::failure(StatusCode::unreachable);
   const double room = margin * (s.leg_max - s.leg_min);
   for (int i = 0; i < kLegs; ++i) {
     if (lengths[i] < s.leg_min + room)
@@ -28,12 +30,24 @@ Status check_pose(const StageModel& s, const Vector6d& p, double margin, bool co
     if (lengths[i] > s.leg_max - room)
       return Status::failure(StatusCode::leg_too_long, i, lengths[i], s.leg_max - room);
   }
-  return conditioning ? checkSingularity(s, Jd) : Status::success();
+  if (!conditioning) return Status::success();
+  RowMatrix6d Jd;
+  const Vector6d p = pose();
+  core::taskJacobian(p.data(), s.param.data(), lengths.data(), Jd.data());
+  if (!Jd.allFinite()) return Status::failure(StatusCode::unreachable);
+  return checkSingularity(s, Jd);
 }
 
 struct Scales {
   double translations = 1, rotations = 1;
 };
+
+Vector6d pose_at(const MotionSample& s, const Vector6d& home1, Scales scale) {
+  Vector6d p = home1;
+  p.head<3>() += scale.translations * s.pose.head<3>();
+  p.tail<3>() += scale.rotations * s.pose.tail<3>();
+  return p;
+}
 
 PoseMotion reference_at(const MotionSample& s, const Vector6d& home1, Scales scale) {
   PoseMotion r;
@@ -46,6 +60,11 @@ PoseMotion reference_at(const MotionSample& s, const Vector6d& home1, Scales sca
 }
 
 Scales scales_of(const PlateReference& r) { return {r.translation_scale, r.rotation_scale}; }
+
+// The fitted scales at s: the plan's where it sets them.
+Scales scales_at(const ReferencePlan& plan, double s) {
+  return {plan.translation_scale.value_or(s), plan.rotation_scale.value_or(s)};
+}
 
 struct Check {
   Status status;
@@ -84,9 +103,9 @@ class MotionCursor {
 
 namespace {
 
-// The motion sampled at the plan's period. A plan of up to
-// kPlanSamplesHeld samples holds them (sampling a 200-component sea costs
-// more than the checks, and the fit passes over the samples several times);
+// The motion sampled at the plan's period, in order as a run's stream
+// samples it (MotionCursor). A plan of up to kPlanSamplesHeld samples holds
+// them (the fit passes over the samples several times);
 // a longer one samples again on each pass, so that a day-long plan needs no
 // more memory than a few minutes'.
 // Each pass over them (a PlanCursor, the constructor's, the final one of
@@ -98,9 +117,10 @@ class PlanSamples {
       : motion_(motion), plan_(plan), count_(count), poll_(poll) {
     if (count > kPlanSamplesHeld) return;
     held_.resize(count);
+    MotionCursor cursor(motion, plan.start_time, plan.period);
     for (size_t k = 0; k < count; ++k) {
       this->poll(k);
-      motion.sample(plan.start_time + k * plan.period, held_[k]);
+      cursor.next(held_[k]);
     }
   }
   size_t count() const { return count_; }
@@ -142,26 +162,78 @@ class PlanCursor {
   std::unique_ptr<MotionCursor> cursor_;
 };
 
-Check check_reference(const DualStageModel& m, const PlanSamples& motion, const Vector6d& home1,
-                      const ReferencePlan& plan, Scales scale, size_t stride, bool conditioning) {
+// One sample's checks at a scale: stage 1 on plate 1's reference (not on
+// the deck), stage 2 holding plate 2's goal over it.
+class SampleCheck {
+ public:
+  SampleCheck(const DualStageModel& m, const ReferencePlan& plan, const Vector6d& home1)
+      : m_(m), margin_(plan.stroke_margin), home1_(home1), goal_(poseTransform(Vector6d(plan.plate2_goal))) {}
+
+  Status operator()(const MotionSample& sample, Scales scale, bool conditioning) const {
+    const Vector6d p1 = pose_at(sample, home1_, scale);
+    const Transform T1 = poseTransform(p1);
+    if (m_.mounting != Mounting::deck) {
+      Status s = check_stage(
+          m_.lower, T1, [&] { return p1; }, margin_, conditioning);
+      if (!s.ok()) return s.atStage(1);
+    }
+    // upperStagePose's transform, its angles only for the condition.
+    const Transform T2 = compose(inverse(compose(T1, m_.mount)), goal_);
+    const Status s = check_stage(
+        m_.upper, T2, [&] { return poseOf(T2); }, margin_, conditioning);
+    return s.ok() ? s : s.atStage(2);
+  }
+
+ private:
+  const DualStageModel& m_;
+  double margin_;
+  Vector6d home1_;
+  Transform goal_;
+};
+
+// Every stride-th sample in order, each with its conditioning on every 10th
+// sample when `conditioning`: the first that fails. At a zero scale every
+// sample is plate 1's home: the first decides.
+Check check_reference(const PlanSamples& motion, const SampleCheck& check, Scales scale, size_t stride,
+                      bool conditioning) {
+  const size_t count = scale.translations == 0 && scale.rotations == 0 ? 1 : motion.count();
   PlanCursor cursor(motion, stride);
   MotionSample sample;
-  for (size_t k = 0; k < motion.count(); k += stride) {
+  for (size_t k = 0; k < count; k += stride) {
     cursor.next(k, sample);
-    const PoseMotion r = reference_at(sample, home1, scale);
-    const bool cond = conditioning && k % 10 == 0;
-    Status s = m.mounting == Mounting::deck ? Status::success() : check_pose(m.lower, r.p, plan.stroke_margin, cond);
-    if (!s.ok()) {
-      s.stage = 1;
-      return {s, k};
-    }
-    s = check_pose(m.upper, upperStagePose(m, r.p, plan.plate2_goal), plan.stroke_margin, cond);
-    if (!s.ok()) {
-      s.stage = 2;
-      return {s, k};
-    }
+    const Status s = check(sample, scale, conditioning && k % 10 == 0);
+    if (!s.ok()) return {s, k};
   }
   return {};
+}
+
+// The largest scale in [0, cap] that keeps the strokes on every 10th sample,
+// as 30 halvings of [0, cap] would find it judging whole passes over those
+// samples (the release before this one did so; the scale is the same bit
+// for bit). A sample's strokes hold at scales [0, s_k] (the plan checked 0);
+// a pass holds at mid when mid <= min_k s_k, so the halvings' outcome is a
+// function of that minimum alone, and the halvings judged on the sample
+// that holds it give it. One pass finds that sample: the outcome B so far
+// holds at every sample whose own s_k is above it (B is unchanged by it),
+// and a sample that fails at B has the new minimum: halve on it alone.
+double largest_stroke_scale(const PlanSamples& samples, const SampleCheck& check, const ReferencePlan& plan,
+                            double cap) {
+  const auto halvings = [&](const MotionSample& sample) {
+    double lo = 0, hi = cap;
+    for (int it = 0; it < 30; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (check(sample, scales_at(plan, mid), false).ok() ? lo : hi) = mid;
+    }
+    return lo;
+  };
+  PlanCursor cursor(samples, 10);
+  MotionSample sample;
+  double best = cap;
+  for (size_t k = 0; k < samples.count(); k += 10) {
+    cursor.next(k, sample);
+    if (k == 0 || !check(sample, scales_at(plan, best), false).ok()) best = halvings(sample);
+  }
+  return best;
 }
 
 size_t sample_count(const ReferencePlan& plan) {
@@ -187,11 +259,6 @@ Vector6d motion_peak(const PlanSamples& samples) {
   return peak;
 }
 
-// The fitted scales at s: the plan's where it sets them.
-Scales scales_at(const ReferencePlan& plan, double s) {
-  return {plan.translation_scale.value_or(s), plan.rotation_scale.value_or(s)};
-}
-
 Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferencePlan& plan, PlateReference& reference,
            double& failure_time) {
   reference = PlateReference{};
@@ -200,8 +267,9 @@ Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferenceP
   const bool deck = m.mounting == Mounting::deck;
   reference.home1 = deck ? Vector6d::Zero() : Vector6d(dualHome(m, plan.plate2_goal).head<6>());
   reference.motion_peak = motion_peak(samples);
+  const SampleCheck sample_check(m, plan, reference.home1);
   const auto check = [&](double s, size_t stride, bool conditioning) {
-    return check_reference(m, samples, reference.home1, plan, scales_at(plan, s), stride, conditioning);
+    return check_reference(samples, sample_check, scales_at(plan, s), stride, conditioning);
   };
   const bool fitted = !deck && (!plan.translation_scale || !plan.rotation_scale);
   const double cap = fitted && plan.scale_cap ? std::clamp(*plan.scale_cap, 0.0, 1.0) : 1.0;
@@ -218,13 +286,9 @@ Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferenceP
     if (!c.status.ok()) {
       c = check(0.0, 1, true);
       if (c.status.ok()) {
-        // Largest scale that keeps the strokes, by bisection on every 10th
-        // sample, then backed off until every sample passes every check.
-        double lo = 0, hi = cap;
-        for (int it = 0; it < 30; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (check(mid, 10, false).status.ok() ? lo : hi) = mid;
-        }
+        // Largest scale that keeps the strokes on every 10th sample, then
+        // backed off until every sample passes every check.
+        double lo = largest_stroke_scale(samples, sample_check, plan, cap);
         while (!(c = check(lo, 1, true)).status.ok())
           lo *= 0.98;
         scale = lo;
@@ -279,11 +343,11 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
   const Status s = fit(m, samples, plan, reference, failure_time);
   if (!s.ok()) return s;
   reference.samples.resize(samples.count());
+  PlanCursor cursor(samples, 1);
+  MotionSample sample;
   for (size_t k = 0; k < samples.count(); ++k) {
-    samples.poll(k);
-    reference.samples[k] = samples.held().empty()
-                               ? plateReferenceAt(motion, plan, reference, static_cast<long>(k))
-                               : reference_at(samples.held()[k], reference.home1, scales_of(reference));
+    cursor.next(k, sample);
+    reference.samples[k] = reference_at(sample, reference.home1, scales_of(reference));
   }
   return s;
 }

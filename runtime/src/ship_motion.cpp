@@ -1,9 +1,11 @@
 #include "gsp/ship_motion.h"
 
+#include "gsp/core/simd_pack.h"
 #include "gsp/units.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -293,16 +295,59 @@ double ShipMotion::waveElevation(double t) const {
   return e;
 }
 
+namespace {
+
+// ShipMotionSampler's blocks: component j in lane j % lanes of block
+// j / lanes, the last block padded with components of no response. Per
+// block, lanes doubles each: the phasor (re, im), its step's rotation (re,
+// im), w_e, w_e^2, then each degree of freedom's response (re, im).
+using Lanes = simd::NativePack;
+constexpr int kLanes = Lanes::lanes;
+enum BlockRow {
+  kPhasorRe,
+  kPhasorIm,
+  kRotationRe,
+  kRotationIm,
+  kOmega,
+  kOmega2,
+  kResponse,
+  kBlockRows = kResponse + 12
+};
+constexpr std::size_t kBlockSize = std::size_t{kBlockRows} * kLanes;
+
+Lanes load(const double* p) {
+  Lanes x;
+  std::memcpy(&x.v, p, sizeof x.v);
+  return x;
+}
+
+void store(double* p, Lanes x) { std::memcpy(p, &x.v, sizeof x.v); }
+
+double& at(std::vector<double>& blocks, std::size_t component, int row) {
+  return blocks[component / kLanes * kBlockSize + std::size_t(row) * kLanes + component % kLanes];
+}
+
+}  // namespace
+
 ShipMotionSampler::ShipMotionSampler(const ShipMotion& motion, double start, double step, int resync_interval)
     : motion_(&motion), start_(start), step_(step), resync_interval_(resync_interval) {
   if (!std::isfinite(start)) reject("start", "finite (s)", start);
   require_positive("step", step, "s");
   if (resync_interval < 1) reject("resync_interval", "an integer >= 1", resync_interval);
   const std::vector<WaveComponent>& cs = motion.components();
-  phasor_.resize(cs.size());
-  step_rotation_.resize(cs.size());
-  for (std::size_t j = 0; j < cs.size(); ++j)
-    step_rotation_[j] = std::polar(1.0, cs[j].encounter_frequency * step);
+  blocks_.assign((cs.size() + kLanes - 1) / kLanes * kBlockSize, 0.0);
+  for (std::size_t j = 0; j < cs.size(); ++j) {
+    const double w = cs[j].encounter_frequency;
+    const std::complex<double> rotation = std::polar(1.0, w * step);
+    at(blocks_, j, kRotationRe) = rotation.real();
+    at(blocks_, j, kRotationIm) = rotation.imag();
+    at(blocks_, j, kOmega) = w;
+    at(blocks_, j, kOmega2) = w * w;
+    for (int d = 0; d < 6; ++d) {
+      at(blocks_, j, kResponse + 2 * d) = cs[j].response[d].real();
+      at(blocks_, j, kResponse + 2 * d + 1) = cs[j].response[d].imag();
+    }
+  }
 }
 
 double ShipMotionSampler::time() const { return start_ + static_cast<double>(n_) * step_; }
@@ -312,19 +357,43 @@ void ShipMotionSampler::resync() {
   const std::vector<WaveComponent>& cs = motion_->components();
   for (std::size_t j = 0; j < cs.size(); ++j) {
     const double phi = cs[j].encounter_frequency * t;
-    phasor_[j] = {std::cos(phi), std::sin(phi)};
+    at(blocks_, j, kPhasorRe) = std::cos(phi);
+    at(blocks_, j, kPhasorIm) = std::sin(phi);
   }
 }
 
+// accumulate()'s sums, lane by lane over the blocks, then across the lanes.
 void ShipMotionSampler::next(MotionSample& out) {
   if (n_ % resync_interval_ == 0) resync();
-  clear(out);
-  const std::vector<WaveComponent>& cs = motion_->components();
-  for (std::size_t j = 0; j < cs.size(); ++j) {
-    const double zr = phasor_[j].real(), zi = phasor_[j].imag();
-    accumulate(cs[j], zr, zi, out);
-    const double rr = step_rotation_[j].real(), ri = step_rotation_[j].imag();
-    phasor_[j] = {zr * rr - zi * ri, zr * ri + zi * rr};
+  std::array<Lanes, 6> pose, rate, accel;
+  pose.fill(Lanes(0.0));
+  rate.fill(Lanes(0.0));
+  accel.fill(Lanes(0.0));
+  for (std::size_t b = 0; b < blocks_.size(); b += kBlockSize) {
+    double* block = blocks_.data() + b;
+    const Lanes zr = load(block + kPhasorRe * kLanes), zi = load(block + kPhasorIm * kLanes);
+    const Lanes w = load(block + kOmega * kLanes), w2 = load(block + kOmega2 * kLanes);
+    for (int d = 0; d < 6; ++d) {
+      const Lanes hr = load(block + (kResponse + 2 * d) * kLanes), hi = load(block + (kResponse + 2 * d + 1) * kLanes);
+      const Lanes re = hr * zr - hi * zi, im = hr * zi + hi * zr;
+      pose[d] += re;
+      rate[d] += w * im;
+      accel[d] += w2 * re;
+    }
+    const Lanes rr = load(block + kRotationRe * kLanes), ri = load(block + kRotationIm * kLanes);
+    store(block + kPhasorRe * kLanes, zr * rr - zi * ri);
+    store(block + kPhasorIm * kLanes, zr * ri + zi * rr);
+  }
+  for (int d = 0; d < 6; ++d) {
+    double p = 0, r = 0, a = 0;
+    for (int lane = 0; lane < kLanes; ++lane) {
+      p += pose[d].lane(lane);
+      r += rate[d].lane(lane);
+      a += accel[d].lane(lane);
+    }
+    out.pose[d] = p;
+    out.rate[d] = -r;
+    out.accel[d] = -a;
   }
   ++n_;
 }

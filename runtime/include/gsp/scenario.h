@@ -86,23 +86,24 @@ Status planPlateReference(const DualStageModel& m, const MotionSource& motion, c
 
 // The same checks and fit (home1, the scales, the peaks) without the samples;
 // past kPlanSamplesHeld samples the motion is sampled again for each pass
-// over it (a generated sea through ShipMotionSampler: within 1e-12 of each
-// component's peak), so memory does not grow with the duration.
+// over it, so memory does not grow with the duration.
 // PlateReferenceStream then gives the samples as a run goes.
 Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                          PlateReference& reference, double& failure_time, const PlanPoll& poll = {});
 
-// Sample k of a fitted reference (t = k * plan.period), equal to what
-// planPlateReference stores as samples[k].
+// Sample k of a fitted reference (t = k * plan.period) at random: what
+// planPlateReference stores as samples[k] within 1e-12 of each motion
+// component's peak (those step through a generated sea with
+// ShipMotionSampler).
 PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& plan, const PlateReference& reference,
                             long k);
 
 class MotionCursor;
 
 // A fitted reference sample by sample, in order (t = k * plan.period for
-// k = 0, 1, ...), for a run too long to hold it: a generated sea through
-// ShipMotionSampler (within 1e-12 of each component's peak of
-// plateReferenceAt's samples, 3x faster), another motion through sample().
+// k = 0, 1, ...), for a run too long to hold it: planPlateReference's
+// samples bit for bit (a generated sea through ShipMotionSampler, another
+// motion through sample()).
 // The motion, the plan and the reference must outlive it.
 class PlateReferenceStream {
  public:

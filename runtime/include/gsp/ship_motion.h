@@ -245,7 +245,8 @@ class ShipMotion final : public MotionSource {
 
 // Fast fixed-step sampling, t_n = start + n step: each component's phasor
 // e^{i w_e t} advances by one complex multiplication per step instead of a
-// sin/cos (about 3x faster than ShipMotion::sample at 200 components);
+// sin/cos, the components in the target's SIMD lanes (simd::NativePack;
+// about 25x faster than ShipMotion::sample at 200 components with AVX-512);
 // every `resync_interval` steps it is recomputed from t_n, so rounding
 // cannot accumulate. Against ShipMotion::sample the error is below 1e-12 of
 // each motion component's peak with the default 1000 steps (~5e-14 measured
@@ -267,7 +268,10 @@ class ShipMotionSampler {
   double start_, step_;
   long long n_ = 0;
   int resync_interval_;
-  std::vector<std::complex<double>> phasor_, step_rotation_;
+  // The components in blocks of the build's SIMD lanes (ship_motion.cpp),
+  // held as plain doubles so this class's layout does not depend on the
+  // compiler's target.
+  std::vector<double> blocks_;
 };
 
 // count samples from start, step apart (convenience over ShipMotionSampler).
