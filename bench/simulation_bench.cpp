@@ -4,6 +4,7 @@
 
 #include "operability_case.h"
 #include "operability_screening.h"
+#include "simulate_description.h"
 
 #include "gsp/excitation_design.h"
 #include "gsp/identification.h"
@@ -46,6 +47,36 @@ void BM_Run(benchmark::State& state, ControlLaw law, bool coupled, bool driven =
   if (!r.status.ok()) state.SkipWithError("the run did not reach its end: its time is not a 60 s run's");
   state.counters["simulated_s"] = o.duration;
 }
+// The same computed-torque run taking its reference from the motion as it
+// goes (PlateReferenceStream): a single run's way in runScenario.
+void BM_RunStreamed(benchmark::State& state) {
+  SimulationOptions o;
+  o.law = ControlLaw::computed_torque;
+  o.gains = ControllerGains::computedTorque();
+  SimulationResult r;
+  const ShipMotion ship;
+  ReferencePlan plan;
+  plan.translation_scale = 0.01;
+  plan.rotation_scale = 1.0;
+  PlateReference ref;
+  double t = 0;
+  fitPlateReference(bench::dual(), ship, plan, ref, t);
+  std::vector<SimulationSample> rows;  // as the stored run keeps them
+  for (auto _ : state) {
+    PlateReferenceStream stream(ship, plan, ref);
+    rows.clear();
+    benchmark::DoNotOptimize(simulate(
+        bench::dual(), [&](long, PoseMotion& pose) { stream.next(pose); }, ref.home1, o, r,
+        [&](const SimulationSample& row) { rows.push_back(row); }));
+  }
+  if (!r.status.ok()) state.SkipWithError("the run did not reach its end: its time is not a 60 s run's");
+  state.counters["simulated_s"] = o.duration;
+}
+BENCHMARK(BM_RunStreamed)
+    ->Name("main_job_60s/computed_torque_coupled_streamed")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
 BENCHMARK_CAPTURE(BM_Run, paper_coupled, ControlLaw::paper_pd, true)
     ->Name("main_job_60s/paper_pd_coupled")
     ->Unit(benchmark::kMillisecond)
@@ -70,6 +101,33 @@ void BM_PlanReference(benchmark::State& state) {
     benchmark::DoNotOptimize(planPlateReference(bench::dual(), ship, plan, ref, t));
 }
 BENCHMARK(BM_PlanReference)->Name("main_job_60s/plan_reference")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The main job's own plan: the scale capped by the sea state's 3-h most
+// probable largest leg excursions (the screening's moments included), then
+// one pass of checks; held for several runs (planPlateReference), or fitted
+// for one run that streams it (fitPlateReference, as runScenario plans a
+// single run: the streamed run below).
+void BM_PlanReferenceOfTheSeaState(benchmark::State& state, bool held) {
+  ShipMotion ship;
+  ReferencePlan plan;
+  PlateReference ref;
+  double t = 0;
+  for (auto _ : state) {
+    ReferencePlan capped = plan;
+    studies::capBySeaState(studies::SimulateOptions{}, bench::dual(), ship, capped);
+    benchmark::DoNotOptimize(held ? planPlateReference(bench::dual(), ship, capped, ref, t)
+                                  : fitPlateReference(bench::dual(), ship, capped, ref, t));
+  }
+  state.counters["scale"] = ref.translation_scale;
+}
+BENCHMARK_CAPTURE(BM_PlanReferenceOfTheSeaState, held, true)
+    ->Name("main_job_60s/plan_reference_sea_state_held")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_PlanReferenceOfTheSeaState, fitted, false)
+    ->Name("main_job_60s/plan_reference_sea_state")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 // One operability case of the sweeps in the README (60 s of computed torque,
 // every tick checked against the limits): its inverse is the sweep's rate

@@ -121,9 +121,11 @@ ScenarioOutcome runScenario(const SimulateOptions& asked, ScenarioObserver& obse
   p.plan = referencePlan(o, *p.motion);
   capBySeaState(o, m, *p.motion, p.plan);
   checkMotionSpan(o, *p.motion, p.plan);
-  // A short run holds its reference, planned once for all runs; a longer
-  // one (past kPlanSamplesHeld) samples it from the motion as each run goes.
-  bool hold = std::lround(p.plan.duration / p.plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
+  // Short runs hold their reference, planned once for all of them; a
+  // single run, or a longer one (past kPlanSamplesHeld), samples it from the
+  // motion as it goes (the same samples, without 144 B a millisecond held).
+  bool hold =
+      out.runs.size() > 1 && std::lround(p.plan.duration / p.plan.period) + 1 <= static_cast<long>(kPlanSamplesHeld);
   double failure_time = 0;
   const auto plan_reference = hold ? planPlateReference : fitPlateReference;
   if (Status s = plan_reference(m, *p.motion, p.plan, p.reference, failure_time, [&] { observer.planning(); });

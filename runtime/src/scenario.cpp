@@ -113,18 +113,41 @@ namespace {
 // every kPollStride samples.
 class PlanSamples {
  public:
-  PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count, const PlanPoll& poll)
+  // `whole`: each sample with its rates and accelerations, which the
+  // reference needs (planPlateReference); otherwise the poses alone, all
+  // the checks read (fitPlateReference).
+  PlanSamples(const MotionSource& motion, const ReferencePlan& plan, size_t count, const PlanPoll& poll, bool whole)
       : motion_(motion), plan_(plan), count_(count), poll_(poll) {
     if (count > kPlanSamplesHeld) return;
-    held_.resize(count);
+    (whole ? held_.reserve(count) : poses_.reserve(count));
     MotionCursor cursor(motion, plan.start_time, plan.period);
+    MotionSample sample;
     for (size_t k = 0; k < count; ++k) {
       this->poll(k);
-      cursor.next(held_[k]);
+      cursor.next(sample);
+      if (whole)
+        held_.push_back({sample.pose, sample.rate, sample.accel});
+      else
+        poses_.push_back(sample.pose);
     }
   }
   size_t count() const { return count_; }
-  const std::vector<MotionSample>& held() const { return held_; }
+  bool held() const { return !held_.empty() || !poses_.empty(); }
+  // Sample k, held: its pose, and its rates and accelerations when whole.
+  void get(size_t k, MotionSample& out) const {
+    if (!poses_.empty()) {
+      out.pose = poses_[k];
+      return;
+    }
+    const PoseMotion& h = held_[k];
+    out.pose = h.p;
+    out.rate = h.pd;
+    out.accel = h.pdd;
+  }
+  // The whole samples as poses (p the pose, pd its rate, pdd its
+  // acceleration), for planPlateReference to scale into the reference where
+  // they lie.
+  std::vector<PoseMotion> take() { return std::move(held_); }
   const MotionSource& motion() const { return motion_; }
   const ReferencePlan& plan() const { return plan_; }
   void poll(size_t k) const {
@@ -137,14 +160,15 @@ class PlanSamples {
   const ReferencePlan& plan_;
   size_t count_;
   const PlanPoll& poll_;
-  std::vector<MotionSample> held_;
+  std::vector<PoseMotion> held_;
+  std::vector<Vector6d> poses_;
 };
 
 // Every stride-th sample of a plan from the first, in order.
 class PlanCursor {
  public:
   PlanCursor(const PlanSamples& samples, size_t stride) : samples_(samples) {
-    if (samples.held().empty())
+    if (!samples.held())
       cursor_ = std::make_unique<MotionCursor>(samples.motion(), samples.plan().start_time,
                                                static_cast<double>(stride) * samples.plan().period);
   }
@@ -154,7 +178,7 @@ class PlanCursor {
     if (cursor_)
       cursor_->next(out);
     else
-      out = samples_.held()[k];
+      samples_.get(k, out);
   }
 
  private:
@@ -314,7 +338,7 @@ Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferenceP
 Status fitPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                          PlateReference& reference, double& failure_time, const PlanPoll& poll) {
   check_span(motion, plan);
-  return fit(m, PlanSamples(motion, plan, sample_count(plan), poll), plan, reference, failure_time);
+  return fit(m, PlanSamples(motion, plan, sample_count(plan), poll, false), plan, reference, failure_time);
 }
 
 PoseMotion plateReferenceAt(const MotionSource& motion, const ReferencePlan& plan, const PlateReference& reference,
@@ -339,15 +363,26 @@ void PlateReferenceStream::next(PoseMotion& out) {
 Status planPlateReference(const DualStageModel& m, const MotionSource& motion, const ReferencePlan& plan,
                           PlateReference& reference, double& failure_time, const PlanPoll& poll) {
   check_span(motion, plan);
-  const PlanSamples samples(motion, plan, sample_count(plan), poll);
+  PlanSamples samples(motion, plan, sample_count(plan), poll, true);
   const Status s = fit(m, samples, plan, reference, failure_time);
   if (!s.ok()) return s;
-  reference.samples.resize(samples.count());
+  const Scales scale = scales_of(reference);
+  if (samples.held()) {
+    // The held motion becomes the reference where it lies.
+    reference.samples = samples.take();
+    for (size_t k = 0; k < reference.samples.size(); ++k) {
+      samples.poll(k);
+      PoseMotion& r = reference.samples[k];
+      r = reference_at({r.p, r.pd, r.pdd}, reference.home1, scale);
+    }
+    return s;
+  }
+  reference.samples.reserve(samples.count());
   PlanCursor cursor(samples, 1);
   MotionSample sample;
   for (size_t k = 0; k < samples.count(); ++k) {
     cursor.next(k, sample);
-    reference.samples[k] = reference_at(sample, reference.home1, scales_of(reference));
+    reference.samples.push_back(reference_at(sample, reference.home1, scale));
   }
   return s;
 }

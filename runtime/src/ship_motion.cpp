@@ -323,6 +323,13 @@ Lanes load(const double* p) {
 
 void store(double* p, Lanes x) { std::memcpy(p, &x.v, sizeof x.v); }
 
+double sum_lanes(Lanes x) {
+  double sum = 0;
+  for (int lane = 0; lane < kLanes; ++lane)
+    sum += x.lane(lane);
+  return sum;
+}
+
 double& at(std::vector<double>& blocks, std::size_t component, int row) {
   return blocks[component / kLanes * kBlockSize + std::size_t(row) * kLanes + component % kLanes];
 }
@@ -348,6 +355,11 @@ ShipMotionSampler::ShipMotionSampler(const ShipMotion& motion, double start, dou
       at(blocks_, j, kResponse + 2 * d + 1) = cs[j].response[d].imag();
     }
   }
+  // The degrees of freedom with a response (head seas move no sway, roll or
+  // yaw): the others stay exactly 0 without their sums.
+  for (int d = 0; d < 6; ++d)
+    if (std::any_of(cs.begin(), cs.end(), [d](const WaveComponent& c) { return c.response[d] != 0.0; }))
+      active_[active_count_++] = d;
 }
 
 double ShipMotionSampler::time() const { return start_ + static_cast<double>(n_) * step_; }
@@ -362,38 +374,32 @@ void ShipMotionSampler::resync() {
   }
 }
 
-// accumulate()'s sums, lane by lane over the blocks, then across the lanes.
+// accumulate()'s sums, lane by lane over the blocks (a degree of freedom at
+// a time, so that its three sums stay in registers), then across the lanes.
 void ShipMotionSampler::next(MotionSample& out) {
   if (n_ % resync_interval_ == 0) resync();
-  std::array<Lanes, 6> pose, rate, accel;
-  pose.fill(Lanes(0.0));
-  rate.fill(Lanes(0.0));
-  accel.fill(Lanes(0.0));
-  for (std::size_t b = 0; b < blocks_.size(); b += kBlockSize) {
-    double* block = blocks_.data() + b;
-    const Lanes zr = load(block + kPhasorRe * kLanes), zi = load(block + kPhasorIm * kLanes);
-    const Lanes w = load(block + kOmega * kLanes), w2 = load(block + kOmega2 * kLanes);
-    for (int d = 0; d < 6; ++d) {
+  clear(out);
+  const double* end = blocks_.data() + blocks_.size();
+  for (int i = 0; i < active_count_; ++i) {
+    const int d = active_[i];
+    Lanes pose(0.0), rate(0.0), accel(0.0);
+    for (const double* block = blocks_.data(); block != end; block += kBlockSize) {
+      const Lanes zr = load(block + kPhasorRe * kLanes), zi = load(block + kPhasorIm * kLanes);
       const Lanes hr = load(block + (kResponse + 2 * d) * kLanes), hi = load(block + (kResponse + 2 * d + 1) * kLanes);
       const Lanes re = hr * zr - hi * zi, im = hr * zi + hi * zr;
-      pose[d] += re;
-      rate[d] += w * im;
-      accel[d] += w2 * re;
+      pose += re;
+      rate += load(block + kOmega * kLanes) * im;
+      accel += load(block + kOmega2 * kLanes) * re;
     }
+    out.pose[d] = sum_lanes(pose);
+    out.rate[d] = -sum_lanes(rate);
+    out.accel[d] = -sum_lanes(accel);
+  }
+  for (double* block = blocks_.data(); block != end; block += kBlockSize) {
+    const Lanes zr = load(block + kPhasorRe * kLanes), zi = load(block + kPhasorIm * kLanes);
     const Lanes rr = load(block + kRotationRe * kLanes), ri = load(block + kRotationIm * kLanes);
     store(block + kPhasorRe * kLanes, zr * rr - zi * ri);
     store(block + kPhasorIm * kLanes, zr * ri + zi * rr);
-  }
-  for (int d = 0; d < 6; ++d) {
-    double p = 0, r = 0, a = 0;
-    for (int lane = 0; lane < kLanes; ++lane) {
-      p += pose[d].lane(lane);
-      r += rate[d].lane(lane);
-      a += accel[d].lane(lane);
-    }
-    out.pose[d] = p;
-    out.rate[d] = -r;
-    out.accel[d] = -a;
   }
   ++n_;
 }

@@ -272,6 +272,8 @@ class ShipMotionSampler {
   // held as plain doubles so this class's layout does not depend on the
   // compiler's target.
   std::vector<double> blocks_;
+  std::array<int, 6> active_{};  // the degrees of freedom with a response
+  int active_count_ = 0;
 };
 
 // count samples from start, step apart (convenience over ShipMotionSampler).
