@@ -155,3 +155,12 @@ add_dependencies(identification_loop_test gsp)
 gsp_test(sea_state_cli_test sea_state_cli_test.cpp)
 target_compile_definitions(sea_state_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sea_state_cli_test gsp)
+
+# The peer: gsp's forward dynamics against MuJoCo's mj_forward, where MuJoCo is installed.
+include(${PROJECT_SOURCE_DIR}/bench/peer/mujoco_peer.cmake)
+if(TARGET gsp_mujoco_peer)
+  add_executable(mujoco_agreement_test mujoco_agreement_test.cpp)
+  target_link_libraries(mujoco_agreement_test PRIVATE gsp_mujoco_peer gsp_test_support GTest::gtest_main)
+  target_compile_options(mujoco_agreement_test PRIVATE -Wall -Wextra)
+  gtest_discover_tests(mujoco_agreement_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS peer)
+endif()
