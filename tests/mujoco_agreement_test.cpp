@@ -59,6 +59,15 @@ TEST(MujocoAgreement, TheModelHasTheDualStagesCoordinatesAndClosures) {
   EXPECT_EQ(mj->model()->nq, 50);  // the plates' quaternions
   EXPECT_EQ(mj->model()->neq, 12);
   EXPECT_EQ(mj->model()->nu, 0);
+
+  double mass = 0;  // every body of both stages above the ground
+  for (const StageModel* s : {&robots().lower, &robots().upper}) {
+    for (const LegBodies& leg : s->robot.legs)
+      mass += leg.base_cross.mass + leg.cylinder.mass + leg.piston.mass + leg.top_cross.mass;
+    mass += s->robot.plate.mass + s->robot.payload.mass;
+  }
+  EXPECT_NEAR(mj_getTotalmass(mj->model()), mass, 1e-9);
+  EXPECT_NEAR(mass, 1359.9 + 123.2, 0.1);  // docs/model.md section 4
 }
 
 TEST(MujocoAgreement, TheRefusedTextIsReportedWithMuJoCosError) {

@@ -1,10 +1,11 @@
 // gsp's coupled forward dynamics against MuJoCo's mj_forward on the same
 // state and leg forces: both engines' p'' in gsp's coordinates.
 //
-// MuJoCo's closures are soft: its solver leaves each constraint's
-// acceleration off by its regulariser R = (1 - d) / d times the constraint
-// space's diagonal, d = 0.9999 at the stiffest (Closures::stiffest), so p''
-// can agree to about 1e-4 relative and no better; that is MuJoCo's model, not
+// MuJoCo's closures are soft: each one's acceleration is left off by its
+// force times the regulariser R = (1 - d) / d times an estimate of the
+// constraint space's diagonal, d = 0.9999 at the stiffest (Closures::stiffest),
+// so p'' can agree to a few 1e-4 relative and no better (1.5e-4 to 4.2e-4 on the
+// test's and the benchmark's states); that is MuJoCo's model, not
 // a solver tolerance. MuJoCo also leaves the closures' velocity product
 // J' q' out of its constraint model (MujocoDualStage::forwardWithVelocityProduct),
 // which moves its p'' by about 1e-2 relative at the benchmark's rates; the
