@@ -5,6 +5,7 @@
 #include "operability_case.h"
 #include "operability_screening.h"
 #include "simulate_description.h"
+#include "simulate_study.h"
 
 #include "gsp/excitation_design.h"
 #include "gsp/identification.h"
@@ -154,6 +155,26 @@ void BM_OperabilityCase(benchmark::State& state, bool on_deck) {
   if (!outcome.workable()) state.SkipWithError(("the case was to be workable: " + outcome.cause).c_str());
   state.counters["cases_per_core_second"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
+// The same case as a plain run: its scenario through runScenario, rows at
+// the default output period and no limits watched; a case's cost over it is
+// the sweep's own (every tick's row built and checked).
+void BM_OperabilityCaseAsARun(benchmark::State& state) {
+  studies::OperabilityOptions setup;
+  std::vector<std::string> warnings;
+  studies::loadSweepInputs(setup, warnings);
+  studies::SimulateOptions scenario = studies::operabilityScenario(setup, {1.0, 6.0, 180.0, 1});
+  scenario.output_period = studies::SimulateOptions{}.output_period;
+  studies::ScenarioObserver nobody;
+  for (auto _ : state) {
+    const studies::ScenarioOutcome run = studies::runScenario(scenario, nobody);
+    if (!run.runs.front().result.status.ok()) state.SkipWithError("the case's run was to reach its end");
+  }
+}
+BENCHMARK(BM_OperabilityCaseAsARun)
+    ->Name("operability/case_60s_as_a_plain_run")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+
 BENCHMARK_CAPTURE(BM_OperabilityCase, lab, false)
     ->Name("operability/case_60s_workable")
     ->Unit(benchmark::kMillisecond)
