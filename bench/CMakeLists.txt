@@ -27,6 +27,14 @@ endif()
 
 set(outputs)
 set(commands)
+# The peer: MuJoCo's mj_forward on the same dual stage (bench/peer/), where
+# MuJoCo is installed (libmujoco-dev). Its ratio is the README's figure.
+include(${CMAKE_CURRENT_SOURCE_DIR}/peer/mujoco_peer.cmake)
+if(TARGET gsp_mujoco_peer)
+  gsp_benchmark(bench_peers peers_bench.cpp)
+  target_link_libraries(bench_peers PRIVATE gsp_mujoco_peer)
+  list(APPEND runs bench_peers)
+endif()
 foreach(b IN LISTS runs)
   list(APPEND commands COMMAND $<TARGET_FILE:${b}> --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
                                --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/${b}.json --benchmark_out_format=json)
@@ -36,11 +44,3 @@ add_custom_target(gsp_benchmarks ${commands}
   DEPENDS ${runs}
   COMMENT "Running the benchmarks (5 repetitions, medians)"
   USES_TERMINAL)
-
-# The peer: MuJoCo's mj_forward on the same dual stage (bench/peer/), where
-# MuJoCo is installed (libmujoco-dev). Its ratio is the README's figure.
-include(${CMAKE_CURRENT_SOURCE_DIR}/peer/mujoco_peer.cmake)
-if(TARGET gsp_mujoco_peer)
-  gsp_benchmark(bench_peers peers_bench.cpp)
-  target_link_libraries(bench_peers PRIVATE gsp_mujoco_peer)
-endif()

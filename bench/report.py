@@ -61,6 +61,53 @@ def cpu_model():
     return f"{model}, {simd}"
 
 
+# (what, numerator, denominator or a callable of the rows, the most the ratio
+# may be or the least for a speed-up): the speed targets users wait on.
+FD = "coupled_forward_dynamics/generated"
+CT_RUN = "main_job_60s/computed_torque_coupled/iterations:1"
+PAPER_RUN = "main_job_60s/paper_pd_coupled/iterations:1"
+PAPER_STEP = "controller_step/paper_pd/both_stages"
+CT_STEP = "controller_step/computed_torque/both_stages"
+
+
+def run_parts(step):
+    """A 60 s run's 240,000 forward evaluations (RK4 at 1 ms) and 60,000 steps."""
+    return lambda rows: 240000 * ns(rows[FD]) + 60000 * ns(rows[step])
+
+
+WAITS = [
+    ("MuJoCo's mj_forward vs gsp's coupled forward dynamics (speed-up)",
+     "peers/mj_forward/defaults", "peers/gsp_coupled_forward_dynamics", ">=", 30),
+    ("the paper's step vs one coupled forward dynamics", PAPER_STEP, FD, "<=", 0.5),
+    ("computed torque's step vs one coupled forward dynamics", CT_STEP, FD, "<=", 1.0),
+    ("the main job's plan (sea state's cap, fitted) vs a 60 s run streaming it",
+     "main_job_60s/plan_reference_sea_state/iterations:1", "main_job_60s/computed_torque_coupled_streamed/iterations:1",
+     "<=", 0.05),
+    ("the main job's plan held for several runs vs a 60 s run",
+     "main_job_60s/plan_reference_sea_state_held/iterations:1", CT_RUN, "<=", 0.05),
+    ("a plan fitted without a cap (30 halvings, 2 % back-off, the limit above) vs a 60 s run",
+     "main_job_60s/plan_reference/iterations:1", CT_RUN, "<=", 0.05),
+    ("an operability case vs its scenario as a plain run",
+     "operability/case_60s_workable/iterations:2", "operability/case_60s_as_a_plain_run/iterations:2", "<=", 1.2),
+    ("a 60 s computed-torque run vs its forward evaluations and steps", CT_RUN, run_parts(CT_STEP), "<=", 1.25),
+    ("a 60 s paper's-law run vs its forward evaluations and steps", PAPER_RUN, run_parts(PAPER_STEP), "<=", 1.25),
+]
+
+
+def print_where_users_wait(rows):
+    print("\n| ratio | measured | target | met |")
+    print("|---|---|---|---|")
+    for what, top, bottom, sense, target in WAITS:
+        try:
+            t = ns(rows[top])
+            b = bottom(rows) if callable(bottom) else ns(rows[bottom])
+        except KeyError:
+            continue  # not in this run (bench_peers needs MuJoCo)
+        r = t / b
+        met = r >= target if sense == ">=" else r <= target
+        print(f"| {what} | {r:.3g} ({fmt_time(t)} / {fmt_time(b)}) | {sense} {target:g} | {'yes' if met else 'no'} |")
+
+
 def main():
     rows, context = medians(sys.argv[1] if len(sys.argv) > 1 else ".")
     print(f"Machine: {cpu_model()}; {context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz; "
@@ -98,6 +145,8 @@ def main():
         if name in rows:
             t = ns(rows[name])
             print(f"| {what} | {fmt_time(t)} | {fmt_time(target)} | {'yes' if t <= target else 'no'} |")
+
+    print_where_users_wait(rows)
 
     print("\n| benchmark | median | allocs/call | notes |")
     print("|---|---|---|---|")
