@@ -32,7 +32,7 @@ Status check_stage(const StageModel& s, const Transform& T, const Pose& pose, do
   }
   if (!conditioning) return Status::success();
   RowMatrix6d Jd;
-  const Vector6d p = pose();
+  const auto& p = pose();  // a reference, or the angles made for it
   core::taskJacobian(p.data(), s.param.data(), lengths.data(), Jd.data());
   if (!Jd.allFinite()) return Status::failure(StatusCode::unreachable);
   return checkSingularity(s, Jd);
@@ -198,7 +198,7 @@ class SampleCheck {
     const Transform T1 = poseTransform(p1);
     if (m_.mounting != Mounting::deck) {
       Status s = check_stage(
-          m_.lower, T1, [&] { return p1; }, margin_, conditioning);
+          m_.lower, T1, [&]() -> const Vector6d& { return p1; }, margin_, conditioning);
       if (!s.ok()) return s.atStage(1);
     }
     // upperStagePose's transform, its angles only for the condition.
