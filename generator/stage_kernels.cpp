@@ -232,11 +232,13 @@ long cse_operations(const StageSymbols& s, const std::vector<ex>& values) {
   KernelInput all{"all", ""};
   for (const symbol& p : s.param)
     all.symbols.push_back(p);
-  for (const std::vector<Coordinate>* group : {&s.base, &s.twist, &s.X})
+  for (const std::vector<Coordinate>* group : {&s.base, &s.twist, &s.X, &s.joint_twist})
     for (const Coordinate& q : *group) {
       all.symbols.insert(all.symbols.end(), {q.value, q.rate});
       if (q.is_angle) all.symbols.insert(all.symbols.end(), {q.sin_value, q.cos_value});
     }
+  for (const symbol& g : s.joint_gravity)
+    all.symbols.push_back(g);
   k.inputs.push_back(all);
   k.outputs.push_back(dense_vector("v", "", values));
   OpCounts c;
@@ -293,11 +295,12 @@ std::unique_ptr<StageDerivation> derive_stage() {
   d->moving_plate = group_dynamics(d->moving.plate);
   d->twist_leg = group_dynamics(d->twist.legs[0]);
   d->twist_plate = group_dynamics(d->twist.plate);
+  d->joint_twist_leg = group_dynamics(joint_frame_leg(d->s));
   // The pose-based moving groups stay as derived: their expansion through the
   // base angles and the mount matrix is too large.
   for (GroupDynamics& g : d->leg)
     reduce_trig(d->s, g);
-  for (GroupDynamics* g : {&d->plate, &d->twist_leg, &d->twist_plate})
+  for (GroupDynamics* g : {&d->plate, &d->twist_leg, &d->twist_plate, &d->joint_twist_leg})
     reduce_trig(d->s, *g);
   return d;
 }

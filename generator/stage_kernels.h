@@ -21,6 +21,7 @@ struct StageDerivation {
   std::array<GroupDynamics, layout::kLegs> leg, moving_leg;
   GroupDynamics plate, moving_plate;
   GroupDynamics twist_leg, twist_plate;  // leg 1 and the plate over (twist, own coordinates)
+  GroupDynamics joint_twist_leg;         // leg 1 over (its joint frame's twist, d, theta, psi)
 };
 
 std::unique_ptr<StageDerivation> derive_stage();

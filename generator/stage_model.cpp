@@ -22,6 +22,11 @@ StageSymbols make_stage_symbols() {
     s.twist.push_back(make_speed(twist[k], k < 3 ? "m/s" : "rad/s"));
   for (int k = 0; k < L::kParam; ++k)
     s.param.push_back(symbol("param" + std::to_string(k)));
+  const char* const joint[6] = {"joint_vx", "joint_vy", "joint_vz", "joint_wx", "joint_wy", "joint_wz"};
+  for (int k = 0; k < 6; ++k)
+    s.joint_twist.push_back(make_speed(joint[k], k < 3 ? "m/s" : "rad/s"));
+  for (const char* g : {"joint_gx", "joint_gy", "joint_gz"})
+    s.joint_gravity.emplace_back(g);
   return s;
 }
 
@@ -85,6 +90,21 @@ RigidFrame base_frame(const StageSymbols& s, BaseMotion motion, std::vector<cons
   return f;
 }
 
+// Leg i's cross, cylinder and piston from its joint frame (b_i, Rz(phi_i)).
+struct LegBodies {
+  Body cross, cylinder, piston;
+};
+
+LegBodies leg_bodies(const StageSymbols& s, int i, const RigidFrame& joint) {
+  const Coordinate &d = s.d(i), &theta = s.theta(i), &psi = s.psi(i);
+  const RigidFrame cross = joint.rotated(Axis::x, theta);
+  const RigidFrame cylinder = cross.rotated(Axis::y, psi);
+  const RigidFrame piston = cylinder.translated({0, 0, d.value}, {0, 0, d.rate});
+  const int off = L::param_leg + i * L::kLegStride;
+  return {Body{cross, s.inertial(off + L::leg_cross)}, Body{cylinder, s.inertial(off + L::leg_cylinder)},
+          Body{piston, s.inertial(off + L::leg_piston)}};
+}
+
 }  // namespace
 
 RigidFrame posed_base_frame(const StageSymbols& s) {
@@ -111,25 +131,35 @@ StageModel build_stage(const StageSymbols& s, BaseMotion motion) {
 
   for (int i = 0; i < L::kLegs; ++i) {
     const auto p = [&](int k) -> ex { return s.leg_param(i, k); };
-    const Coordinate &d = s.d(i), &theta = s.theta(i), &psi = s.psi(i);
     const RigidFrame joint = base.translated(s.vec(L::param_leg + i * L::kLegStride + L::leg_b), zero3())
                                  .rotated(Axis::z, p(L::leg_cos_phi), p(L::leg_sin_phi), 0);
-    const RigidFrame cross = joint.rotated(Axis::x, theta);
-    const RigidFrame cylinder = cross.rotated(Axis::y, psi);
-    const RigidFrame piston = cylinder.translated({0, 0, d.value}, {0, 0, d.rate});
-    const int off = L::param_leg + i * L::kLegStride;
+    const LegBodies leg = leg_bodies(s, i, joint);
     BodyGroup& g = m.legs[i];
     g.coords = base_coords;
-    g.coords.insert(g.coords.end(), {&d, &theta, &psi});
-    g.bodies = {Body{cross, s.inertial(off + L::leg_cross)}, Body{cylinder, s.inertial(off + L::leg_cylinder)},
-                Body{piston, s.inertial(off + L::leg_piston)}};
+    g.coords.insert(g.coords.end(), {&s.d(i), &s.theta(i), &s.psi(i)});
+    g.bodies = {leg.cross, leg.cylinder, leg.piston};
 
-    m.leg_axis[i] = {cylinder.R[0][2], cylinder.R[1][2], cylinder.R[2][2]};
-    m.closure[i] = piston.o - (plate.o + mul(plate.R, s.vec(off + L::leg_a)));
-    m.closure_coords[i] = {&d, &theta, &psi};
+    const Mat3& leg_R = leg.cylinder.frame.R;
+    m.leg_axis[i] = {leg_R[0][2], leg_R[1][2], leg_R[2][2]};
+    m.closure[i] = leg.piston.frame.o - (plate.o + mul(plate.R, s.vec(L::param_leg + i * L::kLegStride + L::leg_a)));
+    m.closure_coords[i] = {&s.d(i), &s.theta(i), &s.psi(i)};
     m.closure_coords[i].insert(m.closure_coords[i].end(), plate_pose.begin(), plate_pose.end());
   }
   return m;
+}
+
+BodyGroup joint_frame_leg(const StageSymbols& s) {
+  RigidFrame joint;
+  joint.v = {s.joint_twist[0].rate, s.joint_twist[1].rate, s.joint_twist[2].rate};
+  joint.w = {s.joint_twist[3].rate, s.joint_twist[4].rate, s.joint_twist[5].rate};
+  joint.g = {s.joint_gravity[0], s.joint_gravity[1], s.joint_gravity[2]};
+  const LegBodies leg = leg_bodies(s, 0, joint);
+  BodyGroup g;
+  for (const Coordinate& c : s.joint_twist)
+    g.coords.push_back(&c);
+  g.coords.insert(g.coords.end(), {&s.d(0), &s.theta(0), &s.psi(0)});
+  g.bodies = {leg.cross, leg.cylinder, leg.piston};
+  return g;
 }
 
 }  // namespace gsp::derive

@@ -18,6 +18,10 @@ struct StageSymbols {
   std::vector<Coordinate> twist;  // 6: the base's twist (v, w) in its own axes (speeds only)
   std::vector<Coordinate> X;      // 24: d, theta, psi, plate pose
   std::vector<symbol> param;      // layout::kParam
+  // A leg's view of the base motion in its joint frame (b_i, Rz(phi_i)): the
+  // twist there and gravity in its axes (moving_task_space's leg helper).
+  std::vector<Coordinate> joint_twist;  // 6
+  std::vector<symbol> joint_gravity;    // 3
 
   const Coordinate& d(int leg) const { return X[layout::x_d + leg]; }
   const Coordinate& theta(int leg) const { return X[layout::x_theta + leg]; }
@@ -63,6 +67,11 @@ struct StageModel {
 };
 
 StageModel build_stage(const StageSymbols& s, BaseMotion base_motion);
+
+// Leg 1's bodies over (joint twist, d, theta, psi) in its joint frame, which
+// moves with StageSymbols::joint_twist under gravity joint_gravity: the leg's
+// dynamics free of b_1 and phi_1.
+BodyGroup joint_frame_leg(const StageSymbols& s);
 
 // The frame of the base itself when its pose is coordinates (BaseMotion::pose):
 // its velocities give the twist map of the base_twist kernel.

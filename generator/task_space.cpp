@@ -2,6 +2,9 @@
 
 #include "stage_kernels.h"
 
+#include <functional>
+#include <stdexcept>
+
 namespace gsp::derive {
 
 namespace L = layout;
@@ -22,12 +25,35 @@ void bind_to(Kernel& k, const symbol& s, const ex& value, const std::string& nam
   k.bindings.push_back({s, value, name});
 }
 
+// Binds the values to locals, an entry equal to an earlier one or to its
+// negation as that local (M's rows of theta and of the joint frame's w_x
+// coincide): the algebra that follows then sees the structure.
+class Binder {
+ public:
+  Binder(Kernel& k, std::string name) : k_(k), name_(std::move(name)) {}
+  ex operator()(const std::string& suffix, const ex& value) {
+    if (value.is_zero()) return 0;
+    for (const auto& [v, sym] : bound_) {
+      if ((value - v).expand().is_zero()) return sym;
+      if ((value + v).expand().is_zero()) return -sym;
+    }
+    const ex sym = bind_local(k_, name_ + "_" + suffix, value);
+    bound_.emplace_back(value, sym);
+    return sym;
+  }
+
+ private:
+  Kernel& k_;
+  std::string name_;
+  std::vector<std::pair<ex, ex>> bound_;
+};
+
 ExMatrix bind_matrix(Kernel& k, const std::string& name, const ExMatrix& m, bool symmetric) {
+  Binder bind(k, name);
   ExMatrix b = zeros(m.size(), m.empty() ? 0 : m[0].size());
   for (size_t r = 0; r < m.size(); ++r)
     for (size_t c = 0; c < (symmetric ? r + 1 : m[r].size()); ++c)
-      if (!m[r][c].is_zero())
-        b[r][c] = bind_local(k, name + "_" + std::to_string(r) + "_" + std::to_string(c), m[r][c]);
+      b[r][c] = bind(std::to_string(r) + "_" + std::to_string(c), m[r][c]);
   if (symmetric)
     for (size_t r = 0; r < m.size(); ++r)
       for (size_t c = r + 1; c < m.size(); ++c)
@@ -36,9 +62,10 @@ ExMatrix bind_matrix(Kernel& k, const std::string& name, const ExMatrix& m, bool
 }
 
 std::vector<ex> bind_vector(Kernel& k, const std::string& name, const std::vector<ex>& v) {
+  Binder bind(k, name);
   std::vector<ex> b;
   for (size_t r = 0; r < v.size(); ++r)
-    b.push_back(v[r].is_zero() ? ex(0) : bind_local(k, name + "_" + std::to_string(r), v[r]));
+    b.push_back(bind(std::to_string(r), v[r]));
   return b;
 }
 
@@ -49,11 +76,114 @@ Coords plate_coords(const StageSymbols& s) {
   return c;
 }
 
-std::vector<ex> plate_trig(const StageSymbols& s) {
-  std::vector<ex> t;
-  for (int k = 3; k < 6; ++k)
-    t.insert(t.end(), {s.plate(k).sin_value, s.plate(k).cos_value});
+// The plate's orientation, handed from the plate-level part to the leg
+// helper so that no leg expands it: R, the axes e_k of its angles (dR/dq_k =
+// [e_k]x R, so d(R a)/dq_k = e_k x R a) and, with rates, its angular
+// velocity w = E q' in base axes and w' at zero angular accelerations. A leg
+// then needs only these and its a_i: (R a)' = w x R a and, at zero
+// accelerations, (R a)'' = w' x R a + w x (w x R a).
+constexpr int kFrameSize = 9 + 9 + 3 + 3;
+constexpr int kFrameStaticSize = 9 + 9;  // without rates: R and E
+
+const std::vector<symbol>& frame_symbols() {
+  static const std::vector<symbol> f = [] {
+    std::vector<symbol> v;
+    for (int k = 0; k < kFrameSize; ++k)
+      v.emplace_back("frame" + std::to_string(k));
+    return v;
+  }();
+  return f;
+}
+
+Coords plate_angles(const StageSymbols& s) { return {&s.plate(3), &s.plate(4), &s.plate(5)}; }
+
+Mat3 transposed(const Mat3& m) {
+  Mat3 t;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      t[r][c] = m[c][r];
   return t;
+}
+
+bool reduces_to_zero(const ex& e, const Coords& angles) { return reduce_trig(e, angles, true).is_zero(); }
+
+// The axis of each plate angle in base axes, columns of E, from dR/dq_k R^T
+// = [e_k]x. Checks dR/dq_k = [e_k]x R and, for w = E q', the second time
+// derivative of R at zero accelerations, [w']x R + [w]x [w]x R.
+Mat3 plate_axes(const StageDerivation& d) {
+  const Mat3& R = d.fixed.plate_R;
+  const Coords angles = plate_angles(d.s);
+  Mat3 E;
+  for (int k = 0; k < 3; ++k) {
+    Mat3 dR;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        dR[r][c] = partial(R[r][c], *angles[k]);
+    const Mat3 skew = mul(dR, transposed(R));
+    const Vec3 e = {reduce_trig(skew[2][1], angles), reduce_trig(skew[0][2], angles), reduce_trig(skew[1][0], angles)};
+    for (int c = 0; c < 3; ++c) {
+      E[c][k] = e[c];
+      const Vec3 column = {R[0][c], R[1][c], R[2][c]};
+      const Vec3 rotated = cross(e, column);
+      for (int r = 0; r < 3; ++r)
+        if (!reduces_to_zero(dR[r][c] - rotated[r], angles)) throw std::logic_error("plate_axes: dR/dq is not [e]x R");
+    }
+  }
+  Vec3 w = zero3(), w_dot;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k)
+      w[r] += E[r][k] * angles[k]->rate;
+    w_dot[r] = time_derivative(w[r], angles);
+  }
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 column = {R[0][c], R[1][c], R[2][c]};
+    const Vec3 second = cross(w_dot, column) + cross(w, cross(w, column));
+    for (int r = 0; r < 3; ++r)
+      if (!reduces_to_zero(time_derivative(time_derivative(R[r][c], angles), angles) - second[r], angles))
+        throw std::logic_error("plate_axes: R'' is not ([w']x + [w]x^2) R");
+  }
+  return E;
+}
+
+// The frame's entries as the plate part computes them: R and E = [e_1 e_2
+// e_3] row-major, w, w'.
+std::vector<ex> frame_values(const StageDerivation& d, bool with_rates) {
+  const Mat3& R = d.fixed.plate_R;
+  const Mat3 E = plate_axes(d);
+  const Coords angles = plate_angles(d.s);
+  std::vector<ex> v;
+  for (const Mat3* m : {&R, &E})
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        v.push_back((*m)[r][c]);
+  if (!with_rates) return v;
+  std::vector<ex> w(3, 0);
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k)
+      w[r] += E[r][k] * angles[k]->rate;
+    v.push_back(w[r]);
+  }
+  for (int r = 0; r < 3; ++r)
+    v.push_back(time_derivative(w[r], angles));
+  return v;
+}
+
+// The leg's view of the frame: entry k is its symbol, or the plate's value
+// where that is a number (E's zeros and ones).
+ex frame_entry(const std::vector<ex>& values, size_t k) {
+  return GiNaC::is_a<GiNaC::numeric>(values[k]) ? values[k] : ex(frame_symbols()[k]);
+}
+
+Mat3 frame_matrix(const std::vector<ex>& values, int m) {
+  Mat3 M;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      M[r][c] = frame_entry(values, 9 * m + 3 * r + c);
+  return M;
+}
+
+Vec3 frame_vector(const std::vector<ex>& values, size_t first) {
+  return {frame_entry(values, first), frame_entry(values, first + 1), frame_entry(values, first + 2)};
 }
 
 KernelInput values_input(const std::string& name, const std::string& doc, const Coords& c) {
@@ -110,9 +240,11 @@ Kernel plate_part(const std::string& name, const std::string& doc, const StageDe
   if (with_twist) k.inputs.push_back(twist_input(d.s));
   k.inputs.push_back(param_input(d.s));
   bind_trig(k, plate_coords(d.s));
-  KernelOutput trig = dense_vector("trig", "sin, cos of alpha, beta, gamma", plate_trig(d.s));
-  trig.local = true;
-  k.outputs.push_back(trig);
+  KernelOutput frame =
+      dense_vector("frame", "R and the angles' axes E row-major, w and w' at zero angular accelerations",
+                   frame_values(d, with_rates));
+  frame.local = true;
+  k.outputs.push_back(frame);
   return k;
 }
 
@@ -124,8 +256,10 @@ Kernel leg_part(const std::string& name, const StageDerivation& d, bool with_rat
   k.doc = "one leg's share of " + name;
   k.inputs.push_back(values_input("p", "plate pose", plate_coords(s)));
   if (with_rates) k.inputs.push_back(rates_input("pd", "its rates", plate_coords(s)));
-  KernelInput trig{"trig", "sin, cos of alpha, beta, gamma", plate_trig(s), {}};
-  k.inputs.push_back(trig);
+  const std::vector<symbol>& f = frame_symbols();
+  KernelInput frame{"frame", "the plate's orientation (plate part)",
+                    std::vector<ex>(f.begin(), f.begin() + (with_rates ? kFrameSize : kFrameStaticSize))};
+  k.inputs.push_back(frame);
   if (with_twist) k.inputs.push_back(twist_input(s));
   KernelInput leg{kLegInput, "this leg's parameters", {}, {}};
   leg.call_argument = "param + layout::param_leg + i * layout::kLegStride";
@@ -155,24 +289,42 @@ KernelOutput helper_filled(KernelOutput o) {
 }
 
 // Closed-form inverse kinematics of leg 1 and its velocity map:
-// q' = H p', q'' = H p'' + s.
+// q' = H p', q'' = H p'' + s, with H = K L: L = dl/dp (3 x 6) from the
+// plate's frame, K = dq/dl (3 x 3) from the leg's joint angles.
 struct LegKinematics {
+  ExMatrix K;         // 3 x 3
+  ExMatrix L;         // 3 x 6: [identity, e_alpha x r, e_beta x r, e_gamma x r], r = R a
   ExMatrix H;         // 3 x 6, rows d, theta, psi
   std::vector<ex> s;  // 3
 };
+
+// The leg's own part of the closure in its joint frame (b_i and phi_i
+// taken out): the piston's origin d u(theta, psi).
+Vec3 joint_frame_piston(const StageSymbols& s) {
+  return RigidFrame()
+      .rotated(Axis::x, s.theta(0))
+      .rotated(Axis::y, s.psi(0))
+      .translated({0, 0, s.d(0).value}, zero3())
+      .o;
+}
 
 LegKinematics bind_leg_kinematics(Kernel& k, const StageDerivation& d) {
   const StageSymbols& s = d.s;
   const StageModel& m = d.fixed;
   const Coords plate = plate_coords(s);
   const Coordinate &dq = s.d(0), &theta = s.theta(0), &psi = s.psi(0);
+  const std::vector<ex> frame = frame_values(d, true);
 
-  const Vec3 l = m.plate_t + mul(m.plate_R, s.vec(L::leg_a)) - s.vec(L::leg_b);
+  // l = t + r - b with r = R a.
+  const Vec3 r_value = mul(frame_matrix(frame, 0), s.vec(L::leg_a));
+  const Vec3 r = {bind_local(k, "r_x", r_value[0]), bind_local(k, "r_y", r_value[1]), bind_local(k, "r_z", r_value[2])};
+  const Vec3 l = m.plate_t + r - s.vec(L::leg_b);
   const Vec3 lb = {bind_local(k, "l_x", l[0]), bind_local(k, "l_y", l[1]), bind_local(k, "l_z", l[2])};
   bind_to(k, dq.value, sqrt(dot(lb, lb)), "d");
   // Reciprocals stay powers of the bound symbols, so GiNaC cancels d * d^-2.
   const ex inv_d = 1 / dq.value;
-  const Vec3 u = inv_d * lb;
+  const Vec3 u = {bind_local(k, "u_x", lb[0] * inv_d), bind_local(k, "u_y", lb[1] * inv_d),
+                  bind_local(k, "u_z", lb[2] * inv_d)};
   // Leg axis in the joint frame: Rz(phi)^T u = (s_psi, -s_theta c_psi, c_theta c_psi).
   const ex cphi = s.leg_param(0, L::leg_cos_phi), sphi = s.leg_param(0, L::leg_sin_phi);
   const ex ux = cphi * u[0] + sphi * u[1], uy = -sphi * u[0] + cphi * u[1];
@@ -183,32 +335,73 @@ LegKinematics bind_leg_kinematics(Kernel& k, const StageDerivation& d) {
   bind_to(k, theta.sin_value, -uy * inv_cpsi, "s_theta");
   bind_to(k, theta.cos_value, uz * inv_cpsi, "c_theta");
 
-  // G_q = [u, d du/dtheta, d du/dpsi] has orthogonal columns of lengths
-  // 1, d c_psi and d, so G_q^{-1} = diag(1, 1/(d c_psi)^2, 1/d^2) G_q^T.
+  LegKinematics lk;
+  // The partials of l by the plate's angles: e_k x r.
+  const Mat3 E = frame_matrix(frame, 1);
+  lk.L = zeros(3, 6);
+  for (int row = 0; row < 3; ++row)
+    lk.L[row][row] = 1;
+  for (int angle = 0; angle < 3; ++angle) {
+    const Vec3 column = cross({E[0][angle], E[1][angle], E[2][angle]}, r);
+    for (int row = 0; row < 3; ++row)
+      lk.L[row][3 + angle] =
+          column[row].is_zero()
+              ? ex(0)
+              : bind_local(k, "L_" + std::to_string(row) + "_" + std::to_string(3 + angle), column[row]);
+  }
+
+  // The closure f = b + d u - l: G_q = df/dq = [u, d du/dtheta, d du/dpsi]
+  // has orthogonal columns of lengths 1, d c_psi and d, so K = G_q^{-1} =
+  // diag(1, 1/(d c_psi)^2, 1/d^2) G_q^T, and q' = K l'. Its first row is u.
   const Coords q = {&dq, &theta, &psi};
   const ex norm2[3] = {1, inv_d * inv_d * inv_cpsi * inv_cpsi, inv_d * inv_d};
-  ExMatrix K = zeros(3, 3), H = zeros(3, 6);
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      K[r][c] = norm2[r] * partial(m.closure[0][c], *q[r]);
-  for (int r = 0; r < 3; ++r)
+  // Row 1 is d du/dtheta / (d c_psi)^2: a unit vector over d c_psi.
+  const ex inv_dc = bind_local(k, "inv_d_c_psi", inv_d * inv_cpsi);
+  ExMatrix K = zeros(3, 3);
+  for (int row = 0; row < 3; ++row)
+    for (int c = 0; c < 3; ++c) {
+      const ex g = partial(m.closure[0][c], *q[row]);
+      K[row][c] = row == 0 ? u[c] : row == 1 ? (g * inv_d * inv_cpsi).expand() * inv_dc : (norm2[row] * g).expand();
+    }
+  lk.K = bind_matrix(k, "K", K, false);
+  ExMatrix H = zeros(3, 6);
+  for (int row = 0; row < 3; ++row)
     for (int c = 0; c < 6; ++c)
       for (int j = 0; j < 3; ++j)
-        H[r][c] -= K[r][j] * partial(m.closure[0][j], *plate[c]);
-  LegKinematics lk;
+        H[row][c] += lk.K[row][j] * lk.L[j][c];
   lk.H = bind_matrix(k, "H", H, false);
+  // l' = t' + w x r (the sum of L's columns times the rates).
+  const Vec3 w = frame_vector(frame, 18), w_dot = frame_vector(frame, 21);
+  const Vec3 r_rate_value = cross(w, r);
+  const Vec3 r_rate = {bind_local(k, "r_dot_x", r_rate_value[0]), bind_local(k, "r_dot_y", r_rate_value[1]),
+                       bind_local(k, "r_dot_z", r_rate_value[2])};
+  std::vector<ex> l_rate(3, 0);
+  for (int j = 0; j < 3; ++j)
+    l_rate[j] = plate[j]->rate + r_rate[j];
+  l_rate = bind_vector(k, "l_dot", l_rate);
   const char* const rate_names[3] = {"d_dot", "theta_dot", "psi_dot"};
-  for (int r = 0; r < 3; ++r) {
+  for (int row = 0; row < 3; ++row) {
     ex rate = 0;
-    for (int c = 0; c < 6; ++c)
-      rate += lk.H[r][c] * plate[c]->rate;
-    bind_to(k, q[r]->rate, rate, rate_names[r]);
-  }
-  std::vector<ex> bias(3, 0);
-  const Coords& c = m.closure_coords[0];
-  for (int r = 0; r < 3; ++r)
     for (int j = 0; j < 3; ++j)
-      bias[r] -= K[r][j] * time_derivative(time_derivative(m.closure[0][j], c), c);
+      rate += lk.K[row][j] * l_rate[j];
+    bind_to(k, q[row]->rate, rate, rate_names[row]);
+  }
+  // f'' = 0 at zero accelerations: s = -K (f_q'' - R'' a), f_q the leg's own
+  // part. K f_q'' is invariant under the joint frame's rotation Rz(phi), so
+  // it is taken in that frame, where sin^2 + cos^2 = 1 reduces it to the
+  // leg's centripetal and Coriolis terms.
+  const Vec3 piston = joint_frame_piston(s);
+  const Vec3 plate_bias = cross(w_dot, r) + cross(w, r_rate);
+  std::vector<ex> bias(3, 0);
+  for (int row = 0; row < 3; ++row) {
+    ex own = 0;
+    for (int j = 0; j < 3; ++j) {
+      const ex g = row == 0 ? partial(piston[j], dq) : norm2[row] * partial(piston[j], *q[row]);
+      own -= g * time_derivative(time_derivative(piston[j], q), q);
+      bias[row] += lk.K[row][j] * plate_bias[j];
+    }
+    bias[row] += reduce_trig(own, {&theta, &psi});
+  }
   lk.s = bind_vector(k, "s", bias);
   return lk;
 }
@@ -247,6 +440,49 @@ struct Reduced {
     add(g.M, g.h, g.P, E, std::vector<ex>(Mbar.size(), 0));
   }
 };
+
+// Adds one leg's group of bodies through H = K L: its model is first taken
+// to the leg vector's coordinates (K^T M K, K^T (M s + h), K^T P: as many
+// rows as its own coordinates), then mapped by L, whose translation columns
+// are the identity. Cheaper than forming H^T M H directly. K's leading
+// `closed` rows and columns are a constant map (a moving base's joint
+// twist): that block of K^T M K is formed in closed form and passed through
+// `simplify`.
+void add_leg(Reduced& reduced, Kernel& leg, const ExMatrix& M, const std::vector<ex>& h, const std::vector<ex>& P,
+             const ExMatrix& K, const ExMatrix& L, const std::vector<ex>& s, size_t closed = 0,
+             const std::function<ex(const ex&)>& simplify = {}) {
+  const size_t n = M.size();
+  ExMatrix MK = zeros(n, n), W = zeros(n, n);
+  std::vector<ex> force(n, 0), gravity(n, 0);
+  for (size_t r = 0; r < n; ++r)
+    for (size_t c = closed; c < n; ++c)
+      for (size_t j = 0; j < n; ++j)
+        MK[r][c] += M[r][j] * K[j][c];
+  MK = bind_matrix(leg, "MK", MK, false);
+  for (size_t r = 0; r < n; ++r)
+    for (size_t c = 0; c <= r; ++c) {
+      if (r < closed) {
+        for (size_t j = 0; j < closed; ++j)
+          for (size_t i = 0; i < closed; ++i)
+            W[r][c] += K[j][r] * M[j][i] * K[i][c];
+        W[r][c] = simplify(W[r][c].expand());
+      } else {
+        for (size_t j = 0; j < n; ++j)
+          W[r][c] += K[j][c] * MK[j][r];
+      }
+    }
+  for (size_t r = 0; r < n; ++r) {
+    ex bias = h[r];
+    for (size_t j = 0; j < n; ++j)
+      bias += M[r][j] * s[j];
+    for (size_t c = 0; c < n; ++c) {
+      force[c] += K[r][c] * bias;
+      gravity[c] += K[r][c] * P[r];
+    }
+  }
+  reduced.add(bind_matrix(leg, "W", W, true), bind_vector(leg, "f", force), bind_vector(leg, "g", gravity), L,
+              std::vector<ex>(n, 0));
+}
 
 KernelOutput jd_row(const LegKinematics& lk) { return helper_output(dense_vector("Jd", "", lk.H[0]), 6, false); }
 
@@ -396,7 +632,8 @@ Kernel task_space_kernel(const StageDerivation& d) {
   const LegKinematics lk = bind_leg_kinematics(leg, d);
   const GroupDynamics& g = d.leg[0];
   Reduced legs(6);
-  legs.add(bind_matrix(leg, "M", g.M, true), bind_vector(leg, "h", g.h), bind_vector(leg, "P", g.P), lk.H, lk.s);
+  add_leg(legs, leg, bind_matrix(leg, "M", g.M, true), bind_vector(leg, "h", g.h), bind_vector(leg, "P", g.P), lk.K,
+          lk.L, lk.s);
   leg.outputs = {jd_row(lk), helper_output(symmetric_matrix("Mbar", "", legs.Mbar, false), 0, true),
                  helper_output(dense_vector("Cbar_pd", "", legs.Cbar), 0, true),
                  helper_output(dense_vector("Pbar", "", legs.Pbar), 0, true)};
@@ -418,19 +655,52 @@ Kernel moving_task_space_kernel(const StageDerivation& d) {
                         d, true, true);
   Kernel leg = leg_part(name, d, true, true);
   const LegKinematics lk = bind_leg_kinematics(leg, d);
-  // (twist, q)' = [E 0; 0 H] (twist, p)' and the bias [0; s].
-  ExMatrix H = zeros(9, 12);
-  std::vector<ex> s(9, 0);
+  // The leg's dynamics are taken in its joint frame (b, Rz(phi)), free of
+  // b and phi: the joint frame's twist is A twist (A constant per leg), its
+  // gravity Rz^T g. Then (joint twist, q)' = [A 0; 0 K] [E 0; 0 L] (twist, p)'
+  // and the bias is [0; s].
+  const StageSymbols& ss = d.s;
+  const Vec3 v = {ss.twist[0].rate, ss.twist[1].rate, ss.twist[2].rate};
+  const Vec3 w = {ss.twist[3].rate, ss.twist[4].rate, ss.twist[5].rate};
+  const Mat3 Rz = rotation(Axis::z, ss.leg_param(0, L::leg_cos_phi), ss.leg_param(0, L::leg_sin_phi));
+  const Vec3 joint_v = mul_transposed(Rz, v + cross(w, ss.vec(L::param_leg + L::leg_b)));
+  const Vec3 joint_w = mul_transposed(Rz, w);
+  const Vec3 joint_g =
+      mul_transposed(Rz, {ss.param[L::param_gravity], ss.param[L::param_gravity + 1], ss.param[L::param_gravity + 2]});
+  const std::vector<ex> joint_twist = {joint_v[0], joint_v[1], joint_v[2], joint_w[0], joint_w[1], joint_w[2]};
   for (int c = 0; c < 6; ++c)
-    H[c][c] = 1;
-  for (int row = 0; row < 3; ++row) {
+    bind_to(leg, GiNaC::ex_to<symbol>(ss.joint_twist[c].rate), joint_twist[c], ss.joint_twist[c].name);
+  for (int c = 0; c < 3; ++c)
+    bind_to(leg, ss.joint_gravity[c], joint_g[c], ss.joint_gravity[c].get_name());
+  ExMatrix K = zeros(9, 9), Lm = zeros(9, 12);
+  std::vector<ex> s(9, 0);
+  for (int row = 0; row < 6; ++row) {
+    Lm[row][row] = 1;
     for (int c = 0; c < 6; ++c)
-      H[6 + row][6 + c] = lk.H[row][c];
+      K[row][c] = joint_twist[row].diff(ss.twist[c].rate);
+  }
+  for (int row = 0; row < 3; ++row) {
+    for (int c = 0; c < 3; ++c)
+      K[6 + row][6 + c] = lk.K[row][c];
+    for (int c = 0; c < 6; ++c)
+      Lm[6 + row][6 + c] = lk.L[row][c];
     s[6 + row] = lk.s[row];
   }
-  const GroupDynamics& g = d.twist_leg;
+  const GroupDynamics& g = d.joint_twist_leg;
   Reduced legs(12);
-  legs.add(bind_matrix(leg, "M", g.M, true), bind_vector(leg, "h", g.h), bind_vector(leg, "P", g.P), H, s);
+  // K^T M K over the joint twist: c_phi^2 + s_phi^2 = 1 takes Rz(phi) out of
+  // the translational block and halves the rest.
+  const ex cphi = ss.leg_param(0, L::leg_cos_phi), sphi = ss.leg_param(0, L::leg_sin_phi);
+  const auto unit_phi = [&](const ex& e) {
+    ex x = e;
+    for (;;) {
+      const ex y = x.subs(GiNaC::exmap{{pow(sphi, 2), 1 - pow(cphi, 2)}}, GiNaC::subs_options::algebraic).expand();
+      if (y.is_equal(x)) return y;
+      x = y;
+    }
+  };
+  add_leg(legs, leg, bind_matrix(leg, "M", g.M, true), bind_vector(leg, "h", g.h), bind_vector(leg, "P", g.P), K, Lm, s,
+          6, unit_phi);
   leg.outputs = {jd_row(lk), helper_output(symmetric_matrix("Mbar", "", legs.Mbar, false), 0, true),
                  helper_output(dense_vector("Cbar_pd", "", legs.Cbar), 0, true),
                  helper_output(dense_vector("Pbar", "", legs.Pbar), 0, true)};
