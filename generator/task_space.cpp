@@ -37,7 +37,7 @@ class Binder {
       if ((value - v).expand().is_zero()) return sym;
       if ((value + v).expand().is_zero()) return -sym;
     }
-    const ex sym = bind_local(k_, name_ + "_" + suffix, value);
+    ex sym = bind_local(k_, name_ + "_" + suffix, value);
     bound_.emplace_back(value, sym);
     return sym;
   }
@@ -88,6 +88,7 @@ constexpr int kFrameStaticSize = 9 + 9;  // without rates: R and E
 const std::vector<symbol>& frame_symbols() {
   static const std::vector<symbol> f = [] {
     std::vector<symbol> v;
+    v.reserve(kFrameSize);
     for (int k = 0; k < kFrameSize; ++k)
       v.emplace_back("frame" + std::to_string(k));
     return v;
@@ -694,7 +695,7 @@ Kernel moving_task_space_kernel(const StageDerivation& d) {
   const auto unit_phi = [&](const ex& e) {
     ex x = e;
     for (;;) {
-      const ex y = x.subs(GiNaC::exmap{{pow(sphi, 2), 1 - pow(cphi, 2)}}, GiNaC::subs_options::algebraic).expand();
+      ex y = x.subs(GiNaC::exmap{{pow(sphi, 2), 1 - pow(cphi, 2)}}, GiNaC::subs_options::algebraic).expand();
       if (y.is_equal(x)) return y;
       x = y;
     }
