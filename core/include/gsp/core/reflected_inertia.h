@@ -10,6 +10,7 @@
 // not from the task_kinematics kernel (2,766 operations per stage).
 #pragma once
 
+#include "gsp/core/fast_kernels.h"
 #include "gsp/core/pose_motion.h"
 #include "gsp/core/types.h"
 
@@ -24,6 +25,59 @@ namespace gsp::core {
 // w = E(alpha, beta) (alpha', beta', gamma'):
 //   l' = t' + w x R a,   l''|p''=0 = E'(alpha', beta', gamma') x R a + w x (w x R a),
 //   d'' - J_d p'' = u . l''|p''=0 + (|l'|^2 - (u . l')^2) / d.
+namespace detail {
+
+#if GSP_PACKED_KERNELS
+// The legs in the SIMD lanes (the host's plant: a third of the time leg by
+// leg), the same arithmetic per leg; the last group's spare lanes repeat
+// leg 0.
+inline void legLengthBiasPacked(const FrameMotion<double>& f, const double* param, double* bias) {
+  namespace layout = gen::layout;
+  using P = KernelPack;
+  const auto cross = [](const P* x, const P* y, P* out) {
+    out[0] = x[1] * y[2] - x[2] * y[1];
+    out[1] = x[2] * y[0] - x[0] * y[2];
+    out[2] = x[0] * y[1] - x[1] * y[0];
+  };
+  P w[3], wd[3];
+  for (int k = 0; k < 3; ++k) {
+    w[k] = P(f.w[k]);
+    wd[k] = P(f.w_dot[k]);
+  }
+  for (int first = 0; first < layout::kLegs; first += P::lanes) {
+    P a[3], b[3];
+    for (int lane = 0; lane < P::lanes; ++lane) {
+      const int i = first + lane < layout::kLegs ? first + lane : 0;
+      const double* leg = param + layout::param_leg + i * layout::kLegStride;
+      for (int k = 0; k < 3; ++k) {
+        a[k].set_lane(lane, leg[layout::leg_a + k]);
+        b[k].set_lane(lane, leg[layout::leg_b + k]);
+      }
+    }
+    P ra[3], wr[3], l[3], ld[3], ldd[3], t1[3], t2[3];
+    for (int r = 0; r < 3; ++r)
+      ra[r] = P(f.T.R(r, 0)) * a[0] + P(f.T.R(r, 1)) * a[1] + P(f.T.R(r, 2)) * a[2];
+    cross(w, ra, wr);
+    cross(wd, ra, t1);
+    cross(w, wr, t2);
+    for (int k = 0; k < 3; ++k) {
+      l[k] = P(f.T.t[k]) + ra[k] - b[k];
+      ld[k] = P(f.v[k]) + wr[k];
+      ldd[k] = t1[k] + t2[k];
+    }
+    const P d2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2], d = sqrt(d2);
+    const P ul = l[0] * ld[0] + l[1] * ld[1] + l[2] * ld[2];
+    const P b_l = (l[0] * ldd[0] + l[1] * ldd[1] + l[2] * ldd[2] + (ld[0] * ld[0] + ld[1] * ld[1] + ld[2] * ld[2]) -
+                   ul * ul / d2) /
+                  d;
+    for (int lane = 0; lane < P::lanes && first + lane < layout::kLegs; ++lane)
+      bias[first + lane] = b_l.lane(lane);
+  }
+}
+#endif
+
+}  // namespace detail
+
 template <typename real>
 void legLengthBias(const real* p, const real* pd, const real* param, real* bias) {
   namespace layout = gen::layout;
@@ -32,6 +86,12 @@ void legLengthBias(const real* p, const real* pd, const real* param, real* bias)
   // in a firmware's image).
   const FrameMotion<real> f =
       frameMotion(poseWithRate<real>(Eigen::Map<const Vec6<real>>(p), Eigen::Map<const Vec6<real>>(pd)));
+#if GSP_PACKED_KERNELS
+  if constexpr (kPacked<real>) {
+    detail::legLengthBiasPacked(f, param, bias);
+    return;
+  }
+#endif
   for (int i = 0; i < layout::kLegs; ++i) {
     const real* leg = param + layout::param_leg + i * layout::kLegStride;
     const Eigen::Map<const Vec3<real>> a(leg + layout::leg_a), b(leg + layout::leg_b);
@@ -53,6 +113,19 @@ void addReflectedInertia(const real* reflected_mass, const RowMat6<real>& Jd, co
                          const real* param, int at, Matrix& Mbar, Vector& Cbar_pd) {
   real bias[6];
   legLengthBias(p, pd, param, bias);
+  if constexpr (kPacked<real>) {
+    // The host: Eigen's vectorised products, the lower triangle mirrored.
+    const Eigen::Map<const Vec6<real>> mr(reflected_mass), s(bias);
+    const RowMat6<real> JtM = Jd.transpose() * mr.asDiagonal();
+    const Mat6<real> block = JtM * Jd;
+    Cbar_pd.template segment<6>(at) += JtM * s;
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k <= j; ++k) {
+        Mbar(at + j, at + k) += block(j, k);
+        if (k != j) Mbar(at + k, at + j) += block(j, k);
+      }
+    return;
+  }
   for (int j = 0; j < 6; ++j) {
     real c = 0;
     for (int i = 0; i < 6; ++i)
