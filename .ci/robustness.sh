@@ -30,6 +30,8 @@
 #   under the sanitizers in SeaScreening.Linear*, SeaStateCli.* and the
 #   RAO readers in VesselRaos.* and fuzz_rao_table);
 # - leaves the soak out, as the plain ctest does (ctest -C soak -L soak).
+# - builds no MuJoCo peer test (tests/CMakeLists.txt: MuJoCo is not
+#   instrumented; the plain ctest runs it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

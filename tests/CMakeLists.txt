@@ -157,9 +157,13 @@ target_compile_definitions(sea_state_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp
 add_dependencies(sea_state_cli_test gsp)
 gsp_test(reference_plan_test reference_plan_test.cpp)
 
-# The peer: gsp's forward dynamics against MuJoCo's mj_forward, where MuJoCo is installed.
-include(${PROJECT_SOURCE_DIR}/bench/peer/mujoco_peer.cmake)
-if(TARGET gsp_mujoco_peer)
+# The peer: gsp's forward dynamics against MuJoCo's mj_forward, where MuJoCo is
+# installed; not in a sanitizer build (MuJoCo itself is not instrumented, and
+# the comparison is numbers, not memory safety).
+if(NOT GSP_SANITIZE)
+  include(${PROJECT_SOURCE_DIR}/bench/peer/mujoco_peer.cmake)
+endif()
+if(TARGET gsp_mujoco_peer AND NOT GSP_SANITIZE)
   add_executable(mujoco_agreement_test mujoco_agreement_test.cpp)
   target_link_libraries(mujoco_agreement_test PRIVATE gsp_mujoco_peer gsp_test_support GTest::gtest_main)
   target_compile_options(mujoco_agreement_test PRIVATE -Wall -Wextra)
