@@ -1,6 +1,7 @@
 #include "gsp/scenario.h"
 
 #include "gsp/core/fast_kernels.h"
+#include "gsp/core/workspace_checks.h"
 #include "gsp/ship_motion.h"
 
 #include <algorithm>
@@ -13,24 +14,18 @@ namespace gsp {
 
 namespace {
 
-// Legs inside [min + margin, max - margin] with the plate at T, and J_d at
+// Legs inside [min + margin, max - margin] with the plate at T (the core's
+// stroke check on the margin-reduced strokes: six norms from T), and J_d at
 // the pose well conditioned when `conditioning` (the fit checks it on every
-// 10th sample, as the condition number changes slowly along a motion). The
-// lengths are six norms from T; only the condition needs the kinematics
-// kernel, at the pose `pose()` gives.
+// 10th sample, as the condition number changes slowly along a motion): only
+// that needs the kinematics kernel, at the pose `pose()` gives.
 template <class Pose>
 Status check_stage(const StageModel& s, const Transform& T, const Pose& pose, double margin, bool conditioning) {
-  Vector6d lengths;
-  core::legLengths(s.param.data(), T, lengths);
-  if (!lengths.allFinite()) return Status::failure(StatusCode::unreachable);
   const double room = margin * (s.leg_max - s.leg_min);
-  for (int i = 0; i < kLegs; ++i) {
-    if (lengths[i] < s.leg_min + room)
-      return Status::failure(StatusCode::leg_too_short, i, lengths[i], s.leg_min + room);
-    if (lengths[i] > s.leg_max - room)
-      return Status::failure(StatusCode::leg_too_long, i, lengths[i], s.leg_max - room);
-  }
+  const core::StageLimits<double> strokes{s.leg_min + room, s.leg_max - room};
+  if (Status st = core::checkStrokes(s.param.data(), strokes, 0, T); !st.ok()) return st;
   if (!conditioning) return Status::success();
+  Vector6d lengths;
   RowMatrix6d Jd;
   const auto& p = pose();  // a reference, or the angles made for it
   core::taskJacobian(p.data(), s.param.data(), lengths.data(), Jd.data());
@@ -51,9 +46,7 @@ Vector6d pose_at(const MotionSample& s, const Vector6d& home1, Scales scale) {
 
 PoseMotion reference_at(const MotionSample& s, const Vector6d& home1, Scales scale) {
   PoseMotion r;
-  r.p = home1;
-  r.p.head<3>() += scale.translations * s.pose.head<3>();
-  r.p.tail<3>() += scale.rotations * s.pose.tail<3>();
+  r.p = pose_at(s, home1, scale);
   r.pd << scale.translations * s.rate.head<3>(), scale.rotations * s.rate.tail<3>();
   r.pdd << scale.translations * s.accel.head<3>(), scale.rotations * s.accel.tail<3>();
   return r;
