@@ -27,23 +27,45 @@ namespace gsp::core {
 //   d'' - J_d p'' = u . l''|p''=0 + (|l'|^2 - (u . l')^2) / d.
 namespace detail {
 
-#if GSP_PACKED_KERNELS
-// The legs in the SIMD lanes (the host's plant: a third of the time leg by
-// leg), the same arithmetic per leg; the last group's spare lanes repeat
-// leg 0.
-inline void legLengthBiasPacked(const FrameMotion<double>& f, const double* param, double* bias) {
-  namespace layout = gen::layout;
-  using P = KernelPack;
-  const auto cross = [](const P* x, const P* y, P* out) {
+// One leg's s_d from its joints a (plate) and b (base), or as many legs' as
+// T has lanes (a SIMD pack): one formula for the scalar and the packed path.
+template <typename T, typename real>
+T legBias(const FrameMotion<real>& f, const T* a, const T* b) {
+  using std::sqrt;  // a pack's own sqrt by argument-dependent lookup
+  const auto cross = [](const T* x, const T* y, T* out) {
     out[0] = x[1] * y[2] - x[2] * y[1];
     out[1] = x[2] * y[0] - x[0] * y[2];
     out[2] = x[0] * y[1] - x[1] * y[0];
   };
-  P w[3], wd[3];
+  T w[3], wd[3], ra[3], wr[3], l[3], ld[3], ldd[3], t1[3], t2[3];
   for (int k = 0; k < 3; ++k) {
-    w[k] = P(f.w[k]);
-    wd[k] = P(f.w_dot[k]);
+    w[k] = T(f.w[k]);
+    wd[k] = T(f.w_dot[k]);
   }
+  for (int r = 0; r < 3; ++r)
+    ra[r] = T(f.T.R(r, 0)) * a[0] + T(f.T.R(r, 1)) * a[1] + T(f.T.R(r, 2)) * a[2];
+  cross(w, ra, wr);
+  cross(wd, ra, t1);
+  cross(w, wr, t2);
+  for (int k = 0; k < 3; ++k) {
+    l[k] = T(f.T.t[k]) + ra[k] - b[k];
+    ld[k] = T(f.v[k]) + wr[k];
+    ldd[k] = t1[k] + t2[k];
+  }
+  const T d2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2], d = sqrt(d2);
+  const T ul = l[0] * ld[0] + l[1] * ld[1] + l[2] * ld[2];
+  // u . l'' + (|l'|^2 - (u . l')^2) / d with u = l / d: one division.
+  return (l[0] * ldd[0] + l[1] * ldd[1] + l[2] * ldd[2] + (ld[0] * ld[0] + ld[1] * ld[1] + ld[2] * ld[2]) -
+          ul * ul / d2) /
+         d;
+}
+
+#if GSP_PACKED_KERNELS
+// The legs in the SIMD lanes (the host's plant: a third of the time leg by
+// leg); the last group's spare lanes repeat leg 0.
+inline void legLengthBiasPacked(const FrameMotion<double>& f, const double* param, double* bias) {
+  namespace layout = gen::layout;
+  using P = KernelPack;
   for (int first = 0; first < layout::kLegs; first += P::lanes) {
     P a[3], b[3];
     for (int lane = 0; lane < P::lanes; ++lane) {
@@ -54,24 +76,9 @@ inline void legLengthBiasPacked(const FrameMotion<double>& f, const double* para
         b[k].set_lane(lane, leg[layout::leg_b + k]);
       }
     }
-    P ra[3], wr[3], l[3], ld[3], ldd[3], t1[3], t2[3];
-    for (int r = 0; r < 3; ++r)
-      ra[r] = P(f.T.R(r, 0)) * a[0] + P(f.T.R(r, 1)) * a[1] + P(f.T.R(r, 2)) * a[2];
-    cross(w, ra, wr);
-    cross(wd, ra, t1);
-    cross(w, wr, t2);
-    for (int k = 0; k < 3; ++k) {
-      l[k] = P(f.T.t[k]) + ra[k] - b[k];
-      ld[k] = P(f.v[k]) + wr[k];
-      ldd[k] = t1[k] + t2[k];
-    }
-    const P d2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2], d = sqrt(d2);
-    const P ul = l[0] * ld[0] + l[1] * ld[1] + l[2] * ld[2];
-    const P b_l = (l[0] * ldd[0] + l[1] * ldd[1] + l[2] * ldd[2] + (ld[0] * ld[0] + ld[1] * ld[1] + ld[2] * ld[2]) -
-                   ul * ul / d2) /
-                  d;
+    const P s = legBias<P>(f, a, b);
     for (int lane = 0; lane < P::lanes && first + lane < layout::kLegs; ++lane)
-      bias[first + lane] = b_l.lane(lane);
+      bias[first + lane] = s.lane(lane);
   }
 }
 #endif
@@ -94,14 +101,7 @@ void legLengthBias(const real* p, const real* pd, const real* param, real* bias)
 #endif
   for (int i = 0; i < layout::kLegs; ++i) {
     const real* leg = param + layout::param_leg + i * layout::kLegStride;
-    const Eigen::Map<const Vec3<real>> a(leg + layout::leg_a), b(leg + layout::leg_b);
-    const Vec3<real> ra = f.T.R * a, wr = f.w.cross(ra);
-    const Vec3<real> l = f.T.t + ra - b;
-    const Vec3<real> ld = f.v + wr;
-    const Vec3<real> ldd = f.w_dot.cross(ra) + f.w.cross(wr);
-    const real d2 = l.squaredNorm(), d = std::sqrt(d2), ul = l.dot(ld);
-    // u . l'' + (|l'|^2 - (u . l')^2) / d with u = l / d: one division.
-    bias[i] = (l.dot(ldd) + ld.squaredNorm() - ul * ul / d2) / d;
+    bias[i] = detail::legBias<real>(f, leg + layout::leg_a, leg + layout::leg_b);
   }
 }
 
