@@ -51,10 +51,10 @@ const std::pair<const char*, Call> kPackedCalls[] = {
      }},
     {"task_gravity", [](const double* const* i, double* const* o) { core::taskGravity(i[0], i[1], o[0], o[1]); }},
     {"task_space",
-     [](const double* const* i, double* const* o) { core::taskSpace(i[0], i[1], i[2], o[0], o[1], o[2], o[3]); }},
+     [](const double* const* i, double* const* o) { core::taskSpace(i[0], i[1], i[2], o[0], o[1], o[2], o[3], o[4]); }},
     {"moving_task_space",
      [](const double* const* i, double* const* o) {
-       core::movingTaskSpace(i[0], i[1], i[2], i[3], o[0], o[1], o[2], o[3]);
+       core::movingTaskSpace(i[0], i[1], i[2], i[3], o[0], o[1], o[2], o[3], o[4]);
      }},
 };
 

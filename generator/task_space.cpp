@@ -487,6 +487,19 @@ void add_leg(Reduced& reduced, Kernel& leg, const ExMatrix& M, const std::vector
 
 KernelOutput jd_row(const LegKinematics& lk) { return helper_output(dense_vector("Jd", "", lk.H[0]), 6, false); }
 
+// Each leg length's acceleration at p'' = 0, s_d = d'' - J_d p'' (the d row
+// of q'' = H p'' + s, which the leg's bias already holds): the drives'
+// reflected inertia needs it (m_r J_d^T s_d in Cbar p'), and from here it
+// costs a store, not the plate's orientation again.
+KernelOutput leg_bias_row(const LegKinematics& lk) {
+  return helper_output(dense_vector("leg_bias", "", {lk.s[0]}), 1, false);
+}
+
+KernelOutput leg_bias_output() {
+  return helper_filled(dense_vector(
+      "leg_bias", "d'' - J_d p'' per leg (m/s^2): the legs' length accelerations at p'' = 0", std::vector<ex>(6, 0)));
+}
+
 KernelOutput jd_output() {
   KernelOutput o = dense_matrix("Jd", "J_d = dd/dp (6 x 6), row-major", zeros(6, 6));
   return helper_filled(o);
@@ -637,13 +650,14 @@ Kernel task_space_kernel(const StageDerivation& d) {
           lk.L, lk.s);
   leg.outputs = {jd_row(lk), helper_output(symmetric_matrix("Mbar", "", legs.Mbar, false), 0, true),
                  helper_output(dense_vector("Cbar_pd", "", legs.Cbar), 0, true),
-                 helper_output(dense_vector("Pbar", "", legs.Pbar), 0, true)};
+                 helper_output(dense_vector("Pbar", "", legs.Pbar), 0, true), leg_bias_row(lk)};
   Reduced plate(6);
   plate.add_direct(d.plate);
   k.outputs.push_back(jd_output());
   k.outputs.push_back(symmetric_matrix("Mbar", "lower triangle of Mbar, row-major", plate.Mbar, false));
   k.outputs.push_back(dense_vector("Cbar_pd", "Cbar p' = H^T (M s + C X')", plate.Cbar));
   k.outputs.push_back(dense_vector("Pbar", "H^T P", plate.Pbar));
+  k.outputs.push_back(leg_bias_output());
   finish(k, std::move(leg));
   return k;
 }
@@ -704,13 +718,14 @@ Kernel moving_task_space_kernel(const StageDerivation& d) {
           6, unit_phi);
   leg.outputs = {jd_row(lk), helper_output(symmetric_matrix("Mbar", "", legs.Mbar, false), 0, true),
                  helper_output(dense_vector("Cbar_pd", "", legs.Cbar), 0, true),
-                 helper_output(dense_vector("Pbar", "", legs.Pbar), 0, true)};
+                 helper_output(dense_vector("Pbar", "", legs.Pbar), 0, true), leg_bias_row(lk)};
   Reduced plate(12);
   plate.add_direct(d.twist_plate);
   k.outputs.push_back(jd_output());
   k.outputs.push_back(symmetric_matrix("Mbar", "lower triangle of Mbar (12 x 12), row-major", plate.Mbar, false));
   k.outputs.push_back(dense_vector("Cbar_pd", "velocity terms over (twist, p)", plate.Cbar));
   k.outputs.push_back(dense_vector("Pbar", "gravity terms over (twist, p)", plate.Pbar));
+  k.outputs.push_back(leg_bias_output());
   finish(k, std::move(leg));
   return k;
 }

@@ -18,11 +18,13 @@ Kernel task_kinematics_kernel(const StageDerivation& d);
 Kernel task_jacobian_kernel(const StageDerivation& d);
 // The paper's controller terms: J_d and Pbar.
 Kernel task_gravity_kernel(const StageDerivation& d);
-// The reduced model of a stage on a fixed base: J_d, Mbar, Cbar p', Pbar.
+// The reduced model of a stage on a fixed base: J_d, Mbar, Cbar p', Pbar and
+// the legs' length accelerations at p'' = 0 (the drives' reflected inertia).
 Kernel task_space_kernel(const StageDerivation& d);
 // The reduced model of a stage whose base moves with a given twist, over
 // (base twist, plate pose): J_d and the 12 x 12 Mbar, Cbar, Pbar, with
-// gravity in the base frame. Independent of the base pose.
+// gravity in the base frame, and the legs' length accelerations at p'' = 0
+// (relative to the base: d depends on p alone). Independent of the base pose.
 Kernel moving_task_space_kernel(const StageDerivation& d);
 // The regressor of a stage on a fixed base: Y(p, p', p'') theta = J_d^T U
 // for the standard parameters theta, kRegressorColumns of them: per leg its

@@ -5,7 +5,9 @@
 // the reflected mass in a free oscillation's frequency).
 #include "test_robots.h"
 
-#include "gsp/core/reflected_inertia.h"
+#include "gsp/stage_dynamics.h"
+
+#include <gsp_kernels.h>
 #include "gsp/kinematics.h"
 #include "gsp/leg_drives.h"
 #include "gsp/robot_file.h"
@@ -30,16 +32,23 @@ DualStageModel stillDeck(const LegActuator& drive, const Eigen::Vector3d& gravit
   return makeDeckModel(makeStageModel(r), Transform{});
 }
 
+// The models' s_d (the task-space kernels' leg_bias, on a fixed base and on
+// a base moving with any twist) against the kinematics kernel's bias s.
 TEST(ReflectedInertia, LegLengthBiasMatchesTheKinematicsKernel) {
   Rng rng(11);
   for (const NamedRobot& robot : bothRobots())
     for (int trial = 0; trial < 50; ++trial) {
-      const Vector6d p = randomPose(*robot.model, rng), pd = randomVector6(rng, 0.6);
+      const Vector6d p = randomPose(*robot.model, rng), pd = randomVector6(rng, 0.6), twist = randomVector6(rng, 0.6);
       StageKinematics k;
       ASSERT_TRUE(inverseKinematics(*robot.model, p, pd, k).ok());
-      Vector6d bias;
-      core::legLengthBias(p.data(), pd.data(), robot.model->param.data(), bias.data());
-      ASSERT_TRUE(CompareMatrices(bias, k.s.head<6>(), 1e-12, robot.name));
+      StageData fixed;
+      ASSERT_TRUE(computeTaskSpaceModel(*robot.model, fixed, p, pd).ok());
+      ASSERT_TRUE(CompareMatrices(fixed.task.leg_bias, k.s.head<6>(), 1e-12, robot.name + " fixed base"));
+      double Jd[36], mbar[78], cbar[12], pbar[12];
+      Vector6d moving;
+      gen::moving_task_space(p.data(), pd.data(), twist.data(), robot.model->param.data(), Jd, mbar, cbar, pbar,
+                             moving.data());
+      ASSERT_TRUE(CompareMatrices(moving, k.s.head<6>(), 1e-12, robot.name + " moving base"));
     }
 }
 

@@ -128,11 +128,13 @@ TEST_P(Robot, MovingTaskSpaceReducesToFixedTaskSpaceWhenTheTwistIsZero) {
   Rng rng(15);
   const Vector6d p = randomPose(m(), rng), pd = randomVector6(rng, 0.3);
   const Vector6d twist = Vector6d::Zero();
-  double Jd[36], Mbar[21], Cbar[6], Pbar[6], Jd_m[36], Mbar_m[78], Cbar_m[12], Pbar_m[12];
-  gen::task_space(p.data(), pd.data(), param().data(), Jd, Mbar, Cbar, Pbar);
-  gen::moving_task_space(p.data(), pd.data(), twist.data(), param().data(), Jd_m, Mbar_m, Cbar_m, Pbar_m);
+  double Jd[36], Mbar[21], Cbar[6], Pbar[6], bias[6], Jd_m[36], Mbar_m[78], Cbar_m[12], Pbar_m[12], bias_m[6];
+  gen::task_space(p.data(), pd.data(), param().data(), Jd, Mbar, Cbar, Pbar, bias);
+  gen::moving_task_space(p.data(), pd.data(), twist.data(), param().data(), Jd_m, Mbar_m, Cbar_m, Pbar_m, bias_m);
   for (int k = 0; k < 36; ++k)
     EXPECT_NEAR(Jd_m[k], Jd[k], 1e-14 * (1 + std::abs(Jd[k])));
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(bias_m[k], bias[k], 1e-14 * (1 + std::abs(bias[k])));
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c <= r; ++c) {
       const int fixed = r * (r + 1) / 2 + c, R = r + 6, moving = R * (R + 1) / 2 + c + 6;
@@ -195,8 +197,8 @@ TEST_P(Robot, TwistAndPoseFormulationsOfTheMovingBaseAgree) {
   double twist[6], A[36], bias[6], g[3];
   gen::base_twist(b.data(), bd.data(), p.data(), twist, A, bias, g);
   setBaseGravity(p, Eigen::Map<const Eigen::Vector3d>(g));
-  double Jd[36], Mq[78], Cq[12], Pq[12];
-  gen::moving_task_space(q.data(), qd.data(), twist, p.data(), Jd, Mq, Cq, Pq);
+  double Jd[36], Mq[78], Cq[12], Pq[12], leg_bias[6];
+  gen::moving_task_space(q.data(), qd.data(), twist, p.data(), Jd, Mq, Cq, Pq, leg_bias);
   Matrix12d Mtw;
   for (int r = 0; r < 12; ++r)
     for (int c = 0; c <= r; ++c)

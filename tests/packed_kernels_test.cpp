@@ -57,15 +57,16 @@ void check_all(const std::string& pack_name) {
       expect_same(a, b, tag + " task_gravity");
     }
     {
-      Outputs<36, 21, 6, 6> a, b;
-      gen::task_space<double>(p.data(), pd.data(), param, a[0], a[1], a[2], a[3]);
-      gen::task_space_packed<double, Pack>(p.data(), pd.data(), param, b[0], b[1], b[2], b[3]);
+      Outputs<36, 21, 6, 6, 6> a, b;
+      gen::task_space<double>(p.data(), pd.data(), param, a[0], a[1], a[2], a[3], a[4]);
+      gen::task_space_packed<double, Pack>(p.data(), pd.data(), param, b[0], b[1], b[2], b[3], b[4]);
       expect_same(a, b, tag + " task_space");
     }
     {
-      Outputs<36, 78, 12, 12> a, b;
-      gen::moving_task_space<double>(p.data(), pd.data(), twist.data(), param, a[0], a[1], a[2], a[3]);
-      gen::moving_task_space_packed<double, Pack>(p.data(), pd.data(), twist.data(), param, b[0], b[1], b[2], b[3]);
+      Outputs<36, 78, 12, 12, 6> a, b;
+      gen::moving_task_space<double>(p.data(), pd.data(), twist.data(), param, a[0], a[1], a[2], a[3], a[4]);
+      gen::moving_task_space_packed<double, Pack>(p.data(), pd.data(), twist.data(), param, b[0], b[1], b[2], b[3],
+                                                  b[4]);
       expect_same(a, b, tag + " moving_task_space");
     }
   }

@@ -4,7 +4,6 @@
 // against the reflected inertia and viscous friction in closed form.
 #include "test_robots.h"
 
-#include "gsp/core/reflected_inertia.h"
 #include "gsp/regressor.h"
 #include "gsp/robot_file.h"
 
@@ -33,6 +32,14 @@ void perturb(Rng& rng, std::vector<double>& param, Vector6d& reflected, Vector6d
   }
 }
 
+// s_d = d'' - J_d p'' from the kinematics kernel (its bias s, d rows first),
+// not from the model kernel's own leg_bias.
+Vector6d legBias(const std::vector<double>& param, const Vector6d& p, const Vector6d& pd) {
+  double lengths[6], trig[24], qd[18], H[108], s[18];
+  gen::task_kinematics(p.data(), pd.data(), param.data(), lengths, trig, qd, H, s);
+  return Eigen::Map<const Vector6d>(s);
+}
+
 // J_d^T U as the reduced model has it, with the drives' reflected mass and
 // viscous friction: Mbar p'' + Cbar p' + Pbar + J_d^T (m_r (J_d p'' + s_d)
 // + c_v J_d p').
@@ -40,16 +47,14 @@ Vector6d taskForce(const std::vector<double>& param, const Vector6d& p, const Ve
                    const Vector6d& reflected, const Vector6d& viscous) {
   RowMatrix6d Jd;
   double mbar[21];
-  Vector6d cbar, pbar;
-  gen::task_space(p.data(), pd.data(), param.data(), Jd.data(), mbar, cbar.data(), pbar.data());
+  Vector6d cbar, pbar, model_bias;
+  gen::task_space(p.data(), pd.data(), param.data(), Jd.data(), mbar, cbar.data(), pbar.data(), model_bias.data());
   Matrix6d M;
   for (int k = 0; k < 21; ++k) {
     const int r = gen::task_space_info::Mbar_row[k], c = gen::task_space_info::Mbar_col[k];
     M(r, c) = M(c, r) = mbar[k];
   }
-  Vector6d bias;
-  core::legLengthBias(p.data(), pd.data(), param.data(), bias.data());
-  const Vector6d legs_acc = Jd * pdd + bias, legs_rate = Jd * pd;
+  const Vector6d legs_acc = Jd * pdd + legBias(param, p, pd), legs_rate = Jd * pd;
   return M * pdd + cbar + pbar + Jd.transpose() * (reflected.cwiseProduct(legs_acc) + viscous.cwiseProduct(legs_rate));
 }
 
@@ -98,16 +103,16 @@ TEST(Regressor, OnAMovingBaseTimesTheStandardParametersIsTheReducedModel) {
 
     double mbar[78];
     Vector12d cbar, pbar, acc;
+    Vector6d model_bias;
     gen::moving_task_space(p.data(), pd.data(), twist.data(), param.data(), Jd_model.data(), mbar, cbar.data(),
-                           pbar.data());
+                           pbar.data(), model_bias.data());
     Eigen::Matrix<double, 12, 12> M;
     for (int k = 0; k < 78; ++k) {
       const int r = gen::moving_task_space_info::Mbar_row[k], c = gen::moving_task_space_info::Mbar_col[k];
       M(r, c) = M(c, r) = mbar[k];
     }
     acc << twist_dot, pdd;
-    Vector6d bias;
-    core::legLengthBias(p.data(), pd.data(), param.data(), bias.data());
+    const Vector6d bias = legBias(param, p, pd);
     const Vector6d expected =
         (M * acc + cbar + pbar).tail<6>() +
         Jd.transpose() * (reflected.cwiseProduct(Jd * pdd + bias) + viscous.cwiseProduct(Jd * pd));

@@ -24,7 +24,9 @@ TEST(WorkspaceSizes, HotPathDataIsAFewKilobytes) {
   // stack cannot (the mapping's products, the plates' frames).
   EXPECT_LE(sizeof(core::ModelData<double>), 5696u);
   EXPECT_LE(sizeof(DualStageData), 6976u);
-  EXPECT_LE(sizeof(ControllerData), 6720u);  // 64 more for stage 2's relative goal (one cache line of padding)
+  // 64 more for stage 2's relative goal (one cache line of padding), 64 for the
+  // legs' length bias beside J_d
+  EXPECT_LE(sizeof(ControllerData), 6784u);
   EXPECT_LE(sizeof(core::ControllerData<float>), 3456u);
   // The controller's data is the model's and its own state, not a plant's workspace.
   EXPECT_LT(sizeof(ControllerData), sizeof(DualStageData));

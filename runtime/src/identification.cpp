@@ -111,9 +111,7 @@ void predictedForces(const StageModel& m, const Vector6d& p, const Vector6d& pd,
   if (Status s = inverseDynamics(m, data, p, pd, pdd, U); !s.ok())
     throw IdentificationError("the nominal robot's inverse dynamics fail at a recorded pose: " + describe(s));
   const RowMatrix6d& Jd = data.task.Jd;
-  Vector6d bias;
-  core::legLengthBias(p.data(), pd.data(), m.param.data(), bias.data());
-  const Vector6d rates = Jd * pd, accelerations = Jd * pdd + bias;
+  const Vector6d rates = Jd * pd, accelerations = Jd * pdd + data.task.leg_bias;
   for (int i = 0; i < 6; ++i) {
     U[i] += m.reflected_mass[i] * accelerations[i];
     if (m.robot.has_actuators) U[i] += frictionForce(m.robot.actuators[i], rates[i]);

@@ -10,7 +10,8 @@ Status computeTaskSpaceModel(const StageModel& m, StageData& data, const Vector6
   if (!p.allFinite() || !pd.allFinite() || !Q_plate.allFinite()) return Status::failure(StatusCode::not_finite);
   TaskSpaceModel& t = data.task;
   double mbar[21];
-  core::taskSpace(p.data(), pd.data(), m.param.data(), t.Jd.data(), mbar, t.Cbar_pd.data(), t.Pbar.data());
+  core::taskSpace(p.data(), pd.data(), m.param.data(), t.Jd.data(), mbar, t.Cbar_pd.data(), t.Pbar.data(),
+                  t.leg_bias.data());
   t.Mbar = core::symmetricFromLower<6>(mbar);
   if (!t.Jd.allFinite() || !t.Mbar.allFinite()) return Status::failure(StatusCode::unreachable);
   // Leg damping -c d' on each leg, mapped by J_d^T.

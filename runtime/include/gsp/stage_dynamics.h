@@ -21,7 +21,8 @@ struct TaskSpaceModel {
   Matrix6d Mbar = Matrix6d::Zero();
   Vector6d Cbar_pd = Vector6d::Zero();
   Vector6d Pbar = Vector6d::Zero();
-  Vector6d Qbar = Vector6d::Zero();  // leg damping and Q_plate
+  Vector6d Qbar = Vector6d::Zero();      // leg damping and Q_plate
+  Vector6d leg_bias = Vector6d::Zero();  // d'' - J_d p'' per leg (m/s^2)
 };
 
 // The reduced model's workspace (about 1 kB): what its calls read and write.

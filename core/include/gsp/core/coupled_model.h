@@ -57,6 +57,9 @@ struct CoupledModel {
   RowMat6<real> Jd1 = RowMat6<real>::Zero(), Jd2 = RowMat6<real>::Zero();
   Mat12<real> Mbar = Mat12<real>::Zero();
   Vec12<real> Cbar_pd = Vec12<real>::Zero(), Pbar = Vec12<real>::Zero(), Qbar = Vec12<real>::Zero();
+  // Each leg length's acceleration at p'' = 0, d'' - J_d p'' (m/s^2), as the
+  // task-space kernels give it: what the drives' reflected inertia needs.
+  Vec6<real> leg_bias1 = Vec6<real>::Zero(), leg_bias2 = Vec6<real>::Zero();
 };
 
 // The model and what it is built from: stage 2's base motion and its
@@ -141,7 +144,7 @@ template <typename real>
 void addLowerStage(const DualStageParameters<real>& m, CoupledModel<real>& c, const Vec6<real>& p1,
                    const Vec6<real>& p1d) {
   real mbar[21], cbar[6], pbar[6];
-  taskSpace(p1.data(), p1d.data(), m.lower_param, c.Jd1.data(), mbar, cbar, pbar);
+  taskSpace(p1.data(), p1d.data(), m.lower_param, c.Jd1.data(), mbar, cbar, pbar, c.leg_bias1.data());
   c.Mbar.template topLeftCorner<6, 6>() += symmetricFromLower<6>(mbar);
   c.Cbar_pd.template head<6>() += Eigen::Map<const Vec6<real>>(cbar);
   c.Pbar.template head<6>() += Eigen::Map<const Vec6<real>>(pbar);
@@ -170,13 +173,10 @@ Status<real> checkModel(const CoupledModel<real>& c) {
 // The drives' reflected inertia on the stages that have it (stage 1 only
 // when `lower` holds equations of motion).
 template <typename real>
-void addDrives(const DualStageParameters<real>& m, CoupledModel<real>& c, const Vec12<real>& p, const Vec12<real>& pd,
-               bool lower) {
+void addDrives(const DualStageParameters<real>& m, CoupledModel<real>& c, bool lower) {
   if (lower && m.lower_reflected_mass)
-    addReflectedInertia(m.lower_reflected_mass, c.Jd1, p.data(), pd.data(), m.lower_param, 0, c.Mbar, c.Cbar_pd);
-  if (m.upper_reflected_mass)
-    addReflectedInertia(m.upper_reflected_mass, c.Jd2, p.data() + 6, pd.data() + 6, m.upper_param, 6, c.Mbar,
-                        c.Cbar_pd);
+    addReflectedInertia(m.lower_reflected_mass, c.Jd1, c.leg_bias1, 0, c.Mbar, c.Cbar_pd);
+  if (m.upper_reflected_mass) addReflectedInertia(m.upper_reflected_mass, c.Jd2, c.leg_bias2, 6, c.Mbar, c.Cbar_pd);
 }
 
 template <typename real>
@@ -213,7 +213,7 @@ void setUpperStage(const DualStageParameters<real>& m, ModelData<real>& d, const
   CoupledModel<real>& c = d.model;
   upperBase(m, d, p.data(), pd.data());
   movingTaskSpace(p.data() + 6, pd.data() + 6, d.twist.data(), d.upper_param, c.Jd2.data(), d.mq, d.cq.data(),
-                  d.pq.data());
+                  d.pq.data(), c.leg_bias2.data());
   // Mbar holds M_q first, then is mapped block by block in place: one 6 x 6
   // temporary, not a copy of M_q.
   fillSymmetricFromLower<12>(d.mq, c.Mbar);
@@ -248,7 +248,7 @@ Status<real> computeCoupledModel(const DualStageParameters<real>& m, ModelData<r
   if (!detail::finite(p, pd)) return Status<real>::failure(StatusCode::not_finite);
   detail::setUpperStage(m, d, p, pd);
   detail::addLowerStage(m, d.model, Vec6<real>(p.template head<6>()), Vec6<real>(pd.template head<6>()));
-  detail::addDrives(m, d.model, p, pd, true);
+  detail::addDrives(m, d.model, true);
   return detail::checkModel(d.model);
 }
 
@@ -264,7 +264,8 @@ Status<real> computeMountedModel(const DualStageParameters<real>& m, ModelData<r
   detail::setUpperStage(m, d, p, pd);
   d.model.Jd1.setZero();
   d.model.Qbar.template head<6>().setZero();
-  detail::addDrives(m, d.model, p, pd, false);
+  d.model.leg_bias1.setZero();
+  detail::addDrives(m, d.model, false);
   return detail::checkModel(d.model);
 }
 
@@ -277,14 +278,14 @@ Status<real> computeDecoupledModel(const DualStageParameters<real>& m, ModelData
                    p2d = pd.template tail<6>();
   detail::upperBase(m, d, p1.data(), p1d.data());
   real mbar[21], cbar[6], pbar[6];
-  taskSpace(p2.data(), p2d.data(), d.upper_param, c.Jd2.data(), mbar, cbar, pbar);
+  taskSpace(p2.data(), p2d.data(), d.upper_param, c.Jd2.data(), mbar, cbar, pbar, c.leg_bias2.data());
   c.Mbar.setZero();
   c.Mbar.template bottomRightCorner<6, 6>() = symmetricFromLower<6>(mbar);
   c.Cbar_pd << Vec6<real>::Zero(), Eigen::Map<const Vec6<real>>(cbar);
   c.Pbar << Vec6<real>::Zero(), Eigen::Map<const Vec6<real>>(pbar);
   c.Qbar.template tail<6>() = legDamping(m.upper_leg_damping, c.Jd2, p2d);
   detail::addLowerStage(m, c, p1, p1d);
-  detail::addDrives(m, c, p, pd, true);
+  detail::addDrives(m, c, true);
   return detail::checkModel(c);
 }
 

@@ -65,15 +65,15 @@ inline void taskGravity(const real* p, const real* param, real* Jd, real* Pbar) 
 }
 
 template <typename real>
-inline void taskSpace(const real* p, const real* pd, const real* param, real* Jd, real* Mbar, real* Cbar_pd,
-                      real* Pbar) noexcept {
-  GSP_FAST_KERNEL_CALL(task_space, p, pd, param, Jd, Mbar, Cbar_pd, Pbar);
+inline void taskSpace(const real* p, const real* pd, const real* param, real* Jd, real* Mbar, real* Cbar_pd, real* Pbar,
+                      real* leg_bias) noexcept {
+  GSP_FAST_KERNEL_CALL(task_space, p, pd, param, Jd, Mbar, Cbar_pd, Pbar, leg_bias);
 }
 
 template <typename real>
 inline void movingTaskSpace(const real* p, const real* pd, const real* twist, const real* param, real* Jd, real* Mbar,
-                            real* Cbar_pd, real* Pbar) noexcept {
-  GSP_FAST_KERNEL_CALL(moving_task_space, p, pd, twist, param, Jd, Mbar, Cbar_pd, Pbar);
+                            real* Cbar_pd, real* Pbar, real* leg_bias) noexcept {
+  GSP_FAST_KERNEL_CALL(moving_task_space, p, pd, twist, param, Jd, Mbar, Cbar_pd, Pbar, leg_bias);
 }
 
 #undef GSP_FAST_KERNEL_CALL
