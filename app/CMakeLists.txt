@@ -3,6 +3,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(output)
+add_subdirectory(replay)
 
 add_library(gsp_app STATIC
   dynamics/dynamics_command.cpp
@@ -16,6 +17,7 @@ add_library(gsp_app STATIC
   operability/operability_mpi.cpp
   operability/operability_report.cpp
   output_manifest.cpp
+  replay/replay_command.cpp
   robot_command.cpp
   sensitivity_command.cpp
   robustness_command.cpp
@@ -31,7 +33,8 @@ add_library(gsp_app STATIC
 # One folder per larger subcommand (its command, flags, run, report and
 # files); the smaller ones and what several share at the top.
 target_include_directories(gsp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/simulate
-                                          ${CMAKE_CURRENT_SOURCE_DIR}/operability ${CMAKE_CURRENT_SOURCE_DIR}/dynamics)
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/operability ${CMAKE_CURRENT_SOURCE_DIR}/dynamics
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/replay)
 # gsp operability over MPI ranks when Debian's OpenMPI is there (libopenmpi-dev).
 # The C API from C++: no C language, no C++ bindings.
 set(MPI_CXX_SKIP_MPICXX ON)
@@ -41,7 +44,7 @@ if(GSP_WITH_MPI)
   target_link_libraries(gsp_app PRIVATE MPI::MPI_CXX)
   target_compile_definitions(gsp_app PRIVATE GSP_WITH_MPI)
 endif()
-target_link_libraries(gsp_app PUBLIC gsp::studies gsp_output CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(gsp_app PUBLIC gsp::studies gsp_output gsp_replay CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(gsp_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 add_executable(gsp main.cpp)

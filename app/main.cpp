@@ -6,6 +6,7 @@
 #include "identify_command.h"
 #include "kinematics_commands.h"
 #include "operability_command.h"
+#include "replay_command.h"
 #include "robot_command.h"
 #include "robustness_command.h"
 #include "sensitivity_command.h"
@@ -112,6 +113,7 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", gsp::studies::versionText());
   app.require_subcommand(0, 1);  // none given is answered below, with the list
   gsp::app::addSimulateCommand(app);
+  gsp::app::addReplayCommand(app);
   gsp::app::addShipMotionCommand(app);
   gsp::app::addKinematicsCommands(app);
   gsp::app::addDynamicsCommand(app);

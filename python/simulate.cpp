@@ -17,7 +17,7 @@ namespace gsp::python {
 
 namespace {
 
-const std::vector<std::string> kRefused{"out", "no_plots"};  // the CLI's files: the arrays are returned
+const std::vector<std::string> kRefused{"out", "no_plots", "no_replay"};  // the CLI's files: the arrays are returned
 
 // One column of the time series: (N,) or (N, width) from each row.
 py::array_t<double> column(const std::vector<SimulationSample>& rows, int width,

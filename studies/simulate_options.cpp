@@ -227,6 +227,9 @@ OptionTable<O> make_table() {
                    "refuse commanded poses whose cond(J_d) exceeds this (either stage)"),
       outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the PNG plots"),
+      flagRow<O>("", "--no-replay", &O::no_replay,
+                 "skip each run folder's replay page (replay.html: the run in 3D in a browser; gsp replay writes one "
+                 "later)"),
   };
   return t;
 }

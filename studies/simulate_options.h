@@ -139,6 +139,7 @@ struct SimulateOptions {
   // The command line's own (no scenario key).
   std::string out = "gsp-results";
   bool no_plots = false;
+  bool no_replay = false;
 };
 
 // Every option of `gsp simulate`, one row each (simulate_options.cpp).

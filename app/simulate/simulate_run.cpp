@@ -4,6 +4,8 @@
 #include "gsp/printable_text.h"
 #include "progress_bar.h"
 #include "provenance.h"
+#include "replay_command.h"
+#include "replay_run_folder.h"
 #include "run_files.h"
 #include "run_metrics.h"
 
@@ -122,6 +124,7 @@ class Renderer : public studies::ScenarioObserver {
     const std::string provenance = (out_ / studies::runKey(r.run) / "provenance.json").string();
     writeFileAtomically(provenance, provenanceJson(o, p.model, p.plant.get(), *p.motion, p.reference, r));
     manifest_.record(provenance);
+    if (!o.no_replay) write_replay((out_ / studies::runKey(r.run)).string());
     // After each run: a command interrupted later leaves the runs done listed.
     manifest_.write();
   }
@@ -129,6 +132,19 @@ class Renderer : public studies::ScenarioObserver {
   const std::vector<SimulateRun>& runs() const { return runs_; }
 
  private:
+  // The run's replay page, from its folder as written (the page gsp replay
+  // writes); a folder it cannot read is a warning, not the run's failure.
+  void write_replay(const std::string& run_directory) {
+    std::vector<std::string> warnings;
+    try {
+      manifest_.record(writeRunReplay(run_directory, warnings));
+    } catch (const replay::ReplayInputError& e) {
+      warnings.push_back(std::string("no replay page: ") + e.what());
+    }
+    for (const std::string& w : warnings)
+      std::cerr << "warning: " << gsp::printable(w) << "\n";
+  }
+
   std::filesystem::path out_;
   std::string scenario_file_;
   OutputManifest& manifest_;
@@ -153,7 +169,7 @@ void write_manifest_after_failure(OutputManifest& manifest) {
 std::vector<std::string> simulateOutputs() {
   std::vector<std::string> files{"scenario.toml"};
   for (const studies::RunKind run : studies::allRuns())
-    for (const char* name : {"time_series.csv", "metrics.json", "provenance.json", "plots.gp", "plots.log"})
+    for (const char* name : {"time_series.csv", "metrics.json", "provenance.json", "plots.gp", "plots.log", "replay.html"})
       files.push_back(std::string(studies::runKey(run)) + "/" + name);
   return files;
 }
