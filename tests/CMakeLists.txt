@@ -157,6 +157,26 @@ target_compile_definitions(sea_state_cli_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp
 add_dependencies(sea_state_cli_test gsp)
 gsp_test(reference_plan_test reference_plan_test.cpp)
 
+# The replay page: its writer and run-folder reader (escaping, decimation,
+# bad input), and the page in headless Chromium driven over its DevTools pipe
+# (label browser; skipped, exit 77, where no Chromium is installed).
+gsp_test(replay_page_test replay_page_test.cpp)
+target_link_libraries(replay_page_test PRIVATE gsp_replay)
+target_compile_definitions(replay_page_test PRIVATE GSP_EXE="$<TARGET_FILE:gsp>" GSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(replay_page_test gsp)
+find_program(GSP_CHROMIUM NAMES chromium chromium-browser DOC "Chromium for the replay page's browser test")
+find_program(GSP_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GSP_SYSTEM_PYTHON)
+  set(chromium_argument "")
+  if(GSP_CHROMIUM)
+    set(chromium_argument --chromium ${GSP_CHROMIUM})
+  endif()
+  add_test(NAME replay_in_browser
+           COMMAND ${GSP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.py --gsp $<TARGET_FILE:gsp>
+                   ${chromium_argument} --work ${CMAKE_CURRENT_BINARY_DIR}/replay_in_browser)
+  set_tests_properties(replay_in_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # The peer: gsp's forward dynamics against MuJoCo's mj_forward, where MuJoCo is
 # installed; not in a sanitizer build (MuJoCo itself is not instrumented, and
 # the comparison is numbers, not memory safety).

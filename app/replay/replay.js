@@ -139,7 +139,7 @@
     const e2 = S.e2p[at.k], a2 = S.e2a[at.k];
     return 't = ' + time.toFixed(2) + ' s of ' + t1.toFixed(2) + ' s    ' + data.title + ': ' + data.outcome + '\n' +
       data.setting + '\n' +
-      'plate 2 from its goal: ' + (1000 * e2).toPrecision(3) + ' mm, ' + (a2 * 180 / Math.PI).toPrecision(3) +
+      'plate 2 from its goal: ' + (e2 >= 1e-3 ? (1e3 * e2).toPrecision(3) + ' mm, ' : (1e6 * e2).toPrecision(3) + ' um, ') + (a2 * 180 / Math.PI).toPrecision(3) +
       ' deg    legs: ' + J.map(function (s) {
         const r = data.stages[s.stage - 1];
         let worst = 0;
@@ -249,11 +249,19 @@
       ship.add(lineLoop(outline(0), 0x1d3557, 1));
       if (D > 0) ship.add(lineLoop(outline(D - (data.ship.draft || 0)), 0x1d3557, 0.6));
       ship.add(axes(Math.max(2, B / 4)));
+      // The deck about the stack's base, as a grid moving with the ship.
+      const lever = data.mount.t;
+      const deckGrid = new THREE.GridHelper(Math.min(B, 12), Math.round(Math.min(B, 12)), 0x7a8894, 0xb4bec8);
+      deckGrid.rotation.x = Math.PI / 2;
+      deckGrid.position.set(lever[0], lever[1], lever[2]);
+      ship.add(deckGrid);
+      // Posts from the waterline to the stack's deck, at the stack's side.
+      ship.add(lineLoop([[lever[0], lever[1], 0], [lever[0], lever[1], lever[2]]], 0x1d3557, 0.5));
       scene.add(ship);
     }
     if (deck) {
       const sea = new THREE.Mesh(new THREE.PlaneBufferGeometry(4000, 4000),
-        new THREE.MeshBasicMaterial({ color: 0x8fb8d8, transparent: true, opacity: 0.25, depthWrite: false }));
+        new THREE.MeshBasicMaterial({ color: 0x8fb8d8, transparent: true, opacity: 0.18, depthWrite: false }));
       scene.add(sea);
     } else {
       const grid = new THREE.GridHelper(8 * r1, 16, 0xb0b8c0, 0xd0d6dc);
@@ -267,8 +275,10 @@
       const s = stages[stages.length - 1];
       if (cameraSelect.value === 'ship' && deck && data.ship) {
         orbit.target.set(0, 0, 0);
-        orbit.distance = 1.1 * data.ship.length;
+        orbit.distance = 1.15 * data.ship.length;
+        orbit.elevation = 0.45;
       } else if (deck) {
+        orbit.elevation = 0.32;
         const b = apply(mount, [0, 0, 0]);
         orbit.target.set(b[0], b[1], b[2] + 0.6 * data.goal2[2] - 0.6 * b[2]);
         orbit.distance = 9 * s.radius;
@@ -322,6 +332,8 @@
 
     return function render(f, J, U) {
       const mode = colourSelect.value;
+      const size = renderer.getSize(new THREE.Vector2());
+      if (size.x !== container.clientWidth || size.y !== container.clientHeight) resize();
       J.forEach(function (s, si) {
         const st = stages[si];
         setMatrix(st.base, s.stage === 1 ? world : f.stages[si].base);
