@@ -100,6 +100,7 @@ struct OperabilityOptions {
   std::string out = "gsp-operability";
   int jobs = 0;  // threads, 0: every core
   bool resume = false, no_plots = false;
+  int replay = -1;  // --replay: a case (cases.csv's case column) run as gsp simulate with its replay page; -1: none
 };
 
 // Every option of `gsp operability`, one row each (operability_options.cpp).

@@ -200,3 +200,27 @@ TEST(ReplayPage, ARobotNamedScriptRendersAsText) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReplayPage, OneCaseOfAnOperabilitySweepIsReplayable) {
+  const std::string dir = scratch("operability");
+  fs::remove_all(dir);
+  const std::vector<std::string> sweep{"operability", "--mounting", "deck", "--lever-arm", "0,0,10.5", "--hs", "1,2",
+                                       "--tp", "8", "--duration", "2", "--no-plots", "--out", dir};
+  std::vector<std::string> args = sweep;
+  args.insert(args.end(), {"--replay", "1"});
+  const GspOutcome r = runGsp(GSP_EXE, args);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "case 1 (Hs 2 m, Tp 8 s, heading 180 deg, seed 1)")) << r.output;
+  const std::string page = read(dir + "/case-1/computed-torque/replay.html");
+  EXPECT_TRUE(has(page, "\"mounting\":\"deck\"")) << "the deck stack's page";
+  args = sweep;
+  args.insert(args.end(), {"--replay", "2"});
+  const GspOutcome beyond = runGsp(GSP_EXE, args);
+  EXPECT_EQ(beyond.exit_code, 2) << beyond.output;
+  EXPECT_TRUE(has(beyond.output, "--replay: the sweep's cases are 0 to 1 (cases.csv's case column), not 2"))
+      << beyond.output;
+}
+
+}  // namespace

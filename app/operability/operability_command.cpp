@@ -12,6 +12,7 @@
 #include "scenario_file.h"
 #include "option_flags.h"
 #include "simulate_flags.h"
+#include "simulate_run.h"
 #include "version.h"
 
 #include "gsp/content_hash.h"
@@ -142,6 +143,26 @@ class Progress {
 
 void run_here(const Options& o, const DualStageModel& m, std::vector<SweepCase>& cases, const MpiWorld* world);
 
+// --replay CASE: one case of the sweep as gsp simulate runs it (the case's
+// scenario, the sweep's law), into --out/case-CASE with its replay page.
+void replay_case(const Options& o) {
+  const std::vector<SweepCase> cases = sweepCases(o);
+  if (o.replay < 0 || static_cast<size_t>(o.replay) >= cases.size())
+    throw std::invalid_argument(fmt::format("--replay: the sweep's cases are 0 to {} (cases.csv's case column), not {}",
+                                            cases.size() - 1, o.replay));
+  const OperabilityCase& c = cases[static_cast<size_t>(o.replay)].sea;
+  SimulateOptions s = operabilityScenario(o, c);
+  s.out = (std::filesystem::path(o.out) / fmt::format("case-{}", o.replay)).string();
+  s.no_plots = o.no_plots;
+  s.no_replay = false;
+  prepareOutputDirectory(s.out);
+  OutputManifest manifest(s.out, "simulate", simulateOutputs());
+  fmt::print("gsp operability: case {} (Hs {:g} m, Tp {:g} s, heading {:g} deg, seed {}) as gsp simulate runs it\n",
+             o.replay, c.hs, c.tp, c.heading_deg, c.seed);
+  std::fflush(stdout);
+  if (const int rc = runSimulate(s, manifest)) throw CLI::RuntimeError(rc);
+}
+
 // The sweep on this process, or on rank 0 of an MPI run (the others run
 // cases as rank 0 hands them out, and write nothing).
 void run(const Options& given) {
@@ -150,6 +171,13 @@ void run(const Options& given) {
   Options o = given;
   std::vector<std::string> robot_warnings;
   loadSweepInputs(o, robot_warnings);  // once: no case reads a file
+  if (o.replay >= 0) {
+    if (world && world->rank() != 0) return;  // one case: rank 0's
+    for (const std::string& w : robot_warnings)
+      std::cerr << "warning: " << printable(w) << "\n";
+    replay_case(o);
+    return;
+  }
   const DualStageModel m =
       namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, o.robots, robot_warnings, o.actuators);
   std::vector<SweepCase> cases = sweepCases(o);
