@@ -207,7 +207,7 @@ TEST(ReplayPage, OneCaseOfAnOperabilitySweepIsReplayable) {
   const std::string dir = scratch("operability");
   fs::remove_all(dir);
   const std::vector<std::string> sweep{"operability", "--mounting", "deck", "--lever-arm", "0,0,10.5", "--hs", "1,2",
-                                       "--tp", "8", "--duration", "2", "--no-plots", "--out", dir};
+                                       "--tp", "8", "--headings", "180", "--duration", "2", "--no-plots", "--out", dir};
   std::vector<std::string> args = sweep;
   args.insert(args.end(), {"--replay", "1"});
   const GspOutcome r = runGsp(GSP_EXE, args);
