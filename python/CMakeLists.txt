@@ -58,6 +58,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
   simulate_runs.cpp
   speed_baseline.cpp
   regressor.cpp
+  replay.cpp
   identification.cpp
   stage_dynamics.cpp
   warnings.cpp
@@ -65,7 +66,7 @@ pybind11_add_module(gsp_python MODULE NO_EXTRAS
 set_target_properties(gsp_python PROPERTIES OUTPUT_NAME gsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                             CXX_VISIBILITY_PRESET hidden)
 target_include_directories(gsp_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gsp_python PRIVATE gsp::studies)
+target_link_libraries(gsp_python PRIVATE gsp::studies gsp_replay)
 target_compile_options(gsp_python PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 
 # Where `cmake --install` puts it: the interpreter's platlib (Debian's

@@ -18,6 +18,7 @@ void bindIdentification(py::module_& m);  // gsp.excite, gsp.identify
 void bindShipMotion(py::module_& m);      // gsp.ship_motion
 void bindSimulate(py::module_& m);        // gsp.simulate
 void bindOperability(py::module_& m);     // gsp.operability
+void bindReplay(py::module_& m);          // gsp.replay: a run's replay page
 void bindSpeedBaseline(py::module_& m);   // gsp._bench: the C++ loop the Python batch is timed against
 void shortenTypeErrors(py::module_& m);   // last: one line for arguments that match no binding
 

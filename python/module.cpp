@@ -46,6 +46,7 @@ PYBIND11_MODULE(gsp, m) {
   bindShipMotion(m);
   bindSimulate(m);
   bindOperability(m);
+  bindReplay(m);
   bindSpeedBaseline(m);
   shortenTypeErrors(m);
 }

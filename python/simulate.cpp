@@ -7,6 +7,7 @@
 #include "simulate_runs.h"
 #include "warnings.h"
 
+#include "replay_scene.h"
 #include "run_metrics.h"
 #include "scenario_file.h"
 #include "simulate_description.h"
@@ -107,6 +108,7 @@ py::dict simulateRuns(const py::kwargs& kwargs) {
     run["outcome"] = studies::runOutcome(r.result);
     run["metrics"] = metrics(r.result, on_deck);
     run["series"] = series(k.rows[i]);
+    run["_replay"] = replay::sceneOfPlan(p, r.label, run["outcome"].cast<std::string>());  // for gsp.replay
     runs[py::str(studies::runKey(r.run))] = run;
   }
   py::dict out;

@@ -7,7 +7,6 @@
 #include "gsp/printable_text.h"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -15,19 +14,11 @@ namespace gsp::app {
 
 namespace fs = std::filesystem;
 
-bool isReplayPage(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(4096, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  return head.find("<meta name=\"generator\" content=\"gsp replay\">") != std::string::npos;
-}
-
 std::string writeRunReplay(const std::string& run_directory, std::vector<std::string>& warnings,
                            const std::string& output) {
   const std::string path = output.empty() ? (fs::path(run_directory) / "replay.html").string() : output;
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(path, ec)) && !(fs::is_regular_file(fs::symlink_status(path, ec)) && isReplayPage(path)))
+  if (fs::exists(fs::symlink_status(path, ec)) && !(fs::is_regular_file(fs::symlink_status(path, ec)) && replay::isReplayPage(path)))
     throw replay::ReplayInputError(path + ": exists and is not a replay page gsp wrote: not replaced (remove it, or "
                                           "give --output another file)");
   const replay::ReplayScene scene = replay::readRunFolder(run_directory, warnings);

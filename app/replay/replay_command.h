@@ -17,9 +17,6 @@ namespace gsp::app {
 std::string writeRunReplay(const std::string& run_directory, std::vector<std::string>& warnings,
                            const std::string& output = "");
 
-// Whether `path` is a page gsp replay wrote (its generator tag in the head).
-bool isReplayPage(const std::string& path);
-
 void addReplayCommand(CLI::App& app);
 
 }  // namespace gsp::app

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <iterator>
 #include <stdexcept>
 
@@ -125,6 +126,14 @@ std::string data_json(const ReplayScene& s) {
 }
 
 }  // namespace
+
+bool isReplayPage(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return head.find("<meta name=\"generator\" content=\"gsp replay\">") != std::string::npos;
+}
 
 std::string htmlEscaped(const std::string& text) {
   std::string out;

@@ -15,6 +15,10 @@ namespace gsp::replay {
 // "<script>" is shown as text.
 std::string replayPage(const ReplayScene& scene);
 
+// Whether `path` is a page replayPage wrote (its generator tag in the head):
+// only such a file is replaced by a new page.
+bool isReplayPage(const std::string& path);
+
 // `text` for HTML text or an attribute (& < > " ' escaped).
 std::string htmlEscaped(const std::string& text);
 

@@ -1,6 +1,9 @@
 #include "replay_scene.h"
 
 #include "simulate_options.h"
+#include "simulate_study.h"
+
+#include "gsp/ship_motion.h"
 
 #include "gsp/dual_stage.h"
 #include "gsp/units.h"
@@ -9,6 +12,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 
 namespace gsp::replay {
@@ -91,6 +95,25 @@ ReplaySample asWritten(const ReplaySample& s) {
   r.error2_position = as_text(s.error2_position, "{:.6g}");
   r.error2_angle = as_text(s.error2_angle, "{:.6g}");
   return r;
+}
+
+ReplayScene sceneOfPlan(const studies::ScenarioPlan& p, const std::string& label, const std::string& outcome) {
+  // As provenance.json holds them (app/simulate/provenance.cpp).
+  ReplaySea sea;
+  std::optional<ReplayShip> ship;
+  if (const auto* generated = dynamic_cast<const ShipMotion*>(p.motion.get())) {
+    const ShipMotionOptions& s = generated->options();
+    sea.sea_state = s.sea_state;
+    sea.hs = generated->significantHeight();
+    sea.tp = generated->peakPeriod();
+    sea.heading_deg = s.heading * kRadToDeg;
+    if (!s.vessel) ship = ReplayShip{s.ship.length, s.ship.beam, s.ship.depth, s.ship.draft};
+  } else {
+    sea.generated = false;
+    sea.record = std::filesystem::path(p.options.motion_file).filename().string();
+  }
+  return sceneOfRun(p.options, p.model, p.reference.translation_scale, p.reference.rotation_scale, sea, ship, label,
+                    outcome);
 }
 
 }  // namespace gsp::replay

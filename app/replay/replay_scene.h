@@ -64,6 +64,7 @@ int replayStride(double duration, double period);
 
 namespace gsp::studies {
 struct SimulateOptions;
+struct ScenarioPlan;
 }
 namespace gsp {
 struct DualStageModel;
@@ -86,6 +87,10 @@ struct ReplaySea {
 ReplayScene sceneOfRun(const studies::SimulateOptions& o, const DualStageModel& m, double translation_scale,
                        double rotation_scale, const ReplaySea& sea, const std::optional<ReplayShip>& ship,
                        const std::string& label, const std::string& outcome);
+
+// The scene of one run of a planned scenario (the Python module's runs in
+// memory): its sea, ship and scales as the run's provenance.json states them.
+ReplayScene sceneOfPlan(const studies::ScenarioPlan& p, const std::string& label, const std::string& outcome);
 
 // `s` as the time series writes it (time_series.csv's digits: t to 1 us,
 // poses to 10 significant digits, forces to 9, errors to 6), so a page
