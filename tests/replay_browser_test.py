@@ -355,7 +355,7 @@ def main():
 
         if args.fps:
             browser.open(url + "#fps")
-            time.sleep(3.5)
+            time.sleep(4.5)
             fps = json.loads(browser.evaluate("document.getElementById('gsp-check').textContent")).get("fps")
             print("frames per second while playing (headless Chromium, SwiftShader, this machine): %s" % fps)
 

@@ -242,16 +242,19 @@
       scene.add(ship);
     } else if (data.ship) {
       ship = new THREE.Group();
-      const L = data.ship.length, B = data.ship.beam, D = data.ship.depth || 0;
+      const L = data.ship.length, B = data.ship.beam;
       const outline = function (z) {
         return [[-L / 2, -B / 2, z], [0.3 * L, -B / 2, z], [L / 2, 0, z], [0.3 * L, B / 2, z], [-L / 2, B / 2, z]];
       };
+      // The hull's outline at the waterline and at the stack's deck.
       ship.add(lineLoop(outline(0), 0x1d3557, 1));
-      if (D > 0) ship.add(lineLoop(outline(D - (data.ship.draft || 0)), 0x1d3557, 0.6));
+      ship.add(lineLoop(outline(data.mount.t[2]), 0x1d3557, 0.8));
+      for (const corner of outline(0))
+        ship.add(lineLoop([corner, [corner[0], corner[1], data.mount.t[2]]], 0x1d3557, 0.5));
       ship.add(axes(Math.max(2, B / 4)));
       // The deck about the stack's base, as a grid moving with the ship.
       const lever = data.mount.t;
-      const deckGrid = new THREE.GridHelper(Math.min(B, 12), Math.round(Math.min(B, 12)), 0x7a8894, 0xb4bec8);
+      const deckGrid = new THREE.GridHelper(B, Math.round(B), 0x7a8894, 0xc4ccd4);
       deckGrid.rotation.x = Math.PI / 2;
       deckGrid.position.set(lever[0], lever[1], lever[2]);
       ship.add(deckGrid);
@@ -295,6 +298,8 @@
       camera.lookAt(orbit.target);
     }
     frameView();
+    // #zoom=2: the camera twice as far (for a picture with more of the ship).
+    if (Number(hash.zoom) > 0) orbit.distance *= Number(hash.zoom);
     cameraSelect.addEventListener('change', function () { frameView(); draw(); });
     let drag = null;
     renderer.domElement.addEventListener('pointerdown', function (e) { drag = [e.clientX, e.clientY]; });
@@ -395,7 +400,7 @@
     let emax = 0;
     for (let k = 0; k < N; ++k) emax = Math.max(emax, S.e2p[k]);
     const escale = emax > 0 ? Math.pow(10, Math.ceil(Math.log10(emax * 1000))) / 1000 : 1e-3;
-    frameBox(0, "plate 2's position error from its goal", (escale * 1000).toPrecision(2), ' mm');
+    frameBox(0, "plate 2's position error from its goal", String(Number((escale * 1000).toPrecision(2))), ' mm');
     curve(0, function (k) { return S.e2p[k]; }, escale, '#c0392b');
     frameBox(half, 'stroke use of each leg (0 at the short end, 1 at the long end)', '1', '');
     const colours = ['#4f7db0', '#c08a3e'];
@@ -463,9 +468,11 @@
 
   drawPlots();
   writeCheck(draw());
-  // #fps: plays 3 s and writes the frames drawn per second into #gsp-check's "fps".
-  if (hash.fps !== undefined) {
+  // #fps: a second after loading (the first frames compile the shaders),
+  // plays 3 s and writes the frames drawn per second into #gsp-check's "fps".
+  if (hash.fps !== undefined) setTimeout(function () {
     const start = performance.now();
+    frames_ = 0;
     setPlaying(true);
     setTimeout(function () {
       const seconds = (performance.now() - start) / 1000;
@@ -474,5 +481,5 @@
       document.getElementById('gsp-check').textContent = JSON.stringify(check);
       setPlaying(false);
     }, 3000);
-  }
+  }, 1000);
 })();
