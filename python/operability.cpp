@@ -29,7 +29,8 @@ namespace gsp::python {
 
 namespace {
 
-const std::vector<std::string> kRefused{"out", "no_plots", "resume", "replay"};  // the CLI's files: the arrays are returned
+const std::vector<std::string> kRefused{"out", "no_plots", "resume",
+                                        "replay"};  // the CLI's files: the arrays are returned
 
 // Per heading: heading_deg, workable_percent, beyond_grid_percent (workability.csv's columns).
 py::list workability_list(const studies::OperabilityOptions& o, const ScatterDiagram& scatter,

@@ -24,8 +24,8 @@ using replay::ReplayScene;
 DoubleArray series_column(const py::dict& series, const char* name, py::ssize_t rows, py::ssize_t width) {
   if (!series.contains(name)) throw py::value_error(std::string("replay(): the run's series has no ") + name);
   DoubleArray a = py::cast<DoubleArray>(series[name]);
-  const bool shape_ok = width == 1 ? a.ndim() == 1 && a.shape(0) == rows
-                                   : a.ndim() == 2 && a.shape(0) == rows && a.shape(1) == width;
+  const bool shape_ok =
+      width == 1 ? a.ndim() == 1 && a.shape(0) == rows : a.ndim() == 2 && a.shape(0) == rows && a.shape(1) == width;
   if (!shape_ok)
     throw py::value_error(std::string("replay(): series[\"") + name + "\"] is not of the time's " +
                           std::to_string(rows) + " rows");

@@ -111,10 +111,11 @@ OptionTable<O> make_table() {
       outDirectoryRow<O>(&O::out),
       flagRow<O>("", "--no-plots", &O::no_plots, "skip the figures (PNG)"),
       flagRow<O>("", "--resume", &O::resume, "go on with the interrupted sweep in --out (its cases.journal.csv)"),
-      integerRow<O, int>("", "--replay", &O::replay, -1, 100000000,
-                         "instead of the sweep: case CASE (cases.csv's case column) run as gsp simulate runs it, with "
-                         "its time series, figures and replay page (replay.html) under --out/case-CASE (-1: the sweep); the sweep's "
-                         "own limits (leg speed, force, plate 2's error) do not end it"),
+      integerRow<O, int>(
+          "", "--replay", &O::replay, -1, 100000000,
+          "instead of the sweep: case CASE (cases.csv's case column) run as gsp simulate runs it, with "
+          "its time series, figures and replay page (replay.html) under --out/case-CASE (-1: the sweep); the sweep's "
+          "own limits (leg speed, force, plate 2's error) do not end it"),
   };
   return t;
 }

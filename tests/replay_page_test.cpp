@@ -36,8 +36,8 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 const std::string& run_once() {
   static const std::string out = [] {
     const std::string dir = scratch("run");
-    const GspOutcome r = runGsp(GSP_EXE, {"simulate", "--out", dir, "--no-plots", "--duration", "2", "--runs",
-                                          "computed-torque"});
+    const GspOutcome r =
+        runGsp(GSP_EXE, {"simulate", "--out", dir, "--no-plots", "--duration", "2", "--runs", "computed-torque"});
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return dir;
   }();
@@ -82,9 +82,9 @@ TEST(ReplayPage, NamesAndTitlesAreEscapedSoThatARobotNamedScriptIsText) {
 
 TEST(ReplayPage, TheSamplesAreDecimatedToAtMostFiftyASecondAndThirtyThousandInAll) {
   using gsp::replay::replayStride;
-  EXPECT_EQ(replayStride(60, 0.01), 2);    // the main job: 100 Hz rows, 50 Hz shown
+  EXPECT_EQ(replayStride(60, 0.01), 2);     // the main job: 100 Hz rows, 50 Hz shown
   EXPECT_EQ(replayStride(3600, 0.01), 12);  // an hour: 30,000 samples
-  EXPECT_EQ(replayStride(60, 0.1), 1);     // rows slower than 50 Hz: all of them
+  EXPECT_EQ(replayStride(60, 0.1), 1);      // rows slower than 50 Hz: all of them
   EXPECT_EQ(replayStride(864000, 0.01), 2880);
   EXPECT_LE(3600 / (0.01 * replayStride(3600, 0.01)), gsp::replay::kMaxReplaySamples);
 }
@@ -143,12 +143,13 @@ TEST(ReplayPage, AMalformedTimeSeriesIsRefusedNamingTheLineAndColumn) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_TRUE(has(bad.output, "time_series.csv: line 4, column 2 (p1_x_m): \"x\" is not a number")) << bad.output;
   // A row with fewer fields than the header.
-  write(dir + "/time_series.csv", csv.substr(0, csv.find('\n', line4)) + ",1\n" + csv.substr(csv.find('\n', line4) + 1));
+  write(dir + "/time_series.csv",
+        csv.substr(0, csv.find('\n', line4)) + ",1\n" + csv.substr(csv.find('\n', line4) + 1));
   const GspOutcome wide = runGsp(GSP_EXE, {"replay", dir});
   EXPECT_EQ(wide.exit_code, 2) << wide.output;
   const auto width = std::count(csv.begin(), csv.begin() + static_cast<long>(csv.find('\n')), ',') + 1;
-  EXPECT_TRUE(has(wide.output, "line 4: " + std::to_string(width + 1) + " fields where the header has " +
-                                   std::to_string(width)))
+  EXPECT_TRUE(has(wide.output,
+                  "line 4: " + std::to_string(width + 1) + " fields where the header has " + std::to_string(width)))
       << wide.output;
   // A header without the poses.
   write(dir + "/time_series.csv", "t_s,x\n0,1\n");
@@ -206,8 +207,9 @@ namespace {
 TEST(ReplayPage, OneCaseOfAnOperabilitySweepIsReplayable) {
   const std::string dir = scratch("operability");
   fs::remove_all(dir);
-  const std::vector<std::string> sweep{"operability", "--mounting", "deck", "--lever-arm", "0,0,10.5", "--hs", "1,2",
-                                       "--tp", "8", "--headings", "180", "--duration", "2", "--no-plots", "--out", dir};
+  const std::vector<std::string> sweep{
+      "operability", "--mounting", "deck", "--lever-arm", "0,0,10.5", "--hs",       "1,2",   "--tp",
+      "8",           "--headings", "180",  "--duration",  "2",        "--no-plots", "--out", dir};
   std::vector<std::string> args = sweep;
   args.insert(args.end(), {"--replay", "1"});
   const GspOutcome r = runGsp(GSP_EXE, args);

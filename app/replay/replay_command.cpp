@@ -18,9 +18,11 @@ std::string writeRunReplay(const std::string& run_directory, std::vector<std::st
                            const std::string& output) {
   const std::string path = output.empty() ? (fs::path(run_directory) / "replay.html").string() : output;
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(path, ec)) && !(fs::is_regular_file(fs::symlink_status(path, ec)) && replay::isReplayPage(path)))
-    throw replay::ReplayInputError(path + ": exists and is not a replay page gsp wrote: not replaced (remove it, or "
-                                          "give --output another file)");
+  if (fs::exists(fs::symlink_status(path, ec)) &&
+      !(fs::is_regular_file(fs::symlink_status(path, ec)) && replay::isReplayPage(path)))
+    throw replay::ReplayInputError(path +
+                                   ": exists and is not a replay page gsp wrote: not replaced (remove it, or "
+                                   "give --output another file)");
   const replay::ReplayScene scene = replay::readRunFolder(run_directory, warnings);
   writeFileAtomically(path, replay::replayPage(scene));
   return path;

@@ -25,12 +25,9 @@ Json stage_json(const ReplayStage& s) {
     base.push_back(vector_json(s.base_joints[i]));
     plate.push_back(vector_json(s.plate_joints[i]));
   }
-  return {{"name", s.name},
-          {"base", base},
-          {"plate", plate},
-          {"leg_min", s.leg_min},
-          {"leg_max", s.leg_max},
-          {"force_limit", std::isfinite(s.force_limit) ? Json(s.force_limit) : Json(nullptr)}};
+  return {{"name", s.name},       {"base", base},
+          {"plate", plate},       {"leg_min", s.leg_min},
+          {"leg_max", s.leg_max}, {"force_limit", std::isfinite(s.force_limit) ? Json(s.force_limit) : Json(nullptr)}};
 }
 
 // The samples as columns of numbers. Poses in the shortest text that reads
@@ -112,11 +109,10 @@ std::string data_json(const ReplayScene& s) {
     j["goal2"].push_back(s.goal2[i]);
   }
   j["scale"] = Json::array({s.translation_scale, s.rotation_scale});
-  j["ship"] = s.ship ? Json{{"length", s.ship->length},
-                            {"beam", s.ship->beam},
-                            {"depth", s.ship->depth},
-                            {"draft", s.ship->draft}}
-                     : Json(nullptr);
+  j["ship"] =
+      s.ship
+          ? Json{{"length", s.ship->length}, {"beam", s.ship->beam}, {"depth", s.ship->depth}, {"draft", s.ship->draft}}
+          : Json(nullptr);
   j["stride"] = s.stride;
   std::string text = j.dump();
   // The samples, built as text (an hour's are 30,000 rows): the object's last member.

@@ -151,8 +151,8 @@ class TimeSeries {
     while (std::getline(in, line)) {
       ++line_number;
       if (in.eof()) {  // no newline: the run was cut off while writing this row
-        warnings_.push_back(fmt::format("{}: line {}: cut short (no end of line): the rows before it are drawn",
-                                        path_, line_number));
+        warnings_.push_back(
+            fmt::format("{}: line {}: cut short (no end of line): the rows before it are drawn", path_, line_number));
         break;
       }
       if (count_fields(line) != width_)
@@ -260,14 +260,16 @@ ReplayScene readRunFolder(const std::string& directory, std::vector<std::string>
   if (!fs::is_directory(dir, ec)) throw ReplayInputError(directory + ": not a directory");
   for (const char* name : {"time_series.csv", "provenance.json"})
     if (!fs::is_regular_file(dir / name, ec))
-      throw ReplayInputError(fmt::format(
-          "{}: not a run folder of gsp simulate: it has no {} (a run folder is OUT/<run>, e.g. results/computed-torque)",
-          directory, name));
+      throw ReplayInputError(
+          fmt::format("{}: not a run folder of gsp simulate: it has no {} (a run folder is OUT/<run>, e.g. "
+                      "results/computed-torque)",
+                      directory, name));
   const fs::path scenario = fs::absolute(dir, ec).parent_path() / "scenario.toml";
   if (!fs::is_regular_file(scenario, ec))
-    throw ReplayInputError(fmt::format("{}: no scenario.toml beside the run folder {} (gsp simulate writes OUT/scenario.toml "
-                                       "and OUT/<run>/): its robots and goal are not known",
-                                       scenario.string(), directory));
+    throw ReplayInputError(
+        fmt::format("{}: no scenario.toml beside the run folder {} (gsp simulate writes OUT/scenario.toml "
+                    "and OUT/<run>/): its robots and goal are not known",
+                    scenario.string(), directory));
 
   const Provenance provenance(dir / "provenance.json");
   studies::SimulateOptions o;
@@ -279,14 +281,15 @@ ReplayScene readRunFolder(const std::string& directory, std::vector<std::string>
   const std::string mounting = provenance.text("robots.mounting");
   const bool deck = o.mounting == Mounting::deck;
   if (mounting != (deck ? "deck" : "lab"))
-    throw ReplayInputError(fmt::format("{}: robots.mounting is {}, {} says {}: the run folder and the scenario beside "
-                                       "it are not one run",
-                                       provenance.path(), mounting, scenario.string(), deck ? "deck" : "lab"));
+    throw ReplayInputError(
+        fmt::format("{}: robots.mounting is {}, {} says {}: the run folder and the scenario beside "
+                    "it are not one run",
+                    provenance.path(), mounting, scenario.string(), deck ? "deck" : "lab"));
   DualStageModel model;
   try {
     std::vector<std::string> robot_warnings;  // said when the run was made
-    model = studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, robot_warnings,
-                                o.actuators);
+    model =
+        studies::namedModel(o.mounting, o.lower, o.upper, o.lever_arm, o.strict_inertia, robot_warnings, o.actuators);
   } catch (const RobotFileError& e) {
     throw ReplayInputError(std::string(e.what()) + " (the robot of " + scenario.string() + ")");
   }

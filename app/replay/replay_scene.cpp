@@ -54,8 +54,7 @@ std::string setting_text(const studies::SimulateOptions& o, const ReplaySea& sea
                                                  sea.sea_state, sea.hs, sea.tp, sea.heading_deg)
                                    : "recorded motion " + sea.record;
   if (o.mounting == Mounting::deck)
-    return fmt::format("{}; on the deck at ({:g}, {:g}, {:g}) m", text, o.lever_arm[0], o.lever_arm[1],
-                       o.lever_arm[2]);
+    return fmt::format("{}; on the deck at ({:g}, {:g}, {:g}) m", text, o.lever_arm[0], o.lever_arm[1], o.lever_arm[2]);
   return fmt::format("{}; plate 1's reference x {:.4g} / x {:.4g} of the ship's motion (translations / rotations)",
                      text, ts, rs);
 }

@@ -65,7 +65,7 @@ int replayStride(double duration, double period);
 namespace gsp::studies {
 struct SimulateOptions;
 struct ScenarioPlan;
-}
+}  // namespace gsp::studies
 namespace gsp {
 struct DualStageModel;
 }

@@ -169,7 +169,8 @@ void write_manifest_after_failure(OutputManifest& manifest) {
 std::vector<std::string> simulateOutputs() {
   std::vector<std::string> files{"scenario.toml"};
   for (const studies::RunKind run : studies::allRuns())
-    for (const char* name : {"time_series.csv", "metrics.json", "provenance.json", "plots.gp", "plots.log", "replay.html"})
+    for (const char* name :
+         {"time_series.csv", "metrics.json", "provenance.json", "plots.gp", "plots.log", "replay.html"})
       files.push_back(std::string(studies::runKey(run)) + "/" + name);
   return files;
 }
