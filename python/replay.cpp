@@ -110,7 +110,8 @@ std::string write_replay(const py::dict& result, const std::string& path, const 
 }  // namespace
 
 void bindReplay(py::module_& m) {
-  py::class_<ReplayScene>(m, "_ReplayScene", "A run's robots, goal, sea and scales for gsp.replay (opaque).");
+  const py::class_<ReplayScene> scene_type(m, "_ReplayScene",
+                                           "A run's robots, goal, sea and scales for gsp.replay (opaque).");
   m.def("replay", &write_replay, py::arg("result"), py::arg("path"), py::arg("run") = py::none(),
         R"(Writes the replay page of a gsp.simulate run: the page `gsp simulate` writes into its run folder
 (replay.html), one HTML file with three.js inline that opens offline in a browser and shows the run's

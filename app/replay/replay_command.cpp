@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 std::string writeRunReplay(const std::string& run_directory, std::vector<std::string>& warnings,
                            const std::string& output) {
-  const std::string path = output.empty() ? (fs::path(run_directory) / "replay.html").string() : output;
+  std::string path = output.empty() ? (fs::path(run_directory) / "replay.html").string() : output;
   std::error_code ec;
   if (fs::exists(fs::symlink_status(path, ec)) &&
       !(fs::is_regular_file(fs::symlink_status(path, ec)) && replay::isReplayPage(path)))

@@ -256,7 +256,7 @@ class TimeSeries {
 ReplayScene readRunFolder(const std::string& directory, std::vector<std::string>& warnings) {
   std::error_code ec;
   fs::path dir = fs::path(directory).lexically_normal();
-  if (dir.has_filename() == false && dir.has_parent_path()) dir = dir.parent_path();
+  if (!dir.has_filename() && dir.has_parent_path()) dir = dir.parent_path();  // "run/": "run"
   if (!fs::is_directory(dir, ec)) throw ReplayInputError(directory + ": not a directory");
   for (const char* name : {"time_series.csv", "provenance.json"})
     if (!fs::is_regular_file(dir / name, ec))
