@@ -113,10 +113,10 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", gsp::studies::versionText());
   app.require_subcommand(0, 1);  // none given is answered below, with the list
   gsp::app::addSimulateCommand(app);
-  gsp::app::addReplayCommand(app);
   gsp::app::addShipMotionCommand(app);
   gsp::app::addKinematicsCommands(app);
   gsp::app::addDynamicsCommand(app);
+  gsp::app::addReplayCommand(app);
   gsp::app::addOperabilityCommand(app);
   gsp::app::addSensitivityCommand(app);
   gsp::app::addRobustnessCommand(app);

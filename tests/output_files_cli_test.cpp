@@ -126,7 +126,8 @@ TEST(OutputFilesCli, AWorkableRunsFilesAreListedAndNoTemporaryStays) {
   EXPECT_TRUE(hidden_files(run).empty());
   EXPECT_TRUE(hidden_files(dir + "/out").empty());
   EXPECT_OUTPUT_HAS(o, "files:\n  " + dir + "/out/scenario.toml\n  " + run + "/time_series.csv\n  " + run +
-                           "/metrics.json\n  " + run + "/provenance.json\n  " + dir + "/out/gsp-manifest.json\n");
+                           "/metrics.json\n  " + run + "/provenance.json\n  " + run + "/replay.html\n  " + dir +
+                           "/out/gsp-manifest.json\n");
 }
 
 // --out is a manifest (app/output_manifest.h): D/gsp-manifest.json lists
@@ -211,9 +212,10 @@ TEST(OutputManifestCli, ARerunWithFewerRunsRemovesTheEarlierRunsFolderAndKeepsTh
   EXPECT_TRUE(fs::exists(out + "/computed-torque/metrics.json"));
   EXPECT_EQ(read(out + "/my_notes.txt"), "the user's own\n");
   EXPECT_EQ(read(out + "/computed-torque/my_plot.py"), "the user's own, in a run folder\n");
-  EXPECT_EQ(manifest_files(out), (std::vector<std::string>{"scenario.toml", "computed-torque/time_series.csv",
-                                                           "computed-torque/metrics.json",
-                                                           "computed-torque/provenance.json", "gsp-manifest.json"}));
+  EXPECT_EQ(manifest_files(out),
+            (std::vector<std::string>{"scenario.toml", "computed-torque/time_series.csv",
+                                      "computed-torque/metrics.json", "computed-torque/provenance.json",
+                                      "computed-torque/replay.html", "gsp-manifest.json"}));
 }
 
 TEST(OutputManifestCli, AnotherCommandsManifestIsRefusedAndNothingRemoved) {
