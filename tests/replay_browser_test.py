@@ -9,7 +9,8 @@ three times given in the URL (#t=...), and for each:
 
 - every leg's two joint centres as the page computes them agree with
   `gsp ik --joints` at that time's poses (read from the run's
-  time_series.csv) to 1e-6 m; the times are samples the page holds exactly
+  time_series.csv) to 1e-6 m, and at one time of a deck stack's run (the
+  M600 on the ship at its lever arm); the times are samples the page holds exactly
   (its decimation keeps every stride-th row), so no interpolation enters;
 - the screenshot is not blank, the scene is inside the frame (a bounding
   box of coloured pixels, clear of the edges), and two times where the
@@ -247,10 +248,12 @@ def pixels_differ(a, b, view_height):
 
 
 # ---- gsp ik --joints: each leg's base and plate joint in the world.
-def ik_joints(gsp, robot, pose, base=None, in_world=False):
+def ik_joints(gsp, robot, pose, base=None, in_world=False, mount=None):
     cmd = [gsp, "ik", "--robot", robot, "--joints", "--pose"] + ["%.17g" % v for v in pose]
     if base is not None:
         cmd += ["--base-pose"] + ["%.17g" % v for v in base]
+    if mount is not None:
+        cmd += ["--mount"] + ["%.17g" % v for v in mount]
     if in_world:
         cmd.append("--pose-in-world")
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -268,6 +271,38 @@ def joint_difference(page_stage, reference):
     return worst
 
 
+def simulate(gsp, out, *flags):
+    r = subprocess.run([gsp, "simulate", "--duration", "20", "--runs", "computed-torque", "--no-plots", "--out", out,
+                        *flags], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail("gsp simulate: %s" % r.stderr)
+    return os.path.join(out, "computed-torque")
+
+
+def page_data(page):
+    text = open(page, encoding="utf-8").read()
+    data = json.loads(re.search(r'<script type="application/json" id="gsp-data">(.*?)</script>', text, re.S).group(1))
+    return text, data
+
+
+class TimeSeries:
+    """The poses of time_series.csv's rows by their time."""
+    COORDS = ["x_m", "y_m", "z_m", "alpha_rad", "beta_rad", "gamma_rad"]
+
+    def __init__(self, path):
+        with open(path) as f:
+            header = f.readline().strip().split(",")
+            self.rows = {float(line.split(",", 1)[0]): line.strip().split(",") for line in f}
+        self.col = {name: i for i, name in enumerate(header)}
+
+    def poses(self, t):
+        if t not in self.rows:
+            fail("the page's sample t = %r s is no row of time_series.csv" % t)
+        row = self.rows[t]
+        return ([float(row[self.col["p1_" + c]]) for c in self.COORDS],
+                [float(row[self.col["p2_world_" + c]]) for c in self.COORDS])
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--gsp", required=True)
@@ -281,32 +316,21 @@ def main():
         return 77
     started = time.time()
     os.makedirs(args.work, exist_ok=True)
-    out = os.path.join(args.work, "run")
-    r = subprocess.run([args.gsp, "simulate", "--duration", "20", "--runs", "computed-torque", "--no-plots",
-                        "--out", out], capture_output=True, text=True)
-    if r.returncode != 0:
-        fail("gsp simulate: %s" % r.stderr)
-    run = os.path.join(out, "computed-torque")
+    run = simulate(args.gsp, os.path.join(args.work, "run"))
     page = os.path.join(run, "replay.html")
-    text = open(page, encoding="utf-8").read()
-    data = json.loads(re.search(r'<script type="application/json" id="gsp-data">(.*?)</script>', text, re.S).group(1))
+    text, data = page_data(page)
     times = data["samples"]["t"]
-
-    # The poses of the rows the page holds, from the CSV itself.
-    with open(os.path.join(run, "time_series.csv")) as f:
-        header = f.readline().strip().split(",")
-        rows = {float(line.split(",", 1)[0]): line.strip().split(",") for line in f}
-    col = {name: i for i, name in enumerate(header)}
-    coords = ["x_m", "y_m", "z_m", "alpha_rad", "beta_rad", "gamma_rad"]
-
-    def poses(t):
-        row = rows[t]
-        return ([float(row[col["p1_" + c]]) for c in coords], [float(row[col["p2_world_" + c]]) for c in coords])
-
+    series = TimeSeries(os.path.join(run, "time_series.csv"))
+    poses = series.poses
+    # Samples the page holds exactly (every stride-th row of the CSV).
     picks = [times[len(times) // 8], times[len(times) // 2], times[(7 * len(times)) // 8]]
-    for t in picks:
-        if t not in rows:
-            fail("the page's sample t = %r s is no row of time_series.csv" % t)
+    # The deck stack: the M600 on the ship at its lever arm (the mount).
+    lever_arm = [0, 0, 10.5]
+    deck_run = simulate(args.gsp, os.path.join(args.work, "deck"), "--mounting", "deck", "--lever-arm",
+                        ",".join(str(v) for v in lever_arm), "--sea-state", "3")
+    deck_times = page_data(os.path.join(deck_run, "replay.html"))[1]["samples"]["t"]
+    deck_t = deck_times[len(deck_times) // 3]
+    deck_series = TimeSeries(os.path.join(deck_run, "time_series.csv"))
 
     browser = Browser(args.chromium, os.path.join(args.work, "profile"))
     url = "file://" + os.path.abspath(page)
@@ -316,7 +340,8 @@ def main():
             browser.open("%s#t=%r" % (url, t))
             check = json.loads(browser.evaluate("document.getElementById('gsp-check').textContent"))
             if not check["exact"] or check["sample_t"] != t:
-                fail("at #t=%r the page drew t = %r (exact: %s), not its sample" % (t, check["sample_t"], check["exact"]))
+                fail("at #t=%r the page drew t = %r (exact: %s), not its sample" %
+                     (t, check["sample_t"], check["exact"]))
             if not check["webgl"]:
                 fail("the page got no WebGL in headless Chromium")
             p1, p2 = poses(t)
@@ -329,6 +354,20 @@ def main():
             problems = browser.problems(url)
             if problems:
                 fail("at #t=%r: %s" % (t, "; ".join(problems)))
+        deck_url = "file://" + os.path.abspath(os.path.join(deck_run, "replay.html"))
+        browser.open("%s#t=%r" % (deck_url, deck_t))
+        check = json.loads(browser.evaluate("document.getElementById('gsp-check').textContent"))
+        ship, p2 = deck_series.poses(deck_t)
+        stages = {s["stage"]: s for s in check["stages"]}
+        if list(stages) != [2] or not check["exact"]:
+            fail("the deck's page at #t=%r: stages %s, exact %s" % (deck_t, list(stages), check["exact"]))
+        d2 = joint_difference(stages[2], ik_joints(args.gsp, "M600", p2, base=ship, mount=lever_arm + [0, 0, 0],
+                                                   in_world=True))
+        worst = max(worst, d2)
+        print("deck, t = %.2f s: the page's joints against gsp ik: %.3g m" % (deck_t, d2))
+        problems = browser.problems(deck_url)
+        if problems:
+            fail("the deck's page: %s" % "; ".join(problems))
         if worst > TOLERANCE:
             fail("the page's joints differ from gsp ik's by %.3g m (> %g m)" % (worst, TOLERANCE))
         # The joint check catches a pose off by 10 um.
@@ -375,7 +414,8 @@ def main():
             fail("the console and network checks missed the bad page's error and request: %s" % problems)
     finally:
         browser.close()
-    print("the replay page passed: joints within %.3g m of gsp ik at %d times (tolerance %g m), %s bytes, "
+    print("the replay page passed: joints within %.3g m of gsp ik at %d times and one on the deck (tolerance %g m), "
+          "%s bytes, "
           "no console error, no network request; %.1f s" % (worst, len(picks), TOLERANCE, len(text.encode()),
                                                            time.time() - started))
     return 0
