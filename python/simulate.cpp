@@ -154,7 +154,8 @@ Returns a dict:
                error1_position, error2_position (m), error1_angle, error2_angle (rad) (N,); legs (m),
                leg_rates (m/s), leg_accelerations (m/s^2), U (N, the command), drive_force (N, what the
                legs' drives gave of it) and friction (N, what friction took) (N, 12), stage 1's six first;
-               estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state).
+               estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state);
+               and _replay, what gsp.replay(result, path) draws besides the series (opaque).
 A value of the wrong type is TypeError, a bad one ValueError, each naming the keyword; a reference at a set scale that leaves
 the workspace is gsp.WorkspaceError. Warnings are UserWarning (the robots' gsp.RobotWarning). Runs without the GIL.
 
