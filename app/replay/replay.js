@@ -402,7 +402,8 @@
     const escale = emax > 0 ? Math.pow(10, Math.ceil(Math.log10(emax * 1000))) / 1000 : 1e-3;
     frameBox(0, "plate 2's position error from its goal", String(Number((escale * 1000).toPrecision(2))), ' mm');
     curve(0, function (k) { return S.e2p[k]; }, escale, '#c0392b');
-    frameBox(half, 'stroke use of each leg (0 at the short end, 1 at the long end)', '1', '');
+    frameBox(half, 'stroke use of each leg (0: short end, 1: long end)' +
+      (deck ? '' : ', blue ' + data.stages[0].name + ', orange ' + data.stages[1].name), '1', '');
     const colours = ['#4f7db0', '#c08a3e'];
     strokeUse.forEach(function (legs, si) {
       legs.forEach(function (u) { curve(half, function (k) { return u[k]; }, 1, colours[stageList[si] - 1]); });
@@ -421,7 +422,7 @@
     'legs: <span style="background:#3cb35a"></span>mid-stroke / no force <span style="background:#f2a12e"></span>' +
     'near an end <span style="background:#db1a1a"></span>at the limit the run checked (stroke, or the robot file\'s ' +
     'force limit)    <span style="background:#2a9d8f;opacity:.4"></span>plate 2\'s goal' +
-    (deck ? '' : '    the ship\'s motion at full scale: the frame beside the ' + data.stages[0].name);
+    (deck ? '' : ';  the frame beside the ' + data.stages[0].name + ': the ship\'s motion at full scale');
   for (const el of document.querySelectorAll('#legend span')) el.textContent = '';
 
   // ---- One frame: the scene, the caption, the cursor and the check.
