@@ -5,7 +5,8 @@ Headless Chromium (Debian's `chromium`) is driven through its DevTools
 protocol over a pipe (--remote-debugging-pipe: NUL-separated JSON on file
 descriptors 3 and 4), so Python's standard library is the whole driver: no
 npm package, no WebSocket client. One short `gsp simulate` run is opened at
-three times given in the URL (#t=...), and for each:
+three times given in the URL (#t=...; the first by loading the page, the
+others by changing its #t, which the page follows), and for each:
 
 - every leg's two joint centres as the page computes them agree with
   `gsp ik --joints` at that time's poses (read from the run's
@@ -125,15 +126,22 @@ class Browser:
             self.call("Page.navigate", url=u)
             self.wait_for("Page.loadEventFired")
 
+    def change_hash(self, url):
+        # A same-document navigation: the page's hashchange moves its time.
+        self.call("Page.navigate", url=url)
+
     def evaluate(self, expression, await_promise=False):
         r = self.call("Runtime.evaluate", expression=expression, returnByValue=True, awaitPromise=await_promise)
         if "exceptionDetails" in r:
             fail("%s: %s" % (expression, r["exceptionDetails"]))
         return r["result"].get("value")
 
+    # The 3D view (#view, above the panel) as drawn, at half scale, decoded.
     def screenshot(self):
         self.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))", True)
-        return base64.b64decode(self.call("Page.captureScreenshot", format="png")["data"])
+        height = self.evaluate("document.getElementById('view').clientHeight")
+        clip = {"x": 0, "y": 0, "width": VIEW[0], "height": height, "scale": 0.5}
+        return decode_png(base64.b64decode(self.call("Page.captureScreenshot", format="png", clip=clip)["data"]))
 
     # What the page did that the checks refuse: console errors, uncaught
     # exceptions, and requests for anything but the page itself.
@@ -209,12 +217,12 @@ def decode_png(data):
 # The scene's part of the picture (the 3D view above the panel): the
 # bounding box of coloured pixels (plates, legs, axes, the ship: channels
 # apart by 40 or more, which the grey grid, the background and text are not).
-def scene_box(png, view_height):
-    width, height, bpp, rows = decode_png(png)
+def scene_box(image):
+    width, height, bpp, rows = image
     xs, ys, count = [], [], 0
-    for y in range(0, min(height, view_height), 2):
+    for y in range(0, height):
         row = rows[y]
-        for x in range(0, width, 2):
+        for x in range(0, width):
             r, g, b = row[x * bpp], row[x * bpp + 1], row[x * bpp + 2]
             if max(r, g, b) - min(r, g, b) >= 40:
                 count += 1
@@ -222,7 +230,7 @@ def scene_box(png, view_height):
                 ys.append(y)
     if not xs:
         return None
-    return {"pixels": count * 4, "box": (min(xs), min(ys), max(xs), max(ys)), "size": (width, view_height)}
+    return {"pixels": count, "box": (min(xs), min(ys), max(xs), max(ys)), "size": (width, height)}
 
 
 def scene_problem(box):
@@ -239,12 +247,11 @@ def scene_problem(box):
     return None
 
 
-def pixels_differ(a, b, view_height):
-    _, _, bpp, ra = decode_png(a)
-    _, _, _, rb = decode_png(b)
-    changed = sum(1 for y in range(0, view_height, 2) for x in range(0, len(ra[y]), 2 * bpp)
-                  if ra[y][x: x + 3] != rb[y][x: x + 3])
-    return changed
+def pixels_differ(a, b):
+    _, height, bpp, ra = a
+    rb = b[3]
+    return sum(1 for y in range(min(height, b[1])) for x in range(0, min(len(ra[y]), len(rb[y])), bpp)
+               if ra[y][x: x + 3] != rb[y][x: x + 3])
 
 
 # ---- gsp ik --joints: each leg's base and plate joint in the world.
@@ -334,11 +341,17 @@ def main():
 
     browser = Browser(args.chromium, os.path.join(args.work, "profile"))
     url = "file://" + os.path.abspath(page)
-    worst, shots = 0.0, []
+    worst, shots, first_check = 0.0, [], None
     try:
-        for t in picks:
-            browser.open("%s#t=%r" % (url, t))
-            check = json.loads(browser.evaluate("document.getElementById('gsp-check').textContent"))
+        for i, t in enumerate(picks):
+            # The first time by loading the page, the others by changing the URL's #t.
+            if i == 0:
+                browser.open("%s#t=%r" % (url, t))
+            else:
+                browser.change_hash("%s#t=%r" % (url, t))
+            check = json.loads(browser.evaluate(
+                "new Promise(done => { const wait = () => { const c = document.getElementById('gsp-check').textContent;"
+                " if (JSON.parse(c).requested_t === %r) done(c); else setTimeout(wait, 20); }; wait(); })" % t, True))
             if not check["exact"] or check["sample_t"] != t:
                 fail("at #t=%r the page drew t = %r (exact: %s), not its sample" %
                      (t, check["sample_t"], check["exact"]))
@@ -350,7 +363,9 @@ def main():
             d2 = joint_difference(stages[2], ik_joints(args.gsp, "M600", p2, base=p1, in_world=True))
             worst = max(worst, d1, d2)
             print("t = %.2f s: the page's joints against gsp ik: stage 1 %.3g m, stage 2 %.3g m" % (t, d1, d2))
-            shots.append(browser.screenshot())
+            first_check = first_check or check
+            if len(shots) < 2:  # two pictures: the blank and frame checks, and that they differ
+                shots.append(browser.screenshot())
             problems = browser.problems(url)
             if problems:
                 fail("at #t=%r: %s" % (t, "; ".join(problems)))
@@ -372,25 +387,21 @@ def main():
             fail("the page's joints differ from gsp ik's by %.3g m (> %g m)" % (worst, TOLERANCE))
         # The joint check catches a pose off by 10 um.
         p1, p2 = poses(picks[0])
-        browser.open("%s#t=%r" % (url, picks[0]))
-        check = json.loads(browser.evaluate("document.getElementById('gsp-check').textContent"))
-        off = joint_difference({s["stage"]: s for s in check["stages"]}[1],
+        off = joint_difference({s["stage"]: s for s in first_check["stages"]}[1],
                                ik_joints(args.gsp, "E1500", [p1[0] + 1e-5] + p1[1:]))
         if off <= TOLERANCE:
             fail("the joint check missed a pose off by 10 um (%.3g m)" % off)
-        browser.problems(url)
 
-        view_height = browser.evaluate("document.getElementById('view').clientHeight")
-        for t, png in zip(picks, shots):
-            problem = scene_problem(scene_box(png, view_height))
+        for t, image in zip(picks, shots):
+            problem = scene_problem(scene_box(image))
             if problem:
                 fail("the screenshot at t = %r s: %s" % (t, problem))
-        changed = pixels_differ(shots[0], shots[1], view_height)
+        changed = pixels_differ(shots[0], shots[1])
         if changed < 50:
             fail("the screenshots at t = %r s and %r s are the same picture (%d pixels differ)" %
                  (picks[0], picks[1], changed))
-        print("screenshots: the scene in %s of the %dx%d view; %d sampled pixels differ between t = %.2f s and %.2f s"
-              % (scene_box(shots[1], view_height)["box"], VIEW[0], view_height, changed, picks[0], picks[1]))
+        print("screenshots of the view at half scale: the scene in %s of %dx%d; %d pixels differ between t = %.2f s "
+              "and %.2f s" % (scene_box(shots[1])["box"], shots[1][0], shots[1][1], changed, picks[0], picks[1]))
 
         if args.fps:
             browser.open(url + "#fps")
@@ -405,8 +416,7 @@ def main():
                     '<img src="http://127.0.0.1:9/missing.png" style="display:none">'
                     '<script>console.error("a deliberate error")</script></body></html>')
         browser.open("file://" + bad)
-        time.sleep(0.5)
-        if scene_problem(scene_box(browser.screenshot(), 600)) is None:
+        if scene_problem(scene_box(browser.screenshot())) is None:
             fail("the blank check passed a blank page")
         problems = browser.problems("file://" + bad)
         if not any(p.startswith("console error") for p in problems) or not any(

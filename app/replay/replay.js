@@ -125,12 +125,17 @@
   const t0 = S.t[0], t1 = S.t[N - 1];
   let time = t0, playing = false;
 
-  const hash = {};
-  location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
-    const i = kv.indexOf('=');
-    if (kv) hash[i < 0 ? kv : kv.slice(0, i)] = i < 0 ? '' : decodeURIComponent(kv.slice(i + 1));
-  });
-  if (hash.t !== undefined && isFinite(Number(hash.t))) time = Math.min(t1, Math.max(t0, Number(hash.t)));
+  // The URL's #t=12.5&colour=force&view=ship&speed=2&zoom=2.
+  function readHash() {
+    const h = {};
+    location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
+      const i = kv.indexOf('=');
+      if (kv) h[i < 0 ? kv : kv.slice(0, i)] = i < 0 ? '' : decodeURIComponent(kv.slice(i + 1));
+    });
+    if (h.t !== undefined && isFinite(Number(h.t))) time = Math.min(t1, Math.max(t0, Number(h.t)));
+    return h;
+  }
+  let hash = readHash();
   if (hash.colour === 'force') colourSelect.value = 'force';
   if (hash.view === 'ship') cameraSelect.value = 'ship';
   if (hash.speed && speedSelect.querySelector('option[value="' + hash.speed + '"]')) speedSelect.value = hash.speed;
@@ -469,6 +474,11 @@
 
   drawPlots();
   writeCheck(draw());
+  // A new #t in the URL moves the time there (the page stays loaded).
+  window.addEventListener('hashchange', function () {
+    hash = readHash();
+    writeCheck(draw());
+  });
   // #fps: a second after loading (the first frames compile the shaders),
   // plays 3 s and writes the frames drawn per second into #gsp-check's "fps".
   if (hash.fps !== undefined) setTimeout(function () {
