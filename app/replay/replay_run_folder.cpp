@@ -264,7 +264,10 @@ ReplayScene readRunFolder(const std::string& directory, std::vector<std::string>
           fmt::format("{}: not a run folder of gsp simulate: it has no {} (a run folder is OUT/<run>, e.g. "
                       "results/computed-torque)",
                       directory, name));
-  const fs::path scenario = fs::absolute(dir, ec).parent_path() / "scenario.toml";
+  // The folder above the run's, also for "." or "run/": OUT/scenario.toml.
+  fs::path run = fs::absolute(dir, ec).lexically_normal();
+  if (!run.has_filename()) run = run.parent_path();
+  const fs::path scenario = run.parent_path() / "scenario.toml";
   if (!fs::is_regular_file(scenario, ec))
     throw ReplayInputError(
         fmt::format("{}: no scenario.toml beside the run folder {} (gsp simulate writes OUT/scenario.toml "
