@@ -267,14 +267,45 @@
       ship.add(lineLoop([[lever[0], lever[1], 0], [lever[0], lever[1], lever[2]]], 0x1d3557, 0.5));
       scene.add(ship);
     }
+    let sea = null;
     if (deck) {
-      const sea = new THREE.Mesh(new THREE.PlaneBufferGeometry(4000, 4000),
-        new THREE.MeshBasicMaterial({ color: 0x8fb8d8, transparent: true, opacity: 0.18, depthWrite: false }));
-      scene.add(sea);
+      scene.add(new THREE.Mesh(new THREE.PlaneBufferGeometry(4000, 4000),
+        new THREE.MeshBasicMaterial({ color: 0x8fb8d8, transparent: true, opacity: 0.12, depthWrite: false })));
+      if (data.sea.length) sea = makeSea();
     } else {
       const grid = new THREE.GridHelper(8 * r1, 16, 0xb0b8c0, 0xd0d6dc);
       grid.rotation.x = Math.PI / 2;
       scene.add(grid);
+    }
+
+    // The sea surface about the ship from the run's wave components
+    // (replay_scene.h), in the ship's mean frame; its heights each frame.
+    function makeSea() {
+      const size = data.ship ? 1.6 * data.ship.length : 200, n = 24;  // 625 heights of 200 waves a frame
+      const geometry = new THREE.PlaneBufferGeometry(size, size, n, n);
+      const mesh = new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ color: 0x5d8fb8, transparent: true,
+        opacity: 0.55, side: THREE.DoubleSide, depthWrite: false }));
+      scene.add(mesh);
+      const waves = data.sea.map(function (w) {
+        return { a: w[0], kx: w[1] * Math.cos(w[2]), ky: w[1] * Math.sin(w[2]), phase: w[3], we: w[4] };
+      });
+      const position = geometry.attributes.position;
+      const toggle = document.getElementById('sea');
+      document.getElementById('sea-toggle').hidden = false;
+      if (hash.sea === '0') toggle.checked = false;
+      toggle.addEventListener('change', function () { draw(); });
+      return function (t) {
+        mesh.visible = toggle.checked;
+        if (!mesh.visible) return;
+        for (let i = 0; i < position.count; ++i) {
+          const x = position.getX(i), y = position.getY(i);
+          let z = 0;
+          for (const w of waves) z += w.a * Math.cos(w.we * t + w.phase - w.kx * x - w.ky * y);
+          position.setZ(i, z);
+        }
+        position.needsUpdate = true;
+        geometry.computeVertexNormals();
+      };
     }
 
     // The camera about a target: drag turns it, the wheel zooms.
@@ -370,6 +401,7 @@
       } else if (ship) {
         setMatrix(ship, f.ship);
       }
+      if (sea) sea(time);
       placeCamera();
       renderer.render(scene, camera);
     };

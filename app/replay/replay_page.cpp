@@ -114,6 +114,10 @@ std::string data_json(const ReplayScene& s) {
           ? Json{{"length", s.ship->length}, {"beam", s.ship->beam}, {"depth", s.ship->depth}, {"draft", s.ship->draft}}
           : Json(nullptr);
   j["stride"] = s.stride;
+  Json sea = Json::array();
+  for (const ReplayWave& w : s.sea)
+    sea.push_back(Json::array({w.amplitude, w.wavenumber, w.heading, w.phase, w.encounter_frequency}));
+  j["sea"] = sea;
   std::string text = j.dump();
   // The samples, built as text (an hour's are 30,000 rows): the object's last member.
   text.pop_back();

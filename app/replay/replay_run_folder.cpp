@@ -2,6 +2,7 @@
 
 #include "named_model.h"
 #include "scenario_file.h"
+#include "simulate_motion.h"
 #include "simulate_options.h"
 
 #include "gsp/dual_stage.h"
@@ -302,6 +303,10 @@ ReplayScene readRunFolder(const std::string& directory, std::vector<std::string>
   ReplayScene scene = sceneOfRun(o, model, provenance.number("reference.translation_scale"),
                                  provenance.number("reference.rotation_scale"), sea_of(provenance, o),
                                  ship_of(provenance), provenance.text("run.label"), outcome_of(dir / "metrics.json"));
+  if (deck && provenance.text("motion.kind") != "recorded") {
+    std::string description;
+    addSea(scene, *studies::makeMotion(o, description));  // the run's own sea, drawn again from its scenario
+  }
   TimeSeries(dir / "time_series.csv", warnings).read(scene);
   return scene;
 }

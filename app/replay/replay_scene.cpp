@@ -111,8 +111,18 @@ ReplayScene sceneOfPlan(const studies::ScenarioPlan& p, const std::string& label
     sea.generated = false;
     sea.record = std::filesystem::path(p.options.motion_file).filename().string();
   }
-  return sceneOfRun(p.options, p.model, p.reference.translation_scale, p.reference.rotation_scale, sea, ship, label,
-                    outcome);
+  ReplayScene scene = sceneOfRun(p.options, p.model, p.reference.translation_scale, p.reference.rotation_scale, sea,
+                                 ship, label, outcome);
+  addSea(scene, *p.motion);
+  return scene;
+}
+
+void addSea(ReplayScene& scene, const MotionSource& motion) {
+  const auto* generated = dynamic_cast<const ShipMotion*>(&motion);
+  if (!scene.on_deck || !generated) return;
+  constexpr double g = 9.81;  // deep water's dispersion, as ship_motion.cpp's
+  for (const WaveComponent& c : generated->components())
+    scene.sea.push_back({c.amplitude, c.frequency * c.frequency / g, c.heading, c.phase, c.encounter_frequency});
 }
 
 }  // namespace gsp::replay

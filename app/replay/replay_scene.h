@@ -39,6 +39,13 @@ struct ReplayShip {
   double length = 0, beam = 0, depth = 0, draft = 0;  // m
 };
 
+// One wave component of the run's sea, for the deck's sea surface in the
+// ship's mean frame (docs/model.md section 8): the elevation
+// a cos(w_e t + phase - k (x cos beta + y sin beta)), deep water k = w^2 / g.
+struct ReplayWave {
+  double amplitude = 0, wavenumber = 0, heading = 0, phase = 0, encounter_frequency = 0;  // m, rad/m, rad, rad, rad/s
+};
+
 struct ReplayScene {
   std::string label;    // the run: "computed torque, coupled plant"
   std::string setting;  // the sea, the heading and the scale
@@ -49,6 +56,7 @@ struct ReplayScene {
   Vector6d home1 = Vector6d::Zero(), goal2 = Vector6d::Zero();  // plate 1's home, plate 2's goal in the world (rad)
   double translation_scale = 1, rotation_scale = 1;             // plate 1's reference over the ship's motion
   std::optional<ReplayShip> ship;                               // the hull, when the run's ship is known
+  std::vector<ReplayWave> sea;                                  // on the deck, a generated sea's components
   std::vector<ReplaySample> samples;
   int stride = 1;  // rows of the time series per sample kept
 };
@@ -68,6 +76,7 @@ struct ScenarioPlan;
 }  // namespace gsp::studies
 namespace gsp {
 struct DualStageModel;
+class MotionSource;
 }
 
 namespace gsp::replay {
@@ -91,6 +100,10 @@ ReplayScene sceneOfRun(const studies::SimulateOptions& o, const DualStageModel& 
 // The scene of one run of a planned scenario (the Python module's runs in
 // memory): its sea, ship and scales as the run's provenance.json states them.
 ReplayScene sceneOfPlan(const studies::ScenarioPlan& p, const std::string& label, const std::string& outcome);
+
+// On the deck, the sea surface of a generated sea (`motion` a ShipMotion);
+// nothing otherwise.
+void addSea(ReplayScene& scene, const MotionSource& motion);
 
 // `s` as the time series writes it (time_series.csv's digits: t to 1 us,
 // poses to 10 significant digits, forces to 9, errors to 6), so a page
