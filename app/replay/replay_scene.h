@@ -77,7 +77,7 @@ struct ScenarioPlan;
 namespace gsp {
 struct DualStageModel;
 class MotionSource;
-}
+}  // namespace gsp
 
 namespace gsp::replay {
 
