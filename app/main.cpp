@@ -6,6 +6,7 @@
 #include "identify_command.h"
 #include "kinematics_commands.h"
 #include "operability_command.h"
+#include "replay_command.h"
 #include "robot_command.h"
 #include "robustness_command.h"
 #include "sensitivity_command.h"
@@ -115,6 +116,7 @@ int run(int argc, char** argv) {
   gsp::app::addShipMotionCommand(app);
   gsp::app::addKinematicsCommands(app);
   gsp::app::addDynamicsCommand(app);
+  gsp::app::addReplayCommand(app);
   gsp::app::addOperabilityCommand(app);
   gsp::app::addSensitivityCommand(app);
   gsp::app::addRobustnessCommand(app);

@@ -7,6 +7,7 @@
 #include "simulate_runs.h"
 #include "warnings.h"
 
+#include "replay_scene.h"
 #include "run_metrics.h"
 #include "scenario_file.h"
 #include "simulate_description.h"
@@ -17,7 +18,7 @@ namespace gsp::python {
 
 namespace {
 
-const std::vector<std::string> kRefused{"out", "no_plots"};  // the CLI's files: the arrays are returned
+const std::vector<std::string> kRefused{"out", "no_plots", "no_replay"};  // the CLI's files: the arrays are returned
 
 // One column of the time series: (N,) or (N, width) from each row.
 py::array_t<double> column(const std::vector<SimulationSample>& rows, int width,
@@ -107,6 +108,7 @@ py::dict simulateRuns(const py::kwargs& kwargs) {
     run["outcome"] = studies::runOutcome(r.result);
     run["metrics"] = metrics(r.result, on_deck);
     run["series"] = series(k.rows[i]);
+    run["_replay"] = replay::sceneOfPlan(p, r.label, run["outcome"].cast<std::string>());  // for gsp.replay
     runs[py::str(studies::runKey(r.run))] = run;
   }
   py::dict out;
@@ -152,7 +154,8 @@ Returns a dict:
                error1_position, error2_position (m), error1_angle, error2_angle (rad) (N,); legs (m),
                leg_rates (m/s), leg_accelerations (m/s^2), U (N, the command), drive_force (N, what the
                legs' drives gave of it) and friction (N, what friction took) (N, 12), stage 1's six first;
-               estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state).
+               estimation_error, estimation_sigma (N, 12) and estimation_nees (N,) (estimated state);
+               and _replay, what gsp.replay(result, path) draws besides the series (opaque).
 A value of the wrong type is TypeError, a bad one ValueError, each naming the keyword; a reference at a set scale that leaves
 the workspace is gsp.WorkspaceError. Warnings are UserWarning (the robots' gsp.RobotWarning). Runs without the GIL.
 
