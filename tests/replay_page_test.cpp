@@ -32,10 +32,13 @@ void write(const std::string& path, const std::string& text) { std::ofstream(pat
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// A short run of one law, once for the suite; each test copies it.
+// A short run of one law, once per test process; each test copies it. CTest
+// runs each test in a process of its own, two at a time: the folder is the
+// test's own, or two processes write one folder at once.
 const std::string& run_once() {
   static const std::string out = [] {
-    const std::string dir = scratch("run");
+    const std::string dir =
+        scratch(std::string("run-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const GspOutcome r =
         runGsp(GSP_EXE, {"simulate", "--out", dir, "--no-plots", "--duration", "2", "--runs", "computed-torque"});
     EXPECT_EQ(r.exit_code, 0) << r.output;
