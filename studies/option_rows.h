@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <string>
+#include <system_error>
 #include <utility>
 
 namespace gsp::studies {
@@ -305,7 +307,12 @@ OptionRow<O> textRow(std::string key, std::string flag, std::string O::*field, s
     if (text.find('\0') != std::string::npos) throw OptionValueError(quotedToken(text) + ": the name holds a NUL byte");
     const std::string value = resolve ? resolve(at.directory, text) : text;
     // What exists but is no regular file (a FIFO) is the reader's to refuse.
-    if (must_exist && !std::filesystem::exists(value)) throw OptionValueError("no such file: " + printable(value));
+    // The error-code form: a name the system cannot look up (too long, a
+    // component not a folder) is a refusal with its reason, not an exception.
+    std::error_code looked_up;
+    if (must_exist && !std::filesystem::exists(value, looked_up))
+      throw OptionValueError((looked_up ? "cannot look up " : "no such file: ") + printable(value) +
+                             (looked_up ? " (" + looked_up.message() + ")" : ""));
     o.*field = value;
   };
   row.format = [field](const O& o) {

@@ -86,6 +86,17 @@ void expect_same_options(const SimulateOptions& a, const SimulateOptions& b) {
   EXPECT_EQ(a.max_condition, b.max_condition);
 }
 
+// A file name the system cannot look up (longer than a name may be) is a
+// refusal naming the key and the reason, not an exception out of the reader
+// (found by fuzz_scenario_file).
+TEST(ScenarioFile, AnInputFileNameTooLongToLookUpIsRefusedWithItsReason) {
+  const std::string text = "[robots]\nplant_tolerances = \"" + std::string(5000, 'x') + ".toml\"\n";
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("plant_tolerances"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot look up"), std::string::npos) << e;
+  EXPECT_NE(e.find("File name too long"), std::string::npos) << e;
+}
+
 TEST(ScenarioFile, ThePapersExampleIsTheDefaultMainJob) {
   const Scenario s = readScenarioFile(GSP_SOURCE_DIR "/scenarios/paper.toml");
   expect_same_options(s.options, SimulateOptions{});
