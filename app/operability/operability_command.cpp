@@ -153,8 +153,7 @@ void replay_case(const Options& o) {
   const OperabilityCase& c = cases[static_cast<size_t>(o.replay)].sea;
   SimulateOptions s = operabilityScenario(o, c);
   s.out = (std::filesystem::path(o.out) / fmt::format("case-{}", o.replay)).string();
-  s.no_plots = o.no_plots;
-  s.no_replay = false;
+  s.no_plots = o.no_plots;  // the page is written: no_replay stays false
   prepareOutputDirectory(s.out);
   OutputManifest manifest(s.out, "simulate", simulateOutputs());
   fmt::print("gsp operability: case {} (Hs {:g} m, Tp {:g} s, heading {:g} deg, seed {}) as gsp simulate runs it\n",

@@ -46,14 +46,17 @@ void addReplayCommand(CLI::App& app) {
   cmd->add_option("--output", o->output, "the page to write (default: RUN_DIR/replay.html)");
   cmd->callback([o] {
     std::vector<std::string> warnings;
+    // What the reader warned of before it finished or refused.
+    const auto print_warnings = [&warnings] {
+      for (const std::string& w : warnings)
+        std::cerr << "warning: " << printable(w) << "\n";
+    };
     try {
       const std::string path = writeRunReplay(o->run, warnings, o->output);
-      for (const std::string& w : warnings)
-        std::cerr << "warning: " << printable(w) << "\n";
+      print_warnings();
       std::cout << printable(path) << "\n";
     } catch (const replay::ReplayInputError& e) {
-      for (const std::string& w : warnings)
-        std::cerr << "warning: " << printable(w) << "\n";
+      print_warnings();
       std::cerr << "gsp replay: " << printable(e.what()) << "\n";
       throw CLI::RuntimeError(2);
     } catch (const OutputFileError& e) {
