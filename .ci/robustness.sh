@@ -28,7 +28,15 @@
 #   ExcitationDesign.*), and the screening's agreement with 32 hour-long
 #   time-domain records (numbers over long records; the screening runs
 #   under the sanitizers in SeaScreening.Linear*, SeaStateCli.* and the
-#   RAO readers in VesselRaos.* and fuzz_rao_table);
+#   RAO readers in VesselRaos.* and fuzz_rao_table), and three more long
+#   numerical runs: LegDrivesEnergy.* (10 s of the driven plant's energy
+#   balance, 110 and 83 s under ASan; the drives' code runs there in
+#   ReflectedInertia.*, FrictionCompensation.* and LegDrives.*) and
+#   ReferenceProvenanceCli.BeamSeasInSeaState6EndWithAResultForEveryLaw
+#   (three 60 s runs, 126 s; the other ReferenceProvenanceCli.* run the same
+#   command and its failure paths on short runs);
+# - leaves out replay_in_browser (the replay page's JavaScript in Chromium,
+#   no C++ of ours beyond what ReplayPage.* runs under the sanitizers);
 # - leaves the soak out, as the plain ctest does (ctest -C soak -L soak).
 # - builds no MuJoCo peer test (tests/CMakeLists.txt: MuJoCo is not
 #   instrumented; the plain ctest runs it).
@@ -50,7 +58,7 @@ echo "== robustness: sanitizer build done after $((SECONDS - start)) s"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.|^Identification\.RecoversAChangedPlantWithinItsOwnDeviations$|^IdentificationLoop\.|^SeaScreening\.AgreesWithTheTimeDomainOn32SeaStates$'
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '^installed_package_builds_a_consumer$|^installed_headers_compile_alone$|MainJob\.|^Identification\.RecoversAChangedPlantWithinItsOwnDeviations$|^IdentificationLoop\.|^SeaScreening\.AgreesWithTheTimeDomainOn32SeaStates$|^LegDrivesEnergy\.|^ReferenceProvenanceCli\.BeamSeasInSeaState6EndWithAResultForEveryLaw$|^replay_in_browser$'
 echo "== robustness: sanitizer tests done after $((SECONDS - start)) s"
 
 fuzz/run_fuzzers.sh "$build" "$fuzz_seconds" "$jobs"
