@@ -8,6 +8,7 @@
 #include "gsp/scenario.h"
 #include "gsp/ship_motion.h"
 
+#include <cmath>
 #include <optional>
 
 namespace gsp::test {
@@ -28,6 +29,7 @@ struct Case {
   // The release before's fit:
   double translation_scale, rotation_scale_fitted;
   Limit full_scale, above, failure;  // failure: the plan's own, when it fails
+  double heading_deg = 180;
 };
 
 void expectLimit(const Status& s, double time, const Limit& want, const char* what) {
@@ -42,6 +44,7 @@ void expectSameFit(const Case& c) {
   ShipMotionOptions o;
   o.sea_state = c.sea_state;
   o.seed = c.seed;
+  o.heading = c.heading_deg * M_PI / 180;
   const ShipMotion sea(o);
   ReferencePlan plan;
   plan.duration = c.duration;
@@ -120,6 +123,50 @@ TEST(ReferencePlan, FitsTheScaleOfTheBisectionItReplaces) {
                 Limit{kTooLong, 2, 1, 203.301},
                 none},
            Case{"deck ss3", 3, 1, 60, true, {}, {}, 1.0, 1.0, none, none, none},
+           // Limits just above the scale in 60 s (the last pass checks
+           // those strokes only where the scale's own leave too little
+           // room): from the release before that, which checked every
+           // sample at both scales; 192 plans (sea states 4 to 7, seeds 1
+           // to 8, three headings, rotations fitted or fixed) agreed.
+           Case{"ss5 seed 5, beam seas",
+                5,
+                5,
+                60,
+                false,
+                {},
+                {},
+                0.11386245302855968,
+                0.11386245302855968,
+                stage1_leg1,
+                Limit{kTooLong, 2, 3, 32.655},
+                none,
+                90},
+           Case{"ss4 seed 8, bow quartering",
+                4,
+                8,
+                60,
+                false,
+                {},
+                {},
+                0.87678549624979496,
+                0.87678549624979496,
+                Limit{kTooShort, 2, 0, 30.944},
+                Limit{kTooShort, 2, 0, 31.496},
+                none,
+                135},
+           Case{"ss5 seed 7, bow quartering, rotations 1",
+                5,
+                7,
+                60,
+                false,
+                1.0,
+                {},
+                0.22343059070408344,
+                1.0,
+                Limit{kTooLong, 1, 3, 0},
+                Limit{kTooLong, 2, 3, 5.432},
+                none,
+                135},
            Case{"deck ss6", 6, 1, 60, true, {}, {}, 1.0, 1.0, none, none, Limit{kTooLong, 2, 1, 0}},
        })
     expectSameFit(c);

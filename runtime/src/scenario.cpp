@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,12 +19,18 @@ namespace {
 // stroke check on the margin-reduced strokes: six norms from T), and J_d at
 // the pose well conditioned when `conditioning` (the fit checks it on every
 // 10th sample, as the condition number changes slowly along a motion): only
-// that needs the kinematics kernel, at the pose `pose()` gives.
+// that needs the kinematics kernel, at the pose `pose()` gives. `slack`
+// (m) is set to the legs' least distance to either end of those strokes
+// when they hold.
 template <class Pose>
-Status check_stage(const StageModel& s, const Transform& T, const Pose& pose, double margin, bool conditioning) {
+Status check_stage(const StageModel& s, const Transform& T, const Pose& pose, double margin, bool conditioning,
+                   double& slack) {
   const double room = margin * (s.leg_max - s.leg_min);
   const core::StageLimits<double> strokes{s.leg_min + room, s.leg_max - room};
-  if (Status st = core::checkStrokes(s.param.data(), strokes, 0, T); !st.ok()) return st;
+  Vector6d d;
+  core::legLengths(s.param.data(), T, d);
+  if (Status st = core::checkStrokes(d, strokes, 0); !st.ok()) return st;
+  slack = std::min((d.array() - strokes.leg_min).minCoeff(), (strokes.leg_max - d.array()).minCoeff());
   if (!conditioning) return Status::success();
   Vector6d lengths;
   RowMatrix6d Jd;
@@ -179,26 +186,61 @@ class PlanCursor {
   std::unique_ptr<MotionCursor> cursor_;
 };
 
+// Each stage's least distance (m) of a leg's length to its stroke's ends.
+struct StrokeSlack {
+  double lower = std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+};
+
 // One sample's checks at a scale: stage 1 on plate 1's reference (not on
 // the deck), stage 2 holding plate 2's goal over it.
 class SampleCheck {
  public:
   SampleCheck(const DualStageModel& m, const ReferencePlan& plan, const Vector6d& home1)
-      : m_(m), margin_(plan.stroke_margin), home1_(home1), goal_(poseTransform(Vector6d(plan.plate2_goal))) {}
+      : m_(m), margin_(plan.stroke_margin), home1_(home1), goal_(poseTransform(Vector6d(plan.plate2_goal))) {
+    namespace L = gen::layout;
+    for (int i = 0; i < L::kLegs; ++i) {
+      const double* lower = m.lower.param.data() + L::param_leg + i * L::kLegStride;
+      const double* upper = m.upper.param.data() + L::param_leg + i * L::kLegStride;
+      radius1_ = std::max(radius1_, Eigen::Map<const Eigen::Vector3d>(lower + L::leg_a).norm());
+      radius2_ =
+          std::max(radius2_, (m.mount.R * Eigen::Map<const Eigen::Vector3d>(upper + L::leg_b) + m.mount.t).norm());
+    }
+  }
 
   Status operator()(const MotionSample& sample, Scales scale, bool conditioning) const {
+    StrokeSlack unused;
+    return (*this)(sample, scale, conditioning, unused);
+  }
+  // The same, with the stages' stroke slack where their strokes hold.
+  Status operator()(const MotionSample& sample, Scales scale, bool conditioning, StrokeSlack& slack) const {
     const Vector6d p1 = pose_at(sample, home1_, scale);
     const Transform T1 = poseTransform(p1);
     if (m_.mounting != Mounting::deck) {
       Status s = check_stage(
-          m_.lower, T1, [&]() -> const Vector6d& { return p1; }, margin_, conditioning);
+          m_.lower, T1, [&]() -> const Vector6d& { return p1; }, margin_, conditioning, slack.lower);
       if (!s.ok()) return s.atStage(1);
     }
     // upperStagePose's transform, its angles only for the condition.
     const Transform T2 = compose(inverse(compose(T1, m_.mount)), goal_);
     const Status s = check_stage(
-        m_.upper, T2, [&] { return poseOf(T2); }, margin_, conditioning);
+        m_.upper, T2, [&] { return poseOf(T2); }, margin_, conditioning, slack.upper);
     return s.ok() ? s : s.atStage(2);
+  }
+
+  // Whether both stages' strokes, holding at `scale` with `slack`, hold at
+  // `above` too without computing them. Plate 1 moves from one scale's pose
+  // to the other's by dt (its origin, m) and dtheta (the sum of its three
+  // angles' changes, rad); a rotation matrix then changes by at most dtheta
+  // in 2-norm (one product of three axis rotations, each changing by at
+  // most its angle), so a point r from plate 1's origin moves at most dt +
+  // r dtheta, and so does a leg's length: stage 1's plate joints ride on
+  // plate 1, stage 2's base joints too (plate 2's goal stays still in the
+  // world). The lengths' rounding (1e-15 m) is covered by kRounding.
+  bool strokesHoldAbove(const MotionSample& sample, Scales scale, Scales above, const StrokeSlack& slack) const {
+    constexpr double kRounding = 1e-9;  // m
+    const double dt = (above.translations - scale.translations) * sample.pose.head<3>().norm();
+    const double dtheta = (above.rotations - scale.rotations) * sample.pose.tail<3>().lpNorm<1>();
+    return slack.lower >= dt + radius1_ * dtheta + kRounding && slack.upper >= dt + radius2_ * dtheta + kRounding;
   }
 
  private:
@@ -206,6 +248,8 @@ class SampleCheck {
   double margin_;
   Vector6d home1_;
   Transform goal_;
+  double radius1_ = 0,
+         radius2_ = 0;  // m: the farthest of stage 1's plate joints, stage 2's base joints from plate 1's origin
 };
 
 // Every stride-th sample in order, each with its conditioning on every 10th
@@ -222,6 +266,37 @@ Check check_reference(const PlanSamples& motion, const SampleCheck& check, Scale
     if (!s.ok()) return {s, k};
   }
   return {};
+}
+
+// The fit's last pass: every sample at `scale` (the first failure ends it,
+// as check_reference's), and alongside it the first sample that fails at
+// `above` (as check_reference at `above` finds it): a sample whose strokes
+// hold at `above` by SampleCheck::strokesHoldAbove is only checked there
+// for its conditioning, on every 10th sample.
+struct FinalCheck {
+  Check at, above;
+};
+FinalCheck check_reference_and_above(const PlanSamples& motion, const SampleCheck& check, Scales scale, Scales above) {
+  const size_t count = scale.translations == 0 && scale.rotations == 0 ? 1 : motion.count();
+  PlanCursor cursor(motion, 1);
+  MotionSample sample;
+  FinalCheck result;
+  bool above_holds = true;
+  for (size_t k = 0; k < count; ++k) {
+    cursor.next(k, sample);
+    const bool conditioning = k % 10 == 0;
+    StrokeSlack slack;
+    if (const Status s = check(sample, scale, conditioning, slack); !s.ok()) {
+      result.at = {s, k};
+      return result;
+    }
+    if (!above_holds || (!conditioning && check.strokesHoldAbove(sample, scale, above, slack))) continue;
+    if (const Status s = check(sample, above, conditioning); !s.ok()) {
+      result.above = {s, k};
+      above_holds = false;
+    }
+  }
+  return result;
 }
 
 // The largest scale in [0, cap] that keeps the strokes on every 10th sample,
@@ -304,15 +379,18 @@ Status fit(const DualStageModel& m, const PlanSamples& samples, const ReferenceP
       c = check(0.0, 1, true);
       if (c.status.ok()) {
         // Largest scale that keeps the strokes on every 10th sample, then
-        // backed off until every sample passes every check.
+        // backed off until every sample passes every check; what sets it:
+        // the first limit just above.
         double lo = largest_stroke_scale(samples, sample_check, plan, cap);
-        while (!(c = check(lo, 1, true)).status.ok())
+        FinalCheck last;
+        while (!(last = check_reference_and_above(samples, sample_check, scales_at(plan, lo),
+                                                  scales_at(plan, std::min(cap, lo * 1.001))))
+                    .at.status.ok())
           lo *= 0.98;
+        c = last.at;
         scale = lo;
-        // What sets it: the first limit just above.
-        const Check above = check(std::min(cap, scale * 1.001), 1, true);
-        reference.scale_limit = above.status;
-        reference.scale_limit_time = above.index * plan.period;
+        reference.scale_limit = last.above.status;
+        reference.scale_limit_time = last.above.index * plan.period;
       }
     }
   }

@@ -60,21 +60,26 @@ void legLengths(const real* param, const Vec6<real>& p, Vec6<real>& d) {
   legLengths(param, poseTransform(p), d);
 }
 
-// leg_too_short / leg_too_long of stage `stage` with its plate at T,
-// naming the first leg outside [leg_min, leg_max]; ok when every leg is
-// within its stroke.
+// leg_too_short / leg_too_long of stage `stage` with leg lengths d (or its
+// plate at T), naming the first leg outside [leg_min, leg_max]; ok when
+// every leg is within its stroke.
 template <typename real>
-Status<real> checkStrokes(const real* param, const StageLimits<real>& lim, int stage, const Transform<real>& T) {
-  if (lim.leg_min == -std::numeric_limits<real>::infinity() && lim.leg_max == std::numeric_limits<real>::infinity())
-    return Status<real>::success();  // no strokes given: nothing to compute
-  Vec6<real> d;
-  legLengths(param, T, d);
+Status<real> checkStrokes(const Vec6<real>& d, const StageLimits<real>& lim, int stage) {
   for (int i = 0; i < 6; ++i) {
     if (!(d[i] >= lim.leg_min))  // NaN counts as too short
       return Status<real>::failure(StatusCode::leg_too_short, i, d[i], lim.leg_min).atStage(stage);
     if (d[i] > lim.leg_max) return Status<real>::failure(StatusCode::leg_too_long, i, d[i], lim.leg_max).atStage(stage);
   }
   return Status<real>::success();
+}
+
+template <typename real>
+Status<real> checkStrokes(const real* param, const StageLimits<real>& lim, int stage, const Transform<real>& T) {
+  if (lim.leg_min == -std::numeric_limits<real>::infinity() && lim.leg_max == std::numeric_limits<real>::infinity())
+    return Status<real>::success();  // no strokes given: nothing to compute
+  Vec6<real> d;
+  legLengths(param, T, d);
+  return checkStrokes(d, lim, stage);
 }
 
 namespace detail {
