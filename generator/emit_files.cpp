@@ -313,7 +313,9 @@ std::string packed_driver(const EmittedKernel& e) {
   os << "// " << k.name << " with the legs computed Pack::lanes at a time (SIMD across legs); the same\n"
      << "// numbers as " << k.name << "<real> up to rounding. Pack: Pack(real) broadcasts, + - * / and\n"
      << "// sqrt (found by argument-dependent lookup) act lane by lane, static constexpr int lanes,\n"
-     << "// real lane(int) const and void set_lane(int, real).\n"
+     << "// real lane(int) const, and load_lanes(const real* const (&rows)[lanes], int count, Pack* out)\n"
+     << "// setting out[k]'s lane j to rows[j][k] and add_lanes(const Pack* in, int count, int lanes,\n"
+     << "// real* out) adding in[k]'s first lanes to out[k] in lane order, for k < count.\n"
      << "template <typename real, typename Pack>\nvoid " << k.name << "_packed(" << parameter_list(k, "real")
      << ") noexcept {\n"
      << plate_call(k) << "  constexpr int L = Pack::lanes;\n";
@@ -326,10 +328,11 @@ std::string packed_driver(const EmittedKernel& e) {
   for (const KernelInput& in : leg.inputs) {
     if (!in.per_leg) continue;
     os << "    Pack " << in.name << "_[" << in.symbols.size() << "];\n"
-       << "    for (int lane = 0; lane < L; ++lane) {\n"
-       << "      const int i = first + lane < layout::kLegs ? first + lane : first;  // spare lanes repeat a leg\n"
-       << "      for (int k = 0; k < " << in.symbols.size() << "; ++k) " << in.name << "_[k].set_lane(lane, ("
-       << argument(in) << ")[k]);\n    }\n";
+       << "    {\n      const real* rows[L];\n"
+       << "      for (int lane = 0; lane < L; ++lane) {\n"
+       << "        const int i = first + lane < layout::kLegs ? first + lane : first;  // spare lanes repeat a leg\n"
+       << "        rows[lane] = " << argument(in) << ";\n      }\n"
+       << "      load_lanes(rows, " << in.symbols.size() << ", " << in.name << "_);\n    }\n";
   }
   std::string args;
   for (const KernelInput& in : leg.inputs)
@@ -341,13 +344,28 @@ std::string packed_driver(const EmittedKernel& e) {
     args += ", " + o.name + "_";
   }
   os << "    " << leg.name << "<Pack>(" << args << ");\n"
-     << "    for (int lane = 0; lane < L && first + lane < layout::kLegs; ++lane) {\n"
+     << "    const int legs = layout::kLegs - first < L ? layout::kLegs - first : L;\n";
+  // The sums over the legs: each contiguous run of entries at once.
+  for (const KernelOutput& o : leg.outputs) {
+    if (!o.accumulate) continue;
+    for (size_t j = 0; j < o.values.size();) {
+      const auto at = [&o](size_t n) { return o.index.empty() ? static_cast<int>(n) : o.index[n]; };
+      size_t end = j + 1;
+      while (end < o.values.size() && at(end) == at(end - 1) + 1)
+        ++end;
+      os << "    add_lanes(" << o.name << "_ + " << at(j) << ", " << end - j << ", legs, " << o.name << " + " << at(j)
+         << ");\n";
+      j = end;
+    }
+  }
+  os << "    for (int lane = 0; lane < legs; ++lane) {\n"
      << "      const int i = first + lane;\n";
   for (const KernelOutput& o : leg.outputs) {
+    if (o.accumulate) continue;
     for (size_t j = 0; j < o.values.size(); ++j) {
       const int at = o.index.empty() ? static_cast<int>(j) : o.index[j];
-      os << "      " << o.name << "[" << (o.leg_stride ? std::to_string(o.leg_stride) + " * i + " : "") << at << "] "
-         << (o.accumulate ? "+=" : "=") << " " << o.name << "_[" << at << "].lane(lane);\n";
+      os << "      " << o.name << "[" << (o.leg_stride ? std::to_string(o.leg_stride) + " * i + " : "") << at
+         << "] = " << o.name << "_[" << at << "].lane(lane);\n";
     }
   }
   os << "    }\n  }\n}\n";
