@@ -192,16 +192,22 @@ namespace detail {
 // (row, col), by plain loops: the mapping's products are 6 x 6 x 6, and
 // with Eigen's unrolling off (the firmware) Eigen evaluates them
 // coefficient by coefficient through calls, at four times the instructions.
+// A column of `out` at a time, its entries side by side (A's rows are
+// contiguous, so the compiler's vectors take them), each sum over k in
+// order.
 template <int Rows, int Cols, typename real, typename MatrixB, typename Out>
 void transposeTimes(const RowMat6<real>& A, const MatrixB& B, int row, int col, Out& out) {
-  for (int i = 0; i < Rows; ++i)
-    for (int j = 0; j < Cols; ++j) {
-      real sum = 0;
+  for (int j = 0; j < Cols; ++j) {
+    real sum[Rows] = {};
+    for (int k = 0; k < 6; ++k) {
+      const real b = B(row + k, col + j);
 #pragma GCC unroll 6
-      for (int k = 0; k < 6; ++k)
-        sum += A(k, i) * B(row + k, col + j);
-      out(i, j) = sum;
+      for (int i = 0; i < Rows; ++i)
+        sum[i] += A(k, i) * b;
     }
+    for (int i = 0; i < Rows; ++i)
+      out(i, j) = sum[i];
+  }
 }
 
 // Stage 2 over (its base twist, p2), mapped to (p1, p2) by twist = A p1'
@@ -220,14 +226,17 @@ void setUpperStage(const DualStageParameters<real>& m, ModelData<real>& d, const
   d.cq.noalias() += c.Mbar.template leftCols<6>() * d.twist_bias;
   Mat6<real>& t = d.block;
   transposeTimes<6, 6>(d.A, c.Mbar, 0, 0, t);
-  for (int r = 0; r < 6; ++r)  // top-left <- t A
-    for (int col = 0; col < 6; ++col) {
-      real sum = 0;
+  for (int col = 0; col < 6; ++col) {  // top-left <- t A, a column at a time as transposeTimes
+    real sum[6] = {};
+    for (int k = 0; k < 6; ++k) {
+      const real a = d.A(k, col);
 #pragma GCC unroll 6
-      for (int k = 0; k < 6; ++k)
-        sum += t(r, k) * d.A(k, col);
-      c.Mbar(r, col) = sum;
+      for (int r = 0; r < 6; ++r)
+        sum[r] += t(r, k) * a;
     }
+    for (int r = 0; r < 6; ++r)
+      c.Mbar(r, col) = sum[r];
+  }
   transposeTimes<6, 6>(d.A, c.Mbar, 0, 6, t);
   c.Mbar.template topRightCorner<6, 6>() = t;
   c.Mbar.template bottomLeftCorner<6, 6>() = t.transpose();
