@@ -113,15 +113,55 @@ void inverseUpToPermutation(const Eigen::PartialPivLU<Mat6<real>>& lu, Mat6<real
   }
 }
 
+#if GSP_PACKED_KERNELS
+// The sum of squares of (L U)^-1's entries with its six columns side by
+// side in the lanes of a pack (lane j: column j, each entry by
+// inverseColumn's operations in its order; the entries a column's
+// substitution leaves at 0 stay exactly 0 when the factor is finite), the
+// squares summed lane by lane, then across.
+inline double inverseSquaresPacked(const Mat6<double>& LU, const double (&pivot_inv)[6]) {
+  using P = simd::Pack<double, 8>;
+  P x[6];
+  for (int i = 0; i < 6; ++i) {
+    x[i] = P(0.0);
+    x[i].set_lane(i, 1.0);
+  }
+  for (int i = 1; i < 6; ++i)
+    for (int k = 0; k < i; ++k)
+      x[i] = x[i] - P(LU(i, k)) * x[k];
+  for (int i = 5; i >= 0; --i) {
+    P s = x[i];
+    for (int k = i + 1; k < 6; ++k)
+      s = s - P(LU(i, k)) * x[k];
+    x[i] = s * P(pivot_inv[i]);
+  }
+  P squares(0.0);
+  for (int i = 0; i < 6; ++i)
+    squares += x[i] * x[i];
+  double sum = 0;
+  for (int j = 0; j < 6; ++j)
+    sum += squares.lane(j);
+  return sum;
+}
+#endif
+
 // ||J_d^-1||_F from the same LU without forming the inverse: the columns of
 // (L U)^-1 by substitution, summed in squares (half the cost of the inverse,
-// which only the rare refinement near the limit needs).
+// which only the rare refinement near the limit needs); on a target with
+// vector units all six columns at once, and one by one where that meets a
+// factor that is not finite (its zeros would not stay zeros).
 template <typename real>
 real inverseFrobenius(const Eigen::PartialPivLU<Mat6<real>>& lu) {
   const Mat6<real>& LU = lu.matrixLU();
   real pivot_inv[6];
   for (int j = 0; j < 6; ++j)
     pivot_inv[j] = 1 / LU(j, j);
+#if GSP_PACKED_KERNELS
+  if constexpr (kPacked<real>) {
+    const double sum = inverseSquaresPacked(LU, pivot_inv);
+    if (std::isfinite(sum)) return std::sqrt(sum);
+  }
+#endif
   real sum = 0;
   for (int j = 0; j < 6; ++j) {
     real x[6];
