@@ -101,6 +101,29 @@ TEST(WorkspaceChecks, NanOrSingularIsNeverWithin) {
   EXPECT_LE(bound, std::sqrt(6.0) * std::sqrt(6.0));
 }
 
+// ||J^-1||_F from the LU of J^T (all six columns at once in a pack on this
+// build's target) against the explicit inverse's, from well conditioned to
+// cond ~ 1e8; a factor that is not finite gives no finite norm.
+TEST(WorkspaceChecks, InverseFrobeniusIsTheInversesNorm) {
+  std::srand(17);
+  for (double spread : {1.0, 1e2, 1e4, 1e8})
+    for (int trial = 0; trial < 20; ++trial) {
+      Matrix6d J = Matrix6d::Random();
+      J.col(trial % 6) /= spread;  // one direction nearly lost
+      const Eigen::PartialPivLU<Matrix6d> lu(J.transpose());
+      const double want = J.inverse().norm();
+      const Eigen::JacobiSVD<Matrix6d> svd(J);
+      const double cond = svd.singularValues()(0) / svd.singularValues()(5);
+      // Both are good to about cond * eps relative.
+      EXPECT_NEAR(core::detail::inverseFrobenius<double>(lu), want, 1e-14 * cond * want) << spread;
+    }
+  Matrix6d J = Matrix6d::Identity();
+  J(1, 4) = 1e300;  // J^-1 has a -1e300 entry: its square overflows
+  EXPECT_FALSE(std::isfinite(core::detail::inverseFrobenius<double>(Eigen::PartialPivLU<Matrix6d>(J.transpose()))));
+  J(1, 4) = std::nan("");
+  EXPECT_FALSE(std::isfinite(core::detail::inverseFrobenius<double>(Eigen::PartialPivLU<Matrix6d>(J.transpose()))));
+}
+
 // The float core with limits: plate 1 raised past its strokes is refused with
 // the held output and the fault named, as in double.
 TEST(WorkspaceChecks, FloatCoreRefusesAPosePastAStroke) {
