@@ -19,18 +19,18 @@ namespace {
 // stroke check on the margin-reduced strokes: six norms from T), and J_d at
 // the pose well conditioned when `conditioning` (the fit checks it on every
 // 10th sample, as the condition number changes slowly along a motion): only
-// that needs the kinematics kernel, at the pose `pose()` gives. `slack`
-// (m) is set to the legs' least distance to either end of those strokes
-// when they hold.
+// that needs the kinematics kernel, at the pose `pose()` gives. `slack`,
+// when given, is set to the legs' least distance (m) to either end of
+// those strokes when they hold.
 template <class Pose>
 Status check_stage(const StageModel& s, const Transform& T, const Pose& pose, double margin, bool conditioning,
-                   double& slack) {
+                   double* slack) {
   const double room = margin * (s.leg_max - s.leg_min);
   const core::StageLimits<double> strokes{s.leg_min + room, s.leg_max - room};
   Vector6d d;
   core::legLengths(s.param.data(), T, d);
   if (Status st = core::checkStrokes(d, strokes, 0); !st.ok()) return st;
-  slack = std::min((d.array() - strokes.leg_min).minCoeff(), (strokes.leg_max - d.array()).minCoeff());
+  if (slack) *slack = std::min((d.array() - strokes.leg_min).minCoeff(), (strokes.leg_max - d.array()).minCoeff());
   if (!conditioning) return Status::success();
   Vector6d lengths;
   RowMatrix6d Jd;
@@ -207,23 +207,20 @@ class SampleCheck {
     }
   }
 
-  Status operator()(const MotionSample& sample, Scales scale, bool conditioning) const {
-    StrokeSlack unused;
-    return (*this)(sample, scale, conditioning, unused);
-  }
-  // The same, with the stages' stroke slack where their strokes hold.
-  Status operator()(const MotionSample& sample, Scales scale, bool conditioning, StrokeSlack& slack) const {
+  // With `slack`, the stages' stroke slack where their strokes hold.
+  Status operator()(const MotionSample& sample, Scales scale, bool conditioning, StrokeSlack* slack = nullptr) const {
     const Vector6d p1 = pose_at(sample, home1_, scale);
     const Transform T1 = poseTransform(p1);
     if (m_.mounting != Mounting::deck) {
       Status s = check_stage(
-          m_.lower, T1, [&]() -> const Vector6d& { return p1; }, margin_, conditioning, slack.lower);
+          m_.lower, T1, [&]() -> const Vector6d& { return p1; }, margin_, conditioning,
+          slack ? &slack->lower : nullptr);
       if (!s.ok()) return s.atStage(1);
     }
     // upperStagePose's transform, its angles only for the condition.
     const Transform T2 = compose(inverse(compose(T1, m_.mount)), goal_);
     const Status s = check_stage(
-        m_.upper, T2, [&] { return poseOf(T2); }, margin_, conditioning, slack.upper);
+        m_.upper, T2, [&] { return poseOf(T2); }, margin_, conditioning, slack ? &slack->upper : nullptr);
     return s.ok() ? s : s.atStage(2);
   }
 
@@ -286,7 +283,7 @@ FinalCheck check_reference_and_above(const PlanSamples& motion, const SampleChec
     cursor.next(k, sample);
     const bool conditioning = k % 10 == 0;
     StrokeSlack slack;
-    if (const Status s = check(sample, scale, conditioning, slack); !s.ok()) {
+    if (const Status s = check(sample, scale, conditioning, &slack); !s.ok()) {
       result.at = {s, k};
       return result;
     }
